@@ -1,0 +1,53 @@
+"""boustro: boustrophedon survey planning for concave regions with exclusion zones.
+
+>>> import boustro
+>>> region = boustro.region_from_polygon([(0, 0), (200, 0), (200, 120), (0, 120)])
+>>> p = boustro.plan(region, boustro.Settings(spacing=10, margin=5, angle=90))
+>>> len(p.legs)
+11
+"""
+
+from .errors import (
+    BoustroError,
+    InfeasiblePlan,
+    InputError,
+    InvalidRegion,
+    InvalidSettings,
+    SafetyCheckFailed,
+)
+from .planner import plan
+from .region import RawRing, build_region
+from .types import Cell, CheckReport, Leg, Piece, Plan, Region, Ring, Settings, Zone
+
+
+def region_from_polygon(outer, holes=()) -> Region:
+    """A region from an outer ring and hole rings (local metres, any orientation)."""
+    import numpy as np
+
+    rings = [RawRing(np.asarray(outer, float), "outer ring")]
+    rings += [RawRing(np.asarray(h, float), f"hole {i + 1}") for i, h in enumerate(holes)]
+    return build_region(rings)
+
+
+__all__ = [
+    "BoustroError",
+    "Cell",
+    "CheckReport",
+    "InfeasiblePlan",
+    "InputError",
+    "InvalidRegion",
+    "InvalidSettings",
+    "Leg",
+    "Piece",
+    "Plan",
+    "RawRing",
+    "Region",
+    "Ring",
+    "SafetyCheckFailed",
+    "Settings",
+    "Zone",
+    "build_region",
+    "plan",
+    "region_from_polygon",
+]
+__version__ = "0.1.0"

@@ -1,0 +1,69 @@
+"""Errors that name what is wrong and where.
+
+Every error the planner raises on bad input or an impossible request is one of these; the CLI
+turns each into one line on stderr (exit code 2, or 3 for a failed safety check).
+"""
+
+from __future__ import annotations
+
+
+class BoustroError(Exception):
+    """Base class of every error boustro raises on purpose."""
+
+    exit_code = 2
+
+
+class InputError(BoustroError):
+    """A file that cannot be read or understood (missing, truncated, not JSON/WKT/KML, ...)."""
+
+
+class InvalidSettings(BoustroError, ValueError):
+    """A survey setting out of range; the message names the option."""
+
+    def __init__(self, option: str, problem: str) -> None:
+        self.option = option
+        super().__init__(f"{option}: {problem}")
+
+
+class InvalidRegion(BoustroError, ValueError):
+    """A ring that cannot be a survey boundary or an exclusion zone.
+
+    ``ring`` names the ring as the user knows it (e.g. ``"feature 2, ring 0 (outer)"``),
+    ``vertex`` is the 0-based index of the offending vertex in that ring as written in the
+    input, and ``point`` its coordinates in the input's CRS.
+    """
+
+    def __init__(
+        self,
+        problem: str,
+        *,
+        ring: str | None = None,
+        vertex: int | None = None,
+        point: tuple[float, float] | None = None,
+    ) -> None:
+        self.problem = problem
+        self.ring = ring
+        self.vertex = vertex
+        self.point = point
+        where = []
+        if ring is not None:
+            where.append(ring)
+        if vertex is not None:
+            where.append(f"vertex {vertex}")
+        if point is not None:
+            where.append(f"at ({point[0]:.9g}, {point[1]:.9g})")
+        prefix = ", ".join(where)
+        super().__init__(f"{prefix}: {problem}" if prefix else problem)
+
+
+class InfeasiblePlan(BoustroError):
+    """The region is valid but no safe survey path exists (e.g. the margins eat the field)."""
+
+
+class SafetyCheckFailed(BoustroError):
+    """The planner's independent self-check found a path that breaks a safety invariant.
+
+    Never expected; raised instead of writing a mission that could fly into a zone.
+    """
+
+    exit_code = 3

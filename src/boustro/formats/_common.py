@@ -1,0 +1,46 @@
+"""Shared pieces of the format modules."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..errors import InputError
+from ..region import RawRing
+
+
+@dataclass(frozen=True, eq=False)
+class Rings:
+    """Rings read from a file, in the file's CRS.
+
+    crs: ``None`` for lon/lat (RFC 7946), else a pyproj CRS string of a metric CRS the file
+    declares (a ``crs_proj4`` member, a legacy ``crs`` member) or ``"local"`` for a file
+    format that is always in local metres.
+    """
+
+    rings: tuple[RawRing, ...]
+    crs: str | None = None
+    warnings: tuple[str, ...] = ()
+
+
+def atomic_write(path: str | Path, write: Callable[[Path], None]) -> None:
+    """Call ``write(tmp)`` on a temporary file beside ``path`` and rename it into place, so an
+    error never leaves a partial file."""
+    target = Path(path)
+    folder = target.parent if str(target.parent) else Path(".")
+    if not folder.is_dir():
+        raise InputError(f"{target}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK):
+        raise InputError(f"{target}: the folder {folder} is not writable")
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+    os.close(fd)
+    tmp_path = Path(tmp)
+    try:
+        write(tmp_path)
+        os.replace(tmp_path, target)
+    except BaseException:
+        tmp_path.unlink(missing_ok=True)
+        raise

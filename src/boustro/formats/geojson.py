@@ -1,0 +1,197 @@
+"""GeoJSON: region input (Polygon, MultiPolygon, LineString rings; Feature, FeatureCollection)
+and plan output (a FeatureCollection in the input's CRS with a summary under ``properties``).
+
+Input rules: holes of a polygon are exclusion zones; a feature with ``"kind": "exclusion"`` is
+a zone (with its own ``"margin"`` in metres if given) and ``"kind": "boundary"`` an area to
+survey; rings of features without a kind are classified by nesting parity.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError, InvalidRegion
+from ..geo import GeoFrame
+from ..region import RawRing
+from ..types import Plan
+from ._common import Rings, atomic_write
+
+
+def _coords(value: Any, where: str) -> np.ndarray:
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidRegion("coordinates are not a list of [x, y] numbers", ring=where) from None
+    if a.ndim != 2 or a.shape[1] < 2:
+        raise InvalidRegion("coordinates are not a list of [x, y] positions", ring=where)
+    return a[:, :2]
+
+
+def _crs_of(doc: dict) -> str | None:
+    if isinstance(doc.get("crs_proj4"), str):
+        return doc["crs_proj4"]
+    crs = doc.get("crs")
+    if isinstance(crs, dict):
+        name = (crs.get("properties") or {}).get("name")
+        if isinstance(name, str) and not any(k in name.upper() for k in ("CRS84", "4326")):
+            return name
+    return None
+
+
+def parse_geojson(text: str, name: str) -> Rings:
+    """Rings of a GeoJSON document (see the module docstring for the rules)."""
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise InputError(f"{name}: not valid JSON (line {e.lineno}, column {e.colno}: {e.msg})") \
+            from None
+    if not isinstance(doc, dict) or "type" not in doc:
+        raise InputError(f"{name}: not a GeoJSON object (no \"type\")")
+    t = doc["type"]
+    if t == "FeatureCollection":
+        features = doc.get("features")
+        if not isinstance(features, list):
+            raise InputError(f"{name}: FeatureCollection without a \"features\" list")
+    elif t == "Feature":
+        features = [doc]
+    else:
+        features = [{"type": "Feature", "properties": {}, "geometry": doc}]
+    rings: list[RawRing] = []
+    warnings: list[str] = []
+    group = 0
+    for fi, feat in enumerate(features):
+        if not isinstance(feat, dict):
+            raise InputError(f"{name}: feature {fi} is not an object")
+        props = feat.get("properties") or {}
+        label = f"feature {fi}"
+        if isinstance(props.get("name"), str):
+            label += f" ({props['name']})"
+        kind = props.get("kind")
+        if kind is not None and not isinstance(kind, str):
+            raise InvalidRegion(f"\"kind\" must be a string, got {kind!r}", ring=label)
+        margin = props.get("margin")
+        if margin is not None:
+            ok = isinstance(margin, int | float) and not isinstance(margin, bool)
+            if not ok or not math.isfinite(margin) or margin < 0:
+                raise InvalidRegion(f"\"margin\" must be a number of metres >= 0, got {margin!r}",
+                                    ring=label)
+            margin = float(margin)
+        geom = feat.get("geometry")
+        if geom is None:
+            warnings.append(f"{name}: {label} has no geometry; ignored")
+            continue
+        before = len(rings)
+        group = _add_geometry(geom, label, kind, margin, rings, group)
+        if len(rings) == before:
+            warnings.append(f"{name}: {label} ({geom.get('type')}) holds no ring; ignored")
+    if not rings:
+        raise InputError(f"{name}: no Polygon, MultiPolygon or LineString ring in the file")
+    return Rings(tuple(rings), _crs_of(doc), tuple(warnings))
+
+
+def _add_geometry(geom: Any, label: str, kind: str | None, margin: float | None,
+                  rings: list[RawRing], group: int) -> int:
+    if not isinstance(geom, dict):
+        raise InvalidRegion("geometry is not an object", ring=label)
+    t = geom.get("type")
+    coords = geom.get("coordinates")
+    if t == "GeometryCollection":
+        for k, g in enumerate(geom.get("geometries") or []):
+            group = _add_geometry(g, f"{label}, geometry {k}", kind, margin, rings, group)
+        return group
+    if t in ("Polygon", "MultiPolygon"):
+        polys = [coords] if t == "Polygon" else coords
+        if not isinstance(polys, list):
+            raise InvalidRegion(f"{t} without coordinates", ring=label)
+        for k, poly in enumerate(polys):
+            where = label if t == "Polygon" else f"{label}, polygon {k}"
+            if not isinstance(poly, list) or not poly:
+                raise InvalidRegion("polygon without rings", ring=where)
+            for j, ring in enumerate(poly):
+                what = "outer" if j == 0 else f"hole {j}"
+                rings.append(RawRing(_coords(ring, f"{where}, ring {j}"),
+                                     f"{where}, ring {j} ({what})", kind=kind, group=group,
+                                     hole=j > 0, margin=margin))
+            group += 1
+        return group
+    if t in ("LineString", "MultiLineString"):
+        lines = [coords] if t == "LineString" else coords
+        if not isinstance(lines, list):
+            raise InvalidRegion(f"{t} without coordinates", ring=label)
+        for k, line in enumerate(lines):
+            where = label if t == "LineString" else f"{label}, line {k}"
+            rings.append(RawRing(_coords(line, where), where, kind=kind, group=group,
+                                 margin=margin))
+            group += 1
+        return group
+    return group
+
+
+def _ring_coords(frame: GeoFrame, pts: np.ndarray) -> list[list[float]]:
+    a = frame.to_source(np.asarray(pts)[:, :2])
+    if len(a) and not np.array_equal(a[0], a[-1]):
+        a = np.vstack([a, a[:1]])
+    return np.round(a, 9).tolist()
+
+
+def _line_coords(frame: GeoFrame, pts: np.ndarray) -> list[list[float]]:
+    return np.round(frame.to_source(np.asarray(pts)[:, :2]), 9).tolist()
+
+
+def _polygon(frame: GeoFrame, poly) -> dict:
+    return {"type": "Polygon", "coordinates": [_ring_coords(frame, np.asarray(poly.exterior.coords))]
+            + [_ring_coords(frame, np.asarray(h.coords)) for h in poly.interiors]}
+
+
+def _feature(geometry: dict, **props: Any) -> dict:
+    return {"type": "Feature", "properties": props, "geometry": geometry}
+
+
+def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
+    """The plan as a GeoJSON FeatureCollection in the frame's source CRS.
+
+    Features carry ``properties.kind``: ``path`` (one LineString per flight part, in flight
+    order), ``leg``, ``connection``, ``transition``/``transit``, ``cell``, ``free_space``,
+    ``boundary`` and ``exclusion``; the summary sits under the collection's ``properties``.
+    """
+    feats: list[dict] = []
+    for i, part in enumerate(plan.parts):
+        feats.append(_feature({"type": "LineString", "coordinates": _line_coords(frame, part)},
+                              kind="path", part=i + 1))
+    for leg in plan.legs:
+        feats.append(_feature(
+            {"type": "LineString", "coordinates": _line_coords(frame, np.array([leg.start, leg.end]))},
+            kind="leg", cell=leg.cell, index=leg.index, part=leg.part + 1,
+            length_m=round(leg.length, 3)))
+    for piece in plan.pieces:
+        feats.append(_feature({"type": "LineString", "coordinates": _line_coords(frame, piece.coords)},
+                              kind=piece.kind, part=piece.part + 1, length_m=round(piece.length, 3)))
+    for cell in plan.cells:
+        if cell.polygon.is_empty:
+            continue
+        feats.append(_feature(_polygon(frame, cell.polygon), kind="cell", index=cell.index,
+                              legs=cell.legs))
+    for poly in plan.free_space.geoms:
+        feats.append(_feature(_polygon(frame, poly), kind="free_space"))
+    for b in plan.region.boundaries:
+        feats.append(_feature({"type": "Polygon", "coordinates": [_ring_coords(frame, b.coords)]},
+                              kind="boundary", source=b.label))
+    for z in plan.region.zones:
+        m = plan.settings.margin if z.margin is None else z.margin
+        feats.append(_feature(_polygon(frame, z.polygon), kind="exclusion", source=z.ring.label,
+                              margin=m))
+    doc: dict[str, Any] = {"type": "FeatureCollection", "properties": plan.summary(),
+                           "features": feats}
+    if frame.source != "EPSG:4326":
+        doc["crs_proj4"] = frame.source
+    return doc
+
+
+def write_geojson(path: str | Path, plan: Plan, frame: GeoFrame) -> None:
+    doc = plan_to_geojson(plan, frame)
+    atomic_write(path, lambda tmp: tmp.write_text(json.dumps(doc, indent=1), encoding="utf-8"))

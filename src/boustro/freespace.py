@@ -1,0 +1,75 @@
+"""Free space: the region eroded by the safety margins.
+
+The boundary moves inward by the boundary margin, every zone outward by its own margin (or the
+plan's), both with sharp corners kept; what is left is where legs and connections may fly.
+The transit space (boundary not eroded, zones dilated) is where a transition between separate
+pieces of free space may fly when no path inside the free space joins them.
+
+Offsets go through :func:`inward` and :func:`outward`; they are shapely's mitre buffer with an
+unlimited mitre for now, which is a subset of the straight-skeleton offset (safe, a little
+conservative) and is what the skeleton engine replaces.
+"""
+
+from __future__ import annotations
+
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+from shapely.ops import unary_union
+
+from .geometry import as_multipolygon, extent, polygons_of
+from .types import Region, Settings
+
+_MITRE_LIMIT = 1e4
+
+
+def inward(area: BaseGeometry, d: float) -> BaseGeometry:
+    """Every boundary of ``area`` moved ``d`` metres into it, corners kept sharp."""
+    if d <= 0:
+        return area
+    return area.buffer(-d, join_style="mitre", mitre_limit=_MITRE_LIMIT)
+
+
+def outward(area: BaseGeometry, d: float) -> BaseGeometry:
+    """Every boundary of ``area`` moved ``d`` metres out of it, corners kept sharp."""
+    if d <= 0:
+        return area
+    return area.buffer(d, join_style="mitre", mitre_limit=_MITRE_LIMIT)
+
+
+def dilated_zones(region: Region, settings: Settings) -> BaseGeometry:
+    """The union of the zones, each grown by its margin."""
+    return unary_union(
+        [outward(z.polygon, settings.margin if z.margin is None else z.margin)
+         for z in region.zones]
+    )
+
+
+def free_space(region: Region, settings: Settings) -> MultiPolygon:
+    """Where legs may fly: boundary eroded by the boundary margin, less the dilated zones.
+
+    Result in the region's frame (metres); pieces thinner than a micrometre-scale tolerance are
+    dropped and touching pieces are pulled apart by that tolerance, so the decomposition sees
+    a clean polygon with holes.
+    """
+    inner = inward(region.outline, settings.inner_margin)
+    if region.zones:
+        inner = inner.difference(dilated_zones(region, settings))
+    return _clean(inner, region)
+
+
+def transit_space(region: Region, settings: Settings) -> MultiPolygon:
+    """Where a transit may fly: inside the boundary, clear of every zone's margin."""
+    space: BaseGeometry = region.outline
+    if region.zones:
+        space = space.difference(dilated_zones(region, settings))
+    return _clean(space, region)
+
+
+def _clean(geom: BaseGeometry, region: Region) -> MultiPolygon:
+    eps = 1e-7 * extent(region.outline)
+    geom = geom.buffer(-eps, join_style="mitre", mitre_limit=_MITRE_LIMIT)
+    keep = [p for p in polygons_of(geom) if p.area > (100 * eps) ** 2]
+    return as_multipolygon(MultiPolygon(keep)) if keep else MultiPolygon()
+
+
+__all__ = ["dilated_zones", "free_space", "inward", "outward", "transit_space", "Polygon"]

@@ -1,0 +1,138 @@
+"""Lon/lat to local metres and back (pyproj), so that every distance is planned in metres.
+
+The planning CRS is a transverse Mercator centred on the region with scale factor 1, which
+works the same everywhere (across UTM zone edges, near the poles, across the antimeridian).
+It is preferred over the region's UTM zone because UTM's scale factor (0.9996 on the central
+meridian, up to 1.0004 at the zone edge) and its grid convergence (degrees away from the
+central meridian) would put legs centimetres to decimetres off the true spacing and heading on
+a field a few hundred metres across. Never Web Mercator. For regions up to 50 km across the
+round trip is well within 1 mm and the scale error below 1e-5.
+
+Sweep angles and wind directions are true headings; :meth:`GeoFrame.grid_north` gives the
+bearing of true north in the planning grid so the planner can turn one into the other.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from pyproj import CRS, Transformer
+
+from .errors import InvalidRegion
+
+LONLAT = "EPSG:4326"
+
+
+@dataclass(frozen=True)
+class GeoFrame:
+    """A pair of CRSs: the input's (``source``) and the planning one (``local``, metres).
+
+    ``lon_shift`` (degrees) is added to longitudes before projecting, to unwrap regions that
+    cross the antimeridian; it is taken off again on the way back.
+    """
+
+    source: str
+    local: str
+    lon_shift: float = 0.0
+    _fwd: Transformer | None = field(default=None, compare=False, repr=False)
+    _inv: Transformer | None = field(default=None, compare=False, repr=False)
+
+    @property
+    def identity(self) -> bool:
+        return self.source == self.local
+
+    def _transformers(self) -> tuple[Transformer, Transformer]:
+        if self._fwd is None:
+            fwd = Transformer.from_crs(self.source, self.local, always_xy=True)
+            inv = Transformer.from_crs(self.local, self.source, always_xy=True)
+            object.__setattr__(self, "_fwd", fwd)
+            object.__setattr__(self, "_inv", inv)
+        return self._fwd, self._inv  # type: ignore[return-value]
+
+    def to_local(self, pts: np.ndarray) -> np.ndarray:
+        """``(n, 2)`` input coordinates (lon, lat for a geographic input) to metres."""
+        pts = np.asarray(pts, float).reshape(-1, 2)
+        if self.identity:
+            return pts.copy()
+        lon = pts[:, 0]
+        if self.lon_shift:
+            lon = np.where(lon < 0, lon + self.lon_shift, lon)
+        x, y = self._transformers()[0].transform(lon, pts[:, 1])
+        return np.column_stack([x, y])
+
+    def to_source(self, pts: np.ndarray) -> np.ndarray:
+        """``(n, 2)`` metres back to input coordinates."""
+        pts = np.asarray(pts, float).reshape(-1, 2)
+        if self.identity:
+            return pts.copy()
+        lon, lat = self._transformers()[1].transform(pts[:, 0], pts[:, 1])
+        lon = np.asarray(lon)
+        if self.lon_shift:
+            lon = np.where(lon > 180.0, lon - 360.0, lon)
+        return np.column_stack([lon, lat])
+
+    def grid_north(self, x: float, y: float) -> float:
+        """Bearing of true north in the planning grid at local point ``(x, y)``, degrees
+        clockwise from grid north; 0 for a frame without a known CRS (``"local"``)."""
+        if self.local == "local":
+            return 0.0
+        geo = Transformer.from_crs(self.local, LONLAT, always_xy=True)
+        back = Transformer.from_crs(LONLAT, self.local, always_xy=True)
+        lon, lat = geo.transform(x, y)
+        dlat = 1e-4 if lat < 89.0 else -1e-4
+        x1, y1 = back.transform(lon, lat + dlat)
+        bearing = math.degrees(math.atan2(x1 - x, y1 - y))
+        return bearing if dlat > 0 else bearing - 180.0
+
+    def point_to_source(self, x: float, y: float) -> tuple[float, float]:
+        p = self.to_source(np.array([[x, y]]))[0]
+        return float(p[0]), float(p[1])
+
+
+def local_frame(crs: str) -> GeoFrame:
+    """A frame for input already in a metric CRS (plan in it directly)."""
+    return GeoFrame(crs, crs)
+
+
+def check_lonlat(rings: list[tuple[str, np.ndarray]]) -> None:
+    """Refuse longitudes outside [-180, 180] and latitudes outside [-90, 90], naming the ring
+    and vertex; a ring whose 'latitudes' look like longitudes is reported as swapped."""
+    for label, pts in rings:
+        pts = np.asarray(pts, float)
+        if not len(pts):
+            continue
+        bad = ~np.isfinite(pts[:, :2]).all(axis=1)
+        if bad.any():
+            raise InvalidRegion("coordinate is NaN or infinite", ring=label,
+                                vertex=int(np.argmax(bad)))
+        lon, lat = pts[:, 0], pts[:, 1]
+        bad_lat = np.abs(lat) > 90
+        bad_lon = np.abs(lon) > 180
+        if bad_lat.any():
+            i = int(np.argmax(bad_lat))
+            hint = (" (are longitude and latitude swapped? GeoJSON is [lon, lat])"
+                    if np.all(np.abs(lon) <= 90) else "")
+            raise InvalidRegion(f"latitude {lat[i]:.9g} is outside [-90, 90]{hint}", ring=label,
+                                vertex=i, point=(float(lon[i]), float(lat[i])))
+        if bad_lon.any():
+            i = int(np.argmax(bad_lon))
+            raise InvalidRegion(f"longitude {lon[i]:.9g} is outside [-180, 180]", ring=label,
+                                vertex=i, point=(float(lon[i]), float(lat[i])))
+
+
+def lonlat_frame(points: np.ndarray) -> GeoFrame:
+    """The planning frame for lon/lat points: a transverse Mercator centred on their bounding
+    box (longitudes unwrapped across the antimeridian)."""
+    pts = np.asarray(points, float).reshape(-1, 2)
+    lon, lat = pts[:, 0], pts[:, 1]
+    shift = 0.0
+    if np.ptp(lon) > 180.0:  # across the antimeridian: unwrap the western longitudes
+        shift = 360.0
+        lon = np.where(lon < 0, lon + 360.0, lon)
+    lon0 = 0.5 * (float(lon.min()) + float(lon.max()))
+    lat0 = 0.5 * (float(lat.min()) + float(lat.max()))
+    local = (f"+proj=tmerc +lat_0={lat0:.9f} +lon_0={lon0:.9f} +k=1 +x_0=0 +y_0=0 "
+             "+ellps=WGS84 +units=m +no_defs")
+    return GeoFrame(LONLAT, local, shift)

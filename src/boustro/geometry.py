@@ -1,0 +1,136 @@
+"""Small geometric primitives shared by the stages: rings as ``(n, 2)`` float arrays.
+
+Conventions (the whole library): a ring has no repeated closing point; an area's outer ring is
+counter-clockwise (positive signed area) and a hole's ring clockwise, so the interior is always
+on the left of each directed edge. Coordinates are metres in a planar frame.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+import shapely.errors
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+
+#: Relative tolerance for "same coordinate" decisions, scaled by the region's extent.
+REL_EPS = 1e-9
+#: Absolute slack (metres) of the self-check: a path may touch a margin line within this.
+CHECK_TOL = 1e-3
+
+
+def as_ring(coords: object) -> np.ndarray:
+    """Coordinates as an ``(n, 2)`` float array without the repeated closing point."""
+    a = np.asarray(coords, dtype=float)
+    if a.ndim != 2 or a.shape[0] == 0:
+        return a.reshape(0, 2)
+    a = a[:, :2]
+    if len(a) > 1 and np.array_equal(a[0], a[-1]):
+        a = a[:-1]
+    return a
+
+
+def signed_area(ring: np.ndarray) -> float:
+    """Shoelace area: positive for a counter-clockwise ring."""
+    if len(ring) < 3:
+        return 0.0
+    x = ring[:, 0] - ring[:, 0].mean()
+    y = ring[:, 1] - ring[:, 1].mean()
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+
+def oriented(ring: np.ndarray, ccw: bool) -> np.ndarray:
+    """The ring turned counter-clockwise (``ccw=True``) or clockwise."""
+    return ring if (signed_area(ring) > 0) == ccw else ring[::-1].copy()
+
+
+def turn_cross(ring: np.ndarray) -> np.ndarray:
+    """Cross product (v - prev) x (next - v) at each vertex: > 0 left turn, < 0 right turn."""
+    prev = np.roll(ring, 1, axis=0)
+    nxt = np.roll(ring, -1, axis=0)
+    a = ring - prev
+    b = nxt - ring
+    return a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+
+
+def points_in_ring(points: np.ndarray, ring: np.ndarray) -> np.ndarray:
+    """Crossing-number test of each point against one ring (boolean array).
+
+    A point exactly on the ring may come out either way; callers test points known to be off it.
+    """
+    px = points[:, 0][:, None]
+    py = points[:, 1][:, None]
+    x0 = ring[:, 0][None, :]
+    y0 = ring[:, 1][None, :]
+    x1 = np.roll(ring[:, 0], -1)[None, :]
+    y1 = np.roll(ring[:, 1], -1)[None, :]
+    straddle = (y0 > py) != (y1 > py)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xcross = x0 + (py - y0) * (x1 - x0) / (y1 - y0)
+    hits = straddle & (px < xcross)
+    return (np.count_nonzero(hits, axis=1) % 2) == 1
+
+
+def rotation(theta: float) -> np.ndarray:
+    """2x2 matrix rotating counter-clockwise by ``theta`` radians."""
+    c, s = math.cos(theta), math.sin(theta)
+    return np.array([[c, -s], [s, c]])
+
+
+def polygons_of(geom: BaseGeometry) -> list[Polygon]:
+    """The non-empty polygons of a Polygon, MultiPolygon or GeometryCollection."""
+    if geom.is_empty:
+        return []
+    if isinstance(geom, Polygon):
+        return [geom]
+    if isinstance(geom, MultiPolygon):
+        return [g for g in geom.geoms if not g.is_empty]
+    out: list[Polygon] = []
+    for g in getattr(geom, "geoms", []):
+        out.extend(polygons_of(g))
+    return out
+
+
+def as_multipolygon(geom: BaseGeometry) -> MultiPolygon:
+    """Any areal geometry as a MultiPolygon (lines and points dropped)."""
+    return MultiPolygon(polygons_of(geom))
+
+
+def extent(geom: BaseGeometry) -> float:
+    """Largest side of the bounding box (metres); 1.0 for an empty geometry."""
+    if geom.is_empty:
+        return 1.0
+    x0, y0, x1, y1 = geom.bounds
+    return max(x1 - x0, y1 - y0, 1e-12)
+
+
+def robust(op: str, a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
+    """``a.<op>(b)`` for ``op`` in difference / intersection / union, retried on a fixed
+    precision grid (1e-9 of the extent, then coarser) if GEOS reports a topology error."""
+    fn = getattr(shapely, op)
+    try:
+        return fn(a, b)
+    except shapely.errors.GEOSException:
+        pass
+    size = max(extent(a), extent(b))
+    for rel in (1e-9, 1e-7):
+        try:
+            return fn(a, b, grid_size=rel * size)
+        except shapely.errors.GEOSException:
+            continue
+    return fn(a, b, grid_size=1e-5 * size)
+
+
+def swath(paths: list[np.ndarray], half_width: float) -> BaseGeometry:
+    """The area within ``half_width`` of any of the polylines ``paths``: the union of each
+    segment's round-capped buffer (a union of convex pieces stays valid where GEOS's buffer of
+    a long zig-zag line can come out self-intersecting)."""
+    segs = [np.stack([p[:-1], p[1:]], axis=1) for p in paths if len(p) >= 2]
+    if not segs:
+        return Polygon()
+    s = np.vstack(segs)
+    s = s[np.hypot(*(s[:, 1] - s[:, 0]).T) > 0]
+    caps = shapely.buffer(shapely.linestrings(s), half_width, quad_segs=4)
+    return shapely.union_all(caps)

@@ -1,0 +1,233 @@
+"""The pipeline: region -> free space -> sweep frame -> cells -> legs -> route -> checked plan.
+
+``plan`` works in local metres; :mod:`boustro.geo` takes lon/lat to such a frame and back.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import shapely
+from pyproj import CRS, Transformer
+from pyproj.exceptions import CRSError
+
+from .check import check_plan
+from .decompose import decompose
+from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
+from .formats._common import Rings
+from .frame import SweepFrame, fewest_legs_angle
+from .freespace import free_space, transit_space
+from .geo import GeoFrame, check_lonlat, local_frame, lonlat_frame
+from .region import build_region
+from .route import Router, route
+from .geometry import polygons_of, robust, swath
+from .sweep import add_legs, lattice_origin, place_legs
+from .types import Cell, Leg, Piece, Plan, Region, Settings
+
+#: Rounds of gap-closing legs, and the least gap (in spacing^2) worth one.
+GAP_ROUNDS = 2
+GAP_AREA = 0.05
+COVERAGE_GOAL = 0.995
+
+
+def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool = True) -> Plan:
+    """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
+
+    ``north`` is the bearing of true north in the planning grid (degrees, see
+    :meth:`boustro.geo.GeoFrame.grid_north`); sweep angles in ``settings`` and in the plan are
+    true headings.
+
+    Returns a :class:`~boustro.types.Plan` whose path keeps out of every zone's margin and
+    inside the boundary margin, checked independently (``verify``). Raises
+    :class:`~boustro.errors.InfeasiblePlan` when the margins leave no free space, and
+    :class:`~boustro.errors.SafetyCheckFailed` if the check finds a broken invariant.
+    """
+    free = free_space(region, settings)
+    if free.is_empty:
+        raise InfeasiblePlan(
+            f"no free space is left: the boundary margin ({settings.inner_margin:g} m) and zone "
+            f"margins ({settings.margin:g} m) cover the whole region"
+        )
+    if settings.angle is not None:
+        grid_angle = float(settings.angle) + north
+    else:
+        grid_angle = fewest_legs_angle(free)
+    grid_angle %= 180.0
+    angle = (grid_angle - north) % 180.0
+    frame = SweepFrame(grid_angle)
+    free_s = frame.geom_to_sweep(free)
+    dec = decompose(free_s)
+    _, ymin, _, ymax = free_s.bounds
+    y0 = lattice_origin(ymin, ymax, settings.spacing)
+    cell_legs = place_legs(dec.cells, settings.spacing, y0)
+    transit = transit_space(region, settings)
+    transit_router = Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
+    free_router = Router(free_s)
+    rt = route(cell_legs, free_router, transit_router)
+    for _ in range(GAP_ROUNDS):
+        extra = _gap_legs(rt, cell_legs, free_s, settings.spacing)
+        if not extra:
+            break
+        for ci, ys in extra.items():
+            cell_legs[ci] = add_legs(cell_legs[ci], ys, settings.spacing)
+        rt = route(cell_legs, free_router, transit_router)
+
+    # Back to the local frame, in flight order.
+    to_local = frame.from_sweep
+    legs: list[Leg] = []
+    pieces: list[Piece] = []
+    parts: list[list[np.ndarray]] = [[]]
+    cells: list[Cell] = []
+    visit = {ci: k for k, ci in enumerate(rt.cells)}
+    for k, (ci, z) in enumerate(zip(rt.cells, rt.zigzags, strict=True)):
+        if k:
+            hop = rt.hops[k - 1]
+            if hop.kind == "break":
+                parts.append([])
+            else:
+                coords = to_local(hop.coords)
+                pieces.append(Piece(hop.kind, coords, len(parts) - 1))
+                parts[-1].append(coords)
+        part = len(parts) - 1
+        leg_pts = to_local(np.array([[a, b] for a, b in z.legs]).reshape(-1, 2)).reshape(-1, 2, 2)
+        conns = [to_local(c) for c in z.connections]
+        for i, (a, b) in enumerate(leg_pts):
+            if i:
+                pieces.append(Piece("connection", conns[i - 1], part))
+                parts[-1].append(conns[i - 1])
+            legs.append(Leg((float(a[0]), float(a[1])), (float(b[0]), float(b[1])), visit[ci],
+                            len(legs), part))
+            parts[-1].append(np.array([a, b]))
+    for ci, cl in enumerate(cell_legs):
+        poly = frame.geom_from_sweep(cl.cell.polygon)
+        cells.append(Cell(visit.get(ci, -1), poly, len(cl.rows)))
+    cells.sort(key=lambda c: (c.index < 0, c.index))
+    paths = tuple(_join(p) for p in parts if p)
+    if not legs:
+        raise InfeasiblePlan("the free space is too small for a single leg")
+    report = check_plan(region, settings, free, tuple(legs), tuple(pieces), paths)
+    if verify and not report.ok:
+        raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
+    warnings = list(region.warnings)
+    if report.coverage < 0.99:
+        where = ", ".join(f"{a:.0f} m2 near ({x:.1f}, {y:.1f})" for x, y, a in report.gaps[:3])
+        warnings.append(f"coverage of the free space is {100 * report.coverage:.2f} % (< 99 %)"
+                        + (f"; largest gaps: {where}" if where else ""))
+    if len(paths) > 1:
+        warnings.append(f"the free space falls apart into pieces no safe path joins: the survey "
+                        f"is {len(paths)} separate flights")
+    return Plan(
+        region=region,
+        settings=settings,
+        angle=angle,
+        free_space=free,
+        cells=tuple(cells),
+        cells_before_merge=len(dec.raw),
+        legs=tuple(legs),
+        pieces=tuple(pieces),
+        parts=paths,
+        check=report,
+        warnings=tuple(warnings),
+    )
+
+
+def _gap_legs(rt, cell_legs, free_s, spacing: float) -> dict[int, list[float]]:
+    """Heights of legs that would close the largest coverage gaps of a route, by cell.
+
+    A gap is free space farther than spacing/2 from the path. While the coverage is below
+    ``COVERAGE_GOAL``, the largest gaps (each above ``GAP_AREA * spacing^2``) get a leg through
+    the middle of their height, in the cell that holds most of the gap, until the gaps taken
+    add up to the shortfall.
+    """
+    lines = [z.points for z in rt.zigzags] + [h.coords for h in rt.hops if h.coords is not None]
+    covered = swath(lines, spacing / 2)
+    gaps = polygons_of(robust("difference", free_s, covered))
+    shortfall = sum(g.area for g in gaps) - (1.0 - COVERAGE_GOAL) * free_s.area
+    gaps = sorted((g for g in gaps if g.area > GAP_AREA * spacing**2), key=lambda g: -g.area)
+    if shortfall <= 0 or not gaps:
+        return {}
+    polys = [cl.cell.polygon for cl in cell_legs]
+    tree = shapely.STRtree(polys)
+    extra: dict[int, list[float]] = {}
+    for g in gaps:
+        if shortfall <= 0:
+            break
+        hits = tree.query(g, predicate="intersects")
+        if not len(hits):
+            continue
+        ci = max(hits.tolist(), key=lambda i: polys[i].intersection(g).area)
+        cell = cell_legs[ci].cell
+        _, gy0, _, gy1 = g.bounds
+        y = min(max((gy0 + gy1) / 2, cell.ybot), cell.ytop)
+        extra.setdefault(ci, []).append(y)
+        shortfall -= g.area
+    return extra
+
+
+def _join(chunks: list[np.ndarray]) -> np.ndarray:
+    """Concatenate path pieces that meet end to start into one vertex array."""
+    out = [chunks[0]]
+    for c in chunks[1:]:
+        out.append(c[1:] if np.allclose(c[0], out[-1][-1], atol=1e-9) else c)
+    pts = np.vstack(out)
+    keep = np.ones(len(pts), bool)
+    keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 1e-9
+    return pts[keep]
+
+
+def frame_for(rings: Rings, crs: str = "auto") -> GeoFrame:
+    """The planning frame for rings read from a file.
+
+    ``crs``: ``"auto"`` (the file's declared metric CRS, else lon/lat), ``"lonlat"``,
+    ``"local"`` (coordinates already in metres) or any pyproj CRS string. Lon/lat and Web
+    Mercator inputs are projected to the region's UTM zone (or a local transverse Mercator);
+    other metric CRSs are planned in directly.
+    """
+    choice = crs.strip()
+    if choice == "auto":
+        choice = rings.crs or "lonlat"
+    if choice == "local":
+        return local_frame("local")
+    pts = np.vstack([r.coords[:, :2] for r in rings.rings if len(r.coords)])
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    if choice == "lonlat":
+        check_lonlat([(r.label, r.coords) for r in rings.rings])
+        return lonlat_frame(pts)
+    try:
+        src = CRS.from_user_input(choice)
+    except CRSError as e:
+        raise InvalidSettings("--crs", f"unknown CRS {choice!r} ({e})") from None
+    if src.is_geographic:
+        check_lonlat([(r.label, r.coords) for r in rings.rings])
+        f = lonlat_frame(pts)
+        return GeoFrame(choice, f.local, f.lon_shift)
+    units = {ax.unit_name for ax in src.axis_info}
+    web_mercator = "pseudo-mercator" in src.name.lower() or src.to_epsg() == 3857
+    if units <= {"metre"} and not web_mercator:
+        return local_frame(choice)
+    to_ll = Transformer.from_crs(src, "EPSG:4326", always_xy=True)
+    lon, lat = to_ll.transform(pts[:, 0], pts[:, 1])
+    f = lonlat_frame(np.column_stack([lon, lat]))
+    return GeoFrame(choice, f.local, f.lon_shift)
+
+
+def prepare_region(rings: Rings, crs: str = "auto") -> tuple[Region, GeoFrame]:
+    """Project the rings to planning metres and build the region (errors name input rings and
+    vertices in the input's coordinates)."""
+    frame = frame_for(rings, crs)
+    raws = [
+        replace(r, coords=frame.to_local(r.coords[:, :2]) if len(r.coords) else r.coords,
+                source=r.coords[:, :2])
+        for r in rings.rings
+    ]
+    region = build_region(raws, to_input=frame.point_to_source)
+    if rings.warnings:
+        region = replace(region, warnings=tuple(rings.warnings) + region.warnings)
+    return region, frame
+
+
+def north_of(region: Region, frame: GeoFrame) -> float:
+    """Bearing of true north in the planning grid at the region's centre (degrees)."""
+    c = region.outline.centroid
+    return frame.grid_north(c.x, c.y)

@@ -1,0 +1,310 @@
+"""Rings to region: classify, orient, clean and validate the rings of the input.
+
+Input is a list of :class:`RawRing` in planning metres (any orientation, closed or not). Rings
+whose role the input states (``kind`` = ``"boundary"`` or ``"exclusion"``) keep it; every other
+ring is classified by nesting parity: a ring inside an even number of other rings (0, 2, ...)
+bounds area to survey (a field, or an island inside a zone), a ring inside an odd number is an
+exclusion zone. Boundaries come out counter-clockwise, zones clockwise.
+
+Every problem is an :class:`~boustro.errors.InvalidRegion` naming the ring (as the reader
+labelled it) and the vertex (0-based index as written in the input).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString, Polygon
+from shapely.ops import unary_union
+
+from .errors import InvalidRegion
+from .geometry import REL_EPS, as_ring, oriented, points_in_ring, polygons_of, signed_area
+from .types import Region, Ring, Zone
+
+BOUNDARY_KINDS = frozenset({"boundary", "survey", "field", "area", "include", "inclusion"})
+EXCLUSION_KINDS = frozenset({"exclusion", "zone", "exclude", "no-fly", "nofly", "obstacle", "hole"})
+
+#: Maps a planning-frame point back to the input's CRS, for error messages.
+PointMap = Callable[[float, float], tuple[float, float]]
+
+
+@dataclass(frozen=True, eq=False)
+class RawRing:
+    """A ring as read: ``coords`` in planning metres, as written (closing point optional).
+
+    kind: ``None`` (classify by nesting), ``"boundary"`` or ``"exclusion"``.
+    group: rings of one labelled polygon share a group; ``hole`` marks its inner rings.
+    margin: a zone's own margin (metres), if the input gave one.
+    """
+
+    coords: np.ndarray
+    label: str
+    kind: str | None = None
+    group: int | None = None
+    hole: bool = False
+    margin: float | None = None
+    source: np.ndarray | None = field(default=None)  # same ring in the input's CRS
+
+
+def _where(raw: RawRing, index: int, to_input: PointMap | None) -> tuple[float, float]:
+    if raw.source is not None and 0 <= index < len(raw.source):
+        return (float(raw.source[index, 0]), float(raw.source[index, 1]))
+    x, y = raw.coords[index, :2]
+    return to_input(float(x), float(y)) if to_input else (float(x), float(y))
+
+
+def clean_ring(raw: RawRing, eps: float, to_input: PointMap | None = None) -> Ring:
+    """Drop repeated and collinear vertices (zero-width spikes included), reject rings with
+    fewer than 3 distinct points, zero area or a self-crossing.
+
+    ``eps`` is the length below which two points are the same (metres).
+    """
+    def fail(problem: str, vertex: int | None = None) -> InvalidRegion:
+        point = _where(raw, vertex, to_input) if vertex is not None else None
+        return InvalidRegion(problem, ring=raw.label, vertex=vertex, point=point)
+
+    coords = np.asarray(raw.coords, dtype=float)
+    if coords.ndim != 2 or coords.shape[1] < 2:
+        raise InvalidRegion("has no coordinate pairs", ring=raw.label)
+    bad = ~np.isfinite(coords[:, :2]).all(axis=1)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise InvalidRegion("coordinate is NaN or infinite", ring=raw.label, vertex=i)
+    ring = as_ring(coords)
+    index = np.arange(len(ring))
+    # Repeated points (consecutive, including the wrap-around) go first.
+    keep = np.hypot(*(ring - np.roll(ring, 1, axis=0)).T) > eps
+    if len(ring) and not keep.any():
+        keep[0] = True
+    ring, index = ring[keep], index[keep]
+    if len(ring) < 3:
+        raise fail(f"has fewer than 3 distinct points ({len(ring)})",
+                   int(index[0]) if len(index) else None)
+    # Collinear vertices and zero-width spikes: a vertex whose turn spans no area.
+    while len(ring) >= 3:
+        prev = np.roll(ring, 1, axis=0)
+        nxt = np.roll(ring, -1, axis=0)
+        a = ring - prev
+        b = nxt - ring
+        cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+        scale = np.hypot(*a.T) * np.hypot(*b.T)
+        flat = np.abs(cross) <= REL_EPS * np.maximum(scale, eps * eps)
+        same = np.hypot(*b.T) <= eps
+        drop = flat | same
+        if not drop.any():
+            break
+        # Drop one of each run at a time so a straight run of vertices keeps its ends.
+        first = int(np.argmax(drop))
+        mask = np.ones(len(ring), bool)
+        mask[first] = False
+        ring, index = ring[mask], index[mask]
+    if len(ring) < 3 or abs(signed_area(ring)) <= eps * eps:
+        raise fail("has zero area (all its points lie on one line)", int(index[0]))
+    closed = LineString(np.vstack([ring, ring[:1]]))
+    if not closed.is_simple:
+        i, j, pt = _first_self_crossing(ring)
+        x, y = to_input(*pt) if to_input else pt
+        raise InvalidRegion(
+            f"crosses itself at ({x:.9g}, {y:.9g}): the edge from vertex {int(index[i])} meets "
+            f"the edge from vertex {int(index[j])}",
+            ring=raw.label, vertex=int(index[i]),
+        )
+    return Ring(ring, raw.label)
+
+
+def _first_self_crossing(ring: np.ndarray) -> tuple[int, int, tuple[float, float]]:
+    """Indices of two non-adjacent edges that meet, and a point where they do."""
+    n = len(ring)
+    nxt = np.roll(ring, -1, axis=0)
+    segs = shapely.linestrings(np.stack([ring, nxt], axis=1))
+    tree = shapely.STRtree(segs)
+    a, b = tree.query(segs, predicate="intersects")
+    for i, j in zip(a.tolist(), b.tolist(), strict=True):
+        if i >= j or j == i + 1 or (i == 0 and j == n - 1):
+            continue
+        inter = segs[i].intersection(segs[j])
+        p = inter.representative_point() if not inter.is_empty else segs[i].centroid
+        return i, j, (p.x, p.y)
+    # Adjacent edges folding back onto each other (overlap) are the remaining case.
+    for i, j in zip(a.tolist(), b.tolist(), strict=True):
+        if i < j:
+            inter = segs[i].intersection(segs[j])
+            if inter.length > 0:
+                p = inter.representative_point()
+                return i, j, (p.x, p.y)
+    return 0, 0, (float(ring[0, 0]), float(ring[0, 1]))
+
+
+def _check_crossings(rings: Sequence[Ring], eps: float) -> None:
+    """Rings of the nesting pool may touch at points but must not cross or overlap."""
+    if len(rings) < 2:
+        return
+    lines = [LineString(np.vstack([r.coords, r.coords[:1]])) for r in rings]
+    tree = shapely.STRtree(lines)
+    a, b = tree.query(lines, predicate="intersects")
+    for i, j in zip(a.tolist(), b.tolist(), strict=True):
+        if i >= j:
+            continue
+        inter = lines[i].intersection(lines[j])
+        crossing = inter.length > eps or lines[i].crosses(lines[j])
+        if crossing:
+            p = inter.representative_point()
+            raise InvalidRegion(
+                f"crosses {rings[j].label} at ({p.x:.9g}, {p.y:.9g}); rings without a stated "
+                "kind must nest without crossing",
+                ring=rings[i].label,
+            )
+
+
+def _containers(rings: Sequence[Ring], eps: float) -> list[list[int]]:
+    """For each ring, the indices of the rings that contain it (crossing-number test)."""
+    if not rings:
+        return []
+    lo = np.array([r.coords.min(axis=0) for r in rings])
+    hi = np.array([r.coords.max(axis=0) for r in rings])
+    boxes = shapely.box(lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1])
+    tree = shapely.STRtree(boxes)
+    inner, outer = tree.query(boxes, predicate="within")
+    result: list[list[int]] = [[] for _ in rings]
+    for i, j in zip(inner.tolist(), outer.tolist(), strict=True):
+        if i == j:
+            continue
+        r, s = rings[i].coords, rings[j].coords
+        if abs(signed_area(r)) >= abs(signed_area(s)):
+            continue  # a ring can only lie inside a larger one
+        sample = r[np.linspace(0, len(r) - 1, min(len(r), 16)).astype(int)]
+        off = shapely.distance(shapely.points(sample), LineString(np.vstack([s, s[:1]]))) > eps
+        if not off.any():
+            continue
+        inside = points_in_ring(sample[off], s)
+        if inside.sum() * 2 > len(inside):
+            result[i].append(j)
+    return result
+
+
+def build_region(
+    raws: Sequence[RawRing],
+    *,
+    to_input: PointMap | None = None,
+) -> Region:
+    """Classify, orient and clean rings into a :class:`~boustro.types.Region`.
+
+    ``to_input`` maps planning metres back to the input's CRS so that errors speak in the
+    user's coordinates. Raises :class:`InvalidRegion` on any ring that cannot be used, or when
+    nothing is left to survey.
+    """
+    if not raws:
+        raise InvalidRegion("the input holds no polygon or ring")
+    all_pts = np.vstack([np.asarray(r.coords, float)[:, :2] for r in raws if len(r.coords)])
+    finite = all_pts[np.isfinite(all_pts).all(axis=1)]
+    size = float(np.ptp(finite, axis=0).max()) if len(finite) else 1.0
+    eps = max(size, 1.0) * REL_EPS * 10
+
+    cleaned = [clean_ring(r, eps, to_input) for r in raws]
+    warnings: list[str] = []
+    boundaries: list[Ring] = []
+    zones: list[Zone] = []
+
+    # Rings whose role is stated.
+    groups: dict[int, list[int]] = {}
+    pool: list[int] = []
+    for i, raw in enumerate(raws):
+        kind = (raw.kind or "").strip().lower() or None
+        if kind is None:
+            pool.append(i)
+        elif kind in BOUNDARY_KINDS or kind in EXCLUSION_KINDS:
+            groups.setdefault(raw.group if raw.group is not None else -1 - i, []).append(i)
+        else:
+            raise InvalidRegion(
+                f'unknown kind "{raw.kind}" (use "boundary" or "exclusion", or leave it out)',
+                ring=raw.label,
+            )
+    for members in groups.values():
+        outer = [i for i in members if not raws[i].hole]
+        holes = [i for i in members if raws[i].hole]
+        for o in outer:
+            is_zone = raws[o].kind.strip().lower() in EXCLUSION_KINDS  # type: ignore[union-attr]
+            ring = Ring(oriented(cleaned[o].coords, ccw=not is_zone), cleaned[o].label)
+            inner = tuple(
+                Ring(oriented(cleaned[h].coords, ccw=is_zone), cleaned[h].label) for h in holes
+            )
+            if is_zone:
+                zones.append(Zone(ring, inner, raws[o].margin))
+            else:
+                boundaries.append(ring)
+                zones.extend(
+                    Zone(Ring(oriented(h.coords, ccw=False), h.label), (), raws[o].margin)
+                    for h in inner
+                )
+
+    # Rings to classify by nesting parity.
+    rings = [cleaned[i] for i in pool]
+    _check_crossings(rings, eps)
+    containers = _containers(rings, eps)
+    depth = [len(c) for c in containers]
+    for i, ring in enumerate(rings):
+        if depth[i] % 2 == 0:
+            if depth[i] == 0:
+                boundaries.append(Ring(oriented(ring.coords, ccw=True), ring.label))
+            continue
+        islands = tuple(
+            Ring(oriented(rings[k].coords, ccw=True), rings[k].label)
+            for k in range(len(rings))
+            if depth[k] == depth[i] + 1 and i in containers[k]
+        )
+        zones.append(Zone(Ring(oriented(ring.coords, ccw=False), ring.label), islands,
+                      raws[pool[i]].margin))
+
+    if not boundaries:
+        raise InvalidRegion("no survey boundary: every ring is an exclusion zone")
+    outline = unary_union([Polygon(b.coords) for b in boundaries])
+    kept: list[Zone] = []
+    for z in zones:
+        if not z.polygon.intersects(outline) or z.polygon.intersection(outline).area <= eps * eps:
+            warnings.append(f"{z.ring.label}: exclusion zone lies outside every boundary; ignored")
+        else:
+            if not outline.contains(z.polygon):
+                warnings.append(f"{z.ring.label}: exclusion zone crosses the boundary; it cuts a "
+                                "notch in the field")
+            kept.append(z)
+    zones = _merge_overlapping(kept, warnings)
+    region = Region(tuple(boundaries), tuple(zones), tuple(warnings))
+    if region.area.is_empty or region.area.area <= eps * eps:
+        raise InvalidRegion("nothing left to survey: the exclusion zones cover every boundary")
+    return region
+
+
+def _merge_overlapping(zones: list[Zone], warnings: list[str]) -> list[Zone]:
+    """Overlapping zones with the same margin become one zone (its rings re-labelled)."""
+    by_margin: dict[float | None, list[Zone]] = {}
+    for z in zones:
+        by_margin.setdefault(z.margin, []).append(z)
+    out: list[Zone] = []
+    for margin, group in by_margin.items():
+        if len(group) < 2:
+            out.extend(group)
+            continue
+        polys = [z.polygon for z in group]
+        tree = shapely.STRtree(polys)
+        a, b = tree.query(polys, predicate="overlaps")
+        if not len(a):
+            out.extend(group)
+            continue
+        merged = unary_union(polys)
+        for poly in polygons_of(merged):
+            members = [z for z in group if poly.intersects(z.polygon.representative_point())]
+            if len(members) == 1:
+                out.append(members[0])
+                continue
+            label = " + ".join(m.ring.label for m in members)
+            warnings.append(f"{label}: overlapping exclusion zones merged into one")
+            ring = Ring(oriented(as_ring(poly.exterior.coords), ccw=False), label)
+            islands = tuple(
+                Ring(oriented(as_ring(h.coords), ccw=True), f"{label}, island")
+                for h in poly.interiors
+            )
+            out.append(Zone(ring, islands, margin))
+    return out

@@ -1,0 +1,229 @@
+"""Plain data passed between the stages: small frozen dataclasses, numpy arrays, shapely shapes.
+
+Units are metres and degrees; every geometry here is in the planning frame (local metres),
+except where a field says otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+from shapely.geometry import LineString, MultiPolygon, Polygon
+from shapely.ops import unary_union
+
+from .errors import InvalidSettings
+
+
+@dataclass(frozen=True, eq=False)
+class Ring:
+    """A closed ring: ``coords`` is ``(n, 2)`` without the closing point; ``label`` says where it
+    came from in the input (``"feature 1, ring 0 (outer)"``)."""
+
+    coords: np.ndarray
+    label: str = ""
+
+
+@dataclass(frozen=True, eq=False)
+class Zone:
+    """An exclusion zone: clockwise ``ring``; ``islands`` are counter-clockwise rings of survey
+    area inside it; ``margin`` (metres) overrides the plan's margin when not ``None``."""
+
+    ring: Ring
+    islands: tuple[Ring, ...] = ()
+    margin: float | None = None
+
+    @cached_property
+    def polygon(self) -> Polygon:
+        return Polygon(self.ring.coords, [i.coords for i in self.islands])
+
+
+@dataclass(frozen=True, eq=False)
+class Region:
+    """What to survey: the union of the ``boundaries`` (counter-clockwise outer rings) less the
+    ``zones``. ``warnings`` carries what cleaning changed or ignored, for the user to read."""
+
+    boundaries: tuple[Ring, ...]
+    zones: tuple[Zone, ...] = ()
+    warnings: tuple[str, ...] = ()
+
+    @cached_property
+    def outline(self) -> MultiPolygon:
+        """The area inside the boundaries, zones not removed."""
+        from .geometry import as_multipolygon
+
+        return as_multipolygon(unary_union([Polygon(b.coords) for b in self.boundaries]))
+
+    @cached_property
+    def area(self) -> MultiPolygon:
+        """The area to survey: inside the boundaries and outside every zone."""
+        from .geometry import as_multipolygon
+
+        if not self.zones:
+            return self.outline
+        zones = unary_union([z.polygon for z in self.zones])
+        return as_multipolygon(self.outline.difference(zones))
+
+
+def _positive(option: str, value: float, allow_zero: bool = False) -> None:
+    ok = math.isfinite(value) and (value >= 0 if allow_zero else value > 0)
+    if not ok:
+        need = "a finite number >= 0" if allow_zero else "a finite number > 0"
+        raise InvalidSettings(option, f"must be {need} (metres), got {value!r}")
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Survey settings.
+
+    spacing: distance between neighbouring legs (metres), the swath width.
+    margin: clearance kept from every exclusion zone (metres); a zone may carry its own.
+    boundary_margin: clearance kept inside the boundary; ``None`` means the zone margin.
+    angle: heading of the legs in degrees clockwise from north (0 = north-south legs,
+        90 = east-west legs); ``None`` lets the planner choose (fewest legs).
+    """
+
+    spacing: float
+    margin: float = 5.0
+    boundary_margin: float | None = None
+    angle: float | None = None
+
+    def __post_init__(self) -> None:
+        _positive("--spacing", float(self.spacing))
+        _positive("--margin", float(self.margin), allow_zero=True)
+        if self.boundary_margin is not None:
+            _positive("--boundary-margin", float(self.boundary_margin), allow_zero=True)
+        if self.angle is not None and not math.isfinite(self.angle):
+            raise InvalidSettings("--angle", f"must be a finite number of degrees, got {self.angle!r}")
+
+    @property
+    def inner_margin(self) -> float:
+        """The clearance kept inside the boundary."""
+        return self.margin if self.boundary_margin is None else self.boundary_margin
+
+
+@dataclass(frozen=True, eq=False)
+class Leg:
+    """One sweep leg, flown from ``start`` to ``end`` (local metres), in cell ``cell``;
+    ``index`` counts legs in flight order over the whole plan."""
+
+    start: tuple[float, float]
+    end: tuple[float, float]
+    cell: int
+    index: int
+    part: int = 0
+
+    @property
+    def length(self) -> float:
+        return math.dist(self.start, self.end)
+
+    @property
+    def line(self) -> LineString:
+        return LineString([self.start, self.end])
+
+
+@dataclass(frozen=True, eq=False)
+class Cell:
+    """A cell of the decomposition: every line along the legs meets it in one interval.
+    ``index`` is its place in the visiting order."""
+
+    index: int
+    polygon: Polygon
+    legs: int
+
+
+@dataclass(frozen=True, eq=False)
+class Piece:
+    """A piece of flight between legs: ``kind`` is ``"connection"`` (between two legs of one cell,
+    along its boundary), ``"transition"`` (between cells, inside the free space) or ``"transit"``
+    (between free-space components, inside the boundary and clear of every zone)."""
+
+    kind: str
+    coords: np.ndarray
+    part: int = 0
+
+    @property
+    def line(self) -> LineString:
+        return LineString(self.coords)
+
+    @property
+    def length(self) -> float:
+        return float(np.hypot(*np.diff(self.coords, axis=0).T).sum())
+
+
+@dataclass(frozen=True, eq=False)
+class CheckReport:
+    """What the independent self-check measured (metres, fractions)."""
+
+    ok: bool
+    failures: tuple[str, ...]
+    min_zone_clearance: float | None
+    min_boundary_clearance: float | None
+    coverage: float
+    free_area: float
+    covered_area: float
+    gaps: tuple[tuple[float, float, float], ...] = ()  # (x, y, area) of the largest gaps
+
+
+@dataclass(frozen=True, eq=False)
+class Plan:
+    """A complete survey plan in local metres (see ``boustro.geo`` to go back to lon/lat)."""
+
+    region: Region
+    settings: Settings
+    angle: float
+    free_space: MultiPolygon
+    cells: tuple[Cell, ...]
+    cells_before_merge: int
+    legs: tuple[Leg, ...]
+    pieces: tuple[Piece, ...]
+    parts: tuple[np.ndarray, ...]
+    check: CheckReport
+    warnings: tuple[str, ...] = field(default=())
+
+    @property
+    def length(self) -> float:
+        return float(sum(np.hypot(*np.diff(p, axis=0).T).sum() for p in self.parts))
+
+    @property
+    def turns(self) -> int:
+        """Vertices of the flight path where the heading changes (more than 1 degree)."""
+        n = 0
+        for p in self.parts:
+            d = np.diff(p, axis=0)
+            d = d[np.hypot(*d.T) > 1e-9]
+            if len(d) < 2:
+                continue
+            a = np.arctan2(d[:, 1], d[:, 0])
+            turn = np.abs((np.diff(a) + np.pi) % (2 * np.pi) - np.pi)
+            n += int(np.count_nonzero(turn > math.radians(1.0)))
+        return n
+
+    def summary(self) -> dict[str, object]:
+        """The key numbers, as plain JSON-ready values."""
+        c = self.check
+        return {
+            "path_length_m": round(self.length, 3),
+            "legs": len(self.legs),
+            "turns": self.turns,
+            "cells": len(self.cells),
+            "cells_before_merge": self.cells_before_merge,
+            "parts": len(self.parts),
+            "coverage": round(c.coverage, 5),
+            "free_area_m2": round(c.free_area, 2),
+            "region_area_m2": round(self.region.area.area, 2),
+            "min_zone_clearance_m": None
+            if c.min_zone_clearance is None
+            else round(c.min_zone_clearance, 4),
+            "min_boundary_clearance_m": None
+            if c.min_boundary_clearance is None
+            else round(c.min_boundary_clearance, 4),
+            "angle_deg": round(self.angle, 4),
+            "spacing_m": self.settings.spacing,
+            "margin_m": self.settings.margin,
+            "boundary_margin_m": self.settings.inner_margin,
+            "self_check": "passed" if c.ok else "failed",
+            "warnings": list(self.warnings),
+        }

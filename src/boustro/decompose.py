@@ -24,6 +24,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
 from .errors import InfeasiblePlan
@@ -357,6 +358,35 @@ def merge_cells(
     merged = [_stack([cells[i] for i in g]) for g in groups]
     medges = sorted({(owner[a], owner[b]) for a, b in edges if owner[a] != owner[b]})
     return merged, medges
+
+
+def snap_heights(space: BaseGeometry, tol: float) -> BaseGeometry:
+    """``space`` with vertex heights within ``tol`` of each other made equal.
+
+    Heights are grouped from the lowest up, a group spanning at most ``tol``, and every height
+    moves to its group's lowest, so no vertex moves more than ``tol``. This makes edges that
+    are horizontal up to input noise (lon/lat rounding, a rotation by a hair) exactly
+    horizontal, so the sweep sees the same events and lattice lines meet them the same way.
+    """
+    if space.is_empty or tol <= 0:
+        return space
+    ys = np.unique(shapely.get_coordinates(space)[:, 1])
+    reps = np.empty_like(ys)
+    start = ys[0]
+    for i, y in enumerate(ys.tolist()):
+        if y - start > tol:
+            start = y
+        reps[i] = start
+
+    def snap(pts: np.ndarray) -> np.ndarray:
+        out = pts.copy()
+        out[:, 1] = reps[np.searchsorted(ys, pts[:, 1])]
+        return out
+
+    snapped = shapely.transform(space, snap)
+    if not snapped.is_valid:
+        snapped = shapely.make_valid(snapped)
+    return snapped
 
 
 def decompose(space: MultiPolygon | Polygon) -> Decomposition:

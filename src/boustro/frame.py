@@ -62,6 +62,6 @@ def fewest_legs_angle(geom: BaseGeometry) -> float:
         u = e / n
         rel = pts - pts[i]
         width = float(np.max(np.abs(rel[:, 0] * u[1] - rel[:, 1] * u[0])))
-        if width < best - 1e-9 * max(best, 1.0):
+        if best == math.inf or width < best - 1e-9 * max(best, 1.0):
             best, best_dir = width, u
     return heading_of(best_dir)

@@ -16,7 +16,7 @@ from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import unary_union
 
-from .geometry import as_multipolygon, extent, polygons_of
+from .geometry import NOISE, as_multipolygon, extent, polygons_of
 from .types import Region, Settings
 
 _MITRE_LIMIT = 1e4
@@ -47,9 +47,9 @@ def dilated_zones(region: Region, settings: Settings) -> BaseGeometry:
 def free_space(region: Region, settings: Settings) -> MultiPolygon:
     """Where legs may fly: boundary eroded by the boundary margin, less the dilated zones.
 
-    Result in the region's frame (metres); pieces thinner than a micrometre-scale tolerance are
-    dropped and touching pieces are pulled apart by that tolerance, so the decomposition sees
-    a clean polygon with holes.
+    Result in the region's frame (metres), shrunk by a sub-millimetre tolerance (at least 1.5
+    :data:`~boustro.geometry.NOISE`) so touching pieces come apart and the decomposition may
+    snap heights within ``NOISE`` and stay inside the true free space; slivers are dropped.
     """
     inner = inward(region.outline, settings.inner_margin)
     if region.zones:
@@ -66,7 +66,7 @@ def transit_space(region: Region, settings: Settings) -> MultiPolygon:
 
 
 def _clean(geom: BaseGeometry, region: Region) -> MultiPolygon:
-    eps = 1e-7 * extent(region.outline)
+    eps = max(1e-7 * extent(region.outline), 1.5 * NOISE)
     geom = geom.buffer(-eps, join_style="mitre", mitre_limit=_MITRE_LIMIT)
     keep = [p for p in polygons_of(geom) if p.area > (100 * eps) ** 2]
     return as_multipolygon(MultiPolygon(keep)) if keep else MultiPolygon()

@@ -17,6 +17,9 @@ from shapely.geometry.base import BaseGeometry
 
 #: Relative tolerance for "same coordinate" decisions, scaled by the region's extent.
 REL_EPS = 1e-9
+#: Input noise (metres) the planner absorbs: vertex heights in the sweep frame closer than this
+#: are made equal. The free space is first shrunk by more than this, so it stays safe.
+NOISE = 2e-4
 #: Absolute slack (metres) of the self-check: a path may touch a margin line within this.
 CHECK_TOL = 1e-3
 

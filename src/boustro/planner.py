@@ -9,11 +9,12 @@ from dataclasses import replace
 
 import numpy as np
 import shapely
+from shapely.geometry import box
 from pyproj import CRS, Transformer
 from pyproj.exceptions import CRSError
 
 from .check import check_plan
-from .decompose import decompose
+from .decompose import decompose, snap_heights
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
 from .formats._common import Rings
 from .frame import SweepFrame, fewest_legs_angle
@@ -21,14 +22,14 @@ from .freespace import free_space, transit_space
 from .geo import GeoFrame, check_lonlat, local_frame, lonlat_frame
 from .region import build_region
 from .route import Router, route
-from .geometry import polygons_of, robust, swath
+from .geometry import NOISE, as_multipolygon, polygons_of, robust, swath
 from .sweep import add_legs, lattice_origin, place_legs
 from .types import Cell, Leg, Piece, Plan, Region, Settings
 
 #: Rounds of gap-closing legs, and the least gap (in spacing^2) worth one.
-GAP_ROUNDS = 2
+GAP_ROUNDS = 3
 GAP_AREA = 0.05
-COVERAGE_GOAL = 0.995
+COVERAGE_GOAL = 0.992
 
 
 def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool = True) -> Plan:
@@ -53,10 +54,12 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
         grid_angle = float(settings.angle) + north
     else:
         grid_angle = fewest_legs_angle(free)
-    grid_angle %= 180.0
-    angle = (grid_angle - north) % 180.0
+    grid_angle = float(grid_angle)
+    # No modulo on the grid angle: a true 0 with north at -0.002 must stay -0.002, not become
+    # 179.998, which would sweep the other way up and give another (valid) decomposition.
+    angle = round((grid_angle - north) % 180.0, 9) % 180.0
     frame = SweepFrame(grid_angle)
-    free_s = frame.geom_to_sweep(free)
+    free_s = as_multipolygon(snap_heights(frame.geom_to_sweep(free), NOISE))
     dec = decompose(free_s)
     _, ymin, _, ymax = free_s.bounds
     y0 = lattice_origin(ymin, ymax, settings.spacing)
@@ -136,8 +139,8 @@ def _gap_legs(rt, cell_legs, free_s, spacing: float) -> dict[int, list[float]]:
     """Heights of legs that would close the largest coverage gaps of a route, by cell.
 
     A gap is free space farther than spacing/2 from the path. While the coverage is below
-    ``COVERAGE_GOAL``, the largest gaps (each above ``GAP_AREA * spacing^2``) get a leg through
-    the middle of their height, in the cell that holds most of the gap, until the gaps taken
+    ``COVERAGE_GOAL``, the largest gaps (each above ``GAP_AREA * spacing^2``) get a leg at
+    the height that covers most of the gap, in the cell that holds most of it, until the gaps taken
     add up to the shortfall.
     """
     lines = [z.points for z in rt.zigzags] + [h.coords for h in rt.hops if h.coords is not None]
@@ -159,7 +162,13 @@ def _gap_legs(rt, cell_legs, free_s, spacing: float) -> dict[int, list[float]]:
         ci = max(hits.tolist(), key=lambda i: polys[i].intersection(g).area)
         cell = cell_legs[ci].cell
         _, gy0, _, gy1 = g.bounds
-        y = min(max((gy0 + gy1) / 2, cell.ybot), cell.ytop)
+        lo, hi = max(gy0, cell.ybot), min(gy1, cell.ytop)
+        best, y = -1.0, (lo + hi) / 2
+        for cand in np.linspace(lo, hi, 9).tolist():
+            xl, xr = cell.x_at(cand)
+            got = g.intersection(box(xl, cand - spacing / 2, xr, cand + spacing / 2)).area
+            if got > best:
+                best, y = got, cand
         extra.setdefault(ci, []).append(y)
         shortfall -= g.area
     return extra

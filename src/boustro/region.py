@@ -80,8 +80,9 @@ def clean_ring(raw: RawRing, eps: float, to_input: PointMap | None = None) -> Ri
     if len(ring) and not keep.any():
         keep[0] = True
     ring, index = ring[keep], index[keep]
-    if len(ring) < 3:
-        raise fail(f"has fewer than 3 distinct points ({len(ring)})",
+    distinct = len(np.unique(np.round(ring / eps), axis=0)) if len(ring) else 0
+    if distinct < 3:
+        raise fail(f"has fewer than 3 distinct points ({distinct})",
                    int(index[0]) if len(index) else None)
     # Collinear vertices and zero-width spikes: a vertex whose turn spans no area.
     while len(ring) >= 3:
@@ -96,12 +97,11 @@ def clean_ring(raw: RawRing, eps: float, to_input: PointMap | None = None) -> Ri
         drop = flat | same
         if not drop.any():
             break
-        # Drop one of each run at a time so a straight run of vertices keeps its ends.
-        first = int(np.argmax(drop))
+        # One vertex at a time: dropping a whole straight run at once would lose its ends.
         mask = np.ones(len(ring), bool)
-        mask[first] = False
+        mask[int(np.argmax(drop))] = False
         ring, index = ring[mask], index[mask]
-    if len(ring) < 3 or abs(signed_area(ring)) <= eps * eps:
+    if len(ring) < 3:
         raise fail("has zero area (all its points lie on one line)", int(index[0]))
     closed = LineString(np.vstack([ring, ring[:1]]))
     if not closed.is_simple:
@@ -112,6 +112,8 @@ def clean_ring(raw: RawRing, eps: float, to_input: PointMap | None = None) -> Ri
             f"the edge from vertex {int(index[j])}",
             ring=raw.label, vertex=int(index[i]),
         )
+    if abs(signed_area(ring)) <= eps * eps:
+        raise fail("has zero area", int(index[0]))
     return Ring(ring, raw.label)
 
 
@@ -143,13 +145,14 @@ def _check_crossings(rings: Sequence[Ring], eps: float) -> None:
     if len(rings) < 2:
         return
     lines = [LineString(np.vstack([r.coords, r.coords[:1]])) for r in rings]
+    polys = [Polygon(r.coords) for r in rings]
     tree = shapely.STRtree(lines)
     a, b = tree.query(lines, predicate="intersects")
     for i, j in zip(a.tolist(), b.tolist(), strict=True):
         if i >= j:
             continue
         inter = lines[i].intersection(lines[j])
-        crossing = inter.length > eps or lines[i].crosses(lines[j])
+        crossing = inter.length > eps or polys[i].overlaps(polys[j])
         if crossing:
             p = inter.representative_point()
             raise InvalidRegion(

@@ -19,6 +19,10 @@ from .decompose import SweepCell, wall_between
 
 #: A leg shorter than this fraction of the spacing is not worth flying.
 MIN_LEG = 1e-6
+#: A cell the lattice misses gets a mid-height leg unless it is thinner than this (fraction of
+#: the spacing): such a sliver (a wall tilted by a hair) lies within reach of its neighbours'
+#: legs, and the planner's coverage pass closes any gap that is left.
+SLIVER = 0.05
 #: Lattice lines this close (fraction of the spacing) to a wall vertex's height snap onto it.
 SNAP = 1e-3
 
@@ -54,9 +58,13 @@ class Zigzag:
 
 
 def lattice_origin(ymin: float, ymax: float, spacing: float) -> float:
-    """``y0`` such that lines ``y0 + (k + 1/2) d`` are centred on ``[ymin, ymax]``."""
+    """``y0`` such that lines ``y0 + (k + 1/2) d`` are centred on ``[ymin, ymax]``.
+
+    A height within ``SNAP * d`` over a whole number of spacings counts as that number, so a
+    rotation by a hair (grid convergence) does not add a line.
+    """
     height = ymax - ymin
-    n = max(1, math.ceil(height / spacing - 1e-9))
+    n = max(1, math.ceil(height / spacing - SNAP))
     return ymin - (n * spacing - height) / 2.0
 
 
@@ -91,20 +99,20 @@ def place_legs(cells: tuple[SweepCell, ...], spacing: float, y0: float) -> list[
     cut is flown across its whole width.
     """
     d = spacing
-    tol = 1e-9 * (max(1.0, abs(y0)) + d)
     min_len = MIN_LEG * d
     rows_of: list[np.ndarray] = []
     by_line: dict[int, list[tuple[int, int]]] = {}
     for ci, c in enumerate(cells):
-        k0 = math.ceil((c.ybot - y0) / d - 0.5 - tol / d)
-        k1 = math.floor((c.ytop - y0) / d - 0.5 + tol / d)
+        k0 = math.ceil((c.ybot - y0) / d - 0.5 - SNAP)
+        k1 = math.floor((c.ytop - y0) / d - 0.5 + SNAP)
         ys = _snap(y0 + (np.arange(k0, k1 + 1) + 0.5) * d, c, SNAP * d)
+        ys = np.clip(ys, c.ybot, c.ytop)
         rows = _rows_at(c, ys, min_len)
         rows_of.append(rows)
         for ri, y in enumerate(rows[:, 0].tolist()):
             by_line.setdefault(round((y - y0) / d - 0.5), []).append((ci, ri))
     drop: set[tuple[int, int]] = set()
-    slack = 1e-7 * d
+    slack = SNAP * d
     for members in by_line.values():
         if len(members) < 2:
             continue
@@ -124,7 +132,7 @@ def place_legs(cells: tuple[SweepCell, ...], spacing: float, y0: float) -> list[
         rows = rows_of[ci]
         keep = [ri for ri in range(len(rows)) if (ci, ri) not in drop]
         rows = rows[keep]
-        if not len(rows) and c.ytop - c.ybot > tol and not rows_of[ci].size:
+        if not len(rows) and c.ytop - c.ybot > SLIVER * d and not rows_of[ci].size:
             rows = _rows_at(c, np.array([(c.ybot + c.ytop) / 2]), min_len)
         out.append(CellLegs(c, rows))
     return out

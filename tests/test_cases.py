@@ -7,13 +7,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapely
-from conftest import SHARED, shared
 from shapely.geometry import LineString, MultiLineString
 
 import boustro
 from boustro.formats import read_rings
 from boustro.geo import GeoFrame
 from boustro.planner import north_of, prepare_region
+from conftest import SHARED, shared
 
 CASES = ["a_L_2holes", "b_convex", "c_comb3", "d_5holes"]
 REFERENCE = sorted(p.name for p in (SHARED / "reference" / "regions").glob("*.txt"))
@@ -36,7 +36,8 @@ def assert_safe(p: boustro.Plan, margin: float) -> None:
 
 
 @pytest.mark.parametrize("angle", [0, 90, 37])
-@pytest.mark.parametrize("name", [f"{c}.local.geojson" for c in CASES] + [f"{c}.geojson" for c in CASES])
+@pytest.mark.parametrize("name", [f"{c}{ext}" for c in CASES
+                                  for ext in (".local.geojson", ".geojson")])
 def test_shared_case(name, angle):
     region, frame = prepare_region(read_rings(shared("cases", name)))
     p = boustro.plan(region, boustro.Settings(10, margin=5, angle=angle),

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapely
-from conftest import rect, region
 from shapely.geometry import LineString, Polygon
 
 import boustro
 from boustro.decompose import decompose
+from conftest import rect, region
 
 L_SHAPE = [(0, 0), (20, 0), (20, 10), (10, 10), (10, 30), (0, 30)]
 U_NORTH = [(0, 0), (30, 0), (30, 30), (20, 30), (20, 10), (10, 10), (10, 30), (0, 30)]

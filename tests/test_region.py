@@ -6,10 +6,10 @@ import math
 
 import numpy as np
 import pytest
-from conftest import rect
 
 from boustro import InvalidRegion, RawRing, build_region
 from boustro.geometry import signed_area
+from conftest import rect
 
 
 def raw(coords, label="r", **kw) -> RawRing:

@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
-from conftest import rect, region
 from shapely.geometry import LineString
 
 import boustro
 from boustro.decompose import SweepCell
 from boustro.sweep import CellLegs, lattice_origin, place_legs, zigzag
+from conftest import rect, region
 
 
 def test_rectangle_east_west_legs():
@@ -21,7 +23,8 @@ def test_rectangle_east_west_legs():
     for leg in p.legs:
         assert sorted([leg.start[0], leg.end[0]]) == pytest.approx([5, 195], abs=1e-3)
     # 11 legs of 190 m and 10 connections of 10 m along the wall.
-    assert p.length == pytest.approx(11 * 190 + 10 * 10, abs=0.05)  # the free space is shrunk by 0.3 mm
+    # (The free space is shrunk by 0.3 mm, hence the tolerance.)
+    assert p.length == pytest.approx(11 * 190 + 10 * 10, abs=0.05)
     assert p.turns == 20
     assert p.check.coverage == pytest.approx(1.0, abs=1e-9)
 
@@ -31,7 +34,7 @@ def test_rectangle_north_south_legs():
     p = boustro.plan(region(rect(0, 0, 200, 120)), boustro.Settings(10, margin=5, angle=0))
     xs = sorted(round(leg.start[0], 3) for leg in p.legs)
     assert xs == [float(x) for x in range(10, 191, 10)]
-    assert p.length == pytest.approx(19 * 110 + 18 * 10, abs=0.05)  # the free space is shrunk by 0.3 mm
+    assert p.length == pytest.approx(19 * 110 + 18 * 10, abs=0.05)
 
 
 def test_default_angle_is_fewest_legs():
@@ -43,7 +46,7 @@ def test_default_angle_is_fewest_legs():
 def test_directions_alternate():
     p = boustro.plan(region(rect(0, 0, 100, 50)), boustro.Settings(10, margin=0, angle=90))
     dx = [np.sign(leg.end[0] - leg.start[0]) for leg in p.legs]
-    assert all(a == -b for a, b in zip(dx, dx[1:], strict=False))
+    assert all(a == -b for a, b in itertools.pairwise(dx))
 
 
 def test_lattice_origin_centres_the_lines():

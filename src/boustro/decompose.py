@@ -118,7 +118,7 @@ class Decomposition:
 
 
 class _Open:
-    __slots__ = ("left", "left_edge", "right", "right_edge", "ybot", "id")
+    __slots__ = ("id", "left", "left_edge", "right", "right_edge", "ybot")
 
     def __init__(self, cid, left_edge, right_edge, left, right, ybot):
         self.id = cid
@@ -146,7 +146,9 @@ def _trim_runs(chain: list[tuple[float, float]]) -> np.ndarray:
     return a[i : j + 1]
 
 
-def sweep_cells(rings: list[np.ndarray], eps: float) -> tuple[list[SweepCell], list[tuple[int, int]]]:
+def sweep_cells(
+    rings: list[np.ndarray], eps: float
+) -> tuple[list[SweepCell], list[tuple[int, int]]]:
     """Cells of the boustrophedon decomposition of the area bounded by ``rings``.
 
     ``rings``: outer rings counter-clockwise, holes clockwise (interior on the left), no two

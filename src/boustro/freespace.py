@@ -72,4 +72,4 @@ def _clean(geom: BaseGeometry, region: Region) -> MultiPolygon:
     return as_multipolygon(MultiPolygon(keep)) if keep else MultiPolygon()
 
 
-__all__ = ["dilated_zones", "free_space", "inward", "outward", "transit_space", "Polygon"]
+__all__ = ["Polygon", "dilated_zones", "free_space", "inward", "outward", "transit_space"]

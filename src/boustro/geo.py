@@ -18,7 +18,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from pyproj import CRS, Transformer
+from pyproj import Transformer
 
 from .errors import InvalidRegion
 

@@ -9,9 +9,9 @@ from dataclasses import replace
 
 import numpy as np
 import shapely
-from shapely.geometry import box
 from pyproj import CRS, Transformer
 from pyproj.exceptions import CRSError
+from shapely.geometry import box
 
 from .check import check_plan
 from .decompose import decompose, snap_heights
@@ -20,9 +20,9 @@ from .formats._common import Rings
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import free_space, transit_space
 from .geo import GeoFrame, check_lonlat, local_frame, lonlat_frame
+from .geometry import NOISE, as_multipolygon, polygons_of, robust, swath
 from .region import build_region
 from .route import Router, route
-from .geometry import NOISE, as_multipolygon, polygons_of, robust, swath
 from .sweep import add_legs, lattice_origin, place_legs
 from .types import Cell, Leg, Piece, Plan, Region, Settings
 

@@ -292,7 +292,7 @@ def _merge_overlapping(zones: list[Zone], warnings: list[str]) -> list[Zone]:
             continue
         polys = [z.polygon for z in group]
         tree = shapely.STRtree(polys)
-        a, b = tree.query(polys, predicate="overlaps")
+        a, _b = tree.query(polys, predicate="overlaps")
         if not len(a):
             out.extend(group)
             continue

@@ -96,7 +96,8 @@ class Settings:
         if self.boundary_margin is not None:
             _positive("--boundary-margin", float(self.boundary_margin), allow_zero=True)
         if self.angle is not None and not math.isfinite(self.angle):
-            raise InvalidSettings("--angle", f"must be a finite number of degrees, got {self.angle!r}")
+            raise InvalidSettings("--angle", f"must be a finite number of degrees, got "
+                                  f"{self.angle!r}")
 
     @property
     def inner_margin(self) -> float:

@@ -23,7 +23,8 @@ def parse_blocks(text: str, name: str) -> Rings:
         try:
             x, y = float(fields[0]), float(fields[1])
         except (IndexError, ValueError):
-            raise InputError(f"{name}, line {lineno}: expected 'x y', got {line.strip()!r}") from None
+            got = line.strip()
+            raise InputError(f"{name}, line {lineno}: expected 'x y', got {got!r}") from None
         blocks[-1].append((x, y))
     blocks = [b for b in blocks if b]
     if not blocks:

@@ -143,9 +143,14 @@ def _line_coords(frame: GeoFrame, pts: np.ndarray) -> list[list[float]]:
     return np.round(frame.to_source(np.asarray(pts)[:, :2]), 9).tolist()
 
 
+def _linestring(frame: GeoFrame, pts: np.ndarray) -> dict:
+    return {"type": "LineString", "coordinates": _line_coords(frame, pts)}
+
+
 def _polygon(frame: GeoFrame, poly) -> dict:
-    return {"type": "Polygon", "coordinates": [_ring_coords(frame, np.asarray(poly.exterior.coords))]
-            + [_ring_coords(frame, np.asarray(h.coords)) for h in poly.interiors]}
+    rings = [poly.exterior, *poly.interiors]
+    return {"type": "Polygon",
+            "coordinates": [_ring_coords(frame, np.asarray(r.coords)) for r in rings]}
 
 
 def _feature(geometry: dict, **props: Any) -> dict:
@@ -161,16 +166,15 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
     """
     feats: list[dict] = []
     for i, part in enumerate(plan.parts):
-        feats.append(_feature({"type": "LineString", "coordinates": _line_coords(frame, part)},
-                              kind="path", part=i + 1))
+        feats.append(_feature(_linestring(frame, part), kind="path", part=i + 1))
     for leg in plan.legs:
         feats.append(_feature(
-            {"type": "LineString", "coordinates": _line_coords(frame, np.array([leg.start, leg.end]))},
+            _linestring(frame, np.array([leg.start, leg.end])),
             kind="leg", cell=leg.cell, index=leg.index, part=leg.part + 1,
             length_m=round(leg.length, 3)))
     for piece in plan.pieces:
-        feats.append(_feature({"type": "LineString", "coordinates": _line_coords(frame, piece.coords)},
-                              kind=piece.kind, part=piece.part + 1, length_m=round(piece.length, 3)))
+        feats.append(_feature(_linestring(frame, piece.coords), kind=piece.kind,
+                              part=piece.part + 1, length_m=round(piece.length, 3)))
     for cell in plan.cells:
         if cell.polygon.is_empty:
             continue

@@ -28,7 +28,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
 from .errors import InfeasiblePlan
-from .geometry import REL_EPS, as_ring, extent
+from .geometry import REL_EPS, as_ring, drop_degenerate, extent
 
 
 @dataclass(frozen=True, eq=False)
@@ -399,8 +399,10 @@ def decompose(space: MultiPolygon | Polygon) -> Decomposition:
         if poly.is_empty:
             continue
         poly = orient(poly, 1.0)
-        rings.append(as_ring(poly.exterior.coords))
-        rings.extend(as_ring(h.coords) for h in poly.interiors)
+        for ring in [poly.exterior, *poly.interiors]:
+            r, _ = drop_degenerate(as_ring(ring.coords), eps)
+            if len(r) >= 3:
+                rings.append(r)
     if not rings:
         return Decomposition((), (), (), ())
     raw, raw_edges = sweep_cells(rings, eps)

@@ -35,6 +35,34 @@ def as_ring(coords: object) -> np.ndarray:
     return a
 
 
+def drop_degenerate(ring: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarray]:
+    """The ring without repeated vertices (closer than ``eps``), collinear vertices and
+    zero-width spikes, and the indices of the vertices kept.
+
+    One vertex is dropped per pass where several qualify, so a straight run keeps its ends.
+    """
+    index = np.arange(len(ring))
+    while len(ring) >= 3:
+        prev = np.roll(ring, 1, axis=0)
+        nxt = np.roll(ring, -1, axis=0)
+        a = ring - prev
+        b = nxt - ring
+        cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+        scale = np.hypot(*a.T) * np.hypot(*b.T)
+        drop = (np.abs(cross) <= REL_EPS * np.maximum(scale, eps * eps)) | (np.hypot(*b.T) <= eps)
+        if not drop.any():
+            break
+        first = np.flatnonzero(drop)
+        # Drop every other flagged vertex at once (never two neighbours): fast on long runs.
+        take = first[np.concatenate([[True], np.diff(first) > 1])]
+        if len(take) > 1 and take[-1] == len(ring) - 1 and take[0] == 0:
+            take = take[:-1]
+        mask = np.ones(len(ring), bool)
+        mask[take] = False
+        ring, index = ring[mask], index[mask]
+    return ring, index
+
+
 def signed_area(ring: np.ndarray) -> float:
     """Shoelace area: positive for a counter-clockwise ring."""
     if len(ring) < 3:
@@ -127,13 +155,21 @@ def robust(op: str, a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
 
 
 def swath(paths: list[np.ndarray], half_width: float) -> BaseGeometry:
-    """The area within ``half_width`` of any of the polylines ``paths``: the union of each
-    segment's round-capped buffer (a union of convex pieces stays valid where GEOS's buffer of
-    a long zig-zag line can come out self-intersecting)."""
-    segs = [np.stack([p[:-1], p[1:]], axis=1) for p in paths if len(p) >= 2]
-    if not segs:
+    """The area within ``half_width`` of any of the polylines ``paths``.
+
+    GEOS's buffer of a long zig-zag line is fast but now and then comes out self-intersecting
+    (a few percent of plans); then the union of each segment's buffer (convex pieces, always
+    valid) is used instead.
+    """
+    lines = [p for p in paths if len(p) >= 2]
+    if not lines:
         return Polygon()
-    s = np.vstack(segs)
+    quick = shapely.buffer(shapely.linestrings(lines[0]) if len(lines) == 1
+                           else shapely.multilinestrings(
+                               [shapely.linestrings(p) for p in lines]), half_width, quad_segs=4)
+    if shapely.is_valid(quick):
+        return quick
+    s = np.vstack([np.stack([p[:-1], p[1:]], axis=1) for p in lines])
     s = s[np.hypot(*(s[:, 1] - s[:, 0]).T) > 0]
     caps = shapely.buffer(shapely.linestrings(s), half_width, quad_segs=4)
     return shapely.union_all(caps)

@@ -178,7 +178,8 @@ def _join(chunks: list[np.ndarray]) -> np.ndarray:
     """Concatenate path pieces that meet end to start into one vertex array."""
     out = [chunks[0]]
     for c in chunks[1:]:
-        out.append(c[1:] if np.allclose(c[0], out[-1][-1], atol=1e-9) else c)
+        d = c[0] - out[-1][-1]
+        out.append(c[1:] if abs(d[0]) <= 1e-9 and abs(d[1]) <= 1e-9 else c)
     pts = np.vstack(out)
     keep = np.ones(len(pts), bool)
     keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 1e-9

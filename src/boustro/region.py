@@ -21,7 +21,15 @@ from shapely.geometry import LineString, Polygon
 from shapely.ops import unary_union
 
 from .errors import InvalidRegion
-from .geometry import REL_EPS, as_ring, oriented, points_in_ring, polygons_of, signed_area
+from .geometry import (
+    REL_EPS,
+    as_ring,
+    drop_degenerate,
+    oriented,
+    points_in_ring,
+    polygons_of,
+    signed_area,
+)
 from .types import Region, Ring, Zone
 
 BOUNDARY_KINDS = frozenset({"boundary", "survey", "field", "area", "include", "inclusion"})
@@ -85,22 +93,8 @@ def clean_ring(raw: RawRing, eps: float, to_input: PointMap | None = None) -> Ri
         raise fail(f"has fewer than 3 distinct points ({distinct})",
                    int(index[0]) if len(index) else None)
     # Collinear vertices and zero-width spikes: a vertex whose turn spans no area.
-    while len(ring) >= 3:
-        prev = np.roll(ring, 1, axis=0)
-        nxt = np.roll(ring, -1, axis=0)
-        a = ring - prev
-        b = nxt - ring
-        cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-        scale = np.hypot(*a.T) * np.hypot(*b.T)
-        flat = np.abs(cross) <= REL_EPS * np.maximum(scale, eps * eps)
-        same = np.hypot(*b.T) <= eps
-        drop = flat | same
-        if not drop.any():
-            break
-        # One vertex at a time: dropping a whole straight run at once would lose its ends.
-        mask = np.ones(len(ring), bool)
-        mask[int(np.argmax(drop))] = False
-        ring, index = ring[mask], index[mask]
+    ring, kept = drop_degenerate(ring, eps)
+    index = index[kept]
     if len(ring) < 3:
         raise fail("has zero area (all its points lie on one line)", int(index[0]))
     closed = LineString(np.vstack([ring, ring[:1]]))

@@ -19,8 +19,8 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, MultiLineString, MultiPolygon
 
-from .geometry import CHECK_TOL, polygons_of, robust
-from .geometry import swath as swath_of
+from .geometry import CHECK_TOL
+from .geometry import coverage as measure_coverage
 from .types import CheckReport, Leg, Piece, Region, Settings
 
 #: Gaps smaller than this share of spacing^2 are not listed.
@@ -97,11 +97,8 @@ def check_plan(
     covered_area = 0.0
     gaps: list[tuple[float, float, float]] = []
     if lines and free_area > 0:
-        swath = swath_of(list(parts), settings.spacing / 2)
-        covered = robust("intersection", free, swath)
-        covered_area = float(covered.area)
-        holes = [g for g in polygons_of(robust("difference", free, swath))
-                 if g.area > _GAP_MIN * settings.spacing**2]
+        covered_area, holes = measure_coverage(free, list(parts), settings.spacing / 2)
+        holes = [g for g in holes if g.area > _GAP_MIN * settings.spacing**2]
         holes.sort(key=lambda g: -g.area)
         for g in holes[:5]:
             c = g.representative_point()

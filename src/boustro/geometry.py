@@ -173,3 +173,67 @@ def swath(paths: list[np.ndarray], half_width: float) -> BaseGeometry:
     s = s[np.hypot(*(s[:, 1] - s[:, 0]).T) > 0]
     caps = shapely.buffer(shapely.linestrings(s), half_width, quad_segs=4)
     return shapely.union_all(caps)
+
+
+#: Above this many path segments coverage is sampled on a grid instead of measured exactly.
+EXACT_COVERAGE_SEGMENTS = 3000
+#: Most sample points for sampled coverage (the grid coarsens to stay below).
+MAX_SAMPLES = 400_000
+
+
+def coverage(
+    area: BaseGeometry, paths: list[np.ndarray], half_width: float
+) -> tuple[float, list[Polygon]]:
+    """The part of ``area`` within ``half_width`` of the polylines: its size (m^2) and the
+    uncovered pieces.
+
+    Exact (GEOS buffer and overlay) for plans up to ``EXACT_COVERAGE_SEGMENTS`` segments. A
+    long zig-zag's buffer is slow in GEOS (the offset curves of neighbouring legs coincide),
+    and its overlay can fail on them, so larger plans, and any plan whose overlay fails, are
+    measured on a grid of sample points (at most half of ``half_width`` apart): the
+    covered share of the points in ``area`` within ``half_width`` of a segment, times the
+    area; gaps are the union of the uncovered points' grid squares.
+    """
+    lines = [p for p in paths if len(p) >= 2]
+    if not lines or area.is_empty:
+        return 0.0, polygons_of(area)
+    segs = np.vstack([np.stack([p[:-1], p[1:]], axis=1) for p in lines])
+    segs = segs[np.hypot(*(segs[:, 1] - segs[:, 0]).T) > 0]
+    if len(segs) <= EXACT_COVERAGE_SEGMENTS:
+        try:
+            cover = swath(lines, half_width)
+            inter = shapely.intersection(area, cover)
+            gaps = shapely.difference(area, cover)
+            return float(inter.area), polygons_of(gaps)
+        except shapely.errors.GEOSException:
+            pass
+    return _sampled_coverage(area, segs, half_width)
+
+
+def _sampled_coverage(
+    area: BaseGeometry, segs: np.ndarray, half_width: float
+) -> tuple[float, list[Polygon]]:
+    x0, y0, x1, y1 = area.bounds
+    h = half_width / 2
+    while ((x1 - x0) / h) * ((y1 - y0) / h) > MAX_SAMPLES:
+        h *= 1.5
+    xs = np.arange(x0 + h / 2, x1, h)
+    ys = np.arange(y0 + h / 2, y1, h)
+    gx, gy = np.meshgrid(xs, ys)
+    gx, gy = gx.ravel(), gy.ravel()
+    shapely.prepare(area)
+    inside = shapely.contains_xy(area, gx, gy)
+    gx, gy = gx[inside], gy[inside]
+    if not len(gx):
+        return 0.0, []
+    tree = shapely.STRtree(shapely.linestrings(segs))
+    hit, _ = tree.query(shapely.points(gx, gy), predicate="dwithin", distance=half_width)
+    covered = np.zeros(len(gx), bool)
+    covered[hit] = True
+    share = float(covered.mean())
+    miss = ~covered
+    if not miss.any():
+        return share * area.area, []
+    squares = shapely.box(gx[miss] - h / 2, gy[miss] - h / 2, gx[miss] + h / 2, gy[miss] + h / 2)
+    gaps = shapely.intersection(shapely.union_all(squares), area)
+    return share * area.area, polygons_of(gaps)

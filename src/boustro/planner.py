@@ -20,7 +20,7 @@ from .formats._common import Rings
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import free_space, transit_space
 from .geo import GeoFrame, check_lonlat, local_frame, lonlat_frame
-from .geometry import NOISE, as_multipolygon, polygons_of, robust, swath
+from .geometry import NOISE, as_multipolygon, coverage
 from .region import build_region
 from .route import Router, route
 from .sweep import add_legs, lattice_origin, place_legs
@@ -144,8 +144,7 @@ def _gap_legs(rt, cell_legs, free_s, spacing: float) -> dict[int, list[float]]:
     add up to the shortfall.
     """
     lines = [z.points for z in rt.zigzags] + [h.coords for h in rt.hops if h.coords is not None]
-    covered = swath(lines, spacing / 2)
-    gaps = polygons_of(robust("difference", free_s, covered))
+    _, gaps = coverage(free_s, lines, spacing / 2)
     shortfall = sum(g.area for g in gaps) - (1.0 - COVERAGE_GOAL) * free_s.area
     gaps = sorted((g for g in gaps if g.area > GAP_AREA * spacing**2), key=lambda g: -g.area)
     if shortfall <= 0 or not gaps:

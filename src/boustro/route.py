@@ -43,7 +43,9 @@ class Router:
                 r = as_ring(ring.coords)
                 nodes.append(r[turn_cross(r) < 0])
         self.nodes = np.vstack(nodes) if nodes else np.zeros((0, 2))
-        self._rows: dict[int, np.ndarray] = {}
+        self._pairs: dict[tuple[int, int], bool] = {}
+        x0, y0, x1, y1 = space.bounds if not space.is_empty else (0, 0, 1, 1)
+        self._reach = 0.02 * max(x1 - x0, y1 - y0)
         self._parts = list(space.geoms)
         self._tree = shapely.STRtree(self._parts)
 
@@ -62,35 +64,68 @@ class Router:
         lines = shapely.linestrings(np.stack([src, targets], axis=1))
         return shapely.covers(self._grown, lines)
 
-    def _row(self, i: int) -> np.ndarray:
-        row = self._rows.get(i)
-        if row is None:
-            row = self.visible(self.nodes[i], self.nodes)
-            row[i] = False
-            self._rows[i] = row
-        return row
+    def _visible_pairs(self, u: int, cand: np.ndarray) -> np.ndarray:
+        """Visibility from node ``u`` to nodes ``cand``, cached per pair."""
+        cache = self._pairs
+        out = np.empty(len(cand), bool)
+        todo = []
+        for k, v in enumerate(cand.tolist()):
+            key = (u, v) if u < v else (v, u)
+            hit = cache.get(key)
+            if hit is None:
+                todo.append(k)
+            else:
+                out[k] = hit
+        if todo:
+            idx = np.asarray(todo)
+            vis = self.visible(self.nodes[u], self.nodes[cand[idx]])
+            out[idx] = vis
+            for k, ok in zip(idx.tolist(), vis.tolist(), strict=True):
+                v = int(cand[k])
+                cache[(u, v) if u < v else (v, u)] = ok
+        return out
 
     def path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
         """Shortest path from ``a`` to ``b`` inside the domain as an ``(k, 2)`` array, or
-        ``None`` when they lie in pieces that do not touch."""
+        ``None`` when they lie in pieces that do not touch.
+
+        The search is confined to the reflex vertices inside an ellipse with foci ``a`` and
+        ``b``; every vertex of a path no longer than the ellipse's major axis lies inside it,
+        so a path found within that length is the shortest. Otherwise the ellipse grows.
+        """
         a = np.asarray(a, float)
         b = np.asarray(b, float)
         if self.visible(a, b[None, :])[0]:
             return np.array([a, b])
-        if self.component(a) != self.component(b):
+        if self.component(a) != self.component(b) or not len(self.nodes):
             return None
-        nodes = self.nodes
-        n = len(nodes)
+        da = np.hypot(*(self.nodes - a).T)
+        db = np.hypot(*(self.nodes - b).T)
+        span = float(np.hypot(*(a - b)))
+        limit = 1.5 * span + self._reach
+        while True:
+            inside = np.flatnonzero(da + db <= limit)
+            found = self._astar(a, b, inside, da, db)
+            if found is not None and _length(found) <= limit:
+                return found
+            if len(inside) == len(self.nodes):
+                return found
+            limit *= 2.0
+
+    def _astar(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray) -> np.ndarray | None:
+        if not len(idx):
+            return None
+        nodes = self.nodes[idx]
+        n = len(idx)
         to_b = self.visible(b, nodes)
         from_a = self.visible(a, nodes)
-        h = np.hypot(*(nodes - b).T)
+        h = db[idx]
         g = np.full(n, math.inf)
         parent = np.full(n, -1)
-        da = np.hypot(*(nodes - a).T)
-        g[from_a] = da[from_a]
+        g[from_a] = da[idx][from_a]
         heap = [(g[i] + h[i], i) for i in np.flatnonzero(from_a).tolist()]
         heapq.heapify(heap)
-        best, best_last = math.inf, -2
+        best, best_last = math.inf, -1
         done = np.zeros(n, bool)
         while heap:
             f, u = heapq.heappop(heap)
@@ -101,11 +136,16 @@ class Router:
             done[u] = True
             if to_b[u] and g[u] + h[u] < best:
                 best, best_last = g[u] + h[u], u
-            row = self._row(u)
-            cand = np.flatnonzero(row & ~done)
+            cand = np.flatnonzero(~done)
             if not len(cand):
                 continue
             w = g[u] + np.hypot(*(nodes[cand] - nodes[u]).T)
+            promising = w + h[cand] < best
+            cand, w = cand[promising], w[promising]
+            if not len(cand):
+                continue
+            vis = self._visible_pairs(int(idx[u]), idx[cand])
+            cand, w = cand[vis], w[vis]
             better = w < g[cand]
             for j, wj in zip(cand[better].tolist(), w[better].tolist(), strict=True):
                 g[j] = wj
@@ -149,8 +189,9 @@ def _length(p: np.ndarray | None) -> float:
 
 def route(cell_legs: list[CellLegs], free: Router, transit: Router | None) -> Route:
     """Choose each cell's entry corner (first or last leg, left or right end) by dynamic
-    programming over the visiting order so the hops between cells are shortest, then find the
-    hops. Cells are flown in the order given."""
+    programming over the visiting order so the hops between cells are shortest (measured as
+    straight distances, a lower bound of the path inside the free space), then find each hop
+    as a shortest path. Cells are flown in the order given."""
     order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
     options = [
         [z for z in (zigzag(cell_legs[i], fb, fl) for fb in (True, False) for fl in (True, False))
@@ -158,6 +199,12 @@ def route(cell_legs: list[CellLegs], free: Router, transit: Router | None) -> Ro
         for i in order
     ]
     cache: dict[tuple, tuple[str, np.ndarray | None]] = {}
+
+    def estimate(zs: list[Zigzag], z: Zigzag) -> np.ndarray:
+        """Hop lengths from each option's exit to ``z``'s entry: the straight distance, which
+        is exact where the segment lies in the free space and a lower bound elsewhere."""
+        exits = np.array([zp.exit for zp in zs])
+        return np.hypot(*(exits - z.entry).T)
 
     def hop(a: np.ndarray, b: np.ndarray) -> tuple[str, np.ndarray | None]:
         key = (*a.tolist(), *b.tolist())
@@ -176,18 +223,11 @@ def route(cell_legs: list[CellLegs], free: Router, transit: Router | None) -> Ro
     back: list[list[int]] = [[-1] * len(options[0])]
     for k in range(1, len(order)):
         row, brow = [], []
+        prev_cost = np.asarray(cost[k - 1])
         for z in options[k]:
-            best, arg = math.inf, 0
-            for j, zp in enumerate(options[k - 1]):
-                # Straight-line distance is a lower bound: skip the search when it cannot win.
-                lb = cost[k - 1][j] + float(np.hypot(*(zp.exit - z.entry)))
-                if lb >= best:
-                    continue
-                kind, p = hop(zp.exit, z.entry)
-                c = cost[k - 1][j] + (_length(p) if kind != "break" else 1e12)
-                if c < best:
-                    best, arg = c, j
-            row.append(best + z.length)
+            total = prev_cost + estimate(options[k - 1], z)
+            arg = int(np.argmin(total))
+            row.append(float(total[arg]) + z.length)
             brow.append(arg)
         cost.append(row)
         back.append(brow)

@@ -9,13 +9,12 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from . import __version__
-from .errors import BoustroError, InputError
-from .formats import read_rings
-from .formats.geojson import write_geojson
+from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset, presets
+from .errors import BoustroError, InputError, InvalidSettings
+from .formats import FORMATS, MISSION_FORMATS, format_of, read_rings, write_output
+from .mission import MissionSettings
 from .planner import north_of, plan, prepare_region
 from .types import Plan, Settings
-
-WRITERS = {".geojson": "geojson", ".json": "geojson"}
 
 DESCRIPTION = """\
 Plan a back-and-forth (boustrophedon) survey flight over a field or site that may be concave
@@ -32,8 +31,21 @@ input:
   "margin". Rings without a kind are sorted out by nesting: inside an odd number of rings =
   exclusion zone.
 
+survey settings:
+  Give --spacing directly, or a camera (--camera NAME, or --sensor W H --focal F --image W H)
+  with --altitude or --gsd: the spacing then follows from the side overlap and the photo
+  interval from the front overlap (both 80 % by default). --spacing still overrides.
+
+outputs (by extension, or --format):
+  .geojson  all layers and a summary        .kml / .kmz  layers for Google Earth and GIS
+  .plan     QGroundControl (PX4, ArduPilot)  .waypoints   QGC WPL 110 (Mission Planner)
+  .csv      waypoints table                 .dji.kmz     DJI WPML waypoint mission
+  Mission files (.plan, .waypoints, .csv, .dji.kmz) need --altitude or --gsd; a survey in
+  several separate flights writes NAME-1.plan, NAME-2.plan, ...
+
 examples:
   boustro plan field.geojson -o plan.geojson --spacing 20 --margin 5
+  boustro plan field.kml -o mission.plan -o map.kml --camera dji-phantom-4-pro --altitude 80
   boustro plan site.geojson -o plan.geojson --spacing 15 --margin 8 --angle 45
   boustro plan local.txt --crs local -o plan.geojson --spacing 10
 
@@ -55,9 +67,30 @@ def _parser() -> argparse.ArgumentParser:
                         epilog=PLAN_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     pl.add_argument("input", metavar="INPUT", help="region file (.geojson, .json, .wkt, .txt)")
     pl.add_argument("-o", "--output", metavar="OUT", action="append", required=True,
-                    help="file to write, format by extension (.geojson); may repeat")
-    pl.add_argument("--spacing", type=float, required=True, metavar="M",
-                    help="distance between neighbouring legs, metres (the swath width)")
+                    help="file to write, format by extension (see below); may repeat")
+    pl.add_argument("--format", choices=FORMATS, default=None,
+                    help="output format when the extension does not say")
+    pl.add_argument("--spacing", type=float, default=None, metavar="M",
+                    help="distance between neighbouring legs, metres (overrides the camera)")
+    cam = pl.add_argument_group("camera and altitude")
+    cam.add_argument("--camera", metavar="NAME", help="camera preset (see 'boustro cameras')")
+    cam.add_argument("--sensor", type=float, nargs=2, metavar=("W", "H"),
+                     help="sensor width and height, mm")
+    cam.add_argument("--focal", type=float, metavar="F", help="focal length, mm")
+    cam.add_argument("--image", type=int, nargs=2, metavar=("W", "H"),
+                     help="image width and height, pixels")
+    cam.add_argument("--portrait", action="store_true",
+                     help="camera mounted portrait (long side along the track)")
+    cam.add_argument("--altitude", type=float, metavar="M",
+                     help="flight altitude above the launch point, metres")
+    cam.add_argument("--gsd", type=float, metavar="CM",
+                     help="wanted ground sampling distance, cm/px (sets the altitude)")
+    cam.add_argument("--side-overlap", type=float, default=DEFAULT_SIDE_OVERLAP, metavar="F",
+                     help="overlap of neighbouring legs' photos, fraction (default 0.8)")
+    cam.add_argument("--front-overlap", type=float, default=DEFAULT_FRONT_OVERLAP,
+                     metavar="F", help="overlap of consecutive photos, fraction (default 0.8)")
+    cam.add_argument("--speed", type=float, default=5.0, metavar="M/S",
+                     help="survey ground speed, m/s (default 5)")
     pl.add_argument("--margin", type=float, default=5.0, metavar="M",
                     help="clearance from every exclusion zone, metres (default 5)")
     pl.add_argument("--boundary-margin", type=float, default=None, metavar="M",
@@ -71,7 +104,65 @@ def _parser() -> argparse.ArgumentParser:
                          "any EPSG code / PROJ string")
     pl.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     pl.add_argument("--debug", action="store_true", help="show a traceback on errors")
+    sub.add_parser("cameras", help="list the camera presets")
     return p
+
+
+def _camera(args: argparse.Namespace) -> Camera | None:
+    if args.camera:
+        if args.sensor or args.focal or args.image:
+            raise InvalidSettings("--camera", "give a preset or --sensor/--focal/--image, not both")
+        return preset(args.camera, args.portrait)
+    given = [args.sensor is not None, args.focal is not None, args.image is not None]
+    if any(given) and not all(given):
+        raise InvalidSettings("--sensor", "a custom camera needs all of --sensor W H, "
+                              "--focal F and --image W H")
+    if all(given):
+        return Camera(args.sensor[0], args.sensor[1], args.focal, args.image[0], args.image[1],
+                      args.portrait)
+    return None
+
+
+def survey_settings(args: argparse.Namespace) -> tuple[Settings, MissionSettings | None, dict]:
+    """Settings from the options: spacing from --spacing or camera + altitude/GSD."""
+    cam = _camera(args)
+    altitude = args.altitude
+    info: dict[str, object] = {}
+    if args.gsd is not None:
+        if cam is None:
+            raise InvalidSettings("--gsd", "needs a camera (--camera, or --sensor/--focal/--image)")
+        if altitude is not None:
+            raise InvalidSettings("--gsd", "give --altitude or --gsd, not both")
+        altitude = cam.altitude_for_gsd(args.gsd)
+    spacing = args.spacing
+    trigger = None
+    if cam is not None:
+        if altitude is None:
+            raise InvalidSettings("--altitude", "a camera needs --altitude or --gsd")
+        trigger = cam.trigger_distance(altitude, args.front_overlap)
+        info = {"camera": cam.name, "altitude_m": round(altitude, 3),
+                "gsd_cm_px": round(cam.gsd(altitude), 4),
+                "footprint_m": [round(v, 3) for v in cam.footprint(altitude)],
+                "trigger_distance_m": round(trigger, 3)}
+        if spacing is None:
+            spacing = cam.spacing(altitude, args.side_overlap)
+    if spacing is None:
+        raise InvalidSettings("--spacing", "give --spacing, or a camera with --altitude or --gsd")
+    settings = Settings(spacing=spacing, margin=args.margin,
+                        boundary_margin=args.boundary_margin, angle=args.angle)
+    mission = None
+    if altitude is not None:
+        mission = MissionSettings(altitude=altitude, speed=args.speed, trigger_distance=trigger)
+    return settings, mission, info
+
+
+def _run_cameras() -> int:
+    for name, (cam, label, source) in presets().items():
+        print(f"{name:24s} {label}")
+        print(f"{'':24s} sensor {cam.sensor_width:g} x {cam.sensor_height:g} mm, focal "
+              f"{cam.focal:g} mm, image {cam.image_width} x {cam.image_height} px")
+        print(f"{'':24s} source: {source}")
+    return 0
 
 
 def _summary_table(p: Plan) -> str:
@@ -97,24 +188,29 @@ def _summary_table(p: Plan) -> str:
 
 def _run_plan(args: argparse.Namespace) -> int:
     outputs = [Path(o) for o in args.output]
+    settings, mission, info = survey_settings(args)
     for out in outputs:
-        if out.suffix.lower() not in WRITERS:
-            raise InputError(f"{out}: unknown output extension {out.suffix!r} "
-                             f"(use {', '.join(sorted(WRITERS))})")
-        if not out.parent.is_dir() and str(out.parent):
+        kind = format_of(out, args.format)
+        if kind in MISSION_FORMATS and mission is None:
+            raise InvalidSettings("--altitude", f"{out}: a mission file needs --altitude (or a "
+                                  "camera with --gsd)")
+        if str(out.parent) and not out.parent.is_dir():
             raise InputError(f"{out}: the folder {out.parent} does not exist")
-    settings = Settings(spacing=args.spacing, margin=args.margin,
-                        boundary_margin=args.boundary_margin, angle=args.angle)
     region, frame = prepare_region(read_rings(args.input), args.crs)
     result = plan(region, settings, north=north_of(region, frame))
+    written: list[Path] = []
     for out in outputs:
-        write_geojson(out, result, frame)
+        written += write_output(out, result, frame, mission, args.format)
     if not args.quiet:
         for w in result.warnings:
             print(f"boustro: warning: {w}", file=sys.stderr)
         print(f"boustro: planned {args.input}")
         print(_summary_table(result))
-        for out in outputs:
+        for k, v in info.items():
+            print(f"  {k.replace('_', ' '):<25s}  {v}")
+        if len(result.parts) > 1:
+            print(f"  the survey is {len(result.parts)} separate flights: one mission file each")
+        for out in written:
             print(f"  wrote {out}")
     return 0
 
@@ -125,6 +221,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.command is None:
         parser.print_help()
         return 2
+    if args.command == "cameras":
+        return _run_cameras()
     try:
         return _run_plan(args)
     except BoustroError as e:

@@ -81,6 +81,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     legs: list[Leg] = []
     pieces: list[Piece] = []
     parts: list[list[np.ndarray]] = [[]]
+    flight: list[tuple[str, int]] = []
     cells: list[Cell] = []
     visit = {ci: k for k, ci in enumerate(rt.cells)}
     for k, (ci, z) in enumerate(zip(rt.cells, rt.zigzags, strict=True)):
@@ -90,6 +91,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
                 parts.append([])
             else:
                 coords = to_local(hop.coords)
+                flight.append(("piece", len(pieces)))
                 pieces.append(Piece(hop.kind, coords, len(parts) - 1))
                 parts[-1].append(coords)
         part = len(parts) - 1
@@ -97,8 +99,10 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
         conns = [to_local(c) for c in z.connections]
         for i, (a, b) in enumerate(leg_pts):
             if i:
+                flight.append(("piece", len(pieces)))
                 pieces.append(Piece("connection", conns[i - 1], part))
                 parts[-1].append(conns[i - 1])
+            flight.append(("leg", len(legs)))
             legs.append(Leg((float(a[0]), float(a[1])), (float(b[0]), float(b[1])), visit[ci],
                             len(legs), part))
             parts[-1].append(np.array([a, b]))
@@ -132,6 +136,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
         parts=paths,
         check=report,
         warnings=tuple(warnings),
+        flight=tuple(flight),
     )
 
 

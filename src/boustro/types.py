@@ -183,6 +183,8 @@ class Plan:
     parts: tuple[np.ndarray, ...]
     check: CheckReport
     warnings: tuple[str, ...] = field(default=())
+    #: Flight order: ``("leg", i)`` for ``legs[i]`` and ``("piece", j)`` for ``pieces[j]``.
+    flight: tuple[tuple[str, int], ...] = field(default=())
 
     @property
     def length(self) -> float:

@@ -12,11 +12,85 @@ from pathlib import Path
 from ..errors import InputError
 from ._common import Rings, atomic_write
 
-READERS = {".geojson": "geojson", ".json": "geojson", ".wkt": "wkt", ".txt": "blocks"}
+READERS = {".geojson": "geojson", ".json": "geojson", ".wkt": "wkt", ".txt": "blocks",
+           ".kml": "kml", ".kmz": "kmz"}
+
+#: Output formats by name, and the extensions that choose them.
+WRITERS = {".geojson": "geojson", ".json": "geojson", ".plan": "qgc-plan",
+           ".waypoints": "waypoints", ".kml": "kml", ".kmz": "kmz", ".csv": "csv"}
+FORMATS = ("geojson", "qgc-plan", "waypoints", "kml", "kmz", "csv", "dji-wpml")
+#: Formats that hold a mission (one file per flight part, altitude needed).
+MISSION_FORMATS = frozenset({"qgc-plan", "waypoints", "csv", "dji-wpml"})
+
+
+def format_of(path: str | Path, fmt: str | None = None) -> str:
+    """The output format for ``path``: ``fmt`` if given, else by extension (``.dji.kmz`` is a
+    DJI WPML mission, a plain ``.kmz`` zipped KML)."""
+    if fmt:
+        if fmt not in FORMATS:
+            raise InputError(f"--format: unknown format {fmt!r} (use {', '.join(FORMATS)})")
+        return fmt
+    name = Path(path).name.lower()
+    if name.endswith(".dji.kmz") or name.endswith(".wpml.kmz"):
+        return "dji-wpml"
+    kind = WRITERS.get(Path(path).suffix.lower())
+    if kind is None:
+        raise InputError(f"{path}: unknown output extension {Path(path).suffix!r} (use "
+                         f"{', '.join(sorted(WRITERS))}, .dji.kmz, or --format)")
+    return kind
+
+
+def part_paths(path: str | Path, parts: int) -> list[Path]:
+    """``NAME.ext`` for one part; ``NAME-1.ext``, ``NAME-2.ext``, ... for several."""
+    p = Path(path)
+    if parts <= 1:
+        return [p]
+    suffix = "".join(p.suffixes[-2:]) if p.name.lower().endswith(".dji.kmz") else p.suffix
+    stem = p.name[: len(p.name) - len(suffix)]
+    return [p.with_name(f"{stem}-{i}{suffix}") for i in range(1, parts + 1)]
+
+
+def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = None) -> list[Path]:
+    """Write the plan to ``path`` in its format; returns the files written (one per flight part
+    for mission formats)."""
+    kind = format_of(path, fmt)
+    if kind == "geojson":
+        from .geojson import write_geojson
+
+        write_geojson(path, plan, frame)
+        return [Path(path)]
+    if kind in ("kml", "kmz"):
+        from .kml import write_kml
+
+        write_kml(path, plan, frame)
+        return [Path(path)]
+    from ..mission import mission_items
+
+    parts = mission_items(plan, mission)
+    paths = part_paths(path, len(parts))
+    for items, target in zip(parts, paths, strict=True):
+        if kind == "qgc-plan":
+            from .qgc_plan import write_plan
+
+            write_plan(target, plan, items, frame, mission)
+        elif kind == "waypoints":
+            from .waypoints import write_waypoints
+
+            write_waypoints(target, items, frame)
+        elif kind == "csv":
+            from .csv import write_csv
+
+            write_csv(target, items, frame)
+        else:
+            from .wpml import write_wpml
+
+            write_wpml(target, items, frame, mission)
+    return paths
 
 
 def read_rings(path: str | Path) -> Rings:
-    """Read the rings of a region file, chosen by extension (.geojson/.json, .wkt, .txt)."""
+    """Read the rings of a region file, chosen by extension (.geojson/.json, .wkt, .kml,
+    .kmz, .txt)."""
     p = Path(path)
     if not p.exists():
         raise InputError(f"{p}: no such file")
@@ -25,8 +99,17 @@ def read_rings(path: str | Path) -> Rings:
     kind = READERS.get(p.suffix.lower())
     if kind is None:
         raise InputError(
-            f"{p}: unknown input extension {p.suffix!r} (use .geojson, .json, .wkt or .txt)"
+            f"{p}: unknown input extension {p.suffix!r} (use .geojson, .json, .wkt, .kml, .kmz "
+            "or .txt)"
         )
+    if kind in ("kml", "kmz"):
+        from .kml import parse_kml, read_kmz
+
+        try:
+            data = p.read_bytes()
+        except OSError as e:
+            raise InputError(f"{p}: cannot be read ({e})") from None
+        return read_kmz(data, str(p)) if kind == "kmz" else parse_kml(data, str(p))
     try:
         text = p.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as e:
@@ -44,4 +127,5 @@ def read_rings(path: str | Path) -> Rings:
     return parse_blocks(text, str(p))
 
 
-__all__ = ["Rings", "atomic_write", "read_rings"]
+__all__ = ["FORMATS", "MISSION_FORMATS", "Rings", "atomic_write", "format_of", "part_paths",
+           "read_rings", "write_output"]

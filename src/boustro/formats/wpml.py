@@ -1,0 +1,137 @@
+"""DJI WPML mission (``.kmz`` holding ``wpmz/template.kml`` and ``wpmz/waylines.wpml``) for DJI
+enterprise drones (Pilot 2, FlightHub 2): a waypoint route at a height relative to the start
+point, taking photos every trigger distance along each leg.
+
+Element names follow DJI's WPML reference (namespace ``http://www.dji.com/wpmz/1.0.2``).
+"""
+
+from __future__ import annotations
+
+import time
+import zipfile
+from pathlib import Path
+from xml.etree import ElementTree as ET
+
+import numpy as np
+
+from ..geo import GeoFrame
+from ..mission import TRIGGER, WAYPOINT, Item, MissionSettings
+from ._common import atomic_write
+
+KML = "http://www.opengis.net/kml/2.2"
+WPML = "http://www.dji.com/wpmz/1.0.2"
+ET.register_namespace("", KML)
+ET.register_namespace("wpml", WPML)
+
+
+def _k(tag: str) -> str:
+    return f"{{{KML}}}{tag}"
+
+
+def _w(tag: str) -> str:
+    return f"{{{WPML}}}{tag}"
+
+
+def _sub(parent: ET.Element, tag: str, text: object | None = None) -> ET.Element:
+    e = ET.SubElement(parent, tag)
+    if text is not None:
+        e.text = str(text)
+    return e
+
+
+def _mission_config(doc: ET.Element, ms: MissionSettings) -> None:
+    cfg = _sub(doc, _w("missionConfig"))
+    _sub(cfg, _w("flyToWaylineMode"), "safely")
+    _sub(cfg, _w("finishAction"), "goHome")
+    _sub(cfg, _w("exitOnRCLost"), "executeLostAction")
+    _sub(cfg, _w("executeRCLostAction"), "goBack")
+    _sub(cfg, _w("takeOffSecurityHeight"), f"{min(max(ms.altitude, 1.5), 1500):g}")
+    _sub(cfg, _w("globalTransitionalSpeed"), f"{ms.speed:g}")
+    drone = _sub(cfg, _w("droneInfo"))
+    _sub(drone, _w("droneEnumValue"), 77)  # Mavic 3 Enterprise series
+    _sub(drone, _w("droneSubEnumValue"), 0)
+
+
+def _waypoints(items: list[Item]) -> list[tuple[Item, bool]]:
+    """Positioned waypoints and whether photos start there (a leg start with a trigger)."""
+    out: list[tuple[Item, bool]] = []
+    for k, it in enumerate(items):
+        if it.command != WAYPOINT:
+            continue
+        nxt = items[k + 1] if k + 1 < len(items) else None
+        shoots = nxt is not None and nxt.command == TRIGGER and nxt.params[0] > 0
+        out.append((it, shoots))
+    return out
+
+
+def _document(items: list[Item], frame: GeoFrame, ms: MissionSettings, template: bool) -> bytes:
+    root = ET.Element(_k("kml"))
+    doc = _sub(root, _k("Document"))
+    if template:
+        now = str(int(time.time() * 1000))
+        _sub(doc, _w("author"), "boustro")
+        _sub(doc, _w("createTime"), now)
+        _sub(doc, _w("updateTime"), now)
+    _mission_config(doc, ms)
+    folder = _sub(doc, _k("Folder"))
+    if template:
+        _sub(folder, _w("templateType"), "waypoint")
+        _sub(folder, _w("templateId"), 0)
+        sys_param = _sub(folder, _w("waylineCoordinateSysParam"))
+        _sub(sys_param, _w("coordinateMode"), "WGS84")
+        _sub(sys_param, _w("heightMode"), "relativeToStartPoint")
+        _sub(folder, _w("autoFlightSpeed"), f"{ms.speed:g}")
+    else:
+        _sub(folder, _w("templateId"), 0)
+        _sub(folder, _w("executeHeightMode"), "relativeToStartPoint")
+        _sub(folder, _w("waylineId"), 0)
+        _sub(folder, _w("autoFlightSpeed"), f"{ms.speed:g}")
+    wps = _waypoints(items)
+    lonlat = frame.to_source(np.array([[it.x, it.y] for it, _ in wps], float).reshape(-1, 2))
+    for idx, ((it, shoots), (lon, lat)) in enumerate(zip(wps, lonlat, strict=True)):
+        pm = _sub(folder, _k("Placemark"))
+        point = _sub(pm, _k("Point"))
+        _sub(point, _k("coordinates"), f"{lon:.9f},{lat:.9f}")
+        _sub(pm, _w("index"), idx)
+        if template:
+            _sub(pm, _w("height"), f"{it.altitude:g}")
+            _sub(pm, _w("useGlobalHeight"), 0)
+            _sub(pm, _w("useGlobalSpeed"), 1)
+            _sub(pm, _w("useGlobalHeadingParam"), 1)
+            _sub(pm, _w("useGlobalTurnParam"), 1)
+        else:
+            _sub(pm, _w("executeHeight"), f"{it.altitude:g}")
+            _sub(pm, _w("waypointSpeed"), f"{ms.speed:g}")
+            heading = _sub(pm, _w("waypointHeadingParam"))
+            _sub(heading, _w("waypointHeadingMode"), "followWayline")
+            turn = _sub(pm, _w("waypointTurnParam"))
+            _sub(turn, _w("waypointTurnMode"), "toPointAndStopWithDiscontinuityCurvature")
+            _sub(turn, _w("waypointTurnDampingDist"), 0)
+        if shoots and ms.trigger_distance:
+            group = _sub(pm, _w("actionGroup"))
+            _sub(group, _w("actionGroupId"), idx)
+            _sub(group, _w("actionGroupStartIndex"), idx)
+            _sub(group, _w("actionGroupEndIndex"), min(idx + 1, len(wps) - 1))
+            _sub(group, _w("actionGroupMode"), "sequence")
+            trig = _sub(group, _w("actionTrigger"))
+            _sub(trig, _w("actionTriggerType"), "multipleDistance")
+            _sub(trig, _w("actionTriggerParam"), f"{ms.trigger_distance:g}")
+            action = _sub(group, _w("action"))
+            _sub(action, _w("actionId"), 0)
+            _sub(action, _w("actionActuatorFunc"), "takePhoto")
+            params = _sub(action, _w("actionActuatorFuncParam"))
+            _sub(params, _w("payloadPositionIndex"), 0)
+    return ET.tostring(root, encoding="utf-8", xml_declaration=True)
+
+
+def write_wpml(path: str | Path, items: list[Item], frame: GeoFrame,
+               ms: MissionSettings) -> None:
+    template = _document(items, frame, ms, template=True)
+    waylines = _document(items, frame, ms, template=False)
+
+    def write(tmp: Path) -> None:
+        with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+            z.writestr("wpmz/template.kml", template)
+            z.writestr("wpmz/waylines.wpml", waylines)
+
+    atomic_write(path, write)

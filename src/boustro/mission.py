@@ -1,0 +1,104 @@
+"""Mission: the plan as a list of autopilot items per flight part (MAVLink command numbers).
+
+Each part is flown as: takeoff (22) at the start of its path, speed (178), then for each leg a
+waypoint (16) at its start, camera trigger by distance on (206), a waypoint at its end and the
+trigger off (206 with distance 0); the vertices of connections and transitions between legs
+are waypoints; return to launch (20) closes the part. Positions stay in local metres here; the
+format writers turn them into the input's CRS.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .errors import InvalidSettings
+from .types import Plan
+
+TAKEOFF, WAYPOINT, RTL, SPEED, TRIGGER = 22, 16, 20, 178, 206
+#: MAVLink frames: 3 = global, altitude relative to home; 2 = mission (no position).
+FRAME_RELATIVE, FRAME_MISSION = 3, 2
+
+
+@dataclass(frozen=True)
+class MissionSettings:
+    """altitude: metres above the launch point; speed: ground speed on the survey (m/s);
+    trigger_distance: metres between photos (``None``: no camera commands)."""
+
+    altitude: float = 50.0
+    speed: float = 5.0
+    trigger_distance: float | None = None
+    hover_speed: float = 5.0
+    vehicle: str = "multirotor"
+
+    def __post_init__(self) -> None:
+        for opt, v in (("--altitude", self.altitude), ("--speed", self.speed),
+                       ("--hover-speed", self.hover_speed)):
+            if not (math.isfinite(v) and v > 0):
+                raise InvalidSettings(opt, f"must be a positive number, got {v!r}")
+        if self.trigger_distance is not None and not (
+                math.isfinite(self.trigger_distance) and self.trigger_distance > 0):
+            raise InvalidSettings("--trigger-distance",
+                                  f"must be a positive number, got {self.trigger_distance!r}")
+        if self.vehicle not in ("multirotor", "fixed-wing"):
+            raise InvalidSettings("--vehicle", f"must be multirotor or fixed-wing, "
+                                  f"got {self.vehicle!r}")
+
+
+@dataclass(frozen=True)
+class Item:
+    """One mission item. ``x``, ``y`` in local metres (``None`` for a command without a
+    position); ``params`` are MAVLink param1..param4; ``leg`` the plan's leg index, if any."""
+
+    command: int
+    frame: int
+    params: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    x: float | None = None
+    y: float | None = None
+    altitude: float | None = None
+    leg: int | None = None
+    kind: str = "waypoint"
+
+
+def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
+    """The items of each flight part, in order."""
+    parts: list[list[Item]] = []
+    alt = ms.altitude
+
+    def wp(x: float, y: float, leg: int | None = None, kind: str = "waypoint") -> Item:
+        return Item(WAYPOINT, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), float(x), float(y), alt, leg,
+                    kind)
+
+    current: list[Item] | None = None
+    part_of_leg = {i: leg.part for i, leg in enumerate(plan.legs)}
+    part_of_piece = {j: pc.part for j, pc in enumerate(plan.pieces)}
+    part_no = -1
+    for what, i in plan.flight:
+        part = part_of_leg[i] if what == "leg" else part_of_piece[i]
+        if part != part_no:
+            if current is not None:
+                current.append(Item(RTL, FRAME_MISSION, kind="rtl"))
+            part_no = part
+            current = []
+            parts.append(current)
+            start = plan.legs[i].start if what == "leg" else tuple(plan.pieces[i].coords[0])
+            current.append(Item(TAKEOFF, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), float(start[0]),
+                                float(start[1]), alt, kind="takeoff"))
+            current.append(Item(SPEED, FRAME_MISSION, (1.0, ms.speed, -1.0, 0.0), kind="speed"))
+        assert current is not None
+        if what == "leg":
+            leg = plan.legs[i]
+            current.append(wp(*leg.start, leg=i, kind="leg_start"))
+            if ms.trigger_distance:
+                current.append(Item(TRIGGER, FRAME_MISSION, (ms.trigger_distance, 0.0, 1.0, 0.0),
+                                    leg=i, kind="trigger_on"))
+            current.append(wp(*leg.end, leg=i, kind="leg_end"))
+            if ms.trigger_distance:
+                current.append(Item(TRIGGER, FRAME_MISSION, (0.0, 0.0, 0.0, 0.0), leg=i,
+                                    kind="trigger_off"))
+        else:
+            for x, y in plan.pieces[i].coords[1:-1].tolist():
+                current.append(wp(x, y, kind=plan.pieces[i].kind))
+    if current is not None:
+        current.append(Item(RTL, FRAME_MISSION, kind="rtl"))
+    return parts

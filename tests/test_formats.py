@@ -1,0 +1,263 @@
+"""Exported files, loaded back by real parsers: pymavlink and MAVSDK for missions, fastkml for
+KML, the XML parser for DJI WPML, csv for the table."""
+
+from __future__ import annotations
+
+import csv
+import json
+import socket
+import threading
+import time
+import zipfile
+from pathlib import Path
+from xml.etree import ElementTree as ET
+
+import numpy as np
+import pytest
+
+import boustro
+from boustro.formats import part_paths, read_rings, write_output
+from boustro.geo import GeoFrame
+from boustro.mission import MissionSettings, mission_items
+from boustro.planner import north_of, prepare_region
+from conftest import rect, shared
+
+MS = MissionSettings(altitude=60.0, speed=6.0, trigger_distance=12.0)
+
+
+@pytest.fixture(scope="module")
+def planned():
+    region, frame = prepare_region(read_rings(shared("cases", "d_5holes.geojson")))
+    p = boustro.plan(region, boustro.Settings(15, margin=5, angle=37),
+                     north=north_of(region, frame))
+    return p, frame
+
+
+def expected(p, frame):
+    (items,) = mission_items(p, MS)
+    pos = [it for it in items if it.x is not None]
+    ll = frame.to_source(np.array([[it.x, it.y] for it in pos]))
+    return items, pos, ll
+
+
+def test_mission_items_follow_the_flight(planned):
+    p, _ = planned
+    (items,) = mission_items(p, MS)
+    cmds = [it.command for it in items]
+    assert cmds[0] == 22 and cmds[1] == 178 and cmds[-1] == 20
+    assert cmds.count(206) == 2 * len(p.legs)  # on at each leg start, off at each end
+    on = [it for it in items if it.kind == "trigger_on"]
+    assert all(it.params[0] == 12.0 for it in on)
+    ends = [it for it in items if it.kind == "leg_end"]
+    assert len(ends) == len(p.legs)
+    for it, leg in zip(ends, p.legs, strict=True):
+        assert (it.x, it.y) == pytest.approx(leg.end)
+
+
+def test_waypoints_load_in_pymavlink(planned, tmp_path: Path):
+    from pymavlink import mavwp
+
+    p, frame = planned
+    out = tmp_path / "m.waypoints"
+    write_output(out, p, frame, MS)
+    assert out.read_text().startswith("QGC WPL 110\n")
+    assert all(len(line.split("\t")) == 12 for line in out.read_text().splitlines()[1:])
+    loader = mavwp.MAVWPLoader()
+    n = loader.load(str(out))
+    items, pos, ll = expected(p, frame)
+    assert n == len(items) + 1  # row 0 is home
+    got = [loader.wp(i) for i in range(1, n)]
+    assert [w.command for w in got] == [it.command for it in items]
+    positioned = [w for w in got if w.command in (16, 22)]
+    for w, (lon, lat), it in zip(positioned, ll, pos, strict=True):
+        assert w.x == pytest.approx(lat, abs=1e-7) and w.y == pytest.approx(lon, abs=1e-7)
+        assert w.z == pytest.approx(it.altitude)
+        assert w.frame == 3
+
+
+@pytest.fixture(scope="module")
+def mavsdk_system():
+    """A MAVSDK ground station connected over UDP on 127.0.0.1 to a fake autopilot that
+    pymavlink makes by sending heartbeats (MAVSDK's import calls need a connected system)."""
+    mavsdk = pytest.importorskip("mavsdk.mavsdk")
+    from mavsdk.component_type import ComponentType
+    from pymavlink import mavutil
+
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    m = mavsdk.Mavsdk(mavsdk.Configuration.create_with_component_type(
+        ComponentType.GROUND_STATION))
+    m.add_any_connection(f"udpin://127.0.0.1:{port}")
+    stop = threading.Event()
+
+    def beat():
+        conn = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=1,
+                                          source_component=1)
+        deadline = time.monotonic() + 120
+        while not stop.is_set() and time.monotonic() < deadline:
+            conn.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_QUADROTOR,
+                                    mavutil.mavlink.MAV_AUTOPILOT_PX4, 0, 0, 0)
+            time.sleep(0.2)
+
+    t = threading.Thread(target=beat, daemon=True)
+    t.start()
+    system = m.first_autopilot(10.0)
+    if system is None:
+        stop.set()
+        pytest.skip("MAVSDK saw no system on loopback")
+    yield system
+    stop.set()
+    t.join(timeout=2)
+
+
+def test_plan_loads_in_mavsdk(planned, tmp_path: Path, mavsdk_system):
+    from mavsdk.plugins.mission_raw.mission_raw import MissionRaw
+
+    p, frame = planned
+    out = tmp_path / "m.plan"
+    write_output(out, p, frame, MS)
+    doc = json.loads(out.read_text())
+    assert doc["fileType"] == "Plan" and doc["version"] == 1
+    assert doc["mission"]["version"] == 2 and doc["geoFence"]["version"] == 2
+    assert doc["rallyPoints"]["version"] == 2
+    data = MissionRaw(mavsdk_system).import_qgroundcontrol_mission(str(out))
+    items, pos, ll = expected(p, frame)
+    assert len(data.mission_items) == len(items)
+    assert [m.command for m in data.mission_items] == [it.command for it in items]
+    got = [m for m in data.mission_items if m.command in (16, 22)]
+    for m, (lon, lat), it in zip(got, ll, pos, strict=True):
+        assert m.x == round(lat * 1e7) or abs(m.x - lat * 1e7) <= 1
+        assert abs(m.y - lon * 1e7) <= 1
+        assert m.z == pytest.approx(it.altitude)
+        assert m.frame == 3
+    # Fence: one inclusion polygon (5001) for the boundary, one exclusion (5002) per zone.
+    cmds = [g.command for g in data.geofence_items]
+    n_bound = sum(len(b.coords) for b in p.region.boundaries)
+    n_zones = sum(len(z.ring.coords) for z in p.region.zones)
+    assert cmds.count(5001) == n_bound and cmds.count(5002) == n_zones
+
+
+def test_waypoints_load_in_mavsdk(planned, tmp_path: Path, mavsdk_system):
+    from mavsdk.plugins.mission_raw.mission_raw import MissionRaw
+
+    p, frame = planned
+    out = tmp_path / "m.waypoints"
+    write_output(out, p, frame, MS)
+    data = MissionRaw(mavsdk_system).import_mission_planner_mission(str(out))
+    items, _, _ = expected(p, frame)
+    cmds = [m.command for m in data.mission_items]
+    # MAVSDK keeps Mission Planner's home row as item 0.
+    assert cmds[-len(items):] == [it.command for it in items]
+
+
+def test_kml_and_kmz_parse_with_fastkml(planned, tmp_path: Path):
+    from fastkml import kml
+
+    p, frame = planned
+    write_output(tmp_path / "m.kml", p, frame)
+    write_output(tmp_path / "m.kmz", p, frame)
+    with zipfile.ZipFile(tmp_path / "m.kmz") as z:
+        inner = z.read("doc.kml")
+    for data in ((tmp_path / "m.kml").read_bytes(), inner):
+        doc = kml.KML.from_string(data)
+        folders = {f.name: f for f in doc.features[0].features}
+        assert set(folders) == {"Boundary", "Exclusion zones", "Free space", "Flight path", "Legs"}
+        assert len(folders["Exclusion zones"].features) == len(p.region.zones)
+        assert len(folders["Legs"].features) == len(p.legs)
+        path = folders["Flight path"].features[0].geometry
+        lon, lat = path.coords[0][:2]
+        want = frame.to_source(p.parts[0][:1])[0]
+        assert (lon, lat) == pytest.approx(tuple(want), abs=1e-9)
+
+
+def test_dji_wpml_has_its_required_elements(planned, tmp_path: Path):
+    p, frame = planned
+    out = tmp_path / "m.dji.kmz"
+    write_output(out, p, frame, MS)
+    with zipfile.ZipFile(out) as z:
+        assert set(z.namelist()) == {"wpmz/template.kml", "wpmz/waylines.wpml"}
+        template = ET.fromstring(z.read("wpmz/template.kml"))
+        waylines = ET.fromstring(z.read("wpmz/waylines.wpml"))
+    ns = {"k": "http://www.opengis.net/kml/2.2", "w": "http://www.dji.com/wpmz/1.0.2"}
+    for root in (template, waylines):
+        cfg = root.find("k:Document/w:missionConfig", ns)
+        for tag in ("flyToWaylineMode", "finishAction", "exitOnRCLost", "droneInfo"):
+            assert cfg.find(f"w:{tag}", ns) is not None, tag
+        assert root.find("k:Document/k:Folder/w:templateId", ns) is not None
+    marks = waylines.findall("k:Document/k:Folder/k:Placemark", ns)
+    items, _pos, _ll = expected(p, frame)
+    assert len(marks) == sum(1 for it in items if it.command == 16)
+    assert [int(m.findtext("w:index", namespaces=ns)) for m in marks] == list(range(len(marks)))
+    for m in marks:
+        assert float(m.findtext("w:executeHeight", namespaces=ns)) == 60.0
+    photos = waylines.findall(".//w:action[w:actionActuatorFunc='takePhoto']", ns)
+    assert len(photos) == len(p.legs)
+    trig = waylines.find(".//w:actionTrigger", ns)
+    assert trig.findtext("w:actionTriggerType", namespaces=ns) == "multipleDistance"
+    assert float(trig.findtext("w:actionTriggerParam", namespaces=ns)) == 12.0
+
+
+def test_csv_rows(planned, tmp_path: Path):
+    p, frame = planned
+    out = tmp_path / "m.csv"
+    write_output(out, p, frame, MS)
+    rows = list(csv.DictReader(out.open()))
+    _, pos, ll = expected(p, frame)
+    assert len(rows) == len(pos)
+    assert float(rows[1]["lat"]) == pytest.approx(ll[1][1], abs=1e-8)
+    assert {r["kind"] for r in rows} >= {"takeoff", "leg_start", "leg_end"}
+
+
+def test_several_flight_parts_write_one_mission_file_each(tmp_path: Path):
+    # Two fields 500 m apart: no safe path joins them, so two flights.
+    region = boustro.build_region([
+        boustro.RawRing(rect(0, 0, 100, 60), "a"), boustro.RawRing(rect(600, 0, 700, 60), "b")])
+    p = boustro.plan(region, boustro.Settings(10, margin=5, angle=90))
+    assert len(p.parts) == 2
+    frame = GeoFrame("local", "local")
+    written = write_output(tmp_path / "m.csv", p, frame, MS)
+    assert written == part_paths(tmp_path / "m.csv", 2) == [tmp_path / "m-1.csv",
+                                                           tmp_path / "m-2.csv"]
+    assert all(f.exists() for f in written)
+    assert part_paths("x/m.dji.kmz", 2)[1] == Path("x/m-2.dji.kmz")
+
+
+def test_kml_polygons_as_drawn_in_google_earth(tmp_path: Path):
+    def ring(pts):
+        return " ".join(f"{x},{y},0" for x, y in [*pts, pts[0]])
+
+    outer = [(23.80, 61.50), (23.81, 61.50), (23.81, 61.505), (23.80, 61.505)]
+    hole = [(23.803, 61.501), (23.805, 61.501), (23.805, 61.503), (23.803, 61.503)]
+    pond = [(23.807, 61.501), (23.808, 61.501), (23.808, 61.502)]
+    text = f"""<?xml version="1.0" encoding="UTF-8"?>
+<kml xmlns="http://www.opengis.net/kml/2.2"><Document><Folder>
+<Placemark><name>Field</name><Polygon><outerBoundaryIs><LinearRing><coordinates>{ring(outer)}
+</coordinates></LinearRing></outerBoundaryIs><innerBoundaryIs><LinearRing><coordinates>
+{ring(hole)}</coordinates></LinearRing></innerBoundaryIs></Polygon></Placemark>
+<Placemark><name>Pond</name><Polygon><outerBoundaryIs><LinearRing><coordinates>{ring(pond)}
+</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>
+</Folder></Document></kml>"""
+    f = tmp_path / "field.kml"
+    f.write_text(text)
+    region, _ = prepare_region(read_rings(f))
+    assert len(region.boundaries) == 1 and len(region.zones) == 2
+    with zipfile.ZipFile(tmp_path / "field.kmz", "w") as z:
+        z.writestr("doc.kml", text)
+    region2, _ = prepare_region(read_rings(tmp_path / "field.kmz"))
+    assert region2.area.area == pytest.approx(region.area.area)
+
+
+def test_failed_write_leaves_no_file(planned, tmp_path: Path, monkeypatch):
+    import boustro.formats.qgc_plan as qp
+
+    p, frame = planned
+
+    def boom(*a, **k):
+        raise RuntimeError("disk full")
+
+    monkeypatch.setattr(qp.json, "dumps", boom)
+    with pytest.raises(RuntimeError):
+        write_output(tmp_path / "m.plan", p, frame, MS)
+    assert list(tmp_path.iterdir()) == []

@@ -5,9 +5,11 @@ plan's), both with sharp corners kept; what is left is where legs and connection
 The transit space (boundary not eroded, zones dilated) is where a transition between separate
 pieces of free space may fly when no path inside the free space joins them.
 
-Offsets go through :func:`inward` and :func:`outward`; they are shapely's mitre buffer with an
-unlimited mitre for now, which is a subset of the straight-skeleton offset (safe, a little
-conservative) and is what the skeleton engine replaces.
+Offsets are straight-skeleton offsets (:mod:`boustro.skeleton`): sharp corners kept, never
+self-intersecting, and larger than a mitred buffer where the wavefront changes topology
+(area a mitre would fail to survey). When every margin is the same the whole region is
+offset at once from one skeleton; otherwise the boundary and each zone are offset on their
+own and combined with booleans.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import unary_union
 
+from . import skeleton
 from .geometry import NOISE, as_multipolygon, extent, polygons_of
 from .types import Region, Settings
 
@@ -23,17 +26,17 @@ _MITRE_LIMIT = 1e4
 
 
 def inward(area: BaseGeometry, d: float) -> BaseGeometry:
-    """Every boundary of ``area`` moved ``d`` metres into it, corners kept sharp."""
+    """Every boundary of ``area`` moved ``d`` metres into it (straight skeleton)."""
     if d <= 0:
         return area
-    return area.buffer(-d, join_style="mitre", mitre_limit=_MITRE_LIMIT)
+    return skeleton.offset(area, d)
 
 
 def outward(area: BaseGeometry, d: float) -> BaseGeometry:
-    """Every boundary of ``area`` moved ``d`` metres out of it, corners kept sharp."""
+    """Every boundary of ``area`` moved ``d`` metres out of it (straight skeleton)."""
     if d <= 0:
         return area
-    return area.buffer(d, join_style="mitre", mitre_limit=_MITRE_LIMIT)
+    return skeleton.outward(area, d)
 
 
 def dilated_zones(region: Region, settings: Settings) -> BaseGeometry:
@@ -51,6 +54,10 @@ def free_space(region: Region, settings: Settings) -> MultiPolygon:
     :data:`~boustro.geometry.NOISE`) so touching pieces come apart and the decomposition may
     snap heights within ``NOISE`` and stay inside the true free space; slivers are dropped.
     """
+    margins = {settings.margin if z.margin is None else z.margin for z in region.zones}
+    if margins <= {settings.inner_margin}:
+        # One distance everywhere: boundary inward and zones outward at once, one skeleton.
+        return _clean(inward(region.area, settings.inner_margin), region)
     inner = inward(region.outline, settings.inner_margin)
     if region.zones:
         inner = inner.difference(dilated_zones(region, settings))

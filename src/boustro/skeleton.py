@@ -1,0 +1,581 @@
+"""Straight skeleton of a polygon with holes by wavefront propagation, and offsets from it.
+
+Every edge of every ring moves inward at unit speed along its normal (Aichholzer and
+Aurenhammer's straight skeleton; the event handling follows Felkel and Obdrzalek, 1998). The
+wavefront is a set of rings of *wavefront vertices*, each moving on a straight line at the
+velocity ``w`` that keeps both its edges' lines moving at unit speed (``w . n1 = w . n2 = 1``).
+Its topology changes at events:
+
+- *edge event*: an edge shrinks to nothing; its two vertices merge into one;
+- *split event*: a reflex vertex runs into an edge of the wavefront (of its own ring or
+  another: this is how holes join the outer ring); the ring splits or two rings join;
+- *vertex event*: several reflex vertices meet at one point; it is a split event whose hit
+  point is an edge's end, followed at once by the edge event of the zero-length edge;
+- *collapse*: a vertex whose two edges' lines are antiparallel and coincide (a zero-width
+  spike, e.g. both sides of a strip meeting) retracts at once.
+
+Events are taken from a priority queue in time order and checked when taken (a candidate
+computed earlier may have been overtaken). Topology is decided with tolerances relative to
+the region's size; the construction keeps exact vertex birth points and velocities so that any
+position is ``p0 + w (t - t0)``.
+
+The result is a :class:`Skeleton`: the history of the wavefront (every vertex's birth, death
+and neighbours over time), from which :meth:`Skeleton.wavefront` gives the offset at any
+distance without recomputation; its arcs (vertex trajectories) and node times are exposed as
+data. :func:`offset` checks its result against the mitre and round offsets (the skeleton
+offset lies between them) and falls back to the mitre offset, which is a safe subset, if the
+check fails.
+
+Input convention: outer rings counter-clockwise, holes clockwise (interior on the left); the
+offset distance is in the rings' units (metres).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+from shapely.geometry.polygon import orient
+
+from .geometry import as_ring, drop_degenerate, polygons_of
+
+_EDGE, _SPLIT = 0, 1
+
+
+class _V:
+    """A wavefront vertex: position ``p0`` at time ``t0``, velocity ``w``."""
+
+    __slots__ = ("alive", "id", "line_in", "line_out", "next", "p0", "prev", "t0", "version", "w")
+
+    def __init__(self, vid: int, p0: np.ndarray, t0: float, line_in: int, line_out: int):
+        self.id = vid
+        self.p0 = p0
+        self.t0 = t0
+        self.line_in = line_in
+        self.line_out = line_out
+        self.w = np.zeros(2)
+        self.prev: _V = self
+        self.next: _V = self
+        self.alive = True
+        self.version = 0
+
+    def at(self, t: float) -> np.ndarray:
+        return self.p0 + self.w * (t - self.t0)
+
+
+@dataclass(frozen=True)
+class Arc:
+    """A skeleton arc: the trajectory of one wavefront vertex from ``start`` (at time
+    ``t_start``) to ``end`` (at ``t_end``); times are offset distances."""
+
+    start: tuple[float, float]
+    end: tuple[float, float]
+    t_start: float
+    t_end: float
+
+
+@dataclass(eq=False)
+class Skeleton:
+    """The straight skeleton as the wavefront's history.
+
+    ``births[i]``, ``deaths[i]``: time span of vertex ``i``; ``p0[i]``, ``w[i]``: its birth
+    point and velocity; ``links``: ``(time, i, j)`` records that vertex ``j`` follows ``i``
+    on the wavefront from ``time`` on. ``events``: times of all events (node times).
+    """
+
+    p0: np.ndarray
+    w: np.ndarray
+    births: np.ndarray
+    deaths: np.ndarray
+    links: list[tuple[float, int, int]]
+    events: list[float] = field(default_factory=list)
+    ok: bool = True
+
+    @property
+    def arcs(self) -> list[Arc]:
+        out = []
+        for i in range(len(self.p0)):
+            t1 = self.deaths[i]
+            if not math.isfinite(t1):
+                continue
+            a = self.p0[i]
+            b = a + self.w[i] * (t1 - self.births[i])
+            out.append(Arc((float(a[0]), float(a[1])), (float(b[0]), float(b[1])),
+                           float(self.births[i]), float(t1)))
+        return out
+
+    @property
+    def node_times(self) -> np.ndarray:
+        return np.unique(np.asarray(self.events, float))
+
+    def wavefront(self, t: float) -> list[np.ndarray]:
+        """Rings of the wavefront at time (offset distance) ``t``, each ``(k, 2)``."""
+        alive = np.flatnonzero((self.births <= t) & (t < self.deaths))
+        if not len(alive):
+            return []
+        nxt: dict[int, int] = {}
+        for time_, i, j in self.links:
+            if time_ > t:
+                break
+            nxt[i] = j
+        pos = self.p0[alive] + self.w[alive] * (t - self.births[alive])[:, None]
+        where = {int(v): k for k, v in enumerate(alive.tolist())}
+        seen: set[int] = set()
+        rings = []
+        for v in alive.tolist():
+            if v in seen:
+                continue
+            ring = []
+            u = v
+            while u not in seen:
+                seen.add(u)
+                if u not in where:
+                    ring = []
+                    break
+                ring.append(pos[where[u]])
+                u = nxt.get(u, -1)
+                if u < 0:
+                    ring = []
+                    break
+            if len(ring) >= 3:
+                rings.append(np.asarray(ring))
+        return rings
+
+
+class _Wavefront:
+    def __init__(self, rings: list[np.ndarray], scale: float) -> None:
+        self.eps = 1e-9 * scale
+        self.tol = 1e-7 * scale
+        self.normals: list[np.ndarray] = []
+        self.offsets: list[float] = []
+        self.line_edges: dict[int, set[int]] = {}
+        self.verts: list[_V] = []
+        self.queue: list[tuple[float, int, int, int, int]] = []
+        self.links: list[tuple[float, int, int]] = []
+        self.births: list[float] = []
+        self.deaths: list[float] = []
+        self.events: list[float] = []
+        self.candidates: dict[int, tuple[float, np.ndarray, np.ndarray, int]] = {}
+        self.ok = True
+        allp = np.vstack(rings) if rings else np.zeros((1, 2))
+        self.box = (allp.min(axis=0), allp.max(axis=0))
+        for ring in rings:
+            n = len(ring)
+            lines = []
+            for i in range(n):
+                a, b = ring[i], ring[(i + 1) % n]
+                u = (b - a) / math.hypot(*(b - a))
+                nrm = np.array([-u[1], u[0]])
+                self.normals.append(nrm)
+                self.offsets.append(float(nrm @ a))
+                lines.append(len(self.normals) - 1)
+            vs = [self._new(ring[i].astype(float), 0.0, lines[i - 1], lines[i]) for i in range(n)]
+            for i in range(n):
+                self._link(vs[i], vs[(i + 1) % n], 0.0)
+        self.N = np.array(self.normals)
+        self.C = np.array(self.offsets)
+        for v in list(self.verts):
+            self._schedule_vertex(v, 0.0)
+
+    # -- bookkeeping -----------------------------------------------------------------------
+    def _new(self, p: np.ndarray, t: float, line_in: int, line_out: int) -> _V:
+        v = _V(len(self.verts), p, t, line_in, line_out)
+        v.w = self._velocity(line_in, line_out)
+        self.verts.append(v)
+        self.births.append(t)
+        self.deaths.append(math.inf)
+        return v
+
+    def _link(self, a: _V, b: _V, t: float) -> None:
+        if a.next is not None and a.next is not a:
+            self.line_edges.get(a.line_out, set()).discard(a.id)
+        a.next = b
+        b.prev = a
+        self.line_edges.setdefault(a.line_out, set()).add(a.id)
+        self.links.append((t, a.id, b.id))
+
+    def _kill(self, v: _V, t: float) -> None:
+        if v.alive:
+            v.alive = False
+            self.deaths[v.id] = t
+            self.line_edges.get(v.line_out, set()).discard(v.id)
+
+    def _velocity(self, li: int, lo: int) -> np.ndarray:
+        n1, n2 = self.normals[li], self.normals[lo]
+        det = n1[0] * n2[1] - n1[1] * n2[0]
+        if abs(det) < 1e-12:
+            if n1 @ n2 > 0:  # collinear edges: the vertex moves with them
+                return n1.copy()
+            return np.zeros(2)  # antiparallel: handled as a collapse
+        # Solve [n1; n2] w = [1, 1].
+        return np.array([(n2[1] - n1[1]) / det, (n1[0] - n2[0]) / det])
+
+    def _antiparallel(self, v: _V) -> bool:
+        n1, n2 = self.normals[v.line_in], self.normals[v.line_out]
+        return abs(n1[0] * n2[1] - n1[1] * n2[0]) < 1e-12 and n1 @ n2 < 0
+
+    def _reflex(self, v: _V) -> bool:
+        n1, n2 = self.normals[v.line_in], self.normals[v.line_out]
+        u1 = np.array([n1[1], -n1[0]])
+        u2 = np.array([n2[1], -n2[0]])
+        return u1[0] * u2[1] - u1[1] * u2[0] < -1e-12
+
+    # -- event scheduling --------------------------------------------------------------------
+    def _schedule_edge(self, a: _V, t_now: float) -> None:
+        b = a.next
+        if b is a or not a.alive or not b.alive:
+            return
+        n = self.normals[a.line_out]
+        u = np.array([n[1], -n[0]])
+        pa, pb = a.at(t_now), b.at(t_now)
+        length = float(u @ (pb - pa))
+        rate = float(u @ (a.w - b.w))
+        if rate <= 1e-15:
+            if length <= self.eps:
+                heapq.heappush(self.queue, (t_now, _EDGE, a.id, b.id, a.version))
+            return
+        t = t_now + max(length, 0.0) / rate
+        heapq.heappush(self.queue, (t, _EDGE, a.id, b.id, a.version))
+
+    def _schedule_split(self, v: _V, t_now: float) -> None:
+        """Queue the first of ``v``'s candidate hits: every line it will cross (inside the
+        region's box), earliest first. Whether the line's wavefront edge is really there is
+        decided when the candidate comes up, against the wavefront as it is then; a miss
+        queues the next candidate, so no hit is skipped because an edge grew later."""
+        if not v.alive or not self._reflex(v):
+            return
+        p = v.at(t_now)
+        d0 = self.N @ p - (self.C + t_now)
+        rate = self.N @ v.w - 1.0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dt = np.where(rate < -1e-12, d0 / -rate, np.inf)
+        dt[(d0 < -self.tol)] = np.inf
+        dt[[v.line_in, v.line_out]] = np.inf
+        finite = np.flatnonzero(np.isfinite(dt))
+        if len(finite):
+            hits = p + np.outer(dt[finite], v.w)
+            lo, hi = self.box
+            inside = np.all((hits >= lo - self.tol) & (hits <= hi + self.tol), axis=1)
+            finite = finite[inside]
+        order = finite[np.argsort(dt[finite], kind="stable")]
+        self.candidates[v.id] = (t_now, dt[order], order, 0)
+        self._push_next(v)
+
+    def _push_next(self, v: _V) -> None:
+        t_now, dts, lines, k = self.candidates[v.id]
+        while k < len(lines):
+            t = t_now + max(float(dts[k]), 0.0)
+            line = int(lines[k])
+            k += 1
+            fresh = float(dts[k - 1]) <= self.eps and v.t0 == t_now
+            if fresh and self._hit_edge(v, line, t, True) is None:
+                continue
+            self.candidates[v.id] = (t_now, dts, lines, k)
+            heapq.heappush(self.queue, (t, _SPLIT, v.id, line, v.version))
+            return
+        self.candidates[v.id] = (t_now, dts, lines, k)
+
+    def _schedule_vertex(self, v: _V, t: float) -> None:
+        self._schedule_edge(v, t)
+        self._schedule_split(v, t)
+
+    def _hit_edge(self, v: _V, line: int, t: float,
+                  fresh: bool = False) -> tuple[_V, str] | None:
+        """The live wavefront edge on ``line`` that ``v`` reaches at time ``t``, as (its start
+        vertex, where: ``"in"`` its interior, ``"a"`` its start, ``"b"`` its end), or
+        ``None``. ``fresh``: ``v`` was born at ``t`` at this very point, so touching an edge's
+        end there is the event just handled, not a new one."""
+        x = v.at(t)
+        n = self.normals[line]
+        u = np.array([n[1], -n[0]])
+        for aid in list(self.line_edges.get(line, ())):
+            a = self.verts[aid]
+            b = a.next
+            if not a.alive or a is v or b is v:
+                continue
+            pa, pb = a.at(t), b.at(t)
+            sa, sb, sx = float(u @ pa), float(u @ pb), float(u @ x)
+            if sb - sa < -self.tol:
+                continue
+            if not sa - self.tol <= sx <= sb + self.tol:
+                continue
+            near_a = math.hypot(*(x - pa)) <= 10 * self.tol
+            near_b = math.hypot(*(x - pb)) <= 10 * self.tol
+            if fresh and (near_a or near_b):
+                continue
+            return a, ("a" if near_a else "b" if near_b else "in")
+        return None
+
+    # -- event handling ----------------------------------------------------------------------
+    def run(self, until: float = math.inf) -> None:
+        guard = 50 * (len(self.verts) + 10) ** 1.5
+        steps = 0
+        while self.queue:
+            t, kind, i, j, version = self.queue[0]
+            if t > until:
+                break
+            heapq.heappop(self.queue)
+            steps += 1
+            if steps > guard:
+                self.ok = False
+                return
+            if kind == _EDGE:
+                a, b = self.verts[i], self.verts[j]
+                if not (a.alive and b.alive and a.next is b):
+                    continue
+                self._edge_event(a, b, t)
+            else:
+                v = self.verts[i]
+                if not v.alive or v.version != version:
+                    continue
+                self._split_event(v, j, t)
+
+    def _edge_event(self, a: _V, b: _V, t: float) -> None:
+        pa, pb = a.at(t), b.at(t)
+        if math.hypot(*(pa - pb)) > 100 * self.tol + 1e-6 * max(1.0, abs(t)):
+            self._schedule_edge(a, t)  # not yet: recompute (numerical drift)
+            return
+        self.events.append(t)
+        prev, nxt = a.prev, b.next
+        self._kill(a, t)
+        self._kill(b, t)
+        if prev is b or nxt is a or prev is nxt:
+            # The ring had three vertices or fewer: it vanishes here.
+            for v in (prev, nxt):
+                self._kill(v, t)
+            return
+        c = self._new((pa + pb) / 2, t, a.line_in, b.line_out)
+        self._link(prev, c, t)
+        self._link(c, nxt, t)
+        self._settle(c, t)
+
+    def _settle(self, c: _V, t: float) -> None:
+        """Schedule a new vertex's events, retracting zero-width spikes first."""
+        if self._antiparallel(c):
+            self._collapse(c, t)
+            return
+        self._schedule_edge(c.prev, t)
+        self._schedule_vertex(c, t)
+
+    def _collapse(self, c: _V, t: float) -> None:
+        prev, nxt = c.prev, c.next
+        self.events.append(t)
+        self._kill(c, t)
+        if prev is nxt or prev is c or nxt is c:
+            for v in (prev, nxt):
+                self._kill(v, t)
+            return
+        # The spike's two sides lie on one line: keep the longer side as the edge prev->nxt.
+        u = np.array([self.normals[c.line_out][1], -self.normals[c.line_out][0]])
+        sp, sn, sc = float(u @ prev.at(t)), float(u @ nxt.at(t)), float(u @ c.at(t))
+        keep_line = c.line_out if abs(sn - sc) >= abs(sp - sc) else c.line_in
+        if keep_line == c.line_out:
+            prev = self._replace_out(prev, c.line_out, t)
+        else:
+            nxt = self._replace_in(nxt, c.line_in, t)
+        self._link(prev, nxt, t)
+        for v in (prev, nxt):
+            if self._antiparallel(v):
+                self._collapse(v, t)
+                return
+        self._schedule_edge(prev, t)
+        self._schedule_edge(nxt.prev, t)
+        self._schedule_vertex(prev, t)
+        self._schedule_vertex(nxt, t)
+
+    def _replace_out(self, v: _V, line_out: int, t: float) -> _V:
+        """``v`` with its outgoing line changed (a new vertex from time ``t``)."""
+        self._kill(v, t)
+        nv = self._new(v.at(t), t, v.line_in, line_out)
+        self._link(v.prev, nv, t)
+        return nv
+
+    def _replace_in(self, v: _V, line_in: int, t: float) -> _V:
+        self._kill(v, t)
+        nv = self._new(v.at(t), t, line_in, v.line_out)
+        self._link(nv, v.next, t)
+        return nv
+
+    def _split_event(self, v: _V, line: int, t: float) -> None:
+        hit = self._hit_edge(v, line, t, fresh=v.t0 == t)
+        if hit is None:
+            self._push_next(v)
+            return
+        a, where = hit
+        if where != "in":
+            self._meet(v, a if where == "a" else a.next, t)
+            return
+        b = a.next
+        x = v.at(t)
+        self.events.append(t)
+        prev, nxt = v.prev, v.next
+        self._kill(v, t)
+        v1 = self._new(x.copy(), t, v.line_in, line)
+        v2 = self._new(x.copy(), t, line, v.line_out)
+        self._link(prev, v1, t)
+        self._link(v1, b, t)
+        self._link(a, v2, t)
+        self._link(v2, nxt, t)
+        for w in (v1, v2):
+            ring = self._ring_len(w, 4)
+            if ring < 3:
+                for u in self._ring(w):
+                    self._kill(u, t)
+                continue
+            self._settle(w, t)
+            if w.alive:
+                self._schedule_edge(w.prev, t)
+
+    def _meet(self, v: _V, u: _V, t: float) -> None:
+        """Vertex event: ``v`` runs into vertex ``u``; each of the two rings through the meeting
+        point gets one new vertex there."""
+        if u is v.next or u is v.prev:
+            self._schedule_edge(v if u is v.next else u, t)
+            return
+        x = v.at(t)
+        self.events.append(t)
+        vp, vn, up, un = v.prev, v.next, u.prev, u.next
+        self._kill(v, t)
+        self._kill(u, t)
+        v1 = self._new(x.copy(), t, v.line_in, u.line_out)
+        v2 = self._new(x.copy(), t, u.line_in, v.line_out)
+        self._link(vp, v1, t)
+        self._link(v1, un, t)
+        self._link(up, v2, t)
+        self._link(v2, vn, t)
+        for w in (v1, v2):
+            if not w.alive:
+                continue
+            if self._ring_len(w, 4) < 3:
+                for z in self._ring(w):
+                    self._kill(z, t)
+                continue
+            self._settle(w, t)
+            if w.alive:
+                self._schedule_edge(w.prev, t)
+
+    def _ring_len(self, v: _V, cap: int) -> int:
+        n, u = 1, v.next
+        while u is not v and n < cap:
+            n += 1
+            u = u.next
+        return n
+
+    def _ring(self, v: _V) -> list[_V]:
+        out, u = [v], v.next
+        while u is not v and len(out) < 10**7:
+            out.append(u)
+            u = u.next
+        return out
+
+    def result(self) -> Skeleton:
+        p0 = np.array([v.p0 for v in self.verts])
+        w = np.array([v.w for v in self.verts])
+        links = sorted(self.links, key=lambda r: r[0])
+        return Skeleton(p0, w, np.array(self.births), np.array(self.deaths), links,
+                        self.events, self.ok)
+
+
+def _rings_of(geom: BaseGeometry, eps: float) -> list[np.ndarray]:
+    rings = []
+    for poly in polygons_of(geom):
+        poly = orient(poly, 1.0)
+        for r in [poly.exterior, *poly.interiors]:
+            ring, _ = drop_degenerate(as_ring(r.coords), eps)
+            if len(ring) >= 3:
+                rings.append(ring)
+    return rings
+
+
+def straight_skeleton(area: BaseGeometry, until: float = math.inf) -> Skeleton:
+    """The straight skeleton of a polygon (or several) with holes; with ``until`` the wavefront
+    is propagated only that far."""
+    x0, y0, x1, y1 = area.bounds if not area.is_empty else (0, 0, 1, 1)
+    scale = max(x1 - x0, y1 - y0, 1e-9)
+    wf = _Wavefront(_rings_of(area, 1e-12 * scale), scale)
+    wf.run(until)
+    return wf.result()
+
+
+def wavefront_area(sk: Skeleton, d: float) -> MultiPolygon:
+    """The offset at distance ``d`` as polygons with holes, from a skeleton's history."""
+    rings = sk.wavefront(d)
+    polys = [Polygon(r) for r in rings]
+    outers = [p for p, r in zip(polys, rings, strict=True) if _area(r) > 0]
+    holes = [p for p, r in zip(polys, rings, strict=True) if _area(r) < 0]
+    out = []
+    for o in outers:
+        inner = [h for h in holes if o.contains(h.representative_point())]
+        out.append(Polygon(o.exterior.coords, [h.exterior.coords for h in inner]))
+    return MultiPolygon([p for p in out if p.area > 0])
+
+
+def _area(r: np.ndarray) -> float:
+    x, y = r[:, 0] - r[:, 0].mean(), r[:, 1] - r[:, 1].mean()
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+
+def between_mitre_and_round(result: BaseGeometry, area: BaseGeometry, d: float) -> bool:
+    """The skeleton offset contains the unlimited-mitre offset and lies in the round erosion
+    (up to a tolerance relative to the size): the property the tests hold it to."""
+    if not result.is_valid:
+        return False
+    size = max(1.0, math.sqrt(max(area.area, 1e-12)))
+    tol = 1e-6 * size
+    mitre = area.buffer(-d, join_style="mitre", mitre_limit=1e4)
+    rnd = area.buffer(-d, quad_segs=16)
+    slack = tol * max(area.length, 1.0)
+    if mitre.difference(result.buffer(tol, join_style="mitre")).area > slack:
+        return False
+    return result.difference(rnd.buffer(tol + d * 2e-3, join_style="mitre")).area <= slack
+
+
+def keeps_distance(result: BaseGeometry, area: BaseGeometry, d: float) -> bool:
+    """The safety half of the check, cheap enough to run on every offset: valid, inside the
+    area, and every point at least ``d`` from its boundary (relative tolerance 1e-9)."""
+    if result.is_empty:
+        return True
+    if not result.is_valid:
+        return False
+    x0, y0, x1, y1 = area.bounds
+    tol = 1e-9 * max(x1 - x0, y1 - y0, 1.0)
+    if not area.buffer(tol).covers(result):
+        return False
+    return float(shapely.distance(result.boundary, area.boundary)) >= d - tol - 1e-9 * d
+
+
+def offset(area: BaseGeometry, d: float, skeleton: Skeleton | None = None) -> MultiPolygon:
+    """Interior offset of ``area`` by ``d`` (boundary inward and holes outward at once) along
+    the straight skeleton: sharp corners kept, no self-intersection; the area may split into
+    pieces or vanish.
+
+    The result is checked before it is returned (valid, inside the area, at least ``d`` from
+    its boundary: :func:`keeps_distance`); if the check fails the unlimited-mitre offset is
+    returned, which is a subset of the skeleton offset and so still keeps the distance.
+    """
+    if d <= 0:
+        return MultiPolygon(polygons_of(area))
+    sk = skeleton if skeleton is not None else straight_skeleton(area, until=d)
+    result = wavefront_area(sk, d) if sk.ok else MultiPolygon()
+    if sk.ok and keeps_distance(result, area, d):
+        return result
+    mitre = area.buffer(-d, join_style="mitre", mitre_limit=1e4)
+    return MultiPolygon(polygons_of(mitre))
+
+
+def outward(ring_area: BaseGeometry, d: float) -> MultiPolygon:
+    """Outward offset of a polygon (a zone) by ``d`` along the straight skeleton of its
+    outside: the interior offset of a large box with the polygon as a hole, box removed."""
+    if d <= 0:
+        return MultiPolygon(polygons_of(ring_area))
+    x0, y0, x1, y1 = ring_area.bounds
+    pad = 4 * d + max(x1 - x0, y1 - y0)
+    frame = shapely.box(x0 - pad, y0 - pad, x1 + pad, y1 + pad)
+    grown = offset(frame.difference(ring_area), d)
+    inner = frame.buffer(-d, join_style="mitre").difference(grown)
+    return MultiPolygon(polygons_of(inner))

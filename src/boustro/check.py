@@ -47,7 +47,8 @@ def check_plan(
     lines = [LineString(p) for p in parts if len(p) >= 2]
     path = MultiLineString(lines)
     outline = region.outline
-    grown_outline = outline.buffer(CHECK_TOL)
+    grown_outline = outline.buffer(CHECK_TOL, join_style="mitre")
+    shapely.prepare(grown_outline)
     if lines and not grown_outline.covers(path):
         out = path.difference(grown_outline)
         failures.append(
@@ -79,7 +80,8 @@ def check_plan(
                 f"a leg or connection comes {min_boundary:.3f} m from the boundary (margin "
                 f"{settings.inner_margin:g} m) near ({x:.2f}, {y:.2f})"
             )
-        grown_free = free.buffer(CHECK_TOL)
+        grown_free = free.buffer(CHECK_TOL, join_style="mitre")
+        shapely.prepare(grown_free)
         inside = shapely.covers(grown_free, np.array(sweep_lines, dtype=object))
         if not inside.all():
             bad = sweep_lines[int(np.argmin(inside))]

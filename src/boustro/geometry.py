@@ -182,7 +182,7 @@ MAX_SAMPLES = 400_000
 
 
 def coverage(
-    area: BaseGeometry, paths: list[np.ndarray], half_width: float
+    area: BaseGeometry, paths: list[np.ndarray], half_width: float, step: float = 0.5
 ) -> tuple[float, list[Polygon]]:
     """The part of ``area`` within ``half_width`` of the polylines: its size (m^2) and the
     uncovered pieces.
@@ -190,7 +190,7 @@ def coverage(
     Exact (GEOS buffer and overlay) for plans up to ``EXACT_COVERAGE_SEGMENTS`` segments. A
     long zig-zag's buffer is slow in GEOS (the offset curves of neighbouring legs coincide),
     and its overlay can fail on them, so larger plans, and any plan whose overlay fails, are
-    measured on a grid of sample points (at most half of ``half_width`` apart): the
+    measured on a grid of sample points (at most ``step * half_width`` apart): the
     covered share of the points in ``area`` within ``half_width`` of a segment, times the
     area; gaps are the union of the uncovered points' grid squares.
     """
@@ -207,14 +207,14 @@ def coverage(
             return float(inter.area), polygons_of(gaps)
         except shapely.errors.GEOSException:
             pass
-    return _sampled_coverage(area, segs, half_width)
+    return _sampled_coverage(area, segs, half_width, step)
 
 
 def _sampled_coverage(
-    area: BaseGeometry, segs: np.ndarray, half_width: float
+    area: BaseGeometry, segs: np.ndarray, half_width: float, step: float
 ) -> tuple[float, list[Polygon]]:
     x0, y0, x1, y1 = area.bounds
-    h = half_width / 2
+    h = half_width * step
     while ((x1 - x0) / h) * ((y1 - y0) / h) > MAX_SAMPLES:
         h *= 1.5
     xs = np.arange(x0 + h / 2, x1, h)

@@ -149,7 +149,8 @@ def _gap_legs(rt, cell_legs, free_s, spacing: float) -> dict[int, list[float]]:
     add up to the shortfall.
     """
     lines = [z.points for z in rt.zigzags] + [h.coords for h in rt.hops if h.coords is not None]
-    _, gaps = coverage(free_s, lines, spacing / 2)
+    # A coarser grid is enough to find gaps worth a leg (the check measures finer).
+    _, gaps = coverage(free_s, lines, spacing / 2, step=1.0)
     shortfall = sum(g.area for g in gaps) - (1.0 - COVERAGE_GOAL) * free_s.area
     gaps = sorted((g for g in gaps if g.area > GAP_AREA * spacing**2), key=lambda g: -g.area)
     if shortfall <= 0 or not gaps:

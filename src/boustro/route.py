@@ -57,14 +57,16 @@ class Router:
             return int(hits[0])
         return int(self._tree.nearest(pt))
 
-    def visible(self, p: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    def visible(self, p: np.ndarray, targets: np.ndarray, domain=None) -> np.ndarray:
+        """Whether each segment from ``p`` to a target lies in the domain (``domain``: the
+        domain clipped to a box holding every segment tested, for speed)."""
         if not len(targets):
             return np.zeros(0, bool)
         src = np.broadcast_to(p, targets.shape)
         lines = shapely.linestrings(np.stack([src, targets], axis=1))
-        return shapely.covers(self._grown, lines)
+        return shapely.covers(self._grown if domain is None else domain, lines)
 
-    def _visible_pairs(self, u: int, cand: np.ndarray) -> np.ndarray:
+    def _visible_pairs(self, u: int, cand: np.ndarray, domain=None) -> np.ndarray:
         """Visibility from node ``u`` to nodes ``cand``, cached per pair."""
         cache = self._pairs
         out = np.empty(len(cand), bool)
@@ -78,7 +80,7 @@ class Router:
                 out[k] = hit
         if todo:
             idx = np.asarray(todo)
-            vis = self.visible(self.nodes[u], self.nodes[cand[idx]])
+            vis = self.visible(self.nodes[u], self.nodes[cand[idx]], domain)
             out[idx] = vis
             for k, ok in zip(idx.tolist(), vis.tolist(), strict=True):
                 v = int(cand[k])
@@ -105,20 +107,27 @@ class Router:
         limit = 1.5 * span + self._reach
         while True:
             inside = np.flatnonzero(da + db <= limit)
-            found = self._astar(a, b, inside, da, db)
+            pts = np.vstack([self.nodes[inside], a, b])
+            (x0, y0), (x1, y1) = pts.min(axis=0) - 1.0, pts.max(axis=0) + 1.0
+            # Segments between points of the box lie in the box: the clipped domain decides
+            # their visibility exactly, and faster than the whole domain.
+            local = shapely.clip_by_rect(self._grown, x0, y0, x1, y1)
+            shapely.prepare(local)
+            found = self._astar(a, b, inside, da, db, local)
             if found is not None and _length(found) <= limit:
                 return found
             if len(inside) == len(self.nodes):
                 return found
             limit *= 2.0
 
-    def _astar(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray) -> np.ndarray | None:
+    def _astar(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray,
+               domain=None) -> np.ndarray | None:
         if not len(idx):
             return None
         nodes = self.nodes[idx]
         n = len(idx)
-        to_b = self.visible(b, nodes)
-        from_a = self.visible(a, nodes)
+        to_b = self.visible(b, nodes, domain)
+        from_a = self.visible(a, nodes, domain)
         h = db[idx]
         g = np.full(n, math.inf)
         parent = np.full(n, -1)
@@ -144,7 +153,7 @@ class Router:
             cand, w = cand[promising], w[promising]
             if not len(cand):
                 continue
-            vis = self._visible_pairs(int(idx[u]), idx[cand])
+            vis = self._visible_pairs(int(idx[u]), idx[cand], domain)
             cand, w = cand[vis], w[vis]
             better = w < g[cand]
             for j, wj in zip(cand[better].tolist(), w[better].tolist(), strict=True):

@@ -1,0 +1,190 @@
+"""Straight skeleton and its offsets: exact cases worked by hand, properties on random
+regions, and (where compas_cgal is installed) CGAL's areas."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from shapely.geometry import Polygon, box
+
+from boustro.skeleton import (
+    between_mitre_and_round,
+    keeps_distance,
+    offset,
+    outward,
+    straight_skeleton,
+    wavefront_area,
+)
+
+
+def area_at(poly, d):
+    return wavefront_area(straight_skeleton(poly), d).area
+
+
+def test_square():
+    # Side 10: at d the square has side 10 - 2d, and vanishes at d = 5 (all four edge events
+    # at the centre at once).
+    sk = straight_skeleton(box(0, 0, 10, 10))
+    assert wavefront_area(sk, 1).area == pytest.approx(64.0)
+    assert wavefront_area(sk, 4.9).area == pytest.approx(0.04)
+    assert wavefront_area(sk, 5.0).is_empty
+    assert sk.node_times.max() == pytest.approx(5.0)
+
+
+def test_rectangle_simultaneous_edge_events():
+    # 20 x 10: (20 - 2d)(10 - 2d); both short edges collapse at d = 5 together.
+    sk = straight_skeleton(box(0, 0, 20, 10))
+    assert wavefront_area(sk, 2).area == pytest.approx(16 * 6)
+    assert wavefront_area(sk, 5.0).is_empty
+    assert sk.node_times.max() == pytest.approx(5.0)
+
+
+def test_equilateral_triangle_all_events_at_one_point():
+    s = 10.0
+    tri = Polygon([(0, 0), (s, 0), (s / 2, s * math.sqrt(3) / 2)])
+    r = s / (2 * math.sqrt(3))  # inradius: every event at the incentre at t = r
+    sk = straight_skeleton(tri)
+    assert sk.node_times.max() == pytest.approx(r)
+    # Offset triangle has inradius r - d: area 3 sqrt(3) (r - d)^2.
+    assert wavefront_area(sk, 1.0).area == pytest.approx(3 * math.sqrt(3) * (r - 1) ** 2)
+    assert wavefront_area(sk, r + 1e-6).is_empty
+
+
+def test_l_shape_keeps_the_reflex_corner_sharp():
+    L = Polygon([(0, 0), (20, 0), (20, 10), (10, 10), (10, 30), (0, 30)])
+    off = wavefront_area(straight_skeleton(L), 3)
+    # By hand: L of arm widths 4, outer corners at 3: (3,3)-(17,3)-(17,7)-(7,7)-(7,27)-(3,27).
+    expect = Polygon([(3, 3), (17, 3), (17, 7), (7, 7), (7, 27), (3, 27)])
+    assert off.symmetric_difference(expect).area < 1e-9
+    assert off.area == pytest.approx(14 * 4 + 4 * 20)
+
+
+def test_square_with_square_hole():
+    sq = box(0, 0, 100, 100).difference(box(40, 40, 60, 60))
+    sk = straight_skeleton(sq)
+    # Outer side 100 - 2d, hole side 20 + 2d.
+    for d in (5, 15, 19):
+        assert wavefront_area(sk, d).area == pytest.approx((100 - 2 * d) ** 2 - (20 + 2 * d) ** 2)
+    assert wavefront_area(sk, 20.0 + 1e-6).is_empty
+
+
+def test_region_that_splits_into_two():
+    # Two 20 x 20 squares joined by a 6 m wide bridge: at d = 4 the bridge is gone.
+    shape = shapely.union_all([box(0, 0, 20, 20), box(20, 7, 40, 13), box(40, 0, 60, 20)])
+    off = wavefront_area(straight_skeleton(shape), 4)
+    assert len(off.geoms) == 2
+    assert off.area == pytest.approx(2 * 12 * 12)
+
+
+def test_region_that_vanishes():
+    assert offset(box(0, 0, 10, 4), 2.5).is_empty
+
+
+def test_regular_64_gon():
+    r = 50.0
+    ring = [(r * math.cos(a), r * math.sin(a))
+            for a in np.linspace(0, 2 * math.pi, 64, endpoint=False)]
+    poly = Polygon(ring)
+    apothem = r * math.cos(math.pi / 64)
+    for d in (10, 40):
+        # A regular 64-gon of apothem (apothem - d): area 64 a^2 tan(pi/64).
+        a = apothem - d
+        assert area_at(poly, d) == pytest.approx(64 * a * a * math.tan(math.pi / 64))
+
+
+def test_two_parallel_edges_that_meet():
+    # A 4 m wide strip with a 30 x 30 block: the strip's long edges meet at d = 2 and the
+    # strip retracts at once; the block goes on.
+    shape = shapely.union_all([box(0, 0, 30, 30), box(30, 13, 80, 17)])
+    sk = straight_skeleton(shape)
+    assert wavefront_area(sk, 2.5).area == pytest.approx(25 * 25)
+    assert wavefront_area(sk, 1.0).area == pytest.approx(28 * 28 + 50 * 2, rel=1e-9)
+
+
+def test_hole_whose_offset_merges_with_the_boundary():
+    # Hole 4 m from the boundary: at d = 3 the two wavefronts have met (split events join the
+    # hole's ring to the outer ring).
+    shape = box(0, 0, 100, 100).difference(box(4, 40, 30, 60))
+    sk = straight_skeleton(shape)
+    off = wavefront_area(sk, 3)
+    expect = shape.buffer(-3, join_style="mitre")
+    assert off.symmetric_difference(expect).area < 1e-6
+    assert len(off.interiors) == 0 if off.geom_type == "Polygon" else True
+
+
+def test_outward_offset_of_a_zone():
+    z = box(0, 0, 10, 10)
+    grown = outward(z, 2)
+    assert grown.symmetric_difference(box(-2, -2, 12, 12)).area < 1e-6
+    concave = Polygon([(0, 0), (10, 0), (10, 10), (5, 4), (0, 10)])
+    g = outward(concave, 1.5)
+    assert g.contains(concave) and keeps_distance(
+        box(-50, -50, 60, 60).difference(g), box(-50, -50, 60, 60).difference(concave), 1.5)
+
+
+def test_arcs_and_node_times_are_exposed():
+    sk = straight_skeleton(box(0, 0, 20, 10))
+    arcs = sk.arcs
+    assert len(arcs) >= 4
+    corner = [a for a in arcs if a.start == (0.0, 0.0)][0]
+    assert corner.end == pytest.approx((5.0, 5.0)) and corner.t_end == pytest.approx(5.0)
+
+
+@st.composite
+def regions(draw):
+    n = draw(st.integers(4, 40))
+    ang = sorted(draw(st.lists(st.floats(0, 2 * math.pi), min_size=n, max_size=n, unique=True)))
+    rad = draw(st.lists(st.floats(30, 100), min_size=n, max_size=n))
+    poly = Polygon([(r * math.cos(a), r * math.sin(a)) for a, r in zip(ang, rad, strict=True)])
+    if not poly.is_valid or poly.area < 100:
+        poly = box(-50, -50, 50, 50)
+    for _ in range(draw(st.integers(0, 3))):
+        cx, cy = draw(st.floats(-20, 20)), draw(st.floats(-20, 20))
+        w = draw(st.floats(1, 8))
+        hole = Polygon([(cx - w, cy - w), (cx + w, cy - 0.6 * w), (cx + 0.8 * w, cy + w),
+                        (cx - w, cy + w)])
+        if poly.contains(hole.buffer(0.5)):
+            poly = poly.difference(hole)
+    return poly
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(regions(), st.lists(st.floats(0.2, 30), min_size=1, max_size=4))
+def test_random_offsets_are_valid_safe_and_between_mitre_and_round(poly, ds):
+    sk = straight_skeleton(poly)
+    assert sk.ok
+    prev = None
+    for d in sorted(ds):
+        off = wavefront_area(sk, d)
+        assert off.is_valid
+        assert keeps_distance(off, poly, d)
+        assert between_mitre_and_round(off, poly, d)
+        if prev is not None:  # offsets shrink monotonically
+            assert off.difference(prev.buffer(1e-6, join_style="mitre")).area < 1e-6
+        prev = off
+
+
+def test_agrees_with_cgal_on_random_regions():
+    cgal = pytest.importorskip("compas_cgal.straight_skeleton_2")
+    rng = np.random.default_rng(11)
+    checked = 0
+    for _ in range(200):
+        n = int(rng.integers(5, 40))
+        ang = np.sort(rng.uniform(0, 2 * math.pi, n))
+        rad = rng.uniform(30, 100, n)
+        outer = np.column_stack([rad * np.cos(ang), rad * np.sin(ang)])
+        poly = Polygon(outer)
+        if not poly.is_valid:
+            continue
+        d = float(rng.uniform(1, 20))
+        mine = wavefront_area(straight_skeleton(poly), d).area
+        theirs = cgal.offset_polygon_with_holes(outer.tolist(), [], d)
+        area = sum(Polygon(o[0] if isinstance(o, tuple) else o).area for o in theirs)
+        assert mine == pytest.approx(area, rel=1e-6, abs=1e-6)
+        checked += 1
+    assert checked >= 150

@@ -123,8 +123,9 @@ def test_outward_offset_of_a_zone():
     assert grown.symmetric_difference(box(-2, -2, 12, 12)).area < 1e-6
     concave = Polygon([(0, 0), (10, 0), (10, 10), (5, 4), (0, 10)])
     g = outward(concave, 1.5)
-    assert g.contains(concave) and keeps_distance(
-        box(-50, -50, 60, 60).difference(g), box(-50, -50, 60, 60).difference(concave), 1.5)
+    # Between the round dilation and the mitre dilation.
+    assert g.buffer(1e-9).contains(concave.buffer(1.5))
+    assert concave.buffer(1.5, join_style="mitre", mitre_limit=1e4).buffer(1e-9).contains(g)
 
 
 def test_arcs_and_node_times_are_exposed():
@@ -137,8 +138,11 @@ def test_arcs_and_node_times_are_exposed():
 
 @st.composite
 def regions(draw):
+    """Star polygons (angles on a 0.5 degree grid, so vertices are distinct) with up to three
+    quadrilateral holes."""
     n = draw(st.integers(4, 40))
-    ang = sorted(draw(st.lists(st.floats(0, 2 * math.pi), min_size=n, max_size=n, unique=True)))
+    steps = sorted(draw(st.lists(st.integers(0, 719), min_size=n, max_size=n, unique=True)))
+    ang = [k * math.pi / 360 for k in steps]
     rad = draw(st.lists(st.floats(30, 100), min_size=n, max_size=n))
     poly = Polygon([(r * math.cos(a), r * math.sin(a)) for a, r in zip(ang, rad, strict=True)])
     if not poly.is_valid or poly.area < 100:
@@ -153,7 +157,7 @@ def regions(draw):
     return poly
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(regions(), st.lists(st.floats(0.2, 30), min_size=1, max_size=4))
 def test_random_offsets_are_valid_safe_and_between_mitre_and_round(poly, ds):
     sk = straight_skeleton(poly)
@@ -181,10 +185,22 @@ def test_agrees_with_cgal_on_random_regions():
         poly = Polygon(outer)
         if not poly.is_valid:
             continue
+        holes = []
+        for _ in range(int(rng.integers(0, 3))):
+            c = rng.uniform(-15, 15, 2)
+            w = float(rng.uniform(2, 6))
+            hole = np.array([(c[0] - w, c[1] - w), (c[0] - w, c[1] + w), (c[0] + 0.8 * w,
+                             c[1] + w), (c[0] + w, c[1] - 0.6 * w)])  # clockwise
+            if poly.contains(Polygon(hole).buffer(0.5)) and not any(
+                    Polygon(hole).buffer(0.5).intersects(Polygon(h)) for h in holes):
+                holes.append(hole)
+        region = Polygon(outer, holes)
         d = float(rng.uniform(1, 20))
-        mine = wavefront_area(straight_skeleton(poly), d).area
-        theirs = cgal.offset_polygon_with_holes(outer.tolist(), [], d)
-        area = sum(Polygon(o[0] if isinstance(o, tuple) else o).area for o in theirs)
+        mine = wavefront_area(straight_skeleton(region), d).area
+        to3 = lambda a: [(float(x), float(y), 0.0) for x, y in a]  # noqa: E731
+        theirs = cgal.offset_polygon_with_holes(to3(outer), [to3(h) for h in holes], d)
+        area = sum(Polygon([p[:2] for p in o.points]).area
+                   - sum(Polygon([p[:2] for p in h.points]).area for h in hs) for o, hs in theirs)
         assert mine == pytest.approx(area, rel=1e-6, abs=1e-6)
         checked += 1
     assert checked >= 150

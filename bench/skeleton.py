@@ -69,7 +69,7 @@ def _cgal(poly: Polygon, q) -> None:
     q.put(time.perf_counter() - t)
 
 
-def limited(fn, poly: Polygon, limit: float) -> float | None | str:
+def limited(fn, poly: Polygon, limit: float) -> float | str | None:
     q: mp.Queue = mp.Queue()
     p = mp.Process(target=fn, args=(poly, q))
     p.start()

@@ -132,7 +132,7 @@ def test_arcs_and_node_times_are_exposed():
     sk = straight_skeleton(box(0, 0, 20, 10))
     arcs = sk.arcs
     assert len(arcs) >= 4
-    corner = [a for a in arcs if a.start == (0.0, 0.0)][0]
+    corner = next(a for a in arcs if a.start == (0.0, 0.0))
     assert corner.end == pytest.approx((5.0, 5.0)) and corner.t_end == pytest.approx(5.0)
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import sys
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 from . import __version__
@@ -13,8 +14,9 @@ from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset,
 from .errors import BoustroError, InputError, InvalidSettings
 from .formats import FORMATS, MISSION_FORMATS, format_of, read_rings, write_output
 from .mission import MissionSettings
-from .planner import north_of, plan, prepare_region
+from .planner import north_of, prepare_region
 from .types import Plan, Settings
+from .wind import Vehicle, Wind, choose_angle, explain
 
 DESCRIPTION = """\
 Plan a back-and-forth (boustrophedon) survey flight over a field or site that may be concave
@@ -95,9 +97,23 @@ def _parser() -> argparse.ArgumentParser:
                     help="clearance from every exclusion zone, metres (default 5)")
     pl.add_argument("--boundary-margin", type=float, default=None, metavar="M",
                     help="clearance inside the boundary, metres (default: --margin)")
-    pl.add_argument("--angle", type=float, default=None, metavar="DEG",
+    pl.add_argument("--angle", default="auto", metavar="DEG|auto|wind",
                     help="heading of the legs, degrees clockwise from north (0 = north-south "
-                         "legs, 90 = east-west); default: along the long side (fewest legs)")
+                         "legs, 90 = east-west); 'wind': legs across the wind; 'auto' "
+                         "(default): the angle with the least estimated flight time in the "
+                         "given wind (calm air if none)")
+    wd = pl.add_argument_group("wind and vehicle (flight-time estimate, --angle auto)")
+    wd.add_argument("--wind-speed", type=float, default=0.0, metavar="M/S",
+                    help="wind speed, m/s (default 0)")
+    wd.add_argument("--wind-from", type=float, default=0.0, metavar="DEG",
+                    help="direction the wind blows from, degrees clockwise from north")
+    wd.add_argument("--airspeed", type=float, default=None, metavar="M/S",
+                    help="cruise airspeed, m/s (default: --speed)")
+    wd.add_argument("--vehicle", choices=("multirotor", "fixed-wing"), default="multirotor")
+    wd.add_argument("--turn-radius", type=float, default=None, metavar="M",
+                    help="fixed-wing minimum turn radius, m (default: from a 30 degree bank)")
+    wd.add_argument("--explain", action="store_true",
+                    help="print how the chosen angle compares with the others")
     pl.add_argument("--crs", default="auto",
                     help="CRS of the input: auto (default: the file's metric CRS if it "
                          "declares one, else lon/lat), lonlat, local (already metres), or "
@@ -148,11 +164,19 @@ def survey_settings(args: argparse.Namespace) -> tuple[Settings, MissionSettings
             spacing = cam.spacing(altitude, args.side_overlap)
     if spacing is None:
         raise InvalidSettings("--spacing", "give --spacing, or a camera with --altitude or --gsd")
+    angle = None
+    if args.angle not in ("auto", "wind"):
+        try:
+            angle = float(args.angle)
+        except ValueError:
+            raise InvalidSettings("--angle", f"must be degrees, auto or wind, got "
+                                  f"{args.angle!r}") from None
     settings = Settings(spacing=spacing, margin=args.margin,
-                        boundary_margin=args.boundary_margin, angle=args.angle)
+                        boundary_margin=args.boundary_margin, angle=angle)
     mission = None
     if altitude is not None:
-        mission = MissionSettings(altitude=altitude, speed=args.speed, trigger_distance=trigger)
+        mission = MissionSettings(altitude=altitude, speed=args.speed, trigger_distance=trigger,
+                                  vehicle=args.vehicle)
     return settings, mission, info
 
 
@@ -197,7 +221,18 @@ def _run_plan(args: argparse.Namespace) -> int:
         if str(out.parent) and not out.parent.is_dir():
             raise InputError(f"{out}: the folder {out.parent} does not exist")
     region, frame = prepare_region(read_rings(args.input), args.crs)
-    result = plan(region, settings, north=north_of(region, frame))
+    north = north_of(region, frame)
+    wind = Wind(args.wind_speed, args.wind_from)
+    vehicle = Vehicle(args.airspeed if args.airspeed is not None else args.speed, args.vehicle,
+                      turn_radius=args.turn_radius)
+    mode = args.angle if args.angle in ("auto", "wind") else str(settings.angle)
+    choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode)
+    ft = choice.time
+    result = replace(choice.plan, info=(
+        ("estimated_time_s", round(ft.total, 1)), ("flight_time", ft.as_dict()),
+        ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),
+        ("vehicle", {"kind": vehicle.kind, "airspeed_m_s": vehicle.airspeed}),
+        ("angle_mode", args.angle), *info.items()))
     written: list[Path] = []
     for out in outputs:
         written += write_output(out, result, frame, mission, args.format)
@@ -206,8 +241,12 @@ def _run_plan(args: argparse.Namespace) -> int:
             print(f"boustro: warning: {w}", file=sys.stderr)
         print(f"boustro: planned {args.input}")
         print(_summary_table(result))
+        print(f"  {'estimated flight time':<25s}  {ft.total / 60:.1f} min ({vehicle.kind}, "
+              f"{vehicle.airspeed:g} m/s, wind {wind.speed:g} m/s from {wind.from_deg:g} deg)")
         for k, v in info.items():
             print(f"  {k.replace('_', ' '):<25s}  {v}")
+        if args.explain:
+            print(explain(choice, wind, vehicle))
         if len(result.parts) > 1:
             print(f"  the survey is {len(result.parts)} separate flights: one mission file each")
         for out in written:

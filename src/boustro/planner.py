@@ -5,13 +5,13 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 import shapely
 from pyproj import CRS, Transformer
 from pyproj.exceptions import CRSError
-from shapely.geometry import box
+from shapely.geometry import MultiPolygon, box
 
 from .check import check_plan
 from .decompose import decompose, snap_heights
@@ -24,7 +24,7 @@ from .geometry import NOISE, as_multipolygon, coverage
 from .region import build_region
 from .route import Router, route
 from .sweep import add_legs, lattice_origin, place_legs
-from .types import Cell, Leg, Piece, Plan, Region, Settings
+from .types import Cell, CheckReport, Leg, Piece, Plan, Region, Settings
 
 #: Rounds of gap-closing legs, and the least gap (in spacing^2) worth one.
 GAP_ROUNDS = 3
@@ -32,7 +32,29 @@ GAP_AREA = 0.05
 COVERAGE_GOAL = 0.992
 
 
-def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool = True) -> Plan:
+@dataclass(frozen=True, eq=False)
+class Spaces:
+    """Where the plan may fly, in local metres: ``free`` (legs, connections, transitions) and
+    ``transit`` (between pieces of free space). They depend on the margins, not the angle, so
+    an angle search computes them once."""
+
+    free: MultiPolygon
+    transit: MultiPolygon
+
+
+def spaces_for(region: Region, settings: Settings) -> Spaces:
+    """The free and transit spaces of ``region`` under ``settings``' margins."""
+    free = free_space(region, settings)
+    if free.is_empty:
+        raise InfeasiblePlan(
+            f"no free space is left: the boundary margin ({settings.inner_margin:g} m) and zone "
+            f"margins ({settings.margin:g} m) cover the whole region"
+        )
+    return Spaces(free, transit_space(region, settings))
+
+
+def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool = True,
+         spaces: Spaces | None = None, check: bool = True) -> Plan:
     """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
 
     ``north`` is the bearing of true north in the planning grid (degrees, see
@@ -43,13 +65,13 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     inside the boundary margin, checked independently (``verify``). Raises
     :class:`~boustro.errors.InfeasiblePlan` when the margins leave no free space, and
     :class:`~boustro.errors.SafetyCheckFailed` if the check finds a broken invariant.
+
+    ``spaces`` reuses free and transit spaces computed earlier (:func:`spaces_for`);
+    ``check=False`` skips the self-check (for comparing candidate angles only: such a plan
+    says it is unchecked, and no writer accepts it).
     """
-    free = free_space(region, settings)
-    if free.is_empty:
-        raise InfeasiblePlan(
-            f"no free space is left: the boundary margin ({settings.inner_margin:g} m) and zone "
-            f"margins ({settings.margin:g} m) cover the whole region"
-        )
+    spaces = spaces if spaces is not None else spaces_for(region, settings)
+    free = spaces.free
     if settings.angle is not None:
         grid_angle = float(settings.angle) + north
     else:
@@ -64,7 +86,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     _, ymin, _, ymax = free_s.bounds
     y0 = lattice_origin(ymin, ymax, settings.spacing)
     cell_legs = place_legs(dec.cells, settings.spacing, y0)
-    transit = transit_space(region, settings)
+    transit = spaces.transit
     transit_router = Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
     free_router = Router(free_s)
     rt = route(cell_legs, free_router, transit_router)
@@ -113,11 +135,15 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     paths = tuple(_join(p) for p in parts if p)
     if not legs:
         raise InfeasiblePlan("the free space is too small for a single leg")
-    report = check_plan(region, settings, free, tuple(legs), tuple(pieces), paths)
-    if verify and not report.ok:
+    if check:
+        report = check_plan(region, settings, free, tuple(legs), tuple(pieces), paths)
+    else:
+        report = CheckReport(False, ("not checked",), None, None, 0.0, free.area, 0.0,
+                             checked=False)
+    if check and verify and not report.ok:
         raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
     warnings = list(region.warnings)
-    if report.coverage < 0.99:
+    if check and report.coverage < 0.99:
         where = ", ".join(f"{a:.0f} m2 near ({x:.1f}, {y:.1f})" for x, y, a in report.gaps[:3])
         warnings.append(f"coverage of the free space is {100 * report.coverage:.2f} % (< 99 %)"
                         + (f"; largest gaps: {where}" if where else ""))

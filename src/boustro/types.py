@@ -166,6 +166,7 @@ class CheckReport:
     free_area: float
     covered_area: float
     gaps: tuple[tuple[float, float, float], ...] = ()  # (x, y, area) of the largest gaps
+    checked: bool = True
 
 
 @dataclass(frozen=True, eq=False)
@@ -185,6 +186,8 @@ class Plan:
     warnings: tuple[str, ...] = field(default=())
     #: Flight order: ``("leg", i)`` for ``legs[i]`` and ``("piece", j)`` for ``pieces[j]``.
     flight: tuple[tuple[str, int], ...] = field(default=())
+    #: More summary entries from later stages (estimated time, wind, camera), JSON-ready.
+    info: tuple[tuple[str, object], ...] = field(default=())
 
     @property
     def length(self) -> float:
@@ -227,6 +230,7 @@ class Plan:
             "spacing_m": self.settings.spacing,
             "margin_m": self.settings.margin,
             "boundary_margin_m": self.settings.inner_margin,
-            "self_check": "passed" if c.ok else "failed",
+            "self_check": "passed" if c.ok else ("not run" if not c.checked else "failed"),
             "warnings": list(self.warnings),
+            **dict(self.info),
         }

@@ -54,6 +54,11 @@ def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = 
     """Write the plan to ``path`` in its format; returns the files written (one per flight part
     for mission formats)."""
     kind = format_of(path, fmt)
+    if not plan.check.ok:
+        from ..errors import SafetyCheckFailed
+
+        raise SafetyCheckFailed("refusing to write a plan that did not pass the safety check: "
+                                + "; ".join(plan.check.failures))
     if kind == "geojson":
         from .geojson import write_geojson
 

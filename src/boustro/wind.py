@@ -1,0 +1,347 @@
+"""Wind: ground speed from the wind triangle, a flight-time model of a plan, and the sweep
+angle that flies the survey fastest.
+
+Conventions: the wind is given by its speed (m/s) and the direction it blows *from* (degrees
+clockwise from true north, as in weather reports). Tracks and headings are degrees clockwise
+from true north. The local frame has x east and y north; a plan's grid may be turned from
+true north by ``north`` degrees (see :meth:`boustro.geo.GeoFrame.grid_north`).
+
+Time model (documented approximations):
+
+- Straight segments are flown at the ground speed the wind triangle gives for their track at
+  the vehicle's airspeed: ``Vg = u.W + sqrt(V^2 - (u x W)^2)``.
+- A *multirotor* slows down for each corner to ``v_c = Vg (1 + cos theta) / 2`` (a full stop
+  to reverse, none to go straight) with acceleration ``a``; braking and speeding up again cost
+  ``(Vg - v_c)^2 / (2 a Vg)`` each over flying the same distance at ``Vg``.
+- A *fixed-wing* flies the turn from one leg to the next (through the connection) as arcs of
+  its minimum radius ``R``: a U-turn to a leg ``s`` away is ``pi R + (s - 2R)`` when
+  ``s >= 2R``, else an omega turn of ``R (pi + 4 phi)`` with ``phi = atan2(h, s/2 + R)``,
+  ``h = sqrt(4R^2 - (s/2 + R)^2)``. The turn is flown at airspeed; the wind drifts it by
+  ``W t`` and flying that drift back costs ``|W| t / V`` more (air-mass turn, drift cancelled
+  on the next leg). Other corners (onto and along transitions) cost ``R theta^2 / (pi V)``:
+  nothing for a slight bend, a half circle's time for a reversal.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import InvalidSettings
+
+G = 9.80665
+
+
+@dataclass(frozen=True)
+class Wind:
+    """``speed`` m/s, blowing from ``from_deg`` degrees clockwise from true north."""
+
+    speed: float = 0.0
+    from_deg: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.speed) and self.speed >= 0):
+            raise InvalidSettings("--wind-speed", f"must be a number >= 0 (m/s), got "
+                                  f"{self.speed!r}")
+        if not math.isfinite(self.from_deg):
+            raise InvalidSettings("--wind-from", f"must be a number of degrees, got "
+                                  f"{self.from_deg!r}")
+
+    def vector(self, north: float = 0.0) -> np.ndarray:
+        """The air's velocity (where it blows to) in the planning grid, m/s."""
+        to = math.radians(self.from_deg + 180.0 + north)
+        return self.speed * np.array([math.sin(to), math.cos(to)])
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """Cruise ``airspeed`` (m/s); a ``multirotor`` with ``acceleration`` (m/s^2), or a
+    ``fixed-wing`` with minimum ``turn_radius`` (m) or, if that is not given, ``bank`` (deg)."""
+
+    airspeed: float = 12.0
+    kind: str = "multirotor"
+    acceleration: float = 2.5
+    turn_radius: float | None = None
+    bank: float = 30.0
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.airspeed) and self.airspeed > 0):
+            raise InvalidSettings("--airspeed", f"must be a positive number (m/s), got "
+                                  f"{self.airspeed!r}")
+        if self.kind not in ("multirotor", "fixed-wing"):
+            raise InvalidSettings("--vehicle", f"must be multirotor or fixed-wing, got "
+                                  f"{self.kind!r}")
+        if not (math.isfinite(self.acceleration) and self.acceleration > 0):
+            raise InvalidSettings("--acceleration", "must be a positive number (m/s^2)")
+        if self.turn_radius is not None and not (math.isfinite(self.turn_radius)
+                                                 and self.turn_radius > 0):
+            raise InvalidSettings("--turn-radius", f"must be a positive number (m), got "
+                                  f"{self.turn_radius!r}")
+        if not 0 < self.bank < 80:
+            raise InvalidSettings("--bank", "must be between 0 and 80 degrees")
+
+    @property
+    def radius(self) -> float:
+        """Minimum turn radius (m): given, or from the bank angle ``V^2 / (g tan(bank))``."""
+        if self.turn_radius is not None:
+            return self.turn_radius
+        return self.airspeed**2 / (G * math.tan(math.radians(self.bank)))
+
+
+def ground_speed(track: np.ndarray, wind: np.ndarray, airspeed: float) -> np.ndarray:
+    """Ground speed (m/s) along unit track directions ``track`` ``(n, 2)`` in wind ``wind``
+    (air velocity, m/s); ``nan`` where the track cannot be held (cross wind above the
+    airspeed, or a head wind at least the airspeed)."""
+    track = np.atleast_2d(track)
+    along = track @ wind
+    cross = track[:, 0] * wind[1] - track[:, 1] * wind[0]
+    disc = airspeed**2 - cross**2
+    with np.errstate(invalid="ignore"):
+        vg = along + np.sqrt(disc)
+    return np.where((disc >= 0) & (vg > 1e-9), vg, np.nan)
+
+
+def crab_angle(track: np.ndarray, wind: np.ndarray, airspeed: float) -> np.ndarray:
+    """Angle (degrees) between heading and track: positive when the nose points left of the
+    track (into a wind from the left)."""
+    track = np.atleast_2d(track)
+    cross = track[:, 0] * wind[1] - track[:, 1] * wind[0]
+    return np.degrees(np.arcsin(np.clip(-cross / airspeed, -1, 1)))
+
+
+@dataclass(frozen=True)
+class FlightTime:
+    """Estimated flight time (s) by part of the flight, and per flight part."""
+
+    total: float
+    legs: float
+    connections: float
+    transitions: float
+    corners: float
+    parts: tuple[float, ...]
+
+    def as_dict(self) -> dict[str, object]:
+        return {"total_s": round(self.total, 1), "legs_s": round(self.legs, 1),
+                "connections_s": round(self.connections, 1),
+                "transitions_s": round(self.transitions, 1), "corners_s": round(self.corners, 1),
+                "parts_s": [round(p, 1) for p in self.parts]}
+
+
+def _segments(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    d = np.diff(pts, axis=0)
+    length = np.hypot(*d.T)
+    keep = length > 1e-9
+    return d[keep] / length[keep, None], length[keep]
+
+
+def _straight_time(pts: np.ndarray, wind: np.ndarray, v: float, what: str) -> float:
+    u, length = _segments(pts)
+    if not len(length):
+        return 0.0
+    vg = ground_speed(u, wind, v)
+    if np.isnan(vg).any():
+        k = int(np.argmax(np.isnan(vg)))
+        heading = math.degrees(math.atan2(u[k, 0], u[k, 1])) % 360
+        raise InvalidSettings(
+            "--wind-speed",
+            f"a wind of {np.hypot(*wind):.1f} m/s is too strong for an airspeed of {v:g} m/s: "
+            f"the {what} on track {heading:.0f} deg cannot be held")
+    return float(np.sum(length / vg))
+
+
+def _turn_angles(pts: np.ndarray) -> np.ndarray:
+    u, _ = _segments(pts)
+    if len(u) < 2:
+        return np.zeros(0)
+    dot = np.clip(np.sum(u[:-1] * u[1:], axis=1), -1, 1)
+    return np.arccos(dot)
+
+
+def _multirotor_corners(pts: np.ndarray, wind: np.ndarray, veh: Vehicle) -> float:
+    u, _ = _segments(pts)
+    if len(u) < 2:
+        return 0.0
+    vg = ground_speed(u, wind, veh.airspeed)
+    theta = _turn_angles(pts)
+    vin, vout = vg[:-1], vg[1:]
+    vc = np.minimum(vin, vout) * (1 + np.cos(theta)) / 2
+    a = veh.acceleration
+    return float(np.sum((vin - vc) ** 2 / (2 * a * vin) + (vout - vc) ** 2 / (2 * a * vout)))
+
+
+def u_turn_length(spacing: float, radius: float) -> float:
+    """Length (m) of a fixed-wing's turn onto a parallel leg ``spacing`` away, turning at
+    ``radius``: two quarter circles and a straight, or an omega turn when too close."""
+    s, r = spacing, radius
+    if s >= 2 * r:
+        return math.pi * r + (s - 2 * r)
+    h = math.sqrt(max(4 * r * r - (s / 2 + r) ** 2, 0.0))
+    return r * (math.pi + 4 * math.atan2(h, s / 2 + r))
+
+
+def flight_time(plan, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> FlightTime:
+    """Estimated flight time of a :class:`~boustro.types.Plan` (see the module docstring)."""
+    w = wind.vector(north)
+    v = vehicle.airspeed
+    t_legs = t_conn = t_trans = t_corner = 0.0
+    parts = [0.0] * max(1, len(plan.parts))
+    for what, i in plan.flight:
+        if what == "leg":
+            leg = plan.legs[i]
+            pts = np.array([leg.start, leg.end])
+            t = _straight_time(pts, w, v, "leg")
+            t_legs += t
+            parts[leg.part] += t
+            continue
+        piece = plan.pieces[i]
+        pts = piece.coords
+        if vehicle.kind == "fixed-wing" and piece.kind == "connection":
+            spacing = float(np.hypot(*(pts[-1] - pts[0])))
+            t_air = u_turn_length(spacing, vehicle.radius) / v
+            t = t_air + np.hypot(*w) * t_air / v
+            t_conn += t
+            parts[piece.part] += t
+            continue
+        t = _straight_time(pts, w, v, "connection" if piece.kind == "connection" else
+                           "transition")
+        if piece.kind == "connection":
+            t_conn += t
+        else:
+            t_trans += t
+        parts[piece.part] += t
+    for k, path in enumerate(plan.parts):
+        if vehicle.kind == "multirotor":
+            c = _multirotor_corners(path, w, vehicle)
+        else:
+            c = _fixed_wing_corners(plan, k, vehicle)
+        t_corner += c
+        parts[k] += c
+    total = t_legs + t_conn + t_trans + t_corner
+    return FlightTime(total, t_legs, t_conn, t_trans, t_corner, tuple(parts))
+
+
+def _fixed_wing_corners(plan, part: int, veh: Vehicle) -> float:
+    """Corners off the leg-to-leg turns: at the ends of transitions and along them."""
+    r = veh.radius
+    cost = 0.0
+    pts = plan.parts[part] if part < len(plan.parts) else np.zeros((0, 2))
+    theta = _turn_angles(pts)
+    if not len(theta):
+        return 0.0
+    # Leg-to-leg turns are whole U-turns already: count only corners not on a connection.
+    on_conn = np.zeros(len(pts), bool)
+    index = {tuple(np.round(p, 6)) for pc in plan.pieces if pc.part == part
+             and pc.kind == "connection" for p in pc.coords}
+    for k, p in enumerate(pts):
+        on_conn[k] = tuple(np.round(p, 6)) in index
+    corners = theta[~on_conn[1:-1]] if len(on_conn) > 2 else theta
+    cost = float(np.sum(r * corners**2 / math.pi))
+    return cost / veh.airspeed
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One sweep angle tried: the legs' heading (deg), estimated time (s), length (m), legs,
+    turns."""
+
+    label: str
+    angle: float
+    time: float
+    length: float
+    legs: int
+    turns: int
+
+
+@dataclass(frozen=True, eq=False)
+class AngleChoice:
+    """The plan at the chosen angle (checked) and the candidates compared."""
+
+    plan: object
+    time: FlightTime
+    rows: tuple[Candidate, ...]
+    evaluated: int
+
+
+def perpendicular_to_wind(wind: Wind) -> float:
+    """The method's rule: legs across the wind (heading 90 degrees off the wind's)."""
+    return (wind.from_deg + 90.0) % 180.0
+
+
+def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float = 0.0,
+                 mode: str = "auto", coarse: float = 10.0) -> AngleChoice:
+    """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time, searched
+    coarse to fine over 0-180 degrees with the free space computed once), ``"wind"`` (legs
+    across the wind) or a number of degrees; the table compares it with the method's rule,
+    legs along the wind, the fewest-legs angle and 0 degrees."""
+    from dataclasses import replace
+
+    from .frame import fewest_legs_angle
+    from .planner import plan, spaces_for
+
+    spaces = spaces_for(region, settings)
+    cache: dict[float, tuple[object, float]] = {}
+
+    def evaluate(angle: float, checked: bool = False):
+        a = round(angle % 180.0, 6)
+        if a in cache and not checked:
+            return cache[a]
+        p = plan(region, replace(settings, angle=a), north=north, spaces=spaces, check=checked)
+        t = flight_time(p, wind, vehicle, north).total
+        if not checked:
+            cache[a] = (p, t)
+        return p, t
+
+    fewest = (fewest_legs_angle(spaces.free) - north) % 180.0
+    if mode == "auto":
+        # Coarse grid plus the named candidates, then finer steps around the best.
+        grid = [*np.arange(0.0, 180.0, coarse).tolist(), fewest, perpendicular_to_wind(wind),
+                wind.from_deg % 180.0]
+        times = {round(float(a) % 180.0, 6): evaluate(a)[1] for a in grid}
+        best = min(times, key=times.get)
+        for step in (coarse / 4, coarse / 20):
+            for a in np.arange(best - 2 * step, best + 2 * step + 1e-9, step):
+                times[round(float(a) % 180.0, 6)] = evaluate(float(a))[1]
+            best = min(times, key=times.get)
+        chosen = best
+    elif mode == "wind":
+        chosen = perpendicular_to_wind(wind)
+    else:
+        try:
+            chosen = float(mode) % 180.0
+        except ValueError:
+            raise InvalidSettings("--angle", f"must be auto, wind or degrees, got {mode!r}") \
+                from None
+    final, _ = evaluate(chosen, checked=True)
+    ft = flight_time(final, wind, vehicle, north)
+    rows = [("chosen", chosen), ("across wind (method)", perpendicular_to_wind(wind)),
+            ("along wind", wind.from_deg % 180.0), ("fewest legs", fewest), ("0 degrees", 0.0)]
+    table = []
+    for label, a in rows:
+        p, t = (final, ft.total) if label == "chosen" else evaluate(a)
+        table.append(Candidate(label, float(a) % 180.0, t, p.length, len(p.legs), p.turns))
+    return AngleChoice(final, ft, tuple(table), len(cache))
+
+
+def explain(choice: AngleChoice, wind: Wind, vehicle: Vehicle) -> str:
+    """The comparison table as text, with one line on why the chosen angle wins."""
+    lines = [f"wind {wind.speed:g} m/s from {wind.from_deg:g} deg; {vehicle.kind} at "
+             f"{vehicle.airspeed:g} m/s airspeed",
+             f"  {'angle':<22s} {'heading':>8s} {'time':>9s} {'length':>9s} {'legs':>5s} "
+             f"{'turns':>6s}"]
+    for c in choice.rows:
+        lines.append(f"  {c.label:<22s} {c.angle:7.1f}° {c.time / 60:7.1f} min {c.length:7.0f} m "
+                     f"{c.legs:5d} {c.turns:6d}")
+    chosen = choice.rows[0]
+    rule = choice.rows[1]
+    if abs(chosen.time - rule.time) <= 1e-6 * max(rule.time, 1):
+        why = "it is the method's rule: legs across the wind"
+    elif chosen.turns < rule.turns and chosen.time < rule.time:
+        why = (f"{rule.turns - chosen.turns} fewer turns outweigh flying with and against "
+               f"the wind: {100 * (1 - chosen.time / rule.time):.1f} % faster than across it")
+    else:
+        why = (f"{100 * (1 - chosen.time / rule.time):.1f} % faster than the method's rule "
+               "(time of legs, turns and transitions in this wind)")
+    lines.append(f"  chosen because {why}")
+    return "\n".join(lines)

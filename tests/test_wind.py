@@ -1,0 +1,110 @@
+"""Wind triangle and flight-time model, with answers worked by hand; the angle choice."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from conftest import rect, region
+
+import boustro
+from boustro.errors import InvalidSettings
+from boustro.wind import (
+    Vehicle,
+    Wind,
+    choose_angle,
+    crab_angle,
+    explain,
+    flight_time,
+    ground_speed,
+    u_turn_length,
+)
+
+NORTH = np.array([[0.0, 1.0]])
+EAST = np.array([[1.0, 0.0]])
+
+
+def test_wind_vector_blows_away_from_its_direction():
+    # A wind from the north blows towards the south.
+    assert Wind(5, 0).vector() == pytest.approx([0, -5])
+    assert Wind(5, 90).vector() == pytest.approx([-5, 0])
+
+
+def test_ground_speed_head_tail_and_cross_wind():
+    w = Wind(5, 0).vector()  # from the north
+    assert ground_speed(NORTH, w, 15)[0] == pytest.approx(10.0)  # head wind: 15 - 5
+    assert ground_speed(-NORTH, w, 15)[0] == pytest.approx(20.0)  # tail wind: 15 + 5
+    assert ground_speed(EAST, w, 15)[0] == pytest.approx(math.sqrt(15**2 - 5**2))  # 14.142
+
+
+def test_crab_angle():
+    w = Wind(5, 0).vector()
+    # Flying east with the wind from the north (the left): nose turned left by asin(5/15).
+    assert crab_angle(EAST, w, 15)[0] == pytest.approx(math.degrees(math.asin(1 / 3)))
+    assert crab_angle(NORTH, w, 15)[0] == pytest.approx(0.0)
+
+
+@pytest.mark.parametrize(("r", "along", "across"), [(0.5, 1.333, 1.155), (0.3, 1.099, 1.048)])
+def test_pair_time_ratios(r, along, across):
+    # A pair of legs of length L at airspeed V: into and with the wind takes
+    # L/(V(1-r)) + L/(V(1+r)) = (2L/V) / (1 - r^2); across it (2L/V) / sqrt(1 - r^2).
+    v = 10.0
+    w = Wind(r * v, 0).vector()
+    t_along = 1 / ground_speed(NORTH, w, v)[0] + 1 / ground_speed(-NORTH, w, v)[0]
+    t_across = 1 / ground_speed(EAST, w, v)[0] + 1 / ground_speed(-EAST, w, v)[0]
+    assert t_along / (2 / v) == pytest.approx(along, abs=5e-4)
+    assert t_across / (2 / v) == pytest.approx(across, abs=5e-4)
+
+
+def test_wind_equal_to_airspeed_is_refused():
+    p = boustro.plan(region(rect(0, 0, 100, 60)), boustro.Settings(10, margin=5, angle=0))
+    with pytest.raises(InvalidSettings, match="too strong") as e:
+        flight_time(p, Wind(12, 0), Vehicle(12))
+    assert "--wind-speed" in str(e.value)
+
+
+def test_calm_air_time_of_a_rectangle():
+    # 11 legs of 190 m and 10 connections of 10 m at 10 m/s, each of the 20 corners a
+    # 90-degree turn: v_c = 5 m/s, cost (10 - 5)^2 / (2 * 2.5 * 10) * 2 = 1 s per corner.
+    p = boustro.plan(region(rect(0, 0, 200, 120)), boustro.Settings(10, margin=5, angle=90))
+    ft = flight_time(p, Wind(), Vehicle(10, acceleration=2.5))
+    assert ft.legs == pytest.approx(11 * 19.0, abs=0.01)
+    assert ft.connections == pytest.approx(10 * 1.0, abs=0.01)
+    assert ft.corners == pytest.approx(20 * 1.0, abs=1e-6)
+
+
+def test_u_turn_lengths():
+    r = 20.0
+    assert u_turn_length(60, r) == pytest.approx(math.pi * r + 20)  # two quarters + 20 m
+    assert u_turn_length(40, r) == pytest.approx(math.pi * r)  # a half circle
+    assert u_turn_length(0, r) == pytest.approx(7 * math.pi * r / 3)  # the full omega turn
+
+
+def test_auto_on_a_square_in_strong_wind_flies_across_it():
+    sq = region(rect(0, 0, 300, 300))
+    wind, veh = Wind(9, 0), Vehicle(15)
+    ch = choose_angle(sq, boustro.Settings(20, margin=5), wind, veh)
+    heading = ch.plan.angle
+    assert min(abs(heading - 90), abs(heading - 270)) < 3  # legs east-west, across the wind
+    text = explain(ch, wind, veh)
+    assert "across wind (method)" in text and "chosen because" in text
+    along = next(c for c in ch.rows if c.label == "along wind")
+    assert ch.time.total < along.time
+
+
+def test_auto_on_a_long_thin_field_in_light_wind_keeps_the_long_legs():
+    thin = region(rect(0, 0, 60, 1000))  # long side north-south
+    wind, veh = Wind(2, 0), Vehicle(12)  # light wind from the north
+    ch = choose_angle(thin, boustro.Settings(10, margin=5), wind, veh)
+    assert min(ch.plan.angle, 180 - ch.plan.angle) < 3  # legs north-south, along the long side
+    rule = next(c for c in ch.rows if c.label == "across wind (method)")
+    assert rule.legs > 5 * len(ch.plan.legs)
+    assert "fewer turns" in explain(ch, wind, veh)
+
+
+def test_fixed_wing_time_grows_with_a_tighter_radius_limit():
+    p = boustro.plan(region(rect(0, 0, 300, 200)), boustro.Settings(10, margin=5, angle=90))
+    loose = flight_time(p, Wind(), Vehicle(18, "fixed-wing", turn_radius=5)).total
+    tight = flight_time(p, Wind(), Vehicle(18, "fixed-wing", turn_radius=60)).total
+    assert tight > loose

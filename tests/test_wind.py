@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 import pytest
-from conftest import rect, region
 
 import boustro
 from boustro.errors import InvalidSettings
@@ -20,6 +19,7 @@ from boustro.wind import (
     ground_speed,
     u_turn_length,
 )
+from conftest import rect, region
 
 NORTH = np.array([[0.0, 1.0]])
 EAST = np.array([[1.0, 0.0]])

@@ -4,6 +4,7 @@ with exit code 2 (bad input or options) or 3 (a failed safety check)."""
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Sequence
 from dataclasses import replace
@@ -12,7 +13,7 @@ from pathlib import Path
 from . import __version__
 from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset, presets
 from .errors import BoustroError, InputError, InvalidSettings
-from .formats import FORMATS, MISSION_FORMATS, format_of, read_rings, write_output
+from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
 from .mission import MissionSettings
 from .planner import north_of, prepare_region
 from .types import Plan, Settings
@@ -120,8 +121,75 @@ def _parser() -> argparse.ArgumentParser:
                          "any EPSG code / PROJ string")
     pl.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     pl.add_argument("--debug", action="store_true", help="show a traceback on errors")
+    pl.add_argument("--report", metavar="FILE", default=None,
+                    help="write the survey report (areas, clearances, time, photos, "
+                         "batteries) as JSON")
+    pl.add_argument("--endurance", type=float, default=None, metavar="MIN",
+                    help="flight time one battery gives, minutes (for the battery count)")
     sub.add_parser("cameras", help="list the camera presets")
+    sh = sub.add_parser("show", help="draw a plan written earlier (.geojson) as .png/.svg/.html")
+    sh.add_argument("plan", metavar="PLAN", help="a plan GeoJSON written by 'boustro plan'")
+    sh.add_argument("-o", "--output", metavar="OUT", action="append", required=True)
     return p
+
+
+def survey_report(result: Plan, ft, mission, endurance: float | None) -> dict:
+    """The numbers that decide the day, JSON-ready (areas m2, lengths m, times s)."""
+    c = result.check
+    region_area = result.region.area.area
+    uncovered = c.free_area - c.covered_area
+    rep: dict[str, object] = {
+        "region_area_m2": round(region_area, 1),
+        "free_area_m2": round(c.free_area, 1),
+        "free_share_of_region": round(c.free_area / region_area, 5) if region_area else None,
+        "covered_area_m2": round(c.covered_area, 1),
+        "uncovered_area_m2": round(uncovered, 1),
+        "coverage_of_free_space": round(c.coverage, 5),
+        "largest_gaps": [{"x": round(x, 2), "y": round(y, 2), "area_m2": round(a, 1)}
+                         for x, y, a in c.gaps],
+        "min_zone_clearance_m": c.min_zone_clearance,
+        "min_boundary_clearance_m": c.min_boundary_clearance,
+        "path_length_m": round(result.length, 1),
+        "legs": len(result.legs), "turns": result.turns, "cells": len(result.cells),
+        "parts": len(result.parts),
+        "estimated_time_s": round(ft.total, 1),
+    }
+    if mission is not None and mission.trigger_distance:
+        leg_length = sum(leg.length for leg in result.legs)
+        rep["photos"] = int(sum(int(leg.length // mission.trigger_distance) + 1
+                                for leg in result.legs))
+        rep["trigger_distance_m"] = round(mission.trigger_distance, 3)
+        rep["leg_length_m"] = round(leg_length, 1)
+    if endurance is not None:
+        if not (endurance > 0):
+            raise InvalidSettings("--endurance", f"must be a positive number of minutes, got "
+                                  f"{endurance!r}")
+        rep["endurance_min"] = endurance
+        rep["batteries"] = max(1, math.ceil(ft.total / (endurance * 60)))
+    return rep
+
+
+def _run_show(args: argparse.Namespace) -> int:
+    import json
+
+    from .render import layers_from_geojson, write_picture
+
+    path = Path(args.plan)
+    if not path.exists():
+        raise InputError(f"{path}: no such file")
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise InputError(f"{path}: not a plan GeoJSON ({e})") from None
+    if not isinstance(doc, dict) or doc.get("type") != "FeatureCollection":
+        raise InputError(f"{path}: not a plan GeoJSON (no FeatureCollection)")
+    layers = layers_from_geojson(doc)
+    for out in args.output:
+        if Path(out).suffix.lower() not in (".png", ".svg", ".html"):
+            raise InputError(f"{out}: unknown picture extension (use .png, .svg or .html)")
+        write_picture(layers, out)
+        print(f"  wrote {out}")
+    return 0
 
 
 def _camera(args: argparse.Namespace) -> Camera | None:
@@ -235,7 +303,7 @@ def _run_plan(args: argparse.Namespace) -> int:
         ("angle_mode", args.angle), *info.items()))
     written: list[Path] = []
     for out in outputs:
-        written += write_output(out, result, frame, mission, args.format)
+        written += write_output(out, result, frame, mission, args.format, north)
     if not args.quiet:
         for w in result.warnings:
             print(f"boustro: warning: {w}", file=sys.stderr)
@@ -247,6 +315,18 @@ def _run_plan(args: argparse.Namespace) -> int:
             print(f"  {k.replace('_', ' '):<25s}  {v}")
         if args.explain:
             print(explain(choice, wind, vehicle))
+    report = survey_report(result, ft, mission, args.endurance)
+    if args.report:
+        import json
+
+        atomic_write(args.report, lambda tmp: tmp.write_text(json.dumps(report, indent=1),
+                                                             encoding="utf-8"))
+    if not args.quiet and (args.report or args.endurance):
+        print(f"  {'uncovered':<25s}  {report['uncovered_area_m2']:.0f} m2")
+        if "photos" in report:
+            print(f"  {'photos':<25s}  {report['photos']}")
+        if "batteries" in report:
+            print(f"  {'batteries':<25s}  {report['batteries']} ({args.endurance:g} min each)")
         if len(result.parts) > 1:
             print(f"  the survey is {len(result.parts)} separate flights: one mission file each")
         for out in written:
@@ -263,6 +343,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.command == "cameras":
         return _run_cameras()
     try:
+        if args.command == "show":
+            return _run_show(args)
         return _run_plan(args)
     except BoustroError as e:
         if getattr(args, "debug", False):

@@ -17,8 +17,10 @@ READERS = {".geojson": "geojson", ".json": "geojson", ".wkt": "wkt", ".txt": "bl
 
 #: Output formats by name, and the extensions that choose them.
 WRITERS = {".geojson": "geojson", ".json": "geojson", ".plan": "qgc-plan",
-           ".waypoints": "waypoints", ".kml": "kml", ".kmz": "kmz", ".csv": "csv"}
-FORMATS = ("geojson", "qgc-plan", "waypoints", "kml", "kmz", "csv", "dji-wpml")
+           ".waypoints": "waypoints", ".kml": "kml", ".kmz": "kmz", ".csv": "csv",
+           ".png": "png", ".svg": "svg", ".html": "html"}
+FORMATS = ("geojson", "qgc-plan", "waypoints", "kml", "kmz", "csv", "dji-wpml", "png", "svg",
+           "html")
 #: Formats that hold a mission (one file per flight part, altitude needed).
 MISSION_FORMATS = frozenset({"qgc-plan", "waypoints", "csv", "dji-wpml"})
 
@@ -50,7 +52,8 @@ def part_paths(path: str | Path, parts: int) -> list[Path]:
     return [p.with_name(f"{stem}-{i}{suffix}") for i in range(1, parts + 1)]
 
 
-def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = None) -> list[Path]:
+def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = None,
+                 north: float = 0.0) -> list[Path]:
     """Write the plan to ``path`` in its format; returns the files written (one per flight part
     for mission formats)."""
     kind = format_of(path, fmt)
@@ -63,6 +66,11 @@ def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = 
         from .geojson import write_geojson
 
         write_geojson(path, plan, frame)
+        return [Path(path)]
+    if kind in ("png", "svg", "html"):
+        from ..render import layers_of, write_picture
+
+        write_picture(layers_of(plan, north), path)
         return [Path(path)]
     if kind in ("kml", "kmz"):
         from .kml import write_kml

@@ -1,0 +1,373 @@
+"""Pictures of a plan: PNG and SVG with matplotlib, and a self-contained interactive HTML map.
+
+Drawn in local metres (x east, y north, equal scale): boundary, exclusion zones, the margin
+band, free space, cells (distinct colours, numbered in visiting order), legs, connections and
+transitions in distinct styles, start and end of each flight part, wind and north arrows, a
+scale bar, a legend and a title with the key numbers.
+
+The drawing works from :class:`Layers`, plain geometry that a :class:`~boustro.types.Plan`
+or a plan GeoJSON written earlier (``boustro show``) both give.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from shapely.geometry import MultiPolygon, Polygon, shape
+from shapely.geometry.base import BaseGeometry
+
+from .geometry import as_multipolygon, polygons_of
+
+#: Cell fills: blues, greens and violets, none near the margin's orange or the zones' red.
+CELL_COLOURS = ("#8dd3c7", "#bebada", "#80b1d3", "#b3de69", "#bc80bd", "#ccebc5", "#9ecae1",
+                "#c7e9c0", "#dadaeb", "#a6cee3", "#b2df8a", "#cab2d6")
+
+
+@dataclass(frozen=True, eq=False)
+class Layers:
+    """What a picture shows, in local metres."""
+
+    boundary: MultiPolygon
+    zones: tuple[Polygon, ...]
+    free: MultiPolygon
+    cells: tuple[tuple[int, Polygon], ...]
+    legs: tuple[np.ndarray, ...]
+    connections: tuple[np.ndarray, ...]
+    transitions: tuple[np.ndarray, ...]
+    transits: tuple[np.ndarray, ...]
+    parts: tuple[np.ndarray, ...]
+    summary: dict = field(default_factory=dict)
+    wind: tuple[float, float] | None = None  # (speed m/s, from degrees)
+    north: float = 0.0  # bearing of true north in the grid (degrees)
+
+
+def layers_of(plan, north: float = 0.0) -> Layers:
+    """Layers of a plan in its local frame."""
+    s = plan.summary()
+    wind = s.get("wind")
+    return Layers(
+        boundary=plan.region.outline,
+        zones=tuple(z.polygon for z in plan.region.zones),
+        free=plan.free_space,
+        cells=tuple((c.index, c.polygon) for c in plan.cells if not c.polygon.is_empty),
+        legs=tuple(np.array([leg.start, leg.end]) for leg in plan.legs),
+        connections=tuple(p.coords for p in plan.pieces if p.kind == "connection"),
+        transitions=tuple(p.coords for p in plan.pieces if p.kind == "transition"),
+        transits=tuple(p.coords for p in plan.pieces if p.kind == "transit"),
+        parts=plan.parts,
+        summary=s,
+        wind=(wind["speed_m_s"], wind["from_deg"]) if isinstance(wind, dict) else None,
+        north=north,
+    )
+
+
+def layers_from_geojson(doc: dict) -> Layers:
+    """Layers of a plan GeoJSON written by boustro (lon/lat is shown in a local projection)."""
+    from .geo import lonlat_frame
+
+    feats = doc.get("features", [])
+    local = "crs_proj4" in doc
+    coords = [np.asarray(c, float)[..., :2].reshape(-1, 2) for f in feats
+              for c in _all_coords(f.get("geometry") or {})]
+    frame = None if local or not coords else lonlat_frame(np.vstack(coords))
+
+    def tf(g: BaseGeometry) -> BaseGeometry:
+        if frame is None:
+            return g
+        import shapely
+
+        return shapely.transform(g, frame.to_local)
+
+    def lines(kind: str) -> tuple[np.ndarray, ...]:
+        return tuple(np.asarray(tf(shape(f["geometry"])).coords) for f in feats
+                     if f["properties"].get("kind") == kind)
+
+    def polys(kind: str) -> list:
+        return [(f["properties"], tf(shape(f["geometry"]))) for f in feats
+                if f["properties"].get("kind") == kind]
+
+    s = doc.get("properties", {})
+    wind = s.get("wind")
+    north = 0.0
+    if frame is not None:
+        x0 = np.vstack(coords).mean(axis=0)
+        c = frame.to_local(x0[None, :])[0]
+        north = frame.grid_north(*c)
+    return Layers(
+        boundary=as_multipolygon(MultiPolygon([g for _, g in polys("boundary")])),
+        zones=tuple(g for _, g in polys("exclusion")),
+        free=as_multipolygon(MultiPolygon([g for _, g in polys("free_space")])),
+        cells=tuple(sorted(((p.get("index", -1), g) for p, g in polys("cell")),
+                           key=lambda t: t[0])),
+        legs=lines("leg"),
+        connections=lines("connection"),
+        transitions=lines("transition"),
+        transits=lines("transit"),
+        parts=lines("path"),
+        summary=s,
+        wind=(wind["speed_m_s"], wind["from_deg"]) if isinstance(wind, dict) else None,
+        north=north,
+    )
+
+
+def _all_coords(geom: dict) -> list:
+    t = geom.get("type")
+    c = geom.get("coordinates")
+    if t in ("Point",):
+        return [[c]]
+    if t in ("LineString",):
+        return [c]
+    if t == "Polygon":
+        return c
+    return []
+
+
+def _title(s: dict) -> str:
+    parts = [f"{s.get('legs', '?')} legs", f"{s.get('path_length_m', 0) / 1000:.2f} km"]
+    if "coverage" in s:
+        parts.append(f"coverage {100 * float(s['coverage']):.1f} %")
+    if s.get("min_zone_clearance_m") is not None:
+        parts.append(f"clearance {s['min_zone_clearance_m']:.1f} m")
+    if s.get("estimated_time_s") is not None:
+        parts.append(f"{s['estimated_time_s'] / 60:.1f} min")
+    parts.append(f"sweep {s.get('angle_deg', 0):.0f}°")
+    return " · ".join(parts)
+
+
+def draw(layers: Layers, path: str | Path, title: str | None = None,
+         fmt: str | None = None) -> None:
+    """Write a PNG or SVG picture of the layers (``fmt``, else by the file's extension)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import FancyArrow, Patch, PathPatch
+    from matplotlib.path import Path as MPath
+
+    def patch(poly: Polygon, **kw) -> PathPatch:
+        verts, codes = [], []
+        for ring in [poly.exterior, *poly.interiors]:
+            r = np.asarray(ring.coords)
+            verts.extend(r.tolist())
+            codes.extend([MPath.MOVETO] + [MPath.LINETO] * (len(r) - 2) + [MPath.CLOSEPOLY])
+        return PathPatch(MPath(verts, codes), **kw)
+
+    x0, y0, x1, y1 = layers.boundary.bounds if not layers.boundary.is_empty else (0, 0, 1, 1)
+    w, h = x1 - x0, y1 - y0
+    fig_w = 11.0
+    fig_h = max(4.0, min(14.0, fig_w * h / max(w, 1e-9) + 1.2))
+    fig, ax = plt.subplots(figsize=(fig_w, fig_h))
+    many = len(layers.zones) > 20 or len(layers.legs) > 400
+    for poly in polygons_of(layers.boundary):
+        ax.add_patch(patch(poly, facecolor="#f2efe6", edgecolor="#333333", lw=1.6, zorder=1))
+    band = layers.boundary.difference(layers.free) if not layers.free.is_empty else None
+    if band is not None:
+        for poly in polygons_of(band):
+            ax.add_patch(patch(poly, facecolor="#f6c98f", edgecolor="none", alpha=0.55,
+                               zorder=2))
+    for poly in layers.free.geoms if not layers.free.is_empty else []:
+        ax.add_patch(patch(poly, facecolor="none", edgecolor="#3a8f3a", lw=0.8, ls="--",
+                           zorder=3))
+    for k, (idx, poly) in enumerate(layers.cells):
+        for g in polygons_of(poly):
+            ax.add_patch(patch(g, facecolor=CELL_COLOURS[k % len(CELL_COLOURS)],
+                               edgecolor="white", lw=0.4,
+                               alpha=0.35, zorder=3))
+        if not many and idx >= 0:
+            c = poly.representative_point()
+            ax.text(c.x, c.y, str(idx + 1), ha="center", va="center", fontsize=8,
+                    color="#222222", zorder=8,
+                    bbox={"boxstyle": "circle,pad=0.2", "fc": "white", "ec": "#888", "lw": 0.5})
+    for z in layers.zones:
+        for g in polygons_of(z):
+            ax.add_patch(patch(g, facecolor="#d9534f", edgecolor="#8b1e1b", lw=1.0, alpha=0.85,
+                               zorder=4))
+    lw = 0.5 if many else 1.1
+    for leg in layers.legs:
+        ax.plot(leg[:, 0], leg[:, 1], color="#1f5fbf", lw=lw, zorder=5, solid_capstyle="butt")
+    for c in layers.connections:
+        ax.plot(c[:, 0], c[:, 1], color="#6fa8ff", lw=lw * 0.8, zorder=5)
+    for t in layers.transitions:
+        ax.plot(t[:, 0], t[:, 1], color="#8e44ad", lw=1.6, ls=(0, (4, 2)), zorder=6)
+    for t in layers.transits:
+        ax.plot(t[:, 0], t[:, 1], color="#e67e22", lw=1.8, ls=(0, (1, 1.5)), zorder=6)
+    for i, part in enumerate(layers.parts):
+        if len(part) < 2:
+            continue
+        ax.plot(*part[0], marker="o", ms=9, color="#27ae60", mec="black", zorder=9)
+        ax.plot(*part[-1], marker="s", ms=8, color="#c0392b", mec="black", zorder=9)
+        if len(layers.parts) > 1:
+            ax.annotate(f"flight {i + 1}", part[0], xytext=(6, 6), textcoords="offset points",
+                        fontsize=8, zorder=9)
+    pad = 0.06 * max(w, h)
+    ax.set_xlim(x0 - pad, x1 + pad)
+    ax.set_ylim(y0 - pad, y1 + 2.2 * pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel("east (m)")
+    ax.set_ylabel("north (m)")
+    # Scale bar: a round length about a fifth of the width.
+    target = max(w, 1.0) / 5
+    bar = 10 ** math.floor(math.log10(target))
+    bar = max(b for b in (bar, 2 * bar, 5 * bar) if b <= target)
+    bx, by = x0, y0 - pad * 0.6
+    ax.plot([bx, bx + bar], [by, by], color="black", lw=3, zorder=10)
+    ax.text(bx + bar / 2, by + pad * 0.15, f"{bar:g} m", ha="center", va="bottom", fontsize=8)
+    # North arrow (true north), top right.
+    L = 0.08 * max(w, h)
+    nx, ny = x1 + pad * 0.4, y1 - L
+    a = math.radians(layers.north)
+    ax.add_patch(FancyArrow(nx, ny, L * math.sin(a), L * math.cos(a), width=L * 0.06,
+                            color="black", zorder=10, length_includes_head=True))
+    ax.text(nx + L * 1.15 * math.sin(a), ny + L * 1.15 * math.cos(a), "N", ha="center",
+            va="center", fontsize=10, weight="bold")
+    legend = [Patch(fc="#f2efe6", ec="#333333", label="boundary"),
+              Patch(fc="#d9534f", ec="#8b1e1b", label="exclusion zone"),
+              Patch(fc="#f6c98f", alpha=0.55, label="margin"),
+              Line2D([], [], color="#3a8f3a", ls="--", label="free space"),
+              Line2D([], [], color="#1f5fbf", lw=1.5, label="leg"),
+              Line2D([], [], color="#6fa8ff", label="connection"),
+              Line2D([], [], color="#8e44ad", ls=(0, (4, 2)), lw=1.6, label="transition"),
+              Line2D([], [], marker="o", color="#27ae60", ls="none", mec="black", label="start"),
+              Line2D([], [], marker="s", color="#c0392b", ls="none", mec="black", label="end")]
+    if layers.transits:
+        legend.append(Line2D([], [], color="#e67e22", ls=(0, (1, 1.5)), lw=1.8, label="transit"))
+    if layers.wind and layers.wind[0] > 0:
+        speed, frm = layers.wind
+        to = math.radians(frm + 180 + layers.north)
+        wx, wy = x0 + pad * 0.2 - L * math.sin(to) / 2, y1 + pad * 1.1 - L * math.cos(to) / 2
+        ax.add_patch(FancyArrow(wx, wy, L * math.sin(to), L * math.cos(to), width=L * 0.05,
+                                color="#2c7fb8", zorder=10, length_includes_head=True))
+        ax.text(x0 + pad * 0.2 + L * 0.8, y1 + pad * 1.1, f"wind {speed:g} m/s from {frm:g}°",
+                fontsize=8, color="#2c7fb8", va="center")
+    ax.legend(handles=legend, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
+              frameon=False)
+    ax.set_title(title or _title(layers.summary), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, format=fmt)
+    plt.close(fig)
+
+
+def html_page(layers: Layers, title: str = "boustro survey plan") -> str:
+    """A self-contained interactive page: an SVG map (drag to pan, wheel to zoom), a layer
+    switcher, the summary table and hover information. It loads nothing from the network."""
+    x0, y0, x1, y1 = layers.boundary.bounds if not layers.boundary.is_empty else (0, 0, 1, 1)
+    pad = 0.05 * max(x1 - x0, y1 - y0, 1.0)
+
+    def pts(a: np.ndarray) -> str:
+        return " ".join(f"{x:.2f},{-y:.2f}" for x, y in np.asarray(a)[:, :2])
+
+    def poly_path(p: Polygon) -> str:
+        d = []
+        for ring in [p.exterior, *p.interiors]:
+            r = np.asarray(ring.coords)
+            d.append("M" + " L".join(f"{x:.2f},{-y:.2f}" for x, y in r) + " Z")
+        return " ".join(d)
+
+    groups: list[tuple[str, str, list[str]]] = []
+    groups.append(("boundary", "Boundary", [
+        f'<path d="{poly_path(p)}" class="boundary"><title>boundary</title></path>'
+        for p in polygons_of(layers.boundary)]))
+    groups.append(("free", "Free space", [
+        f'<path d="{poly_path(p)}" class="free"><title>free space</title></path>'
+        for p in polygons_of(layers.free)]))
+    groups.append(("cells", "Cells", [
+        f'<path d="{poly_path(g)}" class="cell" style="fill:hsl({(k * 47) % 360},70%,70%)">'
+        f"<title>cell {idx + 1}: {g.area:.0f} m²</title></path>"
+        for k, (idx, p) in enumerate(layers.cells) for g in polygons_of(p)]))
+    groups.append(("zones", "Exclusion zones", [
+        f'<path d="{poly_path(g)}" class="zone"><title>exclusion zone {i + 1}: {g.area:.0f} m²'
+        f"</title></path>" for i, z in enumerate(layers.zones) for g in polygons_of(z)]))
+    groups.append(("legs", "Legs", [
+        f'<polyline points="{pts(leg)}" class="leg"><title>leg {i}: '
+        f"{float(np.hypot(*(leg[1] - leg[0]))):.0f} m</title></polyline>"
+        for i, leg in enumerate(layers.legs)]))
+    groups.append(("connections", "Connections", [
+        f'<polyline points="{pts(c)}" class="conn"><title>connection</title></polyline>'
+        for c in layers.connections]))
+    groups.append(("transitions", "Transitions", [
+        f'<polyline points="{pts(c)}" class="trans"><title>transition</title></polyline>'
+        for c in (*layers.transitions, *layers.transits)]))
+    rows = "".join(f"<tr><th>{html.escape(str(k))}</th><td>{html.escape(json.dumps(v))}</td>"
+                   "</tr>" for k, v in layers.summary.items() if not isinstance(v, dict | list))
+    switches = "".join(
+        f'<label><input type="checkbox" data-layer="{key}" checked> {html.escape(label)}'
+        f"</label>" for key, label, _ in groups)
+    svg_groups = "".join(f'<g id="layer-{key}">{"".join(items)}</g>' for key, _, items in groups)
+    vb = f"{x0 - pad:.2f} {-(y1 + pad):.2f} {x1 - x0 + 2 * pad:.2f} {y1 - y0 + 2 * pad:.2f}"
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>
+<style>
+body {{ margin: 0; font: 13px system-ui, sans-serif; display: flex; height: 100vh; }}
+#map {{ flex: 1; background: #e8eef2; cursor: grab; }}
+aside {{ width: 300px; overflow: auto; padding: 8px 12px; border-left: 1px solid #ccc; }}
+label {{ display: block; }} table {{ border-collapse: collapse; }}
+th {{ text-align: left; padding-right: 8px; font-weight: 500; }}
+.boundary {{ fill: #f2efe6; stroke: #333; stroke-width: 1.5; vector-effect: non-scaling-stroke; }}
+.free {{ fill: none; stroke: #3a8f3a; stroke-dasharray: 4 3; vector-effect: non-scaling-stroke; }}
+.cell {{ fill-opacity: .35; stroke: #fff; vector-effect: non-scaling-stroke; }}
+.zone {{ fill: #d9534f; fill-opacity: .85; stroke: #8b1e1b; vector-effect: non-scaling-stroke; }}
+.leg {{ fill: none; stroke: #1f5fbf; stroke-width: 2; vector-effect: non-scaling-stroke; }}
+.conn {{ fill: none; stroke: #6fa8ff; stroke-width: 1.5; vector-effect: non-scaling-stroke; }}
+.trans {{ fill: none; stroke: #8e44ad; stroke-width: 2; stroke-dasharray: 6 3;
+  vector-effect: non-scaling-stroke; }}
+path:hover, polyline:hover {{ stroke: #ff0; stroke-width: 4; }}
+</style></head><body>
+<svg id="map" viewBox="{vb}" preserveAspectRatio="xMidYMid meet">{svg_groups}</svg>
+<aside><h3>{html.escape(title)}</h3><div id="switcher">{switches}</div>
+<h4>Summary</h4><table id="summary">{rows}</table>
+<p id="hover">Hover a leg or zone for details; drag to pan, wheel to zoom.</p></aside>
+<script>
+const svg = document.getElementById('map');
+let vb = svg.getAttribute('viewBox').split(' ').map(Number);
+const set = () => svg.setAttribute('viewBox', vb.join(' '));
+document.querySelectorAll('#switcher input').forEach(cb => cb.addEventListener('change', () => {{
+  document.getElementById('layer-' + cb.dataset.layer).style.display = cb.checked ? '' : 'none';
+}}));
+svg.addEventListener('wheel', e => {{
+  e.preventDefault();
+  const k = e.deltaY > 0 ? 1.15 : 1 / 1.15, r = svg.getBoundingClientRect();
+  const fx = (e.clientX - r.left) / r.width, fy = (e.clientY - r.top) / r.height;
+  const nw = vb[2] * k, nh = vb[3] * k;
+  vb = [vb[0] + (vb[2] - nw) * fx, vb[1] + (vb[3] - nh) * fy, nw, nh]; set();
+}}, {{ passive: false }});
+let drag = null;
+svg.addEventListener('mousedown', e => {{ drag = [e.clientX, e.clientY, vb[0], vb[1]]; }});
+window.addEventListener('mouseup', () => {{ drag = null; }});
+window.addEventListener('mousemove', e => {{
+  if (!drag) return;
+  const r = svg.getBoundingClientRect(), s = Math.max(vb[2] / r.width, vb[3] / r.height);
+  vb[0] = drag[2] - (e.clientX - drag[0]) * s; vb[1] = drag[3] - (e.clientY - drag[1]) * s; set();
+}});
+svg.addEventListener('mouseover', e => {{
+  const t = e.target.querySelector && e.target.querySelector('title');
+  if (t) document.getElementById('hover').textContent = t.textContent;
+}});
+</script></body></html>
+"""
+
+
+def write_html(layers: Layers, path: str | Path) -> None:
+    from .formats._common import atomic_write
+
+    text = html_page(layers)
+    atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+
+
+def write_picture(layers: Layers, path: str | Path) -> None:
+    """PNG, SVG or HTML by extension, written atomically."""
+    from .formats._common import atomic_write
+
+    p = Path(path)
+    if p.suffix.lower() == ".html":
+        write_html(layers, p)
+        return
+    atomic_write(p, lambda tmp: draw(layers, tmp, fmt=p.suffix[1:].lower()))
+
+
+__all__ = ["Layers", "draw", "html_page", "layers_from_geojson", "layers_of", "write_picture"]

@@ -1,0 +1,108 @@
+"""Pictures and the map page: the files are what they say (PNG size, SVG that parses with the
+layers drawn, an HTML page with its layers, switcher and summary, nothing fetched)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import struct
+import subprocess
+from pathlib import Path
+from xml.etree import ElementTree as ET
+
+import pytest
+
+import boustro
+from boustro.cli import main
+from boustro.formats import read_rings
+from boustro.planner import north_of, prepare_region
+from boustro.render import html_page, layers_from_geojson, layers_of, write_picture
+from conftest import shared
+
+
+def png_size(path: Path) -> tuple[int, int]:
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    return struct.unpack(">II", data[16:24])
+
+
+@pytest.fixture(scope="module", params=["a_L_2holes", "b_convex", "c_comb3", "d_5holes"])
+def case_layers(request):
+    region, frame = prepare_region(read_rings(shared("cases", f"{request.param}.geojson")))
+    n = north_of(region, frame)
+    p = boustro.plan(region, boustro.Settings(10, margin=5), north=n)
+    return p, layers_of(p, n)
+
+
+def test_png_and_svg_of_the_shared_cases(case_layers, tmp_path: Path):
+    p, layers = case_layers
+    write_picture(layers, tmp_path / "plan.png")
+    w, h = png_size(tmp_path / "plan.png")
+    assert w >= 1000 and h >= 400
+    write_picture(layers, tmp_path / "plan.svg")
+    root = ET.parse(tmp_path / "plan.svg").getroot()
+    ns = "{http://www.w3.org/2000/svg}"
+    paths = root.iter(f"{ns}path")
+    assert sum(1 for _ in paths) > len(p.legs)  # legs, zones, cells, boundary all drawn
+    text = (tmp_path / "plan.svg").read_text()
+    assert "legs" in text and "coverage" in text  # the title with the key numbers
+
+
+def test_html_page_is_self_contained_with_layers_and_summary(case_layers):
+    p, layers = case_layers
+    page = html_page(layers)
+    for key in ("boundary", "free", "cells", "zones", "legs", "connections", "transitions"):
+        assert f'id="layer-{key}"' in page and f'data-layer="{key}"' in page
+    assert page.count('class="leg"') == len(p.legs)
+    assert 'id="summary"' in page and "path_length_m" in page
+    assert "http://" not in page.replace("http://www.w3.org", "") and "https://" not in page
+
+
+def test_show_redraws_a_plan_written_earlier(tmp_path: Path):
+    out = tmp_path / "plan.geojson"
+    assert main(["plan", str(shared("cases", "d_5holes.geojson")), "-o", str(out),
+                 "--spacing", "10", "-q"]) == 0
+    layers = layers_from_geojson(json.loads(out.read_text()))
+    assert len(layers.zones) == 5 and len(layers.legs) > 10
+    assert main(["show", str(out), "-o", str(tmp_path / "again.png")]) == 0
+    assert png_size(tmp_path / "again.png")[0] >= 1000
+
+
+def test_report_numbers(tmp_path: Path):
+    rep = tmp_path / "report.json"
+    assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "-o",
+                 str(tmp_path / "p.geojson"), "--camera", "dji-phantom-4-pro", "--altitude", "60",
+                 "--report", str(rep), "--endurance", "2", "-q"]) == 0
+    r = json.loads(rep.read_text())
+    assert r["region_area_m2"] == pytest.approx(14050, rel=1e-3)
+    assert r["covered_area_m2"] + r["uncovered_area_m2"] == pytest.approx(r["free_area_m2"])
+    assert r["photos"] >= r["legs"]
+    # Worked by hand from the estimate: batteries = ceil(time / (2 min * 60 s)).
+    import math
+
+    assert r["batteries"] == math.ceil(r["estimated_time_s"] / 120)
+
+
+def _chromium() -> str | None:
+    return shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.mark.skipif(_chromium() is None, reason="no Chromium installed")
+def test_map_page_in_headless_chromium(tmp_path: Path):
+    region, _ = prepare_region(read_rings(shared("cases", "a_L_2holes.geojson")))
+    p = boustro.plan(region, boustro.Settings(10, margin=5))
+    page = tmp_path / "map.html"
+    write_picture(layers_of(p), page)
+    shot = tmp_path / "shot.png"
+    flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+             "--disable-background-networking", "--disable-component-update", "--disable-sync",
+             f"--user-data-dir={tmp_path / 'profile'}"]
+    dom = subprocess.run([_chromium(), *flags, "--dump-dom", page.as_uri()], capture_output=True,
+                         text=True, timeout=120, check=False)
+    assert dom.returncode == 0, dom.stderr[-2000:]
+    assert dom.stdout.count('class="leg"') == len(p.legs)
+    assert 'id="layer-zones"' in dom.stdout
+    r = subprocess.run([_chromium(), *flags, f"--screenshot={shot}", "--window-size=1200,800",
+                        page.as_uri()], capture_output=True, text=True, timeout=120, check=False)
+    assert r.returncode == 0 and png_size(shot) == (1200, 800)
+    assert "Uncaught" not in r.stderr

@@ -277,7 +277,7 @@ def html_page(layers: Layers, title: str = "boustro survey plan") -> str:
         f'<path d="{poly_path(p)}" class="free"><title>free space</title></path>'
         for p in polygons_of(layers.free)]))
     groups.append(("cells", "Cells", [
-        f'<path d="{poly_path(g)}" class="cell" style="fill:hsl({(k * 47) % 360},70%,70%)">'
+        f'<path d="{poly_path(g)}" class="cell" style="fill:{CELL_COLOURS[k % len(CELL_COLOURS)]}">'
         f"<title>cell {idx + 1}: {g.area:.0f} m²</title></path>"
         for k, (idx, p) in enumerate(layers.cells) for g in polygons_of(p)]))
     groups.append(("zones", "Exclusion zones", [

@@ -35,6 +35,12 @@ from .types import Region, Ring, Zone
 BOUNDARY_KINDS = frozenset({"boundary", "survey", "field", "area", "include", "inclusion"})
 EXCLUSION_KINDS = frozenset({"exclusion", "zone", "exclude", "no-fly", "nofly", "obstacle", "hole"})
 
+#: Largest input the planner accepts: vertices over all rings, and rings. Above these the
+#: straight skeleton's split-candidate search and the routing make planning take minutes
+#: (see bench/scaling.py); the refusal says so instead.
+MAX_VERTICES = 50_000
+MAX_RINGS = 2_000
+
 #: Maps a planning-frame point back to the input's CRS, for error messages.
 PointMap = Callable[[float, float], tuple[float, float]]
 
@@ -106,7 +112,11 @@ def clean_ring(raw: RawRing, eps: float, to_input: PointMap | None = None) -> Ri
             f"the edge from vertex {int(index[j])}",
             ring=raw.label, vertex=int(index[i]),
         )
-    if abs(signed_area(ring)) <= eps * eps:
+    perimeter = float(np.hypot(*(ring - np.roll(ring, 1, axis=0)).T).sum())
+    size = float(np.ptp(ring, axis=0).max())
+    if abs(signed_area(ring)) <= 1e-6 * size * perimeter:
+        # On average narrower than a millionth of its size: a line drawn there and back
+        # (projection bends a straight lon/lat line by less than that).
         raise fail("has zero area", int(index[0]))
     return Ring(ring, raw.label)
 
@@ -134,7 +144,8 @@ def _first_self_crossing(ring: np.ndarray) -> tuple[int, int, tuple[float, float
     return 0, 0, (float(ring[0, 0]), float(ring[0, 1]))
 
 
-def _check_crossings(rings: Sequence[Ring], eps: float) -> None:
+def _check_crossings(rings: Sequence[Ring], eps: float,
+                     to_input: PointMap | None = None) -> None:
     """Rings of the nesting pool may touch at points but must not cross or overlap."""
     if len(rings) < 2:
         return
@@ -146,11 +157,19 @@ def _check_crossings(rings: Sequence[Ring], eps: float) -> None:
         if i >= j:
             continue
         inter = lines[i].intersection(lines[j])
-        crossing = inter.length > eps or polys[i].overlaps(polys[j])
+        # Rings that touch where the input has them touch can overlap by a rounding sliver
+        # after projection; only a real overlap is a crossing.
+        small, big = sorted((polys[i], polys[j]), key=lambda q: q.area)
+        overlap = small.overlaps(big) and (
+            small.difference(big).area > 1e-6 * small.area
+            and small.intersection(big).area > 1e-6 * small.area)
+        size = max(np.ptp(rings[i].coords, axis=0).max(), np.ptp(rings[j].coords, axis=0).max())
+        crossing = inter.length > 1e-6 * size or overlap
         if crossing:
             p = inter.representative_point()
+            x, y = to_input(p.x, p.y) if to_input else (p.x, p.y)
             raise InvalidRegion(
-                f"crosses {rings[j].label} at ({p.x:.9g}, {p.y:.9g}); rings without a stated "
+                f"crosses {rings[j].label} at ({x:.9g}, {y:.9g}); rings without a stated "
                 "kind must nest without crossing",
                 ring=rings[i].label,
             )
@@ -195,6 +214,14 @@ def build_region(
     """
     if not raws:
         raise InvalidRegion("the input holds no polygon or ring")
+    total = sum(len(r.coords) for r in raws)
+    if total > MAX_VERTICES:
+        raise InvalidRegion(
+            f"the input has {total:,} vertices, more than boustro plans ({MAX_VERTICES:,}); "
+            "simplify the rings first (e.g. to 0.1 m), which keeps the survey the same")
+    if len(raws) > MAX_RINGS:
+        raise InvalidRegion(f"the input has {len(raws):,} rings, more than boustro plans "
+                            f"({MAX_RINGS:,}); merge nearby zones first")
     all_pts = np.vstack([np.asarray(r.coords, float)[:, :2] for r in raws if len(r.coords)])
     finite = all_pts[np.isfinite(all_pts).all(axis=1)]
     size = float(np.ptp(finite, axis=0).max()) if len(finite) else 1.0
@@ -239,7 +266,7 @@ def build_region(
 
     # Rings to classify by nesting parity.
     rings = [cleaned[i] for i in pool]
-    _check_crossings(rings, eps)
+    _check_crossings(rings, eps, to_input)
     containers = _containers(rings, eps)
     depth = [len(c) for c in containers]
     for i, ring in enumerate(rings):

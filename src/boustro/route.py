@@ -4,7 +4,10 @@ transitions between cells as shortest paths inside the free space.
 Shortest paths in a polygonal domain bend only at reflex vertices, so the search runs A* over
 the visibility graph of the domain's reflex vertices (visibility decided by shapely's
 ``covers`` against the domain grown by a sub-millimetre slack), with rows of the graph computed
-only for the vertices the search expands. When no path inside the free space joins two cells,
+only for the vertices the search expands; the search is confined to an ellipse around the two
+end points (exact, see :meth:`Router.path`), and in a crowded field first to the vertices
+nearest the straight line (a path found there may be a hair longer than the shortest).
+When no path inside the free space joins two cells,
 a *transit* is sought inside the boundary clear of every zone's margin; when none exists either,
 the flight is split into parts.
 
@@ -27,6 +30,8 @@ from .sweep import CellLegs, Zigzag, zigzag
 
 #: Grow the routing domain by this much (metres) so paths along its walls count as inside.
 SLACK = 1e-5
+#: Above this many candidate vertices a search first tries the ones nearest the straight line.
+CROWD = 200
 
 
 class Router:
@@ -105,20 +110,34 @@ class Router:
         db = np.hypot(*(self.nodes - b).T)
         span = float(np.hypot(*(a - b)))
         limit = 1.5 * span + self._reach
+        # Distance of each node from the segment a-b: in a dense field of zones the shortest
+        # path hugs the segment, so a search over the nearest nodes finds it (or one within a
+        # hair of it) at a fraction of the cost; a miss falls back to every node.
+        ab = b - a
+        tpar = np.clip(((self.nodes - a) @ ab) / max(float(ab @ ab), 1e-12), 0.0, 1.0)
+        off = np.hypot(*(self.nodes - (a + tpar[:, None] * ab)).T)
         while True:
             inside = np.flatnonzero(da + db <= limit)
-            pts = np.vstack([self.nodes[inside], a, b])
-            (x0, y0), (x1, y1) = pts.min(axis=0) - 1.0, pts.max(axis=0) + 1.0
-            # Segments between points of the box lie in the box: the clipped domain decides
-            # their visibility exactly, and faster than the whole domain.
-            local = shapely.clip_by_rect(self._grown, x0, y0, x1, y1)
-            shapely.prepare(local)
-            found = self._astar(a, b, inside, da, db, local)
+            if len(inside) > CROWD:
+                near = inside[np.argsort(off[inside], kind="stable")[:CROWD]]
+                found = self._search(a, b, near, da, db)
+                if found is not None:
+                    return found
+            found = self._search(a, b, inside, da, db)
             if found is not None and _length(found) <= limit:
                 return found
             if len(inside) == len(self.nodes):
                 return found
             limit *= 2.0
+
+    def _search(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray):
+        pts = np.vstack([self.nodes[idx], a, b])
+        (x0, y0), (x1, y1) = pts.min(axis=0) - 1.0, pts.max(axis=0) + 1.0
+        # Segments between points of the box lie in the box: the clipped domain decides their
+        # visibility exactly, and faster than the whole domain.
+        local = shapely.clip_by_rect(self._grown, x0, y0, x1, y1)
+        shapely.prepare(local)
+        return self._astar(a, b, idx, da, db, local)
 
     def _astar(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray,
                domain=None) -> np.ndarray | None:

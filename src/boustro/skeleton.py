@@ -508,10 +508,20 @@ def wavefront_area(sk: Skeleton, d: float) -> MultiPolygon:
     polys = [Polygon(r) for r in rings]
     outers = [p for p, r in zip(polys, rings, strict=True) if _area(r) > 0]
     holes = [p for p, r in zip(polys, rings, strict=True) if _area(r) < 0]
-    out = []
-    for o in outers:
-        inner = [h for h in holes if o.contains(h.representative_point())]
-        out.append(Polygon(o.exterior.coords, [h.exterior.coords for h in inner]))
+    # Each hole belongs to the smallest outer ring that holds it whole (islands inside holes
+    # inside outers nest, so "holds a point of it" is not enough).
+    owner: dict[int, list[Polygon]] = {i: [] for i in range(len(outers))}
+    for h in holes:
+        best = None
+        for i, o in enumerate(outers):
+            holds = o.area > h.area and o.contains(h.representative_point()) and o.buffer(
+                1e-9 * math.sqrt(o.area)).contains(h)
+            if holds and (best is None or o.area < outers[best].area):
+                best = i
+        if best is not None:
+            owner[best].append(h)
+    out = [Polygon(o.exterior.coords, [h.exterior.coords for h in owner[i]])
+           for i, o in enumerate(outers)]
     return MultiPolygon([p for p in out if p.area > 0])
 
 

@@ -4,7 +4,7 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint bench fuzz clean
+.PHONY: demo test lint bench fuzz clean bench-skeleton bench-wind bench-scaling bench-peers
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -29,3 +29,18 @@ bench: $(STAMP)
 
 clean:
 	rm -rf $(VENV) out .pytest_cache .ruff_cache .hypothesis
+
+fuzz: $(STAMP)
+	$(BIN)/python bench/fuzz.py --examples 10000
+
+bench-skeleton: $(STAMP)
+	$(BIN)/python bench/skeleton.py
+
+bench-wind: $(STAMP)
+	$(BIN)/python bench/wind.py
+
+bench-scaling: $(STAMP)
+	$(BIN)/python bench/scaling.py
+
+bench-peers: $(STAMP)
+	$(BIN)/python bench/peers.py

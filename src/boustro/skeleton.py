@@ -421,15 +421,7 @@ class _Wavefront:
         self._link(v1, b, t)
         self._link(a, v2, t)
         self._link(v2, nxt, t)
-        for w in (v1, v2):
-            ring = self._ring_len(w, 4)
-            if ring < 3:
-                for u in self._ring(w):
-                    self._kill(u, t)
-                continue
-            self._settle(w, t)
-            if w.alive:
-                self._schedule_edge(w.prev, t)
+        self._settle_pair(v1, v2, t)
 
     def _meet(self, v: _V, u: _V, t: float) -> None:
         """Vertex event: ``v`` runs into vertex ``u``; each of the two rings through the meeting
@@ -448,6 +440,11 @@ class _Wavefront:
         self._link(v1, un, t)
         self._link(up, v2, t)
         self._link(v2, vn, t)
+        self._settle_pair(v1, v2, t)
+
+    def _settle_pair(self, v1: _V, v2: _V, t: float) -> None:
+        """After a split or vertex event: drop a ring left with fewer than three vertices,
+        schedule the new vertices' events otherwise."""
         for w in (v1, v2):
             if not w.alive:
                 continue

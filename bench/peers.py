@@ -1,0 +1,240 @@
+"""Side-by-side benchmark against the other Python planners, on the same regions, metrics
+computed the same way for all (independently of any planner's own report).
+
+Each peer is installed from PyPI into its own virtual environment under ``.peers/`` (ignored
+by git) and run in a child process on each region in local metres; boustro runs in-process.
+Settings: spacing 10 m, margin 5 m where the peer has one, the same sweep angle where it takes
+one. Metrics: path length, legs (segments longer than 3 spacings) and turns (heading changes
+over 30 degrees), coverage of the free space (path buffered by spacing/2 within the region
+eroded by the margin, a round erosion), metres inside zones, metres closer than the margin,
+metres outside the boundary, planning time (median of 5), and the lower bound
+free area / spacing with each path's ratio to it.
+
+Run: ``make bench-peers`` (network only for the package installs). Writes docs/benchmarks.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+import venv
+from pathlib import Path
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString, MultiLineString, Polygon
+
+ROOT = Path(__file__).resolve().parents[1]
+SHARED = ROOT.parent / "shared"
+PEERS_DIR = ROOT / ".peers"
+SPACING, MARGIN, ANGLE = 10.0, 5.0, 0.0
+
+# Adapters run inside each peer's environment: read {"outer", "holes", ...} on stdin, print
+# {"paths": [[[x, y], ...], ...], "time_s": t} (median of 5 runs).
+CCPP = r'''
+import json, sys, time, statistics
+import coverage_path_planner as c
+req = json.load(sys.stdin)
+def poly(pts):
+    p = c.Polygon()
+    for x, y in pts:
+        p.addPoint(c.Point(x, y))
+    return p
+def run():
+    xs = [p[0] for p in req["outer"]]; ys = [p[1] for p in req["outer"]]
+    env = c.Environment(poly([(min(xs) - 50, min(ys) - 50), (max(xs) + 50, min(ys) - 50),
+                              (max(xs) + 50, max(ys) + 50), (min(xs) - 50, max(ys) + 50)]))
+    env.addMowArea(poly(req["outer"]))
+    for h in req["holes"]:
+        env.addObstacle(poly(h))
+    s = c.PathSettings()
+    # Its angle is the legs' direction from the x axis; boustro's is a heading from north.
+    s.angle = 90.0 - req["angle"]; s.offset = req["spacing"]; s.distanceToBorder = req["margin"]
+    s.borderLaps = 0; s.mowBorder = False; s.mowExclusionsBorder = False
+    r = c.PathService().computeFullTask(env, s, c.Point(*req["outer"][0]))
+    return [[[p.x, p.y] for p in r.path.getPoints()]]
+times = []
+for _ in range(req["repeat"]):
+    t = time.perf_counter(); paths = run(); times.append(time.perf_counter() - t)
+print(json.dumps({"paths": paths, "time_s": statistics.median(times)}))
+'''
+
+PEERS = {"coverage-path-planner": ("coverage-path-planner", CCPP)}
+NOT_RUN = {
+    "opencoverage": "installs, but plans from a camera model and a lon/lat polygon with its own "
+                    "projection; no adapter yet",
+    "trajgenpy": "installs; its cell decomposition returns unconnected cells, no adapter yet",
+    "fields2cover": "not tried: its wheel needs a native build",
+}
+
+
+def regions() -> list[tuple[str, list, list]]:
+    out = []
+    for p in sorted((SHARED / "cases").glob("*.local.geojson")):
+        geom = json.loads(p.read_text())["features"][0]["geometry"]["coordinates"]
+        out.append((p.name.split(".")[0], geom[0][:-1], [h[:-1] for h in geom[1:]]))
+    for p in sorted((SHARED / "reference" / "regions").glob("*.txt")):
+        blocks, cur = [], []
+        for line in p.read_text().splitlines():
+            s = line.split("#")[0].split()
+            if not s:
+                if cur:
+                    blocks.append(cur)
+                cur = []
+                continue
+            cur.append([float(s[0]), float(s[1])])
+        if cur:
+            blocks.append(cur)
+        size = np.ptp(np.array(blocks[0]), axis=0).max()
+        if size >= 60:
+            out.append((p.stem.replace("example_", ""), blocks[0], blocks[1:]))
+    return out
+
+
+def ensure_peer(name: str, package: str) -> Path:
+    env = PEERS_DIR / name
+    py = env / "bin" / "python"
+    if not py.exists():
+        venv.create(env, with_pip=True)
+        subprocess.run([str(py), "-m", "pip", "install", "-q", package], check=True)
+    return py
+
+
+def metrics(paths: list, outer, holes, t: float) -> dict:
+    region = Polygon(outer, holes)
+    zones = [Polygon(h) for h in holes]
+    lines = [LineString(p) for p in paths if len(p) >= 2]
+    path = MultiLineString(lines)
+    free = region.buffer(-MARGIN, quad_segs=16)
+    segs = [LineString(p[i : i + 2]) for p in paths for i in range(len(p) - 1)
+            if p[i] != p[i + 1]]
+    cover = shapely.union_all(shapely.buffer(segs, SPACING / 2)) if segs else Polygon()
+    d = np.diff(np.vstack([np.asarray(p) for p in paths]), axis=0) if paths else np.zeros((0, 2))
+    seg_len = np.hypot(*d.T) if len(d) else np.zeros(0)
+    heading = np.arctan2(d[:, 1], d[:, 0])[seg_len > 1e-9] if len(d) else np.zeros(0)
+    turn = np.abs((np.diff(heading) + np.pi) % (2 * np.pi) - np.pi)
+    zone_union = shapely.union_all(zones) if zones else Polygon()
+    near = zone_union.buffer(MARGIN - 1e-3) if zones else Polygon()
+    outline = Polygon(outer)
+    lower = free.area / SPACING
+    return {
+        "length_m": path.length, "legs": int(np.sum(seg_len > 3 * SPACING)),
+        "turns": int(np.sum(turn > np.radians(30))),
+        "coverage": free.intersection(cover).area / free.area if free.area else 0.0,
+        "inside_zones_m": path.intersection(zone_union).length if zones else 0.0,
+        "closer_than_margin_m": path.intersection(near).length if zones else 0.0,
+        "outside_boundary_m": path.difference(outline.buffer(1e-6)).length,
+        "time_s": t, "lower_bound_m": lower,
+        "ratio": path.length / lower if lower else float("nan"),
+    }
+
+
+def run_boustro(outer, holes, repeat: int) -> tuple[list, float]:
+    import boustro
+
+    region = boustro.region_from_polygon(outer, holes)
+    s = boustro.Settings(SPACING, margin=MARGIN, angle=ANGLE)
+    times, p = [], None
+    for _ in range(repeat):
+        t = time.perf_counter()
+        p = boustro.plan(region, s)
+        times.append(time.perf_counter() - t)
+    return [q.tolist() for q in p.parts], statistics.median(times)
+
+
+def draw_side_by_side(drawn: dict[str, list], folder: Path) -> list[tuple[str, str]]:
+    """One picture per case (a_L_2holes, d_5holes): each planner's path over the region."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = []
+    for case in ("a_L_2holes", "d_5holes"):
+        runs = drawn.get(case, [])
+        if not runs:
+            continue
+        fig, axes = plt.subplots(1, len(runs), figsize=(6 * len(runs), 5), squeeze=False)
+        for ax, (name, paths, outer, holes) in zip(axes[0], runs, strict=True):
+            o = np.array([*outer, outer[0]])
+            ax.plot(o[:, 0], o[:, 1], "k-", lw=1.5)
+            for h in holes:
+                hh = np.array([*h, h[0]])
+                ax.fill(hh[:, 0], hh[:, 1], color="#d9534f", alpha=0.8)
+            for p in paths:
+                q = np.asarray(p)
+                ax.plot(q[:, 0], q[:, 1], "-", color="#1f5fbf", lw=0.8)
+            ax.set_title(name)
+            ax.set_aspect("equal")
+        fig.tight_layout()
+        pic = f"peers_{case}.png"
+        fig.savefig(folder / pic, dpi=80)
+        plt.close(fig)
+        out.append((case, pic))
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--markdown", default=str(ROOT / "docs" / "benchmarks.md"))
+    args = ap.parse_args(argv)
+    pythons = {}
+    for name, (package, _) in PEERS.items():
+        try:
+            pythons[name] = ensure_peer(name, package)
+        except (subprocess.CalledProcessError, OSError) as e:
+            NOT_RUN[name] = f"install failed: {e}"
+    rows = []
+    drawn: dict[str, list] = {}
+    for rname, outer, holes in regions():
+        try:
+            paths, t = run_boustro(outer, holes, args.repeat)
+            rows.append((rname, "boustro", metrics(paths, outer, holes, t)))
+            drawn.setdefault(rname, []).append(("boustro", paths, outer, holes))
+        except Exception as e:
+            rows.append((rname, "boustro", {"error": str(e)[:60]}))
+        for name, py in pythons.items():
+            req = {"outer": outer, "holes": holes, "spacing": SPACING, "margin": MARGIN,
+                   "angle": ANGLE, "repeat": args.repeat}
+            r = subprocess.run([str(py), "-c", PEERS[name][1]], input=json.dumps(req),
+                               capture_output=True, text=True, timeout=600, check=False)
+            if r.returncode != 0:
+                last = (r.stderr.strip().splitlines() or ["?"])[-1]
+                rows.append((rname, name, {"error": last[:60]}))
+                continue
+            out = json.loads(r.stdout.strip().splitlines()[-1])
+            rows.append((rname, name, metrics(out["paths"], outer, holes, out["time_s"])))
+            drawn.setdefault(rname, []).append((name, out["paths"], outer, holes))
+    head = ("| region | planner | length m | legs | turns | coverage % | in zones m | "
+            "< margin m | outside m | time ms | length / lower bound |")
+    lines = [head, "|" + "---|" * 11]
+    for rname, planner, m in rows:
+        if "error" in m:
+            lines.append(f"| {rname} | {planner} | {m['error']} |" + " |" * 9)
+            continue
+        lines.append(
+            f"| {rname} | {planner} | {m['length_m']:.0f} | {m['legs']} | {m['turns']} | "
+            f"{100 * m['coverage']:.1f} | {m['inside_zones_m']:.0f} | "
+            f"{m['closer_than_margin_m']:.0f} | {m['outside_boundary_m']:.0f} | "
+            f"{1000 * m['time_s']:.1f} | {m['ratio']:.2f} |")
+    table = "\n".join(lines)
+    print(table)
+    pictures = draw_side_by_side(drawn, Path(args.markdown).parent)
+    notes = "\n".join(f"- {k}: {v}" for k, v in NOT_RUN.items())
+    Path(args.markdown).parent.mkdir(exist_ok=True)
+    Path(args.markdown).write_text(
+        "# Benchmark against the other planners\n\n"
+        f"Written by `bench/peers.py` (spacing {SPACING:g} m, margin {MARGIN:g} m, sweep angle "
+        f"{ANGLE:g} degrees; metrics computed the same way for every planner, see the "
+        "script's docstring).\n\n" + table + "\n\nNot run:\n\n" + notes + "\n\n"
+        + "".join(f"![{name}]({pic})\n\n" for name, pic in pictures))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	mkdir -p out
 	$(BIN)/boustro plan examples/field_with_zones.geojson -o out/field_with_zones.plan.geojson \
-		--spacing 10 --margin 5
+		-o out/field_with_zones.png --spacing 10 --margin 5
 
 test: $(STAMP)
 	$(BIN)/ruff check src tests bench

@@ -26,6 +26,8 @@ from .route import Router, route
 from .sweep import add_legs, lattice_origin, place_legs
 from .types import Cell, CheckReport, Leg, Piece, Plan, Region, Settings
 
+#: Longest survey planned (metres of legs, bounded below by free area / spacing).
+MAX_SURVEY_LENGTH = 2_000_000.0
 #: Rounds of gap-closing legs, and the least gap (in spacing^2) worth one.
 GAP_ROUNDS = 3
 GAP_AREA = 0.05
@@ -72,6 +74,14 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     """
     spaces = spaces if spaces is not None else spaces_for(region, settings)
     free = spaces.free
+    # Free area / spacing is a lower bound of the legs' length: refuse before an hour of work.
+    bound = free.area / settings.spacing
+    if bound > MAX_SURVEY_LENGTH:
+        raise InfeasiblePlan(
+            f"the survey would be over {bound / 1000:,.0f} km of legs (free area "
+            f"{free.area / 1e6:,.1f} km2 at {settings.spacing:g} m spacing; boustro plans up to "
+            f"{MAX_SURVEY_LENGTH / 1000:,.0f} km): check --spacing and the input's CRS (metres "
+            "read as degrees?)")
     if settings.angle is not None:
         grid_angle = float(settings.angle) + north
     else:

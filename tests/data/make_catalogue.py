@@ -97,6 +97,9 @@ def main() -> None:
         {"error": "InputError", "match": "does not exist", "output": "missing/plan.geojson"})
     add("bad", "rings_crossing", fc(poly(rect(0, 0, 100, 100)), poly(rect(50, 50, 150, 150))),
         {"error": "InvalidRegion", "match": "crosses"})
+    add("bad", "metres_read_as_degrees",
+        fc(poly([[0, 0], [40, 0], [40, 30], [0, 30], [0, 0]])),
+        {"error": "InfeasiblePlan", "match": "metres read as degrees"})
     # -- awkward: a valid plan ------------------------------------------------------------------
     add("awkward", "zone_outside_the_boundary",
         fc(poly(FIELD), poly(rect(300, 0, 320, 20), kind="exclusion")), {"plan": True,

@@ -4,13 +4,26 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint bench fuzz clean bench-skeleton bench-wind bench-scaling bench-peers
+.PHONY: demo test lint bench fuzz clean leaflet bench-skeleton bench-wind bench-scaling bench-peers
+
+LEAFLET := src/boustro/data/leaflet
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -e '.[dev]'
+	$(MAKE) --no-print-directory leaflet
 	touch $(STAMP)
+
+# Leaflet (BSD-2-Clause) from the npm registry, inlined into map pages; without npm the map
+# page falls back to a plain SVG viewer.
+leaflet:
+	@if [ ! -f $(LEAFLET)/leaflet.js ] && command -v npm >/dev/null 2>&1; then \
+	  tmp=$$(mktemp -d) && (cd $$tmp && npm pack leaflet@1.9.4 --silent >/dev/null 2>&1 && \
+	  tar xzf leaflet-1.9.4.tgz) && mkdir -p $(LEAFLET) && \
+	  cp $$tmp/package/dist/leaflet.js $$tmp/package/dist/leaflet.css \
+	     $$tmp/package/LICENSE $(LEAFLET)/ ; rm -rf $$tmp; \
+	fi; [ -f $(LEAFLET)/leaflet.js ] || echo "note: Leaflet not fetched; map pages use the SVG viewer"
 
 demo: $(STAMP)
 	mkdir -p out

@@ -16,7 +16,7 @@ import boustro
 from boustro.cli import main
 from boustro.formats import read_rings
 from boustro.planner import north_of, prepare_region
-from boustro.render import html_page, layers_from_geojson, layers_of, write_picture
+from boustro.render import html_page, layers_from_geojson, layers_of, leaflet_page, write_picture
 from conftest import shared
 
 
@@ -48,7 +48,20 @@ def test_png_and_svg_of_the_shared_cases(case_layers, tmp_path: Path):
     assert "legs" in text and "coverage" in text  # the title with the key numbers
 
 
-def test_html_page_is_self_contained_with_layers_and_summary(case_layers):
+def test_leaflet_page_inlines_leaflet_and_holds_every_layer(case_layers):
+    page = leaflet_page(case_layers[1])
+    if page is None:
+        pytest.skip("Leaflet was not fetched at install (no npm)")
+    p, _ = case_layers
+    assert "<script src=" not in page and "<link" not in page  # nothing loaded from outside
+    for name in ("Boundary", "Free space", "Cells", "Exclusion zones", "Legs", "Connections",
+                 "Transitions"):
+        assert f'"{name}"' in page
+    assert page.count('"info": "leg ') == len(p.legs)
+    assert 'id="summary"' in page
+
+
+def test_svg_page_is_self_contained_with_layers_and_summary(case_layers):
     p, layers = case_layers
     page = html_page(layers)
     for key in ("boundary", "free", "cells", "zones", "legs", "connections", "transitions"):
@@ -89,20 +102,29 @@ def _chromium() -> str | None:
 
 @pytest.mark.skipif(_chromium() is None, reason="no Chromium installed")
 def test_map_page_in_headless_chromium(tmp_path: Path):
-    region, _ = prepare_region(read_rings(shared("cases", "a_L_2holes.geojson")))
+    region, frame = prepare_region(read_rings(shared("cases", "a_L_2holes.geojson")))
     p = boustro.plan(region, boustro.Settings(10, margin=5))
     page = tmp_path / "map.html"
-    write_picture(layers_of(p), page)
+    write_picture(layers_of(p), page, frame.to_source)
+    leaflet = leaflet_page(layers_of(p)) is not None
     shot = tmp_path / "shot.png"
     flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
              "--disable-background-networking", "--disable-component-update", "--disable-sync",
              f"--user-data-dir={tmp_path / 'profile'}"]
-    dom = subprocess.run([_chromium(), *flags, "--dump-dom", page.as_uri()], capture_output=True,
-                         text=True, timeout=120, check=False)
+    dom = subprocess.run([_chromium(), *flags, "--virtual-time-budget=3000", "--dump-dom",
+                          page.as_uri()], capture_output=True, text=True, timeout=120,
+                         check=False)
     assert dom.returncode == 0, dom.stderr[-2000:]
-    assert dom.stdout.count('class="leg"') == len(p.legs)
-    assert 'id="layer-zones"' in dom.stdout
-    r = subprocess.run([_chromium(), *flags, f"--screenshot={shot}", "--window-size=1200,800",
-                        page.as_uri()], capture_output=True, text=True, timeout=120, check=False)
+    if leaflet:  # the layers were drawn by Leaflet as SVG paths with our class names
+        assert dom.stdout.count("boustro-legs") == len(p.legs)
+        assert dom.stdout.count("boustro-zones") == len(p.region.zones)
+        assert "leaflet-control-layers" in dom.stdout
+    else:
+        assert dom.stdout.count('class="leg"') == len(p.legs)
+        assert 'id="layer-zones"' in dom.stdout
+    r = subprocess.run([_chromium(), *flags, "--enable-logging=stderr", f"--screenshot={shot}",
+                        "--window-size=1200,800", "--virtual-time-budget=3000", page.as_uri()],
+                       capture_output=True, text=True, timeout=120, check=False)
     assert r.returncode == 0 and png_size(shot) == (1200, 800)
-    assert "Uncaught" not in r.stderr
+    console = [ln for ln in r.stderr.splitlines() if ":CONSOLE" in ln]
+    assert not [ln for ln in console if "Uncaught" in ln or "Error" in ln], console

@@ -352,20 +352,143 @@ svg.addEventListener('mouseover', e => {{
 """
 
 
-def write_html(layers: Layers, path: str | Path) -> None:
+def _leaflet() -> tuple[str, str] | None:
+    """Leaflet's script and style, when the install fetched them (see the Makefile)."""
+    from importlib import resources
+
+    base = resources.files("boustro").joinpath("data/leaflet")
+    try:
+        return (base.joinpath("leaflet.js").read_text(encoding="utf-8"),
+                base.joinpath("leaflet.css").read_text(encoding="utf-8"))
+    except (FileNotFoundError, OSError):
+        return None
+
+
+def _geojson_layers(layers: Layers, to_lonlat) -> dict[str, dict]:
+    """Each layer as a GeoJSON FeatureCollection (lon/lat with ``to_lonlat``, else metres)."""
+    import shapely
+    from shapely.geometry import mapping
+
+    def conv(g):
+        return shapely.transform(g, to_lonlat) if to_lonlat is not None else g
+
+    def fc(items):
+        return {"type": "FeatureCollection", "features": [
+            {"type": "Feature", "properties": {"info": info}, "geometry": mapping(conv(g))}
+            for info, g in items]}
+
+    from shapely.geometry import LineString
+
+    def line(a):
+        return LineString(np.asarray(a)[:, :2])
+
+    return {
+        "boundary": fc([("boundary", p) for p in polygons_of(layers.boundary)]),
+        "free": fc([("free space", p) for p in polygons_of(layers.free)]),
+        "cells": fc([(f"cell {i + 1}: {p.area:.0f} m²", g) for i, p in layers.cells
+                     for g in polygons_of(p)]),
+        "zones": fc([(f"exclusion zone {k + 1}: {z.area:.0f} m²", g)
+                     for k, z in enumerate(layers.zones) for g in polygons_of(z)]),
+        "legs": fc([(f"leg {k}: {float(np.hypot(*(a[1] - a[0]))):.0f} m", line(a))
+                    for k, a in enumerate(layers.legs)]),
+        "connections": fc([("connection", line(a)) for a in layers.connections]),
+        "transitions": fc([("transition", line(a))
+                           for a in (*layers.transitions, *layers.transits)]),
+    }
+
+
+LEAFLET_STYLES = {
+    "boundary": {"color": "#333", "weight": 2, "fillColor": "#f2efe6", "fillOpacity": 0.35},
+    "free": {"color": "#3a8f3a", "weight": 1, "dashArray": "4 3", "fill": False},
+    "cells": {"color": "#fff", "weight": 0.5, "fillColor": "#80b1d3", "fillOpacity": 0.35},
+    "zones": {"color": "#8b1e1b", "weight": 1, "fillColor": "#d9534f", "fillOpacity": 0.8},
+    "legs": {"color": "#1f5fbf", "weight": 2},
+    "connections": {"color": "#6fa8ff", "weight": 1.5},
+    "transitions": {"color": "#8e44ad", "weight": 2, "dashArray": "6 3"},
+}
+LEAFLET_NAMES = {"boundary": "Boundary", "free": "Free space", "cells": "Cells",
+                 "zones": "Exclusion zones", "legs": "Legs", "connections": "Connections",
+                 "transitions": "Transitions"}
+
+
+def leaflet_page(layers: Layers, to_lonlat=None, title: str = "boustro survey plan") -> str | None:
+    """The map page with Leaflet inlined: over satellite imagery when the page is online and
+    the plan is in lon/lat (the tile layer removes itself on the first failed tile, leaving a
+    plain background), in plain metres otherwise. ``None`` when Leaflet is not installed."""
+    lib = _leaflet()
+    if lib is None:
+        return None
+    js, css = lib
+    data = json.dumps(_geojson_layers(layers, to_lonlat))
+    rows = "".join(f"<tr><th>{html.escape(str(k))}</th><td>{html.escape(json.dumps(v))}</td>"
+                   "</tr>" for k, v in layers.summary.items() if not isinstance(v, dict | list))
+    geo = "true" if to_lonlat is not None else "false"
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>
+<style>{css}</style>
+<style>
+body {{ margin: 0; font: 13px system-ui, sans-serif; display: flex; height: 100vh; }}
+#map {{ flex: 1; background: #e8eef2; }}
+aside {{ width: 300px; overflow: auto; padding: 8px 12px; border-left: 1px solid #ccc; }}
+th {{ text-align: left; padding-right: 8px; font-weight: 500; }}
+</style></head><body>
+<div id="map"></div>
+<aside><h3>{html.escape(title)}</h3><h4>Summary</h4><table id="summary">{rows}</table>
+<p id="hover">Hover a leg or zone for details.</p></aside>
+<script>{js}</script>
+<script>
+const DATA = {data};
+const STYLES = {json.dumps(LEAFLET_STYLES)};
+const NAMES = {json.dumps(LEAFLET_NAMES)};
+const GEO = {geo};
+const map = L.map('map', GEO ? {{}} : {{ crs: L.CRS.Simple, minZoom: -10 }});
+const overlays = {{}};
+let all = null;
+for (const key of Object.keys(NAMES)) {{
+  const layer = L.geoJSON(DATA[key], {{
+    style: Object.assign({{ className: 'boustro-' + key }}, STYLES[key]),
+    coordsToLatLng: c => GEO ? L.latLng(c[1], c[0]) : L.latLng(c[1], c[0]),
+    onEachFeature: (f, l) => {{
+      l.bindTooltip(f.properties.info, {{ sticky: true }});
+      l.on('mouseover', () => {{
+        document.getElementById('hover').textContent = f.properties.info;
+      }});
+    }},
+  }}).addTo(map);
+  overlays[NAMES[key]] = layer;
+  if (key === 'boundary') all = layer.getBounds();
+}}
+const bases = {{}};
+if (GEO) {{
+  const sat = L.tileLayer(
+    'https://server.arcgisonline.com/ArcGIS/rest/services/World_Imagery/MapServer/tile/{{z}}/{{y}}/{{x}}',
+    {{ maxZoom: 20, attribution: 'Imagery © Esri' }});
+  sat.once('tileerror', () => {{ map.removeLayer(sat); }});
+  if (navigator.onLine) sat.addTo(map);
+  bases['Satellite'] = sat;
+}}
+L.control.layers(bases, overlays, {{ collapsed: false }}).addTo(map);
+L.control.scale({{ imperial: false }}).addTo(map);
+if (all && all.isValid()) map.fitBounds(all.pad(0.05));
+</script></body></html>
+"""
+
+
+def write_html(layers: Layers, path: str | Path, to_lonlat=None) -> None:
     from .formats._common import atomic_write
 
-    text = html_page(layers)
+    text = leaflet_page(layers, to_lonlat) or html_page(layers)
     atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
 
 
-def write_picture(layers: Layers, path: str | Path) -> None:
-    """PNG, SVG or HTML by extension, written atomically."""
+def write_picture(layers: Layers, path: str | Path, to_lonlat=None) -> None:
+    """PNG, SVG or HTML by extension, written atomically; ``to_lonlat`` maps local metres to
+    lon/lat for the map page's satellite background."""
     from .formats._common import atomic_write
 
     p = Path(path)
     if p.suffix.lower() == ".html":
-        write_html(layers, p)
+        write_html(layers, p, to_lonlat)
         return
     atomic_write(p, lambda tmp: draw(layers, tmp, fmt=p.suffix[1:].lower()))
 

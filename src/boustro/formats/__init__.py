@@ -70,7 +70,9 @@ def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = 
     if kind in ("png", "svg", "html"):
         from ..render import layers_of, write_picture
 
-        write_picture(layers_of(plan, north), path)
+        geographic = frame.source == "EPSG:4326" or "4326" in frame.source
+        write_picture(layers_of(plan, north), path,
+                      frame.to_source if geographic and not frame.identity else None)
         return [Path(path)]
     if kind in ("kml", "kmz"):
         from .kml import write_kml

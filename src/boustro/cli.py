@@ -294,7 +294,19 @@ def _run_plan(args: argparse.Namespace) -> int:
     vehicle = Vehicle(args.airspeed if args.airspeed is not None else args.speed, args.vehicle,
                       turn_radius=args.turn_radius)
     mode = args.angle if args.angle in ("auto", "wind") else str(settings.angle)
-    choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode)
+    show = sys.stderr.isatty() and not args.quiet
+
+    def progress(done: int, total: int) -> None:
+        if show:
+            width = 30
+            k = min(width, width * done // max(total, 1))
+            print(f"\r  planning angles [{'#' * k}{'.' * (width - k)}] {done}", end="",
+                  file=sys.stderr, flush=True)
+
+    choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
+                          progress=progress)
+    if show:
+        print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     ft = choice.time
     result = replace(choice.plan, info=(
         ("estimated_time_s", round(ft.total, 1)), ("flight_time", ft.as_dict()),

@@ -270,11 +270,12 @@ def perpendicular_to_wind(wind: Wind) -> float:
 
 
 def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float = 0.0,
-                 mode: str = "auto", coarse: float = 10.0) -> AngleChoice:
+                 mode: str = "auto", coarse: float = 10.0, progress=None) -> AngleChoice:
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time, searched
     coarse to fine over 0-180 degrees with the free space computed once), ``"wind"`` (legs
     across the wind) or a number of degrees; the table compares it with the method's rule,
-    legs along the wind, the fewest-legs angle and 0 degrees."""
+    legs along the wind, the fewest-legs angle and 0 degrees. ``progress(done, total)`` is
+    called after each candidate planned (total is an estimate)."""
     from dataclasses import replace
 
     from .frame import fewest_legs_angle
@@ -282,6 +283,7 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
 
     spaces = spaces_for(region, settings)
     cache: dict[float, tuple[object, float]] = {}
+    expected = int(180 / coarse) + 16 if mode == "auto" else 5
 
     def evaluate(angle: float, checked: bool = False):
         a = round(angle % 180.0, 6)
@@ -289,6 +291,8 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
             return cache[a]
         p = plan(region, replace(settings, angle=a), north=north, spaces=spaces, check=checked)
         t = flight_time(p, wind, vehicle, north).total
+        if progress is not None:
+            progress(len(cache) + 1, expected)
         if not checked:
             cache[a] = (p, t)
         return p, t

@@ -128,3 +128,32 @@ def test_map_page_in_headless_chromium(tmp_path: Path):
     assert r.returncode == 0 and png_size(shot) == (1200, 800)
     console = [ln for ln in r.stderr.splitlines() if ":CONSOLE" in ln]
     assert not [ln for ln in console if "Uncaught" in ln or "Error" in ln], console
+
+
+def test_picture_over_a_georeferenced_background(tmp_path: Path):
+    rasterio = pytest.importorskip("rasterio")
+    import numpy as np
+    from rasterio.transform import from_bounds
+
+    # A 200 x 100 px lon/lat image over the a_L_2holes field: left half red, right half blue.
+    tif = tmp_path / "ortho.tif"
+    data = np.zeros((3, 100, 200), np.uint8)
+    data[0, :, :100] = 255
+    data[2, :, 100:] = 255
+    with rasterio.open(tif, "w", driver="GTiff", width=200, height=100, count=3, dtype="uint8",
+                       crs="EPSG:4326",
+                       transform=from_bounds(23.798, 61.4995, 23.806, 61.5015, 200, 100)) as dst:
+        dst.write(data)
+    out = tmp_path / "plan.png"
+    assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "-o", str(out),
+                 "--spacing", "10", "--background", str(tif), "-q"]) == 0
+    assert png_size(out)[0] >= 1000
+    from boustro.render import load_background
+
+    _region, frame = prepare_region(read_rings(shared("cases", "a_L_2holes.geojson")))
+    bg = load_background(tif, frame.local)
+    x0, x1, y0, y1 = bg.extent
+    # The image's bounds, projected: about 8e-3 deg of longitude at 61.5 N is ~425 m.
+    assert 380 < x1 - x0 < 470 and 200 < y1 - y0 < 245
+    assert bg.rgb[:, : bg.rgb.shape[1] // 3, 0].mean() > 200  # west third red
+    assert bg.rgb[:, -bg.rgb.shape[1] // 3 :, 2].mean() > 200  # east third blue

@@ -121,6 +121,9 @@ def _parser() -> argparse.ArgumentParser:
                          "any EPSG code / PROJ string")
     pl.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     pl.add_argument("--debug", action="store_true", help="show a traceback on errors")
+    pl.add_argument("--background", metavar="TIF", default=None,
+                    help="georeferenced image (GeoTIFF orthophoto) under .png/.svg pictures "
+                         "(needs rasterio)")
     pl.add_argument("--report", metavar="FILE", default=None,
                     help="write the survey report (areas, clearances, time, photos, "
                          "batteries) as JSON")
@@ -130,6 +133,8 @@ def _parser() -> argparse.ArgumentParser:
     sh = sub.add_parser("show", help="draw a plan written earlier (.geojson) as .png/.svg/.html")
     sh.add_argument("plan", metavar="PLAN", help="a plan GeoJSON written by 'boustro plan'")
     sh.add_argument("-o", "--output", metavar="OUT", action="append", required=True)
+    sh.add_argument("--background", metavar="TIF", default=None,
+                    help="georeferenced image (GeoTIFF orthophoto) under the picture")
     return p
 
 
@@ -172,7 +177,7 @@ def survey_report(result: Plan, ft, mission, endurance: float | None) -> dict:
 def _run_show(args: argparse.Namespace) -> int:
     import json
 
-    from .render import layers_from_geojson, write_picture
+    from .render import layers_from_geojson, load_background, write_picture
 
     path = Path(args.plan)
     if not path.exists():
@@ -184,10 +189,11 @@ def _run_show(args: argparse.Namespace) -> int:
     if not isinstance(doc, dict) or doc.get("type") != "FeatureCollection":
         raise InputError(f"{path}: not a plan GeoJSON (no FeatureCollection)")
     layers = layers_from_geojson(doc)
+    bg = load_background(args.background, layers.crs) if args.background else None
     for out in args.output:
         if Path(out).suffix.lower() not in (".png", ".svg", ".html"):
             raise InputError(f"{out}: unknown picture extension (use .png, .svg or .html)")
-        write_picture(layers, out)
+        write_picture(layers, out, background=bg if not out.endswith(".html") else None)
         print(f"  wrote {out}")
     return 0
 
@@ -315,7 +321,8 @@ def _run_plan(args: argparse.Namespace) -> int:
         ("angle_mode", args.angle), *info.items()))
     written: list[Path] = []
     for out in outputs:
-        written += write_output(out, result, frame, mission, args.format, north)
+        written += write_output(out, result, frame, mission, args.format, north,
+                                args.background)
     if not args.quiet:
         for w in result.warnings:
             print(f"boustro: warning: {w}", file=sys.stderr)

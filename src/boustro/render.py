@@ -44,10 +44,56 @@ class Layers:
     summary: dict = field(default_factory=dict)
     wind: tuple[float, float] | None = None  # (speed m/s, from degrees)
     north: float = 0.0  # bearing of true north in the grid (degrees)
+    crs: str | None = None  # the local frame's CRS, for a background image
 
 
-def layers_of(plan, north: float = 0.0) -> Layers:
-    """Layers of a plan in its local frame."""
+@dataclass(frozen=True, eq=False)
+class Background:
+    """An RGB image (``(h, w, 3)`` uint8) covering ``extent`` = (x0, x1, y0, y1) metres."""
+
+    rgb: np.ndarray
+    extent: tuple[float, float, float, float]
+
+
+def load_background(path: str | Path, crs: str | None, max_pixels: int = 2000) -> Background:
+    """A georeferenced image (e.g. a GeoTIFF orthophoto) warped into the plan's local frame
+    (needs the ``rasterio`` extra), at most ``max_pixels`` on its longer side."""
+    from .errors import InputError, InvalidSettings
+
+    try:
+        import rasterio
+        from rasterio.warp import Resampling, calculate_default_transform, reproject
+    except ImportError:
+        raise InvalidSettings("--background", "needs rasterio (pip install rasterio)") from None
+    if crs is None or crs == "local":
+        raise InvalidSettings("--background", "the plan's coordinates have no known CRS")
+    try:
+        with rasterio.open(path) as src:
+            if src.crs is None:
+                raise InputError(f"{path}: the image is not georeferenced (no CRS)")
+            transform, w, h = calculate_default_transform(src.crs, crs, src.width, src.height,
+                                                          *src.bounds)
+            scale = max(w, h) / max_pixels
+            if scale > 1:
+                w, h = max(1, int(w / scale)), max(1, int(h / scale))
+                transform = transform * transform.scale(scale, scale)
+            bands = [1, 2, 3] if src.count >= 3 else [1, 1, 1]
+            out = np.zeros((3, h, w), dtype=np.float64)
+            for k, b in enumerate(bands):
+                reproject(rasterio.band(src, b), out[k], src_transform=src.transform,
+                          src_crs=src.crs, dst_transform=transform, dst_crs=crs,
+                          resampling=Resampling.bilinear)
+    except rasterio.errors.RasterioIOError as e:
+        raise InputError(f"{path}: cannot be read as an image ({e})") from None
+    lo, hi = np.nanmin(out), np.nanmax(out)
+    rgb = ((out - lo) / max(hi - lo, 1e-12) * 255).clip(0, 255).astype(np.uint8)
+    x0, y1 = transform * (0, 0)
+    x1, y0 = transform * (w, h)
+    return Background(np.moveaxis(rgb, 0, -1), (x0, x1, y0, y1))
+
+
+def layers_of(plan, north: float = 0.0, crs: str | None = None) -> Layers:
+    """Layers of a plan in its local frame (``crs``: that frame's CRS, if known)."""
     s = plan.summary()
     wind = s.get("wind")
     return Layers(
@@ -63,6 +109,7 @@ def layers_of(plan, north: float = 0.0) -> Layers:
         summary=s,
         wind=(wind["speed_m_s"], wind["from_deg"]) if isinstance(wind, dict) else None,
         north=north,
+        crs=crs,
     )
 
 
@@ -112,6 +159,7 @@ def layers_from_geojson(doc: dict) -> Layers:
         summary=s,
         wind=(wind["speed_m_s"], wind["from_deg"]) if isinstance(wind, dict) else None,
         north=north,
+        crs=doc.get("crs_proj4") if frame is None else frame.local,
     )
 
 
@@ -140,8 +188,9 @@ def _title(s: dict) -> str:
 
 
 def draw(layers: Layers, path: str | Path, title: str | None = None,
-         fmt: str | None = None) -> None:
-    """Write a PNG or SVG picture of the layers (``fmt``, else by the file's extension)."""
+         fmt: str | None = None, background: Background | None = None) -> None:
+    """Write a PNG or SVG picture of the layers (``fmt``, else by the file's extension), over
+    ``background`` if given."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -164,8 +213,11 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
     fig_h = max(4.0, min(14.0, fig_w * h / max(w, 1e-9) + 1.2))
     fig, ax = plt.subplots(figsize=(fig_w, fig_h))
     many = len(layers.zones) > 20 or len(layers.legs) > 400
+    if background is not None:
+        ax.imshow(background.rgb, extent=background.extent, zorder=0, interpolation="bilinear")
+    fill = "none" if background is not None else "#f2efe6"
     for poly in polygons_of(layers.boundary):
-        ax.add_patch(patch(poly, facecolor="#f2efe6", edgecolor="#333333", lw=1.6, zorder=1))
+        ax.add_patch(patch(poly, facecolor=fill, edgecolor="#333333", lw=1.6, zorder=1))
     band = layers.boundary.difference(layers.free) if not layers.free.is_empty else None
     if band is not None:
         for poly in polygons_of(band):
@@ -406,6 +458,9 @@ LEAFLET_STYLES = {
     "connections": {"color": "#6fa8ff", "weight": 1.5},
     "transitions": {"color": "#8e44ad", "weight": 2, "dashArray": "6 3"},
 }
+#: Satellite imagery tiles (XYZ), used when the page is online.
+SATELLITE_TILES = ("https://server.arcgisonline.com/ArcGIS/rest/services/World_Imagery/"
+                   "MapServer/tile/{z}/{y}/{x}")
 LEAFLET_NAMES = {"boundary": "Boundary", "free": "Free space", "cells": "Cells",
                  "zones": "Exclusion zones", "legs": "Legs", "connections": "Connections",
                  "transitions": "Transitions"}
@@ -461,7 +516,7 @@ for (const key of Object.keys(NAMES)) {{
 const bases = {{}};
 if (GEO) {{
   const sat = L.tileLayer(
-    'https://server.arcgisonline.com/ArcGIS/rest/services/World_Imagery/MapServer/tile/{{z}}/{{y}}/{{x}}',
+    {json.dumps(SATELLITE_TILES)},
     {{ maxZoom: 20, attribution: 'Imagery © Esri' }});
   sat.once('tileerror', () => {{ map.removeLayer(sat); }});
   if (navigator.onLine) sat.addTo(map);
@@ -481,16 +536,19 @@ def write_html(layers: Layers, path: str | Path, to_lonlat=None) -> None:
     atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
 
 
-def write_picture(layers: Layers, path: str | Path, to_lonlat=None) -> None:
+def write_picture(layers: Layers, path: str | Path, to_lonlat=None,
+                  background: Background | None = None) -> None:
     """PNG, SVG or HTML by extension, written atomically; ``to_lonlat`` maps local metres to
-    lon/lat for the map page's satellite background."""
+    lon/lat for the map page's satellite background, ``background`` goes under a picture."""
     from .formats._common import atomic_write
 
     p = Path(path)
     if p.suffix.lower() == ".html":
         write_html(layers, p, to_lonlat)
         return
-    atomic_write(p, lambda tmp: draw(layers, tmp, fmt=p.suffix[1:].lower()))
+    atomic_write(p, lambda tmp: draw(layers, tmp, fmt=p.suffix[1:].lower(),
+                                     background=background))
 
 
-__all__ = ["Layers", "draw", "html_page", "layers_from_geojson", "layers_of", "write_picture"]
+__all__ = ["Background", "Layers", "draw", "html_page", "layers_from_geojson", "layers_of",
+           "leaflet_page", "load_background", "write_picture"]

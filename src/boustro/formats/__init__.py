@@ -53,7 +53,7 @@ def part_paths(path: str | Path, parts: int) -> list[Path]:
 
 
 def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = None,
-                 north: float = 0.0) -> list[Path]:
+                 north: float = 0.0, background: str | Path | None = None) -> list[Path]:
     """Write the plan to ``path`` in its format; returns the files written (one per flight part
     for mission formats)."""
     kind = format_of(path, fmt)
@@ -68,11 +68,12 @@ def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = 
         write_geojson(path, plan, frame)
         return [Path(path)]
     if kind in ("png", "svg", "html"):
-        from ..render import layers_of, write_picture
+        from ..render import layers_of, load_background, write_picture
 
         geographic = frame.source == "EPSG:4326" or "4326" in frame.source
-        write_picture(layers_of(plan, north), path,
-                      frame.to_source if geographic and not frame.identity else None)
+        bg = load_background(background, frame.local) if background and kind != "html" else None
+        write_picture(layers_of(plan, north, frame.local), path,
+                      frame.to_source if geographic and not frame.identity else None, bg)
         return [Path(path)]
     if kind in ("kml", "kmz"):
         from .kml import write_kml

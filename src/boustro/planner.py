@@ -6,6 +6,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 import shapely
@@ -37,11 +38,16 @@ COVERAGE_GOAL = 0.992
 @dataclass(frozen=True, eq=False)
 class Spaces:
     """Where the plan may fly, in local metres: ``free`` (legs, connections, transitions) and
-    ``transit`` (between pieces of free space). They depend on the margins, not the angle, so
-    an angle search computes them once."""
+    ``transit`` (between pieces of free space, made only when a plan needs it). They depend on
+    the margins, not the angle, so an angle search computes them once."""
 
     free: MultiPolygon
-    transit: MultiPolygon
+    region: Region
+    settings: Settings
+
+    @cached_property
+    def transit(self) -> MultiPolygon:
+        return transit_space(self.region, self.settings)
 
 
 def spaces_for(region: Region, settings: Settings) -> Spaces:
@@ -52,7 +58,7 @@ def spaces_for(region: Region, settings: Settings) -> Spaces:
             f"no free space is left: the boundary margin ({settings.inner_margin:g} m) and zone "
             f"margins ({settings.margin:g} m) cover the whole region"
         )
-    return Spaces(free, transit_space(region, settings))
+    return Spaces(free, region, settings)
 
 
 def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool = True,
@@ -96,8 +102,10 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     _, ymin, _, ymax = free_s.bounds
     y0 = lattice_origin(ymin, ymax, settings.spacing)
     cell_legs = place_legs(dec.cells, settings.spacing, y0)
-    transit = spaces.transit
-    transit_router = Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
+
+    def transit_router() -> Router | None:
+        transit = spaces.transit
+        return Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
     free_router = Router(free_s)
     rt = route(cell_legs, free_router, transit_router)
     for _ in range(GAP_ROUNDS):

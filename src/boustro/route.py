@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -215,7 +216,8 @@ def _length(p: np.ndarray | None) -> float:
     return float(np.hypot(*np.diff(p, axis=0).T).sum())
 
 
-def route(cell_legs: list[CellLegs], free: Router, transit: Router | None) -> Route:
+def route(cell_legs: list[CellLegs], free: Router,
+          transit: Callable[[], Router | None] | None = None) -> Route:
     """Choose each cell's entry corner (first or last leg, left or right end) by dynamic
     programming over the visiting order so the hops between cells are shortest (measured as
     straight distances, a lower bound of the path inside the free space), then find each hop
@@ -227,6 +229,7 @@ def route(cell_legs: list[CellLegs], free: Router, transit: Router | None) -> Ro
         for i in order
     ]
     cache: dict[tuple, tuple[str, np.ndarray | None]] = {}
+    made: dict[str, Router | None] = {}
 
     def estimate(zs: list[Zigzag], z: Zigzag) -> np.ndarray:
         """Hop lengths from each option's exit to ``z``'s entry: the straight distance, which
@@ -240,7 +243,10 @@ def route(cell_legs: list[CellLegs], free: Router, transit: Router | None) -> Ro
             p = free.path(a, b)
             kind = "transition"
             if p is None and transit is not None:
-                p, kind = transit.path(a, b), "transit"
+                if "router" not in made:
+                    made["router"] = transit()
+                if made["router"] is not None:
+                    p, kind = made["router"].path(a, b), "transit"
             cache[key] = (kind, p) if p is not None else ("break", None)
         return cache[key]
 

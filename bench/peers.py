@@ -63,11 +63,37 @@ for _ in range(req["repeat"]):
 print(json.dumps({"paths": paths, "time_s": statistics.median(times)}))
 '''
 
-PEERS = {"coverage-path-planner": ("coverage-path-planner", CCPP)}
+TRAJGENPY = r'''
+import json, sys, time, statistics
+import shapely
+from trajgenpy.Geometries import decompose_polygon, generate_sweep_pattern
+req = json.load(sys.stdin)
+def run():
+    # No margin or angle options: the region as it is; each cell swept on its own (the cells
+    # come back unconnected, one path per cell).
+    holes = shapely.MultiPolygon([shapely.Polygon(h) for h in req["holes"]]) if req["holes"] \
+        else None
+    cells = decompose_polygon(shapely.Polygon(req["outer"]), holes)
+    paths = []
+    for cell in cells:
+        try:
+            for line in generate_sweep_pattern(cell, req["spacing"], connect_sweeps=True):
+                paths.append([list(c) for c in line.coords])
+        except ValueError:
+            pass
+    return paths
+times = []
+for _ in range(req["repeat"]):
+    t = time.perf_counter(); paths = run(); times.append(time.perf_counter() - t)
+print(json.dumps({"paths": paths, "time_s": statistics.median(times)}))
+'''
+
+PEERS = {"coverage-path-planner": ("coverage-path-planner", CCPP),
+         # trajgenpy imports geojson without declaring it.
+         "trajgenpy": ("trajgenpy geojson", TRAJGENPY)}
 NOT_RUN = {
     "opencoverage": "installs, but plans from a camera model and a lon/lat polygon with its own "
                     "projection; no adapter yet",
-    "trajgenpy": "installs; its cell decomposition returns unconnected cells, no adapter yet",
     "fields2cover": "not tried: its wheel needs a native build",
 }
 
@@ -95,12 +121,15 @@ def regions() -> list[tuple[str, list, list]]:
     return out
 
 
-def ensure_peer(name: str, package: str) -> Path:
+def ensure_peer(name: str, packages: str) -> Path:
     env = PEERS_DIR / name
     py = env / "bin" / "python"
+    stamp = env / "installed.txt"
     if not py.exists():
         venv.create(env, with_pip=True)
-        subprocess.run([str(py), "-m", "pip", "install", "-q", package], check=True)
+    if not stamp.exists() or stamp.read_text() != packages:
+        subprocess.run([str(py), "-m", "pip", "install", "-q", *packages.split()], check=True)
+        stamp.write_text(packages)
     return py
 
 

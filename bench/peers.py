@@ -94,7 +94,8 @@ PEERS = {"coverage-path-planner": ("coverage-path-planner", CCPP),
 NOT_RUN = {
     "opencoverage": "installs, but plans from a camera model and a lon/lat polygon with its own "
                     "projection; no adapter yet",
-    "fields2cover": "not tried: its wheel needs a native build",
+    "fields2cover": "PyPI has only a source distribution (a C++ build with its native "
+                    "dependencies); not attempted",
 }
 
 

@@ -88,12 +88,34 @@ for _ in range(req["repeat"]):
 print(json.dumps({"paths": paths, "time_s": statistics.median(times)}))
 '''
 
+OPENCOVERAGE = r'''
+import json, sys, time, statistics
+from shapely.geometry import Polygon
+from opencoverage import plan, UAV, PinholeCamera
+req = json.load(sys.stdin)
+# It derives the line spacing from a camera: a 13.2 x 8.8 mm sensor behind an 8.8 mm lens at
+# 80 % side overlap spaces lines 0.3 h apart, so an altitude of spacing / 0.3 gives the
+# spacing asked for. It has no margin and picks its own angle.
+cam = PinholeCamera(pixel_size_mm=0.0024, focal_length_mm=8.8, sensor_width_mm=13.2,
+                    sensor_height_mm=8.8)
+uav = UAV(min_height=1.0)
+poly = Polygon(req["outer"], [h for h in req["holes"]])
+def run():
+    m = plan(polygon=poly, uav=uav, camera=cam, lateral_overlap=0.8, forward_overlap=0.8,
+             pattern="back_forth", target="altitude", target_value=req["spacing"] / 0.3)
+    assert abs(m.lateral_distance - req["spacing"]) < 1e-6, m.lateral_distance
+    return [[list(p) for p in m.path]]
+times = []
+for _ in range(req["repeat"]):
+    t = time.perf_counter(); paths = run(); times.append(time.perf_counter() - t)
+print(json.dumps({"paths": paths, "time_s": statistics.median(times)}))
+'''
+
 PEERS = {"coverage-path-planner": ("coverage-path-planner", CCPP),
+         "opencoverage": ("opencoverage", OPENCOVERAGE),
          # trajgenpy imports geojson without declaring it.
          "trajgenpy": ("trajgenpy geojson", TRAJGENPY)}
 NOT_RUN = {
-    "opencoverage": "installs, but plans from a camera model and a lon/lat polygon with its own "
-                    "projection; no adapter yet",
     "fields2cover": "PyPI has only a source distribution (a C++ build with its native "
                     "dependencies); not attempted",
 }
@@ -176,6 +198,35 @@ def run_boustro(outer, holes, repeat: int) -> tuple[list, float]:
     return [q.tolist() for q in p.parts], statistics.median(times)
 
 
+def where_peers_lead(rows: list) -> str:
+    """Each region where a peer's path is shorter or it plans faster, with what it gave up."""
+    ours = {r: m for r, p, m in rows if p == "boustro" and "error" not in m}
+    out = []
+    for rname, planner, m in rows:
+        b = ours.get(rname)
+        if planner == "boustro" or "error" in m or b is None:
+            continue
+        unsafe = m["inside_zones_m"] + m["closer_than_margin_m"] + m["outside_boundary_m"]
+        cost = (f"{m['inside_zones_m']:.0f} m in zones, {m['closer_than_margin_m']:.0f} m "
+                f"inside the margin, {m['outside_boundary_m']:.0f} m outside the boundary, "
+                f"coverage {100 * m['coverage']:.1f} %")
+        if m["length_m"] < b["length_m"]:
+            why = "cutting into the margin, the zones or past the boundary" if unsafe > 1 else \
+                "a different angle or fewer gap-closing legs"
+            out.append(f"- {rname}: {planner} is shorter ({m['length_m']:.0f} vs "
+                       f"{b['length_m']:.0f} m), by {why} ({cost}).")
+    peers = sorted({p for _, p, m in rows if p != "boustro" and "error" not in m})
+    for peer in peers:
+        mine = [(r, m) for r, p, m in rows if p == peer and "error" not in m and r in ours]
+        faster = [r for r, m in mine if m["time_s"] < ours[r]["time_s"]]
+        out.append(f"- Time: {peer} plans faster on {len(faster)} of {len(mine)} regions (no "
+                   "independent self-check, no transitions searched inside the free space).")
+    out.append(f"- boustro's median planning time is "
+               f"{min(m['time_s'] for m in ours.values()) * 1000:.0f}-"
+               f"{max(m['time_s'] for m in ours.values()) * 1000:.0f} ms on these regions.")
+    return "\n".join(out)
+
+
 def draw_side_by_side(drawn: dict[str, list], folder: Path) -> list[tuple[str, str]]:
     """One picture per case (a_L_2holes, d_5holes): each planner's path over the region."""
     import matplotlib
@@ -256,12 +307,14 @@ def main(argv: list[str] | None = None) -> int:
     print(table)
     pictures = draw_side_by_side(drawn, Path(args.markdown).parent)
     notes = "\n".join(f"- {k}: {v}" for k, v in NOT_RUN.items())
+    lead = where_peers_lead(rows)
     Path(args.markdown).parent.mkdir(exist_ok=True)
     Path(args.markdown).write_text(
         "# Benchmark against the other planners\n\n"
         f"Written by `bench/peers.py` (spacing {SPACING:g} m, margin {MARGIN:g} m, sweep angle "
         f"{ANGLE:g} degrees; metrics computed the same way for every planner, see the "
-        "script's docstring).\n\n" + table + "\n\nNot run:\n\n" + notes + "\n\n"
+        "script's docstring).\n\n" + table + "\n\n## Where a peer beats boustro\n\n" + lead
+        + "\n\nNot run:\n\n" + notes + "\n\n"
         + "".join(f"![{name}]({pic})\n\n" for name, pic in pictures))
     return 0
 

@@ -4,6 +4,7 @@ named error."""
 
 from __future__ import annotations
 
+import numpy as np
 import shapely
 from hypothesis import HealthCheck, given, settings
 from shapely.geometry import LineString, MultiLineString
@@ -36,3 +37,15 @@ def test_random_regions_plan_safely_or_fail_by_name(case):
     for piece in p.pieces:
         if piece.kind in ("connection", "transition"):
             assert grown.covers(piece.line)
+
+
+def test_regression_comb_whose_prongs_vanish_in_the_margin():
+    # Found by the fuzzer: the free space came out with a near-collinear step of 4e-16 m on
+    # its top edge, which, after snapping heights, left a repeated vertex that broke the sweep.
+    outer = np.array([[0, 0], [133.05629309, 0], [133.05629309, 17], [128.05629309, 17],
+                      [128.05629309, 7], [88.65662039, 7], [88.65662039, 17], [83, 17],
+                      [83, 7], [43, 7], [43, 17], [38, 17], [38, 7], [15, 7], [15, 17],
+                      [10, 17], [10, 7], [5, 7], [5, 17], [0, 17]])
+    region = build_region([RawRing(outer, "outer", kind="boundary", group=0)])
+    p = boustro.plan(region, boustro.Settings(2.0, margin=3.375))
+    assert p.check.ok and len(p.legs) >= 1

@@ -160,7 +160,9 @@ class _Wavefront:
         self.births: list[float] = []
         self.deaths: list[float] = []
         self.events: list[float] = []
-        self.candidates: dict[int, tuple[float, np.ndarray, np.ndarray, int]] = {}
+        # Per vertex: (time computed, dt of each candidate, its line, next index, the lines of
+        # a partial list or None when the list is complete).
+        self.candidates: dict[int, tuple] = {}
         self.ok = True
         allp = np.vstack(rings) if rings else np.zeros((1, 2))
         self.box = (allp.min(axis=0), allp.max(axis=0))
@@ -180,7 +182,8 @@ class _Wavefront:
         self.N = np.array(self.normals)
         self.C = np.array(self.offsets)
         for v in list(self.verts):
-            self._schedule_vertex(v, 0.0)
+            self._schedule_edge(v, 0.0)
+        self._schedule_initial_splits([v for v in self.verts if self._reflex(v)])
 
     # -- bookkeeping -----------------------------------------------------------------------
     def _new(self, p: np.ndarray, t: float, line_in: int, line_out: int) -> _V:
@@ -242,7 +245,50 @@ class _Wavefront:
         t = t_now + max(length, 0.0) / rate
         heapq.heappush(self.queue, (t, _EDGE, a.id, b.id, a.version))
 
-    def _schedule_split(self, v: _V, t_now: float) -> None:
+    def _hit_times(self, p: np.ndarray, w: np.ndarray, t_now: float,
+                   own: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+        """Times from ``t_now`` at which points at ``p`` moving at ``w`` (rows) reach each
+        line (columns); ``inf`` where never, where the line is behind, is one of the vertex's
+        own (``own``: per row, its two lines), or the hit falls outside the region's box."""
+        d0 = p @ self.N.T - (self.C[None, :] + t_now)
+        rate = w @ self.N.T - 1.0
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            dt = np.where(rate < -1e-12, d0 / -rate, np.inf)
+            dt[d0 < -self.tol] = np.inf
+            rows = np.arange(len(p))
+            dt[rows, own[0]] = np.inf
+            dt[rows, own[1]] = np.inf
+            lo, hi = self.box
+            hx = p[:, :1] + dt * w[:, :1]
+            hy = p[:, 1:] + dt * w[:, 1:]
+            inside = ((hx >= lo[0] - self.tol) & (hx <= hi[0] + self.tol)
+                      & (hy >= lo[1] - self.tol) & (hy <= hi[1] + self.tol))
+        dt[~inside] = np.inf
+        return dt
+
+    def _schedule_initial_splits(self, vs: list[_V], keep: int = 24, chunk: int = 256) -> None:
+        """The first split candidates of the input's reflex vertices, in blocks (one numpy
+        pass per block instead of one per vertex); only the ``keep`` earliest per vertex are
+        sorted, the rest is computed if a vertex runs out of them."""
+        n = len(self.normals)
+        for s in range(0, len(vs), chunk):
+            block = vs[s : s + chunk]
+            p = np.array([v.p0 for v in block])
+            w = np.array([v.w for v in block])
+            own = (np.array([v.line_in for v in block]), np.array([v.line_out for v in block]))
+            dt = self._hit_times(p, w, 0.0, own)
+            k = min(keep, n - 1)
+            part = np.argpartition(dt, k, axis=1)[:, :k] if n > k else np.tile(np.arange(n),
+                                                                                 (len(block), 1))
+            finite_count = np.isfinite(dt).sum(axis=1)
+            for i, v in enumerate(block):
+                cand = part[i][np.isfinite(dt[i, part[i]])]
+                order = cand[np.argsort(dt[i, cand], kind="stable")]
+                partial = set(order.tolist()) if finite_count[i] > len(order) else None
+                self.candidates[v.id] = (0.0, dt[i, order], order, 0, partial)
+                self._push_next(v)
+
+    def _schedule_split(self, v: _V, t_now: float, skip: set | None = None) -> None:
         """Queue the first of ``v``'s candidate hits: every line it will cross (inside the
         region's box), earliest first. Whether the line's wavefront edge is really there is
         decided when the candidate comes up, against the wavefront as it is then; a miss
@@ -250,24 +296,21 @@ class _Wavefront:
         if not v.alive or not self._reflex(v):
             return
         p = v.at(t_now)
-        d0 = self.N @ p - (self.C + t_now)
-        rate = self.N @ v.w - 1.0
-        with np.errstate(divide="ignore", invalid="ignore"):
-            dt = np.where(rate < -1e-12, d0 / -rate, np.inf)
-        dt[(d0 < -self.tol)] = np.inf
-        dt[[v.line_in, v.line_out]] = np.inf
+        dt = self._hit_times(p[None, :], v.w[None, :], t_now,
+                             (np.array([v.line_in]), np.array([v.line_out])))[0]
+        if skip:
+            dt[list(skip)] = np.inf
         finite = np.flatnonzero(np.isfinite(dt))
-        if len(finite):
-            hits = p + np.outer(dt[finite], v.w)
-            lo, hi = self.box
-            inside = np.all((hits >= lo - self.tol) & (hits <= hi + self.tol), axis=1)
-            finite = finite[inside]
+        keep, partial = 24, None
+        if len(finite) > keep:  # sort only the earliest few; the rest if they run out
+            finite = finite[np.argpartition(dt[finite], keep)[:keep]]
+            partial = set(finite.tolist()) | (skip or set())
         order = finite[np.argsort(dt[finite], kind="stable")]
-        self.candidates[v.id] = (t_now, dt[order], order, 0)
+        self.candidates[v.id] = (t_now, dt[order], order, 0, partial)
         self._push_next(v)
 
     def _push_next(self, v: _V) -> None:
-        t_now, dts, lines, k = self.candidates[v.id]
+        t_now, dts, lines, k, partial = self.candidates[v.id]
         while k < len(lines):
             t = t_now + max(float(dts[k]), 0.0)
             line = int(lines[k])
@@ -275,10 +318,17 @@ class _Wavefront:
             fresh = float(dts[k - 1]) <= self.eps and v.t0 == t_now
             if fresh and self._hit_edge(v, line, t, True) is None:
                 continue
-            self.candidates[v.id] = (t_now, dts, lines, k)
+            self.candidates[v.id] = (t_now, dts, lines, k, partial)
             heapq.heappush(self.queue, (t, _SPLIT, v.id, line, v.version))
             return
-        self.candidates[v.id] = (t_now, dts, lines, k)
+        if partial is not None:
+            # The earliest few ran out: the rest, from the same start, without those tried.
+            self._schedule_split_from(v, t_now, partial)
+            return
+        self.candidates[v.id] = (t_now, dts, lines, k, partial)
+
+    def _schedule_split_from(self, v: _V, t0: float, skip: set) -> None:
+        self._schedule_split(v, t0, skip)
 
     def _schedule_vertex(self, v: _V, t: float) -> None:
         self._schedule_edge(v, t)

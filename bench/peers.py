@@ -33,6 +33,14 @@ SHARED = ROOT.parent / "shared"
 PEERS_DIR = ROOT / ".peers"
 SPACING, MARGIN, ANGLE = 10.0, 5.0, 0.0
 
+# Every adapter ends with this: run() five times, report the paths and the median time.
+HARNESS = r'''
+times = []
+for _ in range(req["repeat"]):
+    t = time.perf_counter(); paths = run(); times.append(time.perf_counter() - t)
+print(json.dumps({"paths": paths, "time_s": statistics.median(times)}))
+'''
+
 # Adapters run inside each peer's environment: read {"outer", "holes", ...} on stdin, print
 # {"paths": [[[x, y], ...], ...], "time_s": t} (median of 5 runs).
 CCPP = r'''
@@ -57,10 +65,6 @@ def run():
     s.borderLaps = 0; s.mowBorder = False; s.mowExclusionsBorder = False
     r = c.PathService().computeFullTask(env, s, c.Point(*req["outer"][0]))
     return [[[p.x, p.y] for p in r.path.getPoints()]]
-times = []
-for _ in range(req["repeat"]):
-    t = time.perf_counter(); paths = run(); times.append(time.perf_counter() - t)
-print(json.dumps({"paths": paths, "time_s": statistics.median(times)}))
 '''
 
 TRAJGENPY = r'''
@@ -82,10 +86,6 @@ def run():
         except ValueError:
             pass
     return paths
-times = []
-for _ in range(req["repeat"]):
-    t = time.perf_counter(); paths = run(); times.append(time.perf_counter() - t)
-print(json.dumps({"paths": paths, "time_s": statistics.median(times)}))
 '''
 
 OPENCOVERAGE = r'''
@@ -105,10 +105,6 @@ def run():
              pattern="back_forth", target="altitude", target_value=req["spacing"] / 0.3)
     assert abs(m.lateral_distance - req["spacing"]) < 1e-6, m.lateral_distance
     return [[list(p) for p in m.path]]
-times = []
-for _ in range(req["repeat"]):
-    t = time.perf_counter(); paths = run(); times.append(time.perf_counter() - t)
-print(json.dumps({"paths": paths, "time_s": statistics.median(times)}))
 '''
 
 PEERS = {"coverage-path-planner": ("coverage-path-planner", CCPP),
@@ -282,7 +278,7 @@ def main(argv: list[str] | None = None) -> int:
         for name, py in pythons.items():
             req = {"outer": outer, "holes": holes, "spacing": SPACING, "margin": MARGIN,
                    "angle": ANGLE, "repeat": args.repeat}
-            r = subprocess.run([str(py), "-c", PEERS[name][1]], input=json.dumps(req),
+            r = subprocess.run([str(py), "-c", PEERS[name][1] + HARNESS], input=json.dumps(req),
                                capture_output=True, text=True, timeout=600, check=False)
             if r.returncode != 0:
                 last = (r.stderr.strip().splitlines() or ["?"])[-1]

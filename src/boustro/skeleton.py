@@ -323,12 +323,9 @@ class _Wavefront:
             return
         if partial is not None:
             # The earliest few ran out: the rest, from the same start, without those tried.
-            self._schedule_split_from(v, t_now, partial)
+            self._schedule_split(v, t_now, partial)
             return
         self.candidates[v.id] = (t_now, dts, lines, k, partial)
-
-    def _schedule_split_from(self, v: _V, t0: float, skip: set) -> None:
-        self._schedule_split(v, t0, skip)
 
     def _schedule_vertex(self, v: _V, t: float) -> None:
         self._schedule_edge(v, t)
@@ -465,13 +462,7 @@ class _Wavefront:
         self.events.append(t)
         prev, nxt = v.prev, v.next
         self._kill(v, t)
-        v1 = self._new(x.copy(), t, v.line_in, line)
-        v2 = self._new(x.copy(), t, line, v.line_out)
-        self._link(prev, v1, t)
-        self._link(v1, b, t)
-        self._link(a, v2, t)
-        self._link(v2, nxt, t)
-        self._settle_pair(v1, v2, t)
+        self._two_at(x, t, (prev, b, v.line_in, line), (a, nxt, line, v.line_out))
 
     def _meet(self, v: _V, u: _V, t: float) -> None:
         """Vertex event: ``v`` runs into vertex ``u``; each of the two rings through the meeting
@@ -484,18 +475,19 @@ class _Wavefront:
         vp, vn, up, un = v.prev, v.next, u.prev, u.next
         self._kill(v, t)
         self._kill(u, t)
-        v1 = self._new(x.copy(), t, v.line_in, u.line_out)
-        v2 = self._new(x.copy(), t, u.line_in, v.line_out)
-        self._link(vp, v1, t)
-        self._link(v1, un, t)
-        self._link(up, v2, t)
-        self._link(v2, vn, t)
-        self._settle_pair(v1, v2, t)
+        self._two_at(x, t, (vp, un, v.line_in, u.line_out), (up, vn, u.line_in, v.line_out))
 
-    def _settle_pair(self, v1: _V, v2: _V, t: float) -> None:
-        """After a split or vertex event: drop a ring left with fewer than three vertices,
-        schedule the new vertices' events otherwise."""
-        for w in (v1, v2):
+    def _two_at(self, x: np.ndarray, t: float, first: tuple, second: tuple) -> None:
+        """After a split or vertex event: a new vertex at ``x`` in each of the two rings, each
+        given as (vertex before, vertex after, incoming line, outgoing line); a ring left
+        with fewer than three vertices is dropped, the new vertices' events scheduled."""
+        made = []
+        for before, after, line_in, line_out in (first, second):
+            w = self._new(x.copy(), t, line_in, line_out)
+            self._link(before, w, t)
+            self._link(w, after, t)
+            made.append(w)
+        for w in made:
             if not w.alive:
                 continue
             if self._ring_len(w, 4) < 3:

@@ -14,7 +14,7 @@ own and combined with booleans.
 
 from __future__ import annotations
 
-from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry import MultiPolygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import unary_union
 
@@ -79,4 +79,4 @@ def _clean(geom: BaseGeometry, region: Region) -> MultiPolygon:
     return as_multipolygon(MultiPolygon(keep)) if keep else MultiPolygon()
 
 
-__all__ = ["Polygon", "dilated_zones", "free_space", "inward", "outward", "transit_space"]
+__all__ = ["dilated_zones", "free_space", "inward", "outward", "transit_space"]

@@ -137,23 +137,6 @@ def extent(geom: BaseGeometry) -> float:
     return max(x1 - x0, y1 - y0, 1e-12)
 
 
-def robust(op: str, a: BaseGeometry, b: BaseGeometry) -> BaseGeometry:
-    """``a.<op>(b)`` for ``op`` in difference / intersection / union, retried on a fixed
-    precision grid (1e-9 of the extent, then coarser) if GEOS reports a topology error."""
-    fn = getattr(shapely, op)
-    try:
-        return fn(a, b)
-    except shapely.errors.GEOSException:
-        pass
-    size = max(extent(a), extent(b))
-    for rel in (1e-9, 1e-7):
-        try:
-            return fn(a, b, grid_size=rel * size)
-        except shapely.errors.GEOSException:
-            continue
-    return fn(a, b, grid_size=1e-5 * size)
-
-
 def swath(paths: list[np.ndarray], half_width: float) -> BaseGeometry:
     """The area within ``half_width`` of any of the polylines ``paths``.
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import shapely
 import shapely.wkt
 
 from ..errors import InputError
@@ -31,4 +30,4 @@ def parse_wkt(text: str, name: str) -> Rings:
     return Rings(tuple(rings), None)
 
 
-__all__ = ["parse_wkt", "shapely"]
+__all__ = ["parse_wkt"]

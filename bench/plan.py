@@ -25,7 +25,8 @@ from shapely.geometry import MultiLineString
 import boustro
 from boustro.formats import read_rings
 from boustro.freespace import free_space
-from boustro.planner import north_of, prepare_region
+from boustro.planner import north_of
+from boustro.region import prepare_region
 
 SHARED = Path(__file__).resolve().parents[2] / "shared"
 

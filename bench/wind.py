@@ -15,7 +15,8 @@ from pathlib import Path
 
 import boustro
 from boustro.formats import read_rings
-from boustro.planner import north_of, prepare_region
+from boustro.planner import north_of
+from boustro.region import prepare_region
 from boustro.wind import Vehicle, Wind, choose_angle
 
 SHARED = Path(__file__).resolve().parents[2] / "shared"

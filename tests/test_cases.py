@@ -12,11 +12,15 @@ from shapely.geometry import LineString, MultiLineString
 import boustro
 from boustro.formats import read_rings
 from boustro.geo import GeoFrame
-from boustro.planner import north_of, prepare_region
+from boustro.planner import north_of
+from boustro.region import prepare_region
 from conftest import SHARED, shared
 
 CASES = ["a_L_2holes", "b_convex", "c_comb3", "d_5holes"]
-REFERENCE = sorted(p.name for p in (SHARED / "reference" / "regions").glob("*.txt"))
+# GPL-3, so read from ../shared and not copied (see tests/data/PROVENANCE.md).
+REFERENCE = sorted(p.name for p in (SHARED / "reference" / "regions").glob("*.txt")) or [
+    pytest.param(None, marks=pytest.mark.skip(
+        reason="the GPL-3 reference regions are read from ../shared, which is not there"))]
 
 
 def assert_safe(p: boustro.Plan, margin: float) -> None:
@@ -47,16 +51,16 @@ def test_shared_case(name, angle):
     assert_safe(p, 5)
 
 
-@pytest.mark.parametrize("angle", [0, 90, 37])
 @pytest.mark.parametrize("name", REFERENCE)
-def test_reference_region(name, angle):
+def test_reference_region(name):
     region, _ = prepare_region(read_rings(shared("reference", "regions", name)))
     size = max(np.ptp(region.outline.exterior.coords if hasattr(region.outline, "exterior")
                       else np.vstack([g.exterior.coords for g in region.outline.geoms]), axis=0))
     spacing = 10.0 if size >= 100 else size / 20
     margin = spacing / 2 if size < 100 else 2.0
-    p = boustro.plan(region, boustro.Settings(spacing, margin=margin, angle=angle))
-    assert_safe(p, margin)
+    for angle in (0, 90, 37):
+        p = boustro.plan(region, boustro.Settings(spacing, margin=margin, angle=angle))
+        assert_safe(p, margin)
 
 
 @pytest.mark.parametrize("angle", [0, 90, 37])

@@ -14,7 +14,8 @@ import boustro
 from boustro import errors
 from boustro.cli import main
 from boustro.formats import read_rings
-from boustro.planner import north_of, prepare_region
+from boustro.planner import north_of
+from boustro.region import prepare_region
 
 DATA = Path(__file__).resolve().parent / "data"
 ENTRIES = json.loads((DATA / "catalogue.json").read_text())["entries"]

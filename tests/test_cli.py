@@ -119,3 +119,135 @@ def test_safety_check_failure_is_exit_code_3_and_writes_nothing(tmp_path: Path, 
                  "--spacing", "10"])
     assert code == 3
     assert not out.exists()
+
+
+CASES = ["a_L_2holes", "b_convex", "c_comb3", "d_5holes"]
+
+
+def _field_lonlat(name: str):
+    """The case's field in lon/lat, from its RFC 7946 file (the oracle: not the planner)."""
+    from shapely.geometry import shape
+
+    doc = json.loads(shared("cases", f"{name}.geojson").read_text())
+    return shape(doc["features"][0]["geometry"])
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_missions_from_metric_input_lie_on_the_field_in_lonlat(tmp_path: Path, name):
+    from pymavlink import mavwp
+    from shapely.geometry import Point
+
+    out_plan, out_wp = tmp_path / "m.plan", tmp_path / "m.waypoints"
+    assert main(["plan", str(shared("cases", f"{name}.local.geojson")), "-o", str(out_plan),
+                 "-o", str(out_wp), "--spacing", "10", "--margin", "5", "--altitude", "50",
+                 "--angle", "0", "-q"]) == 0
+    # The outline without its holes, grown by 1 m: every waypoint is over the field.
+    field = _field_lonlat(name)
+    outline = type(field)(field.exterior.coords).buffer(1 / 111_000)
+    doc = json.loads(out_plan.read_text())
+    lat, lon, _ = doc["mission"]["plannedHomePosition"]
+    assert outline.covers(Point(lon, lat)), (lon, lat)
+    positions = [(it["params"][5], it["params"][4]) for it in doc["mission"]["items"]
+                 if it["frame"] == 3]
+    assert positions and all(outline.covers(Point(p)) for p in positions)
+    loader = mavwp.MAVWPLoader()
+    assert loader.load(str(out_wp)) > 0
+    wps = [loader.wp(i) for i in range(loader.count()) if loader.wp(i).frame == 3]
+    assert wps and all(outline.covers(Point(w.y, w.x)) for w in wps)
+    assert all(61.4 < w.x < 61.6 and 23.7 < w.y < 23.9 for w in wps)
+
+
+def test_local_metres_without_a_place_refuse_missions_and_write_nothing(tmp_path: Path,
+                                                                        capsys):
+    src = tmp_path / "field.txt"
+    src.write_text("0 0\n200 0\n200 120\n0 120\n")
+    out = tmp_path / "out"
+    out.mkdir()
+    code = main(["plan", str(src), "--crs", "local", "-o", str(out / "m.plan"), "-o",
+                 str(out / "m.geojson"), "--spacing", "10", "--altitude", "50"])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "--crs" in err and "--origin" in err and len(err.strip().splitlines()) == 1
+    assert list(out.iterdir()) == []
+    # Placed by its origin, the mission is there.
+    assert main(["plan", str(src), "--crs", "local", "--origin", "23.8,61.5", "-o",
+                 str(out / "m.plan"), "--spacing", "10", "--altitude", "50", "-q"]) == 0
+    items = json.loads((out / "m.plan").read_text())["mission"]["items"]
+    for it in items:
+        if it["frame"] == 3:
+            lat, lon = it["params"][4:6]
+            # 200 x 120 m east and north of the origin.
+            assert 23.8 <= lon <= 23.8 + 200 / 53_000 and 61.5 <= lat <= 61.5 + 120 / 111_000
+
+
+def test_origin_only_places_local_metres(tmp_path: Path, capsys):
+    code = main(["plan", str(shared("cases", "a_L_2holes.geojson")), "--origin", "23.8,61.5",
+                 "-o", str(tmp_path / "m.geojson"), "--spacing", "10"])
+    assert code == 2 and "--origin" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_every_option_is_checked_before_anything_is_written(tmp_path: Path, capsys):
+    case = str(shared("cases", "a_L_2holes.geojson"))
+    code = main(["plan", case, "-o", str(tmp_path / "m.geojson"), "--spacing", "10",
+                 "--endurance", "-1"])
+    assert code == 2
+    assert "--endurance" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+    code = main(["plan", case, "-o", str(tmp_path / "m.geojson"), "--spacing", "10",
+                 "--report", str(tmp_path / "missing" / "r.json")])
+    assert code == 2 and list(tmp_path.iterdir()) == []
+
+
+def test_wrote_lines_always_show_unless_quiet(tmp_path: Path, capsys):
+    case = str(shared("cases", "b_convex.geojson"))
+    out = tmp_path / "m.geojson"
+    assert main(["plan", case, "-o", str(out), "--spacing", "10"]) == 0
+    assert f"wrote {out}" in capsys.readouterr().out
+    assert main(["plan", case, "-o", str(out), "--spacing", "10", "-q"]) == 0
+    assert capsys.readouterr().out == ""
+
+
+def _polygon_file(tmp_path: Path, outer, *holes) -> Path:
+    def ring(pts):
+        return [list(map(float, p)) for p in [*pts, pts[0]]]
+
+    p = tmp_path / "field.json"
+    doc = {"type": "FeatureCollection", "crs_proj4": "+proj=tmerc +lat_0=61.5 +lon_0=23.8 "
+           "+k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs",
+           "features": [{"type": "Feature", "properties": {},
+                         "geometry": {"type": "Polygon",
+                                      "coordinates": [ring(outer), *map(ring, holes)]}}]}
+    p.write_text(json.dumps(doc))
+    return p
+
+
+def test_a_hole_around_its_outer_ring_is_refused_by_name(tmp_path: Path, capsys):
+    src = _polygon_file(tmp_path, [(0, 0), (100, 0), (100, 100), (0, 100)],
+                        [(-20, -20), (120, -20), (120, 120), (-20, 120)])
+    out = tmp_path / "out"
+    out.mkdir()
+    code = main(["plan", str(src), "-o", str(out / "m.geojson"), "--spacing", "10",
+                 "--margin", "2"])
+    assert code == 2
+    err = capsys.readouterr().err.strip()
+    assert "ring 1 (hole 1)" in err and "is not inside" in err and "ring 0 (outer)" in err
+    assert len(err.splitlines()) == 1 and list(out.iterdir()) == []
+
+
+def test_a_building_drawn_as_a_hole_on_the_boundary_is_cut_out_with_a_warning(
+        tmp_path: Path, capsys):
+    from shapely.geometry import LineString, MultiLineString, box
+
+    src = _polygon_file(tmp_path, [(0, 0), (100, 0), (100, 100), (0, 100)],
+                        [(0, 40), (20, 40), (20, 60), (0, 60)])
+    out = tmp_path / "m.geojson"
+    assert main(["plan", str(src), "-o", str(out), "--spacing", "10", "--margin", "5",
+                 "--angle", "0"]) == 0
+    assert "touches the boundary" in capsys.readouterr().err
+    doc = json.loads(out.read_text())
+    path = MultiLineString([LineString(f["geometry"]["coordinates"]) for f in doc["features"]
+                            if f["properties"]["kind"] == "path"])
+    # By hand: the building is the box (0, 40)-(20, 60); the path keeps 5 m from it.
+    assert path.distance(box(0, 40, 20, 60)) >= 5 - 1e-3
+    assert box(0, 0, 100, 100).buffer(1e-3).covers(path)

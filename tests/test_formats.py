@@ -17,9 +17,10 @@ import pytest
 
 import boustro
 from boustro.formats import part_paths, read_rings, write_output
-from boustro.geo import GeoFrame
+from boustro.geo import origin_frame
 from boustro.mission import MissionSettings, mission_items
-from boustro.planner import north_of, prepare_region
+from boustro.planner import north_of
+from boustro.region import prepare_region
 from conftest import rect, shared
 
 MS = MissionSettings(altitude=60.0, speed=6.0, trigger_distance=12.0)
@@ -216,7 +217,7 @@ def test_several_flight_parts_write_one_mission_file_each(tmp_path: Path):
         boustro.RawRing(rect(0, 0, 100, 60), "a"), boustro.RawRing(rect(600, 0, 700, 60), "b")])
     p = boustro.plan(region, boustro.Settings(10, margin=5, angle=90))
     assert len(p.parts) == 2
-    frame = GeoFrame("local", "local")
+    frame = origin_frame(23.8, 61.5)
     written = write_output(tmp_path / "m.csv", p, frame, MS)
     assert written == part_paths(tmp_path / "m.csv", 2) == [tmp_path / "m-1.csv",
                                                            tmp_path / "m-2.csv"]

@@ -15,7 +15,8 @@ import pytest
 import boustro
 from boustro.cli import main
 from boustro.formats import read_rings
-from boustro.planner import north_of, prepare_region
+from boustro.planner import north_of
+from boustro.region import prepare_region
 from boustro.render import html_page, layers_from_geojson, layers_of, leaflet_page, write_picture
 from conftest import shared
 
@@ -67,7 +68,7 @@ def test_svg_page_is_self_contained_with_layers_and_summary(case_layers):
     for key in ("boundary", "free", "cells", "zones", "legs", "connections", "transitions"):
         assert f'id="layer-{key}"' in page and f'data-layer="{key}"' in page
     assert page.count('class="leg"') == len(p.legs)
-    assert 'id="summary"' in page and "path_length_m" in page
+    assert 'id="summary"' in page and "path length" in page and "coverage of free space" in page
     assert "http://" not in page.replace("http://www.w3.org", "") and "https://" not in page
 
 
@@ -157,3 +158,12 @@ def test_picture_over_a_georeferenced_background(tmp_path: Path):
     assert 380 < x1 - x0 < 470 and 200 < y1 - y0 < 245
     assert bg.rgb[:, : bg.rgb.shape[1] // 3, 0].mean() > 200  # west third red
     assert bg.rgb[:, -bg.rgb.shape[1] // 3 :, 2].mean() > 200  # east third blue
+
+
+def test_map_page_summary_reads_in_a_pilots_units():
+    from boustro.render import _summary_html
+
+    rows = _summary_html({"estimated_time_s": 823.9, "coverage": 0.99488, "path_length_m": 1526.0,
+                          "self_check": "passed", "legs": 16, "turns": 37})
+    assert "13.7 min" in rows and "99.5 %" in rows and "1526 m" in rows
+    assert "0.99488" not in rows and "823.9" not in rows and "self_check" not in rows

@@ -47,7 +47,7 @@ class Camera:
     def altitude_for_gsd(self, gsd_cm: float) -> float:
         """The altitude (m) that gives a ground sampling distance of ``gsd_cm`` cm/px."""
         if not (math.isfinite(gsd_cm) and gsd_cm > 0):
-            raise InvalidSettings("--gsd", f"must be a positive number of cm/px, got {gsd_cm!r}")
+            raise InvalidSettings("gsd", f"must be a positive number of cm/px, got {gsd_cm!r}")
         return gsd_cm * self.image_width * self.focal / (self.sensor_width * 100.0)
 
     def footprint(self, altitude: float) -> tuple[float, float]:
@@ -89,7 +89,7 @@ def preset(name: str, portrait: bool = False) -> Camera:
     """The preset camera ``name`` (see ``boustro cameras``)."""
     table = presets()
     if name not in table:
-        raise InvalidSettings("--camera", f"unknown camera {name!r}; known: {', '.join(table)}")
+        raise InvalidSettings("camera", f"unknown camera {name!r}; known: {', '.join(table)}")
     cam = table[name][0]
     return Camera(cam.sensor_width, cam.sensor_height, cam.focal, cam.image_width,
                   cam.image_height, portrait, cam.name)

@@ -15,7 +15,9 @@ from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset,
 from .errors import BoustroError, InputError, InvalidSettings
 from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
 from .mission import MissionSettings
-from .planner import north_of, prepare_region
+from .planner import north_of
+from .region import prepare_region
+from .report import summary_table, survey_report
 from .types import Plan, Settings
 from .wind import Vehicle, Wind, choose_angle, explain
 
@@ -29,10 +31,13 @@ rest at --spacing metres between legs, and is checked independently before anyth
 PLAN_EPILOG = """\
 input:
   GeoJSON (Polygon, MultiPolygon, Feature, FeatureCollection; lon/lat unless the file declares
-  a metric CRS), WKT, or a .txt file of 'x y' blocks in metres. Holes of a polygon are
-  exclusion zones; a feature with "kind": "exclusion" is a zone, optionally with its own
-  "margin". Rings without a kind are sorted out by nesting: inside an odd number of rings =
-  exclusion zone.
+  a metric CRS), KML/KMZ, WKT, or a .txt file of 'x y' blocks in metres. A polygon's first
+  ring is a boundary and its holes are its exclusion zones (a hole not inside its outer ring
+  is an error; a zone touching or crossing the boundary is cut out, with a warning). A feature
+  with "kind": "exclusion" is a zone, optionally with its own "margin". Separate polygons and
+  rings without a kind are sorted out by nesting: inside an odd number of rings = zone.
+  Mission and KML files are always WGS84 lon/lat; input in local metres needs --crs EPSG:...
+  or --origin LON,LAT for them.
 
 survey settings:
   Give --spacing directly, or a camera (--camera NAME, or --sensor W H --focal F --image W H)
@@ -119,6 +124,9 @@ def _parser() -> argparse.ArgumentParser:
                     help="CRS of the input: auto (default: the file's metric CRS if it "
                          "declares one, else lon/lat), lonlat, local (already metres), or "
                          "any EPSG code / PROJ string")
+    pl.add_argument("--origin", default=None, metavar="LON,LAT",
+                    help="with --crs local: the lon/lat of the local (0, 0), so that mission "
+                         "files can say where to fly")
     pl.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     pl.add_argument("--debug", action="store_true", help="show a traceback on errors")
     pl.add_argument("--background", metavar="TIF", default=None,
@@ -136,42 +144,6 @@ def _parser() -> argparse.ArgumentParser:
     sh.add_argument("--background", metavar="TIF", default=None,
                     help="georeferenced image (GeoTIFF orthophoto) under the picture")
     return p
-
-
-def survey_report(result: Plan, ft, mission, endurance: float | None) -> dict:
-    """The numbers that decide the day, JSON-ready (areas m2, lengths m, times s)."""
-    c = result.check
-    region_area = result.region.area.area
-    uncovered = c.free_area - c.covered_area
-    rep: dict[str, object] = {
-        "region_area_m2": round(region_area, 1),
-        "free_area_m2": round(c.free_area, 1),
-        "free_share_of_region": round(c.free_area / region_area, 5) if region_area else None,
-        "covered_area_m2": round(c.covered_area, 1),
-        "uncovered_area_m2": round(uncovered, 1),
-        "coverage_of_free_space": round(c.coverage, 5),
-        "largest_gaps": [{"x": round(x, 2), "y": round(y, 2), "area_m2": round(a, 1)}
-                         for x, y, a in c.gaps],
-        "min_zone_clearance_m": c.min_zone_clearance,
-        "min_boundary_clearance_m": c.min_boundary_clearance,
-        "path_length_m": round(result.length, 1),
-        "legs": len(result.legs), "turns": result.turns, "cells": len(result.cells),
-        "parts": len(result.parts),
-        "estimated_time_s": round(ft.total, 1),
-    }
-    if mission is not None and mission.trigger_distance:
-        leg_length = sum(leg.length for leg in result.legs)
-        rep["photos"] = int(sum(int(leg.length // mission.trigger_distance) + 1
-                                for leg in result.legs))
-        rep["trigger_distance_m"] = round(mission.trigger_distance, 3)
-        rep["leg_length_m"] = round(leg_length, 1)
-    if endurance is not None:
-        if not (endurance > 0):
-            raise InvalidSettings("--endurance", f"must be a positive number of minutes, got "
-                                  f"{endurance!r}")
-        rep["endurance_min"] = endurance
-        rep["batteries"] = max(1, math.ceil(ft.total / (endurance * 60)))
-    return rep
 
 
 def _run_show(args: argparse.Namespace) -> int:
@@ -201,11 +173,11 @@ def _run_show(args: argparse.Namespace) -> int:
 def _camera(args: argparse.Namespace) -> Camera | None:
     if args.camera:
         if args.sensor or args.focal or args.image:
-            raise InvalidSettings("--camera", "give a preset or --sensor/--focal/--image, not both")
+            raise InvalidSettings("camera", "give a preset or --sensor/--focal/--image, not both")
         return preset(args.camera, args.portrait)
     given = [args.sensor is not None, args.focal is not None, args.image is not None]
     if any(given) and not all(given):
-        raise InvalidSettings("--sensor", "a custom camera needs all of --sensor W H, "
+        raise InvalidSettings("sensor", "a custom camera needs all of --sensor W H, "
                               "--focal F and --image W H")
     if all(given):
         return Camera(args.sensor[0], args.sensor[1], args.focal, args.image[0], args.image[1],
@@ -220,15 +192,15 @@ def survey_settings(args: argparse.Namespace) -> tuple[Settings, MissionSettings
     info: dict[str, object] = {}
     if args.gsd is not None:
         if cam is None:
-            raise InvalidSettings("--gsd", "needs a camera (--camera, or --sensor/--focal/--image)")
+            raise InvalidSettings("gsd", "needs a camera (--camera, or --sensor/--focal/--image)")
         if altitude is not None:
-            raise InvalidSettings("--gsd", "give --altitude or --gsd, not both")
+            raise InvalidSettings("gsd", "give --altitude or --gsd, not both")
         altitude = cam.altitude_for_gsd(args.gsd)
     spacing = args.spacing
     trigger = None
     if cam is not None:
         if altitude is None:
-            raise InvalidSettings("--altitude", "a camera needs --altitude or --gsd")
+            raise InvalidSettings("altitude", "a camera needs --altitude or --gsd")
         trigger = cam.trigger_distance(altitude, args.front_overlap)
         info = {"camera": cam.name, "altitude_m": round(altitude, 3),
                 "gsd_cm_px": round(cam.gsd(altitude), 4),
@@ -237,13 +209,13 @@ def survey_settings(args: argparse.Namespace) -> tuple[Settings, MissionSettings
         if spacing is None:
             spacing = cam.spacing(altitude, args.side_overlap)
     if spacing is None:
-        raise InvalidSettings("--spacing", "give --spacing, or a camera with --altitude or --gsd")
+        raise InvalidSettings("spacing", "give --spacing, or a camera with --altitude or --gsd")
     angle = None
     if args.angle not in ("auto", "wind"):
         try:
             angle = float(args.angle)
         except ValueError:
-            raise InvalidSettings("--angle", f"must be degrees, auto or wind, got "
+            raise InvalidSettings("angle", f"must be degrees, auto or wind, got "
                                   f"{args.angle!r}") from None
     settings = Settings(spacing=spacing, margin=args.margin,
                         boundary_margin=args.boundary_margin, angle=angle)
@@ -263,38 +235,48 @@ def _run_cameras() -> int:
     return 0
 
 
-def _summary_table(p: Plan) -> str:
-    s = p.summary()
-    rows = [
-        ("path length", f"{s['path_length_m']:.1f} m"),
-        ("legs / turns", f"{s['legs']} / {s['turns']}"),
-        ("cells (before merging)", f"{s['cells']} ({s['cells_before_merge']})"),
-        ("flight parts", f"{s['parts']}"),
-        ("coverage of free space", f"{100 * float(s['coverage']):.2f} %"),
-        ("free / region area", f"{s['free_area_m2']:.0f} / {s['region_area_m2']:.0f} m2"),
-        ("min clearance to zones", "-" if s["min_zone_clearance_m"] is None
-         else f"{s['min_zone_clearance_m']:.2f} m (margin {s['margin_m']:g} m)"),
-        ("min clearance to boundary", "-" if s["min_boundary_clearance_m"] is None
-         else f"{s['min_boundary_clearance_m']:.2f} m (margin {s['boundary_margin_m']:g} m)"),
-        ("sweep angle", f"{s['angle_deg']:.1f} deg (legs' heading)"),
-        ("spacing", f"{s['spacing_m']:g} m"),
-        ("safety check", str(s["self_check"])),
-    ]
-    w = max(len(k) for k, _ in rows)
-    return "\n".join(f"  {k:<{w}}  {v}" for k, v in rows)
-
-
-def _run_plan(args: argparse.Namespace) -> int:
+def _check_outputs(args: argparse.Namespace, mission: MissionSettings | None) -> list[Path]:
+    """Every output's format and folder, before any planning or writing."""
     outputs = [Path(o) for o in args.output]
-    settings, mission, info = survey_settings(args)
     for out in outputs:
         kind = format_of(out, args.format)
         if kind in MISSION_FORMATS and mission is None:
-            raise InvalidSettings("--altitude", f"{out}: a mission file needs --altitude (or a "
+            raise InvalidSettings("altitude", f"{out}: a mission file needs --altitude (or a "
                                   "camera with --gsd)")
+    for out in [*outputs, *([Path(args.report)] if args.report else [])]:
         if str(out.parent) and not out.parent.is_dir():
             raise InputError(f"{out}: the folder {out.parent} does not exist")
-    region, frame = prepare_region(read_rings(args.input), args.crs)
+    if args.endurance is not None and not (math.isfinite(args.endurance) and args.endurance > 0):
+        raise InvalidSettings("endurance", f"must be a positive number of minutes, got "
+                              f"{args.endurance!r}")
+    if args.background is not None and not Path(args.background).is_file():
+        raise InputError(f"{args.background}: no such file (--background)")
+    return outputs
+
+
+def _origin(text: str | None) -> tuple[float, float] | None:
+    if text is None:
+        return None
+    try:
+        lon, lat = (float(v) for v in text.split(","))
+    except ValueError:
+        raise InvalidSettings("origin", f"must be LON,LAT in degrees, got {text!r}") from None
+    return lon, lat
+
+
+def _needs_place(outputs: list[Path], fmt: str | None) -> bool:
+    """Whether an output must say where on Earth the plan is (missions, KML, the map)."""
+    return any(format_of(o, fmt) in (*MISSION_FORMATS, "kml", "kmz") for o in outputs)
+
+
+def _run_plan(args: argparse.Namespace) -> int:
+    settings, mission, info = survey_settings(args)
+    outputs = _check_outputs(args, mission)
+    region, frame = prepare_region(read_rings(args.input), args.crs, _origin(args.origin))
+    if _needs_place(outputs, args.format) and not frame.placed:
+        raise InvalidSettings("crs", "the input is in local metres with no place on Earth, so "
+                              "a mission or KML file cannot say where to fly: give its CRS "
+                              "(--crs EPSG:...) or place its (0, 0) with --origin LON,LAT")
     north = north_of(region, frame)
     wind = Wind(args.wind_speed, args.wind_from)
     vehicle = Vehicle(args.airspeed if args.airspeed is not None else args.speed, args.vehicle,
@@ -319,38 +301,66 @@ def _run_plan(args: argparse.Namespace) -> int:
         ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),
         ("vehicle", {"kind": vehicle.kind, "airspeed_m_s": vehicle.airspeed}),
         ("angle_mode", args.angle), *info.items()))
+    report = survey_report(result, ft.total, mission.trigger_distance if mission else None,
+                           args.endurance)
     written: list[Path] = []
     for out in outputs:
         written += write_output(out, result, frame, mission, args.format, north,
                                 args.background)
-    if not args.quiet:
-        for w in result.warnings:
-            print(f"boustro: warning: {w}", file=sys.stderr)
-        print(f"boustro: planned {args.input}")
-        print(_summary_table(result))
-        print(f"  {'estimated flight time':<25s}  {ft.total / 60:.1f} min ({vehicle.kind}, "
-              f"{vehicle.airspeed:g} m/s, wind {wind.speed:g} m/s from {wind.from_deg:g} deg)")
-        for k, v in info.items():
-            print(f"  {k.replace('_', ' '):<25s}  {v}")
-        if args.explain:
-            print(explain(choice, wind, vehicle))
-    report = survey_report(result, ft, mission, args.endurance)
     if args.report:
         import json
 
         atomic_write(args.report, lambda tmp: tmp.write_text(json.dumps(report, indent=1),
                                                              encoding="utf-8"))
-    if not args.quiet and (args.report or args.endurance):
-        print(f"  {'uncovered':<25s}  {report['uncovered_area_m2']:.0f} m2")
-        if "photos" in report:
-            print(f"  {'photos':<25s}  {report['photos']}")
-        if "batteries" in report:
-            print(f"  {'batteries':<25s}  {report['batteries']} ({args.endurance:g} min each)")
-        if len(result.parts) > 1:
-            print(f"  the survey is {len(result.parts)} separate flights: one mission file each")
-        for out in written:
-            print(f"  wrote {out}")
+        written.append(Path(args.report))
+    if not args.quiet:
+        _print_result(args, result, report, written, explain(choice, wind, vehicle)
+                      if args.explain else None)
     return 0
+
+
+def _print_result(args: argparse.Namespace, result: Plan, report: dict, written: list[Path],
+                  explanation: str | None) -> None:
+    for w in result.warnings:
+        print(f"boustro: warning: {w}", file=sys.stderr)
+    print(f"boustro: planned {args.input}")
+    print(summary_table(result.summary()))
+    if "photos" in report:
+        print(f"  {'photos':<23s}  {report['photos']}")
+    if "batteries" in report:
+        print(f"  {'batteries':<23s}  {report['batteries']} ({args.endurance:g} min each)")
+    if len(result.parts) > 1:
+        print(f"  the survey is {len(result.parts)} separate flights: one mission file each")
+    if explanation:
+        print(explanation)
+    for out in written:
+        print(f"  wrote {out}")
+    from .render import leaflet_installed
+
+    if any(o.suffix.lower() == ".html" for o in written) and not leaflet_installed():
+        print("boustro: note: Leaflet is not installed, so the map page is a plain SVG viewer "
+              "(run 'make leaflet' in a checkout, or see the README)", file=sys.stderr)
+
+
+#: Library parameters whose command-line flag is not ``--`` + the name with dashes.
+FLAGS = {"kind": "--vehicle", "trigger_distance": "--front-overlap", "crs": "--crs"}
+
+
+def _flag(option: str, parser: argparse.ArgumentParser) -> str:
+    """The command-line flag of a library parameter, for error messages."""
+    if option.startswith("-") or option in FLAGS:
+        return FLAGS.get(option, option)
+    flag = "--" + option.replace("_", "-")
+    known = {s for a in _all_actions(parser) for s in a.option_strings}
+    return flag if flag in known else option
+
+
+def _all_actions(parser: argparse.ArgumentParser):
+    for a in parser._actions:
+        yield a
+        for sub in getattr(a, "choices", None).values() if isinstance(
+                getattr(a, "choices", None), dict) else ():
+            yield from _all_actions(sub)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -368,7 +378,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BoustroError as e:
         if getattr(args, "debug", False):
             raise
-        print(f"boustro: error: {e}", file=sys.stderr)
+        message = str(e)
+        if isinstance(e, InvalidSettings):
+            message = f"{_flag(e.option, parser)}: {e.problem}"
+        print(f"boustro: error: {message}", file=sys.stderr)
         return e.exit_code
     except KeyboardInterrupt:
         print("boustro: interrupted", file=sys.stderr)

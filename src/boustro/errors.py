@@ -18,10 +18,12 @@ class InputError(BoustroError):
 
 
 class InvalidSettings(BoustroError, ValueError):
-    """A survey setting out of range; the message names the option."""
+    """A survey setting out of range; the message names the parameter by its Python name
+    (``spacing``, ``boundary_margin``); the CLI shows the matching flag instead."""
 
     def __init__(self, option: str, problem: str) -> None:
         self.option = option
+        self.problem = problem
         super().__init__(f"{option}: {problem}")
 
 

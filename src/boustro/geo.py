@@ -16,11 +16,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
-from pyproj import Transformer
+from pyproj import CRS, Transformer
+from pyproj.exceptions import CRSError
 
-from .errors import InvalidRegion
+from .errors import InvalidRegion, InvalidSettings
 
 LONLAT = "EPSG:4326"
 
@@ -90,6 +92,52 @@ class GeoFrame:
         p = self.to_source(np.array([[x, y]]))[0]
         return float(p[0]), float(p[1])
 
+    @property
+    def placed(self) -> bool:
+        """Whether the frame knows where it is on Earth (every frame but ``"local"``)."""
+        return self.local != "local"
+
+    def to_lonlat(self, pts: np.ndarray) -> np.ndarray:
+        """``(n, 2)`` planning metres to WGS84 ``(lon, lat)`` degrees, whatever the input CRS:
+        what mission files need. Raises :class:`NotPlaced` for a ``"local"`` frame."""
+        pts = np.asarray(pts, float).reshape(-1, 2)
+        if not self.placed:
+            raise NotPlaced()
+        if self.source == LONLAT:
+            return self.to_source(pts)
+        lon, lat = _to_wgs84(self.local).transform(pts[:, 0], pts[:, 1])
+        lon = (np.asarray(lon) + 180.0) % 360.0 - 180.0
+        return np.column_stack([lon, lat])
+
+
+class NotPlaced(InvalidSettings):
+    """A mission was asked of a region in local metres with no place on Earth."""
+
+    def __init__(self) -> None:
+        super().__init__("crs", "the input is in local metres with no place on Earth, so a "
+                         "mission file cannot say where to fly: give its CRS (crs='EPSG:...') "
+                         "or place its origin (origin=(lon, lat))")
+
+
+@lru_cache(maxsize=32)
+def _to_wgs84(crs: str) -> Transformer:
+    return Transformer.from_crs(crs, LONLAT, always_xy=True)
+
+
+def origin_frame(lon: float, lat: float) -> GeoFrame:
+    """A frame for local metres whose origin ``(0, 0)`` lies at ``(lon, lat)``: a transverse
+    Mercator centred there (scale 1), x east and y north."""
+    if not (math.isfinite(lon) and math.isfinite(lat) and abs(lon) <= 180 and abs(lat) < 90):
+        raise InvalidSettings("origin", f"must be lon,lat in degrees (|lon| <= 180, |lat| < 90), "
+                              f"got {lon!r},{lat!r}")
+    crs = _tmerc(lon, lat)
+    return GeoFrame(crs, crs)
+
+
+def _tmerc(lon0: float, lat0: float) -> str:
+    return (f"+proj=tmerc +lat_0={lat0:.9f} +lon_0={lon0:.9f} +k=1 +x_0=0 +y_0=0 "
+            "+ellps=WGS84 +units=m +no_defs")
+
 
 def local_frame(crs: str) -> GeoFrame:
     """A frame for input already in a metric CRS (plan in it directly)."""
@@ -133,6 +181,46 @@ def lonlat_frame(points: np.ndarray) -> GeoFrame:
         lon = np.where(lon < 0, lon + 360.0, lon)
     lon0 = 0.5 * (float(lon.min()) + float(lon.max()))
     lat0 = 0.5 * (float(lat.min()) + float(lat.max()))
-    local = (f"+proj=tmerc +lat_0={lat0:.9f} +lon_0={lon0:.9f} +k=1 +x_0=0 +y_0=0 "
-             "+ellps=WGS84 +units=m +no_defs")
-    return GeoFrame(LONLAT, local, shift)
+    return GeoFrame(LONLAT, _tmerc(lon0, lat0), shift)
+
+
+def frame_for(rings: list[tuple[str, np.ndarray]], declared: str | None, crs: str = "auto",
+              origin: tuple[float, float] | None = None) -> GeoFrame:
+    """The planning frame for labelled rings ``(label, (n, 2) coordinates)`` read from a file.
+
+    ``declared`` is the CRS the file states (``None`` for lon/lat, ``"local"`` for a format
+    always in metres). ``crs``: ``"auto"`` (the declared CRS, else lon/lat), ``"lonlat"``,
+    ``"local"`` (coordinates already in metres) or any pyproj CRS string. Lon/lat and Web
+    Mercator inputs are projected to a transverse Mercator centred on the region; other
+    metric CRSs are planned in directly. ``origin`` (lon, lat) places local metres on Earth:
+    their (0, 0) lies there; it applies to local metres only.
+    """
+    choice = crs.strip()
+    if choice == "auto":
+        choice = declared or "lonlat"
+    if origin is not None and choice != "local":
+        raise InvalidSettings("origin", f"places local metres on Earth; the input is in "
+                              f"{'lon/lat' if choice == 'lonlat' else choice} already")
+    if choice == "local":
+        return origin_frame(*origin) if origin is not None else local_frame("local")
+    pts = np.vstack([c[:, :2] for _, c in rings if len(c)])
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    if choice == "lonlat":
+        check_lonlat(rings)
+        return lonlat_frame(pts)
+    try:
+        src = CRS.from_user_input(choice)
+    except CRSError as e:
+        raise InvalidSettings("crs", f"unknown CRS {choice!r} ({e})") from None
+    if src.is_geographic:
+        check_lonlat(rings)
+        f = lonlat_frame(pts)
+        return GeoFrame(choice, f.local, f.lon_shift)
+    units = {ax.unit_name for ax in src.axis_info}
+    web_mercator = "pseudo-mercator" in src.name.lower() or src.to_epsg() == 3857
+    if units <= {"metre"} and not web_mercator:
+        return local_frame(choice)
+    to_ll = Transformer.from_crs(src, LONLAT, always_xy=True)
+    lon, lat = to_ll.transform(pts[:, 0], pts[:, 1])
+    f = lonlat_frame(np.column_stack([lon, lat]))
+    return GeoFrame(choice, f.local, f.lon_shift)

@@ -32,16 +32,16 @@ class MissionSettings:
     vehicle: str = "multirotor"
 
     def __post_init__(self) -> None:
-        for opt, v in (("--altitude", self.altitude), ("--speed", self.speed),
-                       ("--hover-speed", self.hover_speed)):
+        for opt, v in (("altitude", self.altitude), ("speed", self.speed),
+                       ("hover_speed", self.hover_speed)):
             if not (math.isfinite(v) and v > 0):
                 raise InvalidSettings(opt, f"must be a positive number, got {v!r}")
         if self.trigger_distance is not None and not (
                 math.isfinite(self.trigger_distance) and self.trigger_distance > 0):
-            raise InvalidSettings("--trigger-distance",
+            raise InvalidSettings("trigger_distance",
                                   f"must be a positive number, got {self.trigger_distance!r}")
         if self.vehicle not in ("multirotor", "fixed-wing"):
-            raise InvalidSettings("--vehicle", f"must be multirotor or fixed-wing, "
+            raise InvalidSettings("vehicle", f"must be multirotor or fixed-wing, "
                                   f"got {self.vehicle!r}")
 
 

@@ -5,24 +5,20 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
 import shapely
-from pyproj import CRS, Transformer
-from pyproj.exceptions import CRSError
 from shapely.geometry import MultiPolygon, box
 
 from .check import check_plan
 from .decompose import decompose, snap_heights
-from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
-from .formats._common import Rings
+from .errors import InfeasiblePlan, SafetyCheckFailed
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import free_space, transit_space
-from .geo import GeoFrame, check_lonlat, local_frame, lonlat_frame
+from .geo import GeoFrame
 from .geometry import NOISE, as_multipolygon, coverage
-from .region import build_region
 from .route import Router, route
 from .sweep import add_legs, lattice_origin, place_legs
 from .types import Cell, CheckReport, Leg, Piece, Plan, Region, Settings
@@ -233,57 +229,6 @@ def _join(chunks: list[np.ndarray]) -> np.ndarray:
     keep = np.ones(len(pts), bool)
     keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 1e-9
     return pts[keep]
-
-
-def frame_for(rings: Rings, crs: str = "auto") -> GeoFrame:
-    """The planning frame for rings read from a file.
-
-    ``crs``: ``"auto"`` (the file's declared metric CRS, else lon/lat), ``"lonlat"``,
-    ``"local"`` (coordinates already in metres) or any pyproj CRS string. Lon/lat and Web
-    Mercator inputs are projected to the region's UTM zone (or a local transverse Mercator);
-    other metric CRSs are planned in directly.
-    """
-    choice = crs.strip()
-    if choice == "auto":
-        choice = rings.crs or "lonlat"
-    if choice == "local":
-        return local_frame("local")
-    pts = np.vstack([r.coords[:, :2] for r in rings.rings if len(r.coords)])
-    pts = pts[np.isfinite(pts).all(axis=1)]
-    if choice == "lonlat":
-        check_lonlat([(r.label, r.coords) for r in rings.rings])
-        return lonlat_frame(pts)
-    try:
-        src = CRS.from_user_input(choice)
-    except CRSError as e:
-        raise InvalidSettings("--crs", f"unknown CRS {choice!r} ({e})") from None
-    if src.is_geographic:
-        check_lonlat([(r.label, r.coords) for r in rings.rings])
-        f = lonlat_frame(pts)
-        return GeoFrame(choice, f.local, f.lon_shift)
-    units = {ax.unit_name for ax in src.axis_info}
-    web_mercator = "pseudo-mercator" in src.name.lower() or src.to_epsg() == 3857
-    if units <= {"metre"} and not web_mercator:
-        return local_frame(choice)
-    to_ll = Transformer.from_crs(src, "EPSG:4326", always_xy=True)
-    lon, lat = to_ll.transform(pts[:, 0], pts[:, 1])
-    f = lonlat_frame(np.column_stack([lon, lat]))
-    return GeoFrame(choice, f.local, f.lon_shift)
-
-
-def prepare_region(rings: Rings, crs: str = "auto") -> tuple[Region, GeoFrame]:
-    """Project the rings to planning metres and build the region (errors name input rings and
-    vertices in the input's coordinates)."""
-    frame = frame_for(rings, crs)
-    raws = [
-        replace(r, coords=frame.to_local(r.coords[:, :2]) if len(r.coords) else r.coords,
-                source=r.coords[:, :2])
-        for r in rings.rings
-    ]
-    region = build_region(raws, to_input=frame.point_to_source)
-    if rings.warnings:
-        region = replace(region, warnings=tuple(rings.warnings) + region.warnings)
-    return region, frame
 
 
 def north_of(region: Region, frame: GeoFrame) -> float:

@@ -13,7 +13,7 @@ labelled it) and the vertex (0-based index as written in the input).
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import shapely
@@ -21,6 +21,7 @@ from shapely.geometry import LineString, Polygon
 from shapely.ops import unary_union
 
 from .errors import InvalidRegion
+from .geo import GeoFrame, frame_for
 from .geometry import (
     REL_EPS,
     as_ring,
@@ -61,6 +62,20 @@ class RawRing:
     hole: bool = False
     margin: float | None = None
     source: np.ndarray | None = field(default=None)  # same ring in the input's CRS
+
+
+@dataclass(frozen=True, eq=False)
+class Rings:
+    """Rings read from a file, in the file's CRS.
+
+    crs: ``None`` for lon/lat (RFC 7946), else a pyproj CRS string of a metric CRS the file
+    declares (a ``crs_proj4`` member, a legacy ``crs`` member) or ``"local"`` for a file
+    format that is always in local metres.
+    """
+
+    rings: tuple[RawRing, ...]
+    crs: str | None = None
+    warnings: tuple[str, ...] = ()
 
 
 def _where(raw: RawRing, index: int, to_input: PointMap | None) -> tuple[float, float]:
@@ -235,9 +250,12 @@ def build_region(
     # Rings whose role is stated.
     groups: dict[int, list[int]] = {}
     pool: list[int] = []
+    holes_of: dict[int, list[int]] = {}  # a polygon's holes: zones of its outer ring, as declared
     for i, raw in enumerate(raws):
         kind = (raw.kind or "").strip().lower() or None
-        if kind is None:
+        if kind is None and raw.hole and raw.group is not None:
+            holes_of.setdefault(raw.group, []).append(i)
+        elif kind is None:
             pool.append(i)
         elif kind in BOUNDARY_KINDS or kind in EXCLUSION_KINDS:
             groups.setdefault(raw.group if raw.group is not None else -1 - i, []).append(i)
@@ -250,6 +268,8 @@ def build_region(
         outer = [i for i in members if not raws[i].hole]
         holes = [i for i in members if raws[i].hole]
         for o in outer:
+            for h in holes:
+                _check_hole(cleaned[h], cleaned[o])
             is_zone = raws[o].kind.strip().lower() in EXCLUSION_KINDS  # type: ignore[union-attr]
             ring = Ring(oriented(cleaned[o].coords, ccw=not is_zone), cleaned[o].label)
             inner = tuple(
@@ -270,17 +290,23 @@ def build_region(
     containers = _containers(rings, eps)
     depth = [len(c) for c in containers]
     for i, ring in enumerate(rings):
+        raw = raws[pool[i]]
+        holes = [cleaned[h] for h in holes_of.get(raw.group, [])] if raw.group is not None else []
+        for h in holes:
+            _check_hole(h, ring)
         if depth[i] % 2 == 0:
             if depth[i] == 0:
                 boundaries.append(Ring(oriented(ring.coords, ccw=True), ring.label))
+            zones.extend(Zone(Ring(oriented(h.coords, ccw=False), h.label), (), raw.margin)
+                         for h in holes)
             continue
         islands = tuple(
             Ring(oriented(rings[k].coords, ccw=True), rings[k].label)
             for k in range(len(rings))
             if depth[k] == depth[i] + 1 and i in containers[k]
-        )
+        ) + tuple(Ring(oriented(h.coords, ccw=True), h.label) for h in holes)
         zones.append(Zone(Ring(oriented(ring.coords, ccw=False), ring.label), islands,
-                      raws[pool[i]].margin))
+                      raw.margin))
 
     if not boundaries:
         raise InvalidRegion("no survey boundary: every ring is an exclusion zone")
@@ -293,12 +319,26 @@ def build_region(
             if not outline.contains(z.polygon):
                 warnings.append(f"{z.ring.label}: exclusion zone crosses the boundary; it cuts a "
                                 "notch in the field")
+            elif z.polygon.exterior.distance(outline.boundary) <= eps:
+                warnings.append(f"{z.ring.label}: exclusion zone touches the boundary; it cuts a "
+                                "notch in the field")
             kept.append(z)
     zones = _merge_overlapping(kept, warnings)
     region = Region(tuple(boundaries), tuple(zones), tuple(warnings))
     if region.area.is_empty or region.area.area <= eps * eps:
         raise InvalidRegion("nothing left to survey: the exclusion zones cover every boundary")
     return region
+
+
+def _check_hole(hole: Ring, outer: Ring) -> None:
+    """A polygon's hole must lie (at least partly) inside its outer ring: a hole around the
+    outer ring, or beside it, says the input is not what its author meant. A hole that only
+    touches or crosses the outer ring is a zone on the boundary (cut out with a warning)."""
+    h, o = Polygon(hole.coords), Polygon(outer.coords)
+    if h.covers(o) or h.intersection(o).area <= 1e-9 * h.area:
+        where = "around" if h.covers(o) else "outside"
+        raise InvalidRegion(f"is not inside {outer.label} (it lies {where} it); a polygon's "
+                            "holes are its exclusion zones", ring=hole.label)
 
 
 def _merge_overlapping(zones: list[Zone], warnings: list[str]) -> list[Zone]:
@@ -332,3 +372,20 @@ def _merge_overlapping(zones: list[Zone], warnings: list[str]) -> list[Zone]:
             )
             out.append(Zone(ring, islands, margin))
     return out
+
+
+def prepare_region(rings: Rings, crs: str = "auto",
+                   origin: tuple[float, float] | None = None) -> tuple[Region, GeoFrame]:
+    """Project the rings to planning metres and build the region; errors name input rings and
+    vertices in the input's coordinates. ``crs`` and ``origin`` as in
+    :func:`boustro.geo.frame_for`."""
+    frame = frame_for([(r.label, r.coords) for r in rings.rings], rings.crs, crs, origin)
+    raws = [
+        replace(r, coords=frame.to_local(r.coords[:, :2]) if len(r.coords) else r.coords,
+                source=r.coords[:, :2])
+        for r in rings.rings
+    ]
+    region = build_region(raws, to_input=frame.point_to_source)
+    if rings.warnings:
+        region = replace(region, warnings=tuple(rings.warnings) + region.warnings)
+    return region, frame

@@ -64,9 +64,9 @@ def load_background(path: str | Path, crs: str | None, max_pixels: int = 2000) -
         import rasterio
         from rasterio.warp import Resampling, calculate_default_transform, reproject
     except ImportError:
-        raise InvalidSettings("--background", "needs rasterio (pip install rasterio)") from None
+        raise InvalidSettings("background", "needs rasterio (pip install rasterio)") from None
     if crs is None or crs == "local":
-        raise InvalidSettings("--background", "the plan's coordinates have no known CRS")
+        raise InvalidSettings("background", "the plan's coordinates have no known CRS")
     try:
         with rasterio.open(path) as src:
             if src.crs is None:
@@ -345,8 +345,7 @@ def html_page(layers: Layers, title: str = "boustro survey plan") -> str:
     groups.append(("transitions", "Transitions", [
         f'<polyline points="{pts(c)}" class="trans"><title>transition</title></polyline>'
         for c in (*layers.transitions, *layers.transits)]))
-    rows = "".join(f"<tr><th>{html.escape(str(k))}</th><td>{html.escape(json.dumps(v))}</td>"
-                   "</tr>" for k, v in layers.summary.items() if not isinstance(v, dict | list))
+    rows = _summary_html(layers.summary)
     switches = "".join(
         f'<label><input type="checkbox" data-layer="{key}" checked> {html.escape(label)}'
         f"</label>" for key, label, _ in groups)
@@ -402,6 +401,19 @@ svg.addEventListener('mouseover', e => {{
 }});
 </script></body></html>
 """
+
+
+def _summary_html(summary: dict) -> str:
+    """The summary as table rows in a pilot's words and units (see :mod:`boustro.report`)."""
+    from .report import summary_rows
+
+    return "".join(f"<tr><th>{html.escape(k)}</th><td>{html.escape(v)}</td></tr>"
+                   for k, v in summary_rows(summary))
+
+
+def leaflet_installed() -> bool:
+    """Whether map pages get Leaflet (fetched at install time; see the README)."""
+    return _leaflet() is not None
 
 
 def _leaflet() -> tuple[str, str] | None:
@@ -475,8 +487,7 @@ def leaflet_page(layers: Layers, to_lonlat=None, title: str = "boustro survey pl
         return None
     js, css = lib
     data = json.dumps(_geojson_layers(layers, to_lonlat))
-    rows = "".join(f"<tr><th>{html.escape(str(k))}</th><td>{html.escape(json.dumps(v))}</td>"
-                   "</tr>" for k, v in layers.summary.items() if not isinstance(v, dict | list))
+    rows = _summary_html(layers.summary)
     geo = "true" if to_lonlat is not None else "false"
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>

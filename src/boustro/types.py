@@ -91,12 +91,12 @@ class Settings:
     angle: float | None = None
 
     def __post_init__(self) -> None:
-        _positive("--spacing", float(self.spacing))
-        _positive("--margin", float(self.margin), allow_zero=True)
+        _positive("spacing", float(self.spacing))
+        _positive("margin", float(self.margin), allow_zero=True)
         if self.boundary_margin is not None:
-            _positive("--boundary-margin", float(self.boundary_margin), allow_zero=True)
+            _positive("boundary_margin", float(self.boundary_margin), allow_zero=True)
         if self.angle is not None and not math.isfinite(self.angle):
-            raise InvalidSettings("--angle", f"must be a finite number of degrees, got "
+            raise InvalidSettings("angle", f"must be a finite number of degrees, got "
                                   f"{self.angle!r}")
 
     @property

@@ -43,10 +43,10 @@ class Wind:
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.speed) and self.speed >= 0):
-            raise InvalidSettings("--wind-speed", f"must be a number >= 0 (m/s), got "
+            raise InvalidSettings("wind_speed", f"must be a number >= 0 (m/s), got "
                                   f"{self.speed!r}")
         if not math.isfinite(self.from_deg):
-            raise InvalidSettings("--wind-from", f"must be a number of degrees, got "
+            raise InvalidSettings("wind_from", f"must be a number of degrees, got "
                                   f"{self.from_deg!r}")
 
     def vector(self, north: float = 0.0) -> np.ndarray:
@@ -68,19 +68,19 @@ class Vehicle:
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.airspeed) and self.airspeed > 0):
-            raise InvalidSettings("--airspeed", f"must be a positive number (m/s), got "
+            raise InvalidSettings("airspeed", f"must be a positive number (m/s), got "
                                   f"{self.airspeed!r}")
         if self.kind not in ("multirotor", "fixed-wing"):
-            raise InvalidSettings("--vehicle", f"must be multirotor or fixed-wing, got "
+            raise InvalidSettings("kind", f"must be multirotor or fixed-wing, got "
                                   f"{self.kind!r}")
         if not (math.isfinite(self.acceleration) and self.acceleration > 0):
-            raise InvalidSettings("--acceleration", "must be a positive number (m/s^2)")
+            raise InvalidSettings("acceleration", "must be a positive number (m/s^2)")
         if self.turn_radius is not None and not (math.isfinite(self.turn_radius)
                                                  and self.turn_radius > 0):
-            raise InvalidSettings("--turn-radius", f"must be a positive number (m), got "
+            raise InvalidSettings("turn_radius", f"must be a positive number (m), got "
                                   f"{self.turn_radius!r}")
         if not 0 < self.bank < 80:
-            raise InvalidSettings("--bank", "must be between 0 and 80 degrees")
+            raise InvalidSettings("bank", "must be between 0 and 80 degrees")
 
     @property
     def radius(self) -> float:
@@ -315,7 +315,7 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
         try:
             chosen = float(mode) % 180.0
         except ValueError:
-            raise InvalidSettings("--angle", f"must be auto, wind or degrees, got {mode!r}") \
+            raise InvalidSettings("angle", f"must be auto, wind or degrees, got {mode!r}") \
                 from None
     final, _ = evaluate(chosen, checked=True)
     ft = flight_time(final, wind, vehicle, north)

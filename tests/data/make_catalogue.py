@@ -76,10 +76,10 @@ def main() -> None:
     add("bad", "margin_larger_than_the_field", fc(poly(FIELD)),
         {"error": "InfeasiblePlan", "match": "no free space"},
         options=["--spacing", "10", "--margin", "70"])
-    add("bad", "spacing_zero", fc(poly(FIELD)), {"error": "InvalidSettings", "match": "--spacing"},
-        options=["--spacing", "0"])
+    add("bad", "spacing_zero", fc(poly(FIELD)),
+        {"error": "InvalidSettings", "match": "spacing: must be"}, options=["--spacing", "0"])
     add("bad", "spacing_negative", fc(poly(FIELD)),
-        {"error": "InvalidSettings", "match": "--spacing"}, options=["--spacing", "-10"])
+        {"error": "InvalidSettings", "match": "spacing: must be"}, options=["--spacing", "-10"])
     swapped = [[c[1], c[0]] for c in rect(0, 0, 200, 120, lon0=120.5, lat0=31.2)]
     add("bad", "lat_lon_swapped", fc(poly(swapped)),
         {"error": "InvalidRegion", "match": "swapped"})

@@ -10,7 +10,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import InputError
-from ._common import Rings, atomic_write
+from ..region import Rings
+from ._common import atomic_write
 
 READERS = {".geojson": "geojson", ".json": "geojson", ".wkt": "wkt", ".txt": "blocks",
            ".kml": "kml", ".kmz": "kmz"}
@@ -70,10 +71,9 @@ def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = 
     if kind in ("png", "svg", "html"):
         from ..render import layers_of, load_background, write_picture
 
-        geographic = frame.source == "EPSG:4326" or "4326" in frame.source
         bg = load_background(background, frame.local) if background and kind != "html" else None
         write_picture(layers_of(plan, north, frame.local), path,
-                      frame.to_source if geographic and not frame.identity else None, bg)
+                      frame.to_lonlat if frame.placed else None, bg)
         return [Path(path)]
     if kind in ("kml", "kmz"):
         from .kml import write_kml

@@ -5,25 +5,9 @@ from __future__ import annotations
 import os
 import tempfile
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import InputError
-from ..region import RawRing
-
-
-@dataclass(frozen=True, eq=False)
-class Rings:
-    """Rings read from a file, in the file's CRS.
-
-    crs: ``None`` for lon/lat (RFC 7946), else a pyproj CRS string of a metric CRS the file
-    declares (a ``crs_proj4`` member, a legacy ``crs`` member) or ``"local"`` for a file
-    format that is always in local metres.
-    """
-
-    rings: tuple[RawRing, ...]
-    crs: str | None = None
-    warnings: tuple[str, ...] = ()
 
 
 def atomic_write(path: str | Path, write: Callable[[Path], None]) -> None:

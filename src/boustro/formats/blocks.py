@@ -7,8 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import InputError
-from ..region import RawRing
-from ._common import Rings
+from ..region import RawRing, Rings
 
 
 def parse_blocks(text: str, name: str) -> Rings:

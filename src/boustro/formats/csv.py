@@ -21,7 +21,7 @@ def csv_text(items: list[Item], frame: GeoFrame) -> str:
     for it in items:
         if it.x is None:
             continue
-        lon, lat = frame.to_source(np.array([[it.x, it.y]]))[0]
+        lon, lat = frame.to_lonlat(np.array([[it.x, it.y]]))[0]
         w.writerow([k, f"{lat:.9f}", f"{lon:.9f}", f"{it.altitude:g}", it.kind,
                     "" if it.leg is None else it.leg])
         k += 1

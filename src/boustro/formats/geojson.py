@@ -17,9 +17,9 @@ import numpy as np
 
 from ..errors import InputError, InvalidRegion
 from ..geo import GeoFrame
-from ..region import RawRing
+from ..region import RawRing, Rings
 from ..types import Plan
-from ._common import Rings, atomic_write
+from ._common import atomic_write
 
 
 def _coords(value: Any, where: str) -> np.ndarray:

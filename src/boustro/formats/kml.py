@@ -14,15 +14,15 @@ import simplekml
 
 from ..errors import InputError, InvalidRegion
 from ..geo import GeoFrame
-from ..region import EXCLUSION_KINDS, RawRing
+from ..region import EXCLUSION_KINDS, RawRing, Rings
 from ..types import Plan
-from ._common import Rings, atomic_write
+from ._common import atomic_write
 
 NS = {"k": "http://www.opengis.net/kml/2.2"}
 
 
 def _lonlat(frame: GeoFrame, pts: np.ndarray) -> list[tuple[float, float]]:
-    return [(float(a), float(b)) for a, b in frame.to_source(np.asarray(pts)[:, :2])]
+    return [(float(a), float(b)) for a, b in frame.to_lonlat(np.asarray(pts)[:, :2])]
 
 
 def plan_kml(plan: Plan, frame: GeoFrame) -> simplekml.Kml:

@@ -22,7 +22,7 @@ VEHICLE = {"multirotor": 2, "fixed-wing": 1}
 
 
 def _latlon(frame: GeoFrame, x: float, y: float) -> tuple[float, float]:
-    lon, lat = frame.to_source(np.array([[x, y]]))[0]
+    lon, lat = frame.to_lonlat(np.array([[x, y]]))[0]
     return round(float(lat), 9), round(float(lon), 9)
 
 
@@ -39,7 +39,7 @@ def _item(frame: GeoFrame, it: Item, jump: int) -> dict:
 
 
 def _fence(frame: GeoFrame, ring: np.ndarray, inclusion: bool) -> dict:
-    ll = frame.to_source(np.asarray(ring)[:, :2])
+    ll = frame.to_lonlat(np.asarray(ring)[:, :2])
     return {"inclusion": inclusion, "polygon": [[round(float(la), 9), round(float(lo), 9)]
                                                 for lo, la in ll], "version": 1}
 

@@ -17,7 +17,7 @@ def waypoints_text(items: list[Item], frame: GeoFrame) -> str:
     rows = ["QGC WPL 110"]
 
     def ll(it: Item) -> tuple[float, float]:
-        lon, lat = frame.to_source(np.array([[it.x, it.y]]))[0]
+        lon, lat = frame.to_lonlat(np.array([[it.x, it.y]]))[0]
         return float(lat), float(lon)
 
     hlat, hlon = ll(home)

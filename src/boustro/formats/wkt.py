@@ -6,8 +6,7 @@ import numpy as np
 import shapely.wkt
 
 from ..errors import InputError
-from ..region import RawRing
-from ._common import Rings
+from ..region import RawRing, Rings
 
 
 def parse_wkt(text: str, name: str) -> Rings:
@@ -20,9 +19,11 @@ def parse_wkt(text: str, name: str) -> Rings:
     for k, g in enumerate(parts):
         where = f"{name}: geometry {k}" if len(parts) > 1 else name
         if g.geom_type == "Polygon":
-            rings.append(RawRing(np.asarray(g.exterior.coords)[:, :2], f"{where}, ring 0 (outer)"))
+            rings.append(RawRing(np.asarray(g.exterior.coords)[:, :2], f"{where}, ring 0 (outer)",
+                                 group=k))
             for j, h in enumerate(g.interiors, start=1):
-                rings.append(RawRing(np.asarray(h.coords)[:, :2], f"{where}, ring {j} (hole {j})"))
+                rings.append(RawRing(np.asarray(h.coords)[:, :2], f"{where}, ring {j} (hole {j})",
+                                     group=k, hole=True))
         elif g.geom_type in ("LineString", "LinearRing"):
             rings.append(RawRing(np.asarray(g.coords)[:, :2], f"{where}, ring"))
     if not rings:

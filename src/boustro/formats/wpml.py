@@ -87,7 +87,7 @@ def _document(items: list[Item], frame: GeoFrame, ms: MissionSettings, template:
         _sub(folder, _w("waylineId"), 0)
         _sub(folder, _w("autoFlightSpeed"), f"{ms.speed:g}")
     wps = _waypoints(items)
-    lonlat = frame.to_source(np.array([[it.x, it.y] for it, _ in wps], float).reshape(-1, 2))
+    lonlat = frame.to_lonlat(np.array([[it.x, it.y] for it, _ in wps], float).reshape(-1, 2))
     for idx, ((it, shoots), (lon, lat)) in enumerate(zip(wps, lonlat, strict=True)):
         pm = _sub(folder, _k("Placemark"))
         point = _sub(pm, _k("Point"))

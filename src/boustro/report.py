@@ -1,0 +1,113 @@
+"""What a pilot reads: the plan's summary in words and units (km or m, %, min), shared by the
+command's summary table and the map page, and the survey report (JSON) behind ``--report``.
+
+Both work from :meth:`boustro.types.Plan.summary`, the JSON-ready dictionary that the GeoJSON
+output carries too, so a plan redrawn from its file reads the same as when it was planned.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .types import Plan
+
+
+def _length(m: float) -> str:
+    return f"{m / 1000:.2f} km" if m >= 10_000 else f"{m:.0f} m"
+
+
+def _area(m2: float) -> str:
+    return f"{m2 / 10_000:.2f} ha" if m2 >= 10_000 else f"{m2:.0f} m²"
+
+
+def _clearance(value, margin) -> str:
+    if value is None:
+        return "-"
+    return f"{float(value):.2f} m (margin {float(margin):g} m)"
+
+
+def _how(s: dict) -> str:
+    v, w = s.get("vehicle"), s.get("wind")
+    if not isinstance(v, dict) or not isinstance(w, dict):
+        return ""
+    return (f" ({v.get('kind')}, {float(v.get('airspeed_m_s', 0)):g} m/s, wind "
+            f"{float(w.get('speed_m_s', 0)):g} m/s from {float(w.get('from_deg', 0)):g}°)")
+
+
+def summary_rows(s: dict) -> list[tuple[str, str]]:
+    """``(label, value)`` rows of a plan summary, in the order a pilot checks them.
+
+    Keys missing from ``s`` (a summary written by an older version, or a plan without a time
+    estimate) are left out rather than shown empty."""
+    rows: list[tuple[str, str]] = []
+
+    def add(label: str, key: str, fmt) -> None:
+        if key in s and s[key] is not None:
+            rows.append((label, fmt(s[key])))
+
+    add("flight time", "estimated_time_s", lambda t: f"{float(t) / 60:.1f} min" + _how(s))
+    add("path length", "path_length_m", lambda v: _length(float(v)))
+    if "legs" in s:
+        rows.append(("legs / turns", f"{s['legs']} / {s.get('turns', '-')}"))
+    if "cells" in s:
+        rows.append(("cells (before merging)", f"{s['cells']} ({s.get('cells_before_merge')})"))
+    add("flights", "parts", str)
+    add("coverage of free space", "coverage", lambda c: f"{100 * float(c):.1f} %")
+    if "free_area_m2" in s and "region_area_m2" in s:
+        rows.append(("free / field area", f"{_area(float(s['free_area_m2']))} / "
+                                          f"{_area(float(s['region_area_m2']))}"))
+    if "min_zone_clearance_m" in s:
+        rows.append(("closest to a zone", _clearance(s["min_zone_clearance_m"],
+                                                     s.get("margin_m", 0))))
+    if "min_boundary_clearance_m" in s:
+        rows.append(("closest to the boundary", _clearance(s["min_boundary_clearance_m"],
+                                                           s.get("boundary_margin_m", 0))))
+    add("sweep angle", "angle_deg", lambda a: f"{float(a):.1f}° (legs' heading from north)")
+    add("line spacing", "spacing_m", lambda d: f"{float(d):g} m")
+    add("camera", "camera", str)
+    add("altitude", "altitude_m", lambda a: f"{float(a):g} m")
+    add("ground sampling", "gsd_cm_px", lambda g: f"{float(g):.2f} cm/px")
+    add("photo every", "trigger_distance_m", lambda t: f"{float(t):.1f} m")
+    add("safety check", "self_check", str)
+    return rows
+
+
+def summary_table(s: dict) -> str:
+    """The summary rows as an aligned plain-text table (two-space indent)."""
+    rows = summary_rows(s)
+    w = max(len(k) for k, _ in rows)
+    return "\n".join(f"  {k:<{w}}  {v}" for k, v in rows)
+
+
+def survey_report(result: Plan, total_time_s: float, trigger_distance: float | None,
+                  endurance_min: float | None) -> dict:
+    """The numbers that decide the day, JSON-ready (areas m², lengths m, times s).
+
+    ``endurance_min`` (minutes of flight per battery, validated by the caller) adds the
+    battery count; ``trigger_distance`` (metres between photos) the photo count."""
+    c = result.check
+    region_area = result.region.area.area
+    rep: dict[str, object] = {
+        "region_area_m2": round(region_area, 1),
+        "free_area_m2": round(c.free_area, 1),
+        "free_share_of_region": round(c.free_area / region_area, 5) if region_area else None,
+        "covered_area_m2": round(c.covered_area, 1),
+        "uncovered_area_m2": round(c.free_area - c.covered_area, 1),
+        "coverage_of_free_space": round(c.coverage, 5),
+        "largest_gaps": [{"x": round(x, 2), "y": round(y, 2), "area_m2": round(a, 1)}
+                         for x, y, a in c.gaps],
+        "min_zone_clearance_m": c.min_zone_clearance,
+        "min_boundary_clearance_m": c.min_boundary_clearance,
+        "path_length_m": round(result.length, 1),
+        "legs": len(result.legs), "turns": result.turns, "cells": len(result.cells),
+        "parts": len(result.parts),
+        "estimated_time_s": round(total_time_s, 1),
+    }
+    if trigger_distance:
+        rep["photos"] = int(sum(int(leg.length // trigger_distance) + 1 for leg in result.legs))
+        rep["trigger_distance_m"] = round(trigger_distance, 3)
+        rep["leg_length_m"] = round(sum(leg.length for leg in result.legs), 1)
+    if endurance_min is not None:
+        rep["endurance_min"] = endurance_min
+        rep["batteries"] = max(1, math.ceil(total_time_s / (endurance_min * 60)))
+    return rep

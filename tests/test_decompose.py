@@ -1,14 +1,15 @@
-"""Boustrophedon decomposition: exact cell counts worked by hand, and the cell invariants."""
+"""Decomposition on the leg lattice: exact cases worked by hand on hand-made free spaces (sweep
+frame, legs horizontal), and the invariants on whole plans."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 import shapely
-from shapely.geometry import LineString, Polygon
+from shapely.geometry import LineString, Polygon, box
 
 import boustro
-from boustro.decompose import decompose
+from boustro.decompose import decompose, lattice, row_intervals
 from conftest import rect, region
 
 L_SHAPE = [(0, 0), (20, 0), (20, 10), (10, 10), (10, 30), (0, 30)]
@@ -27,10 +28,119 @@ def comb(k: int) -> list[tuple[float, float]]:
     return ring
 
 
-def cells_of(outer, angle, *holes):
-    """(cells before merging, cells after) of the plan at ``angle`` with no margin."""
-    p = boustro.plan(region(outer, *holes), boustro.Settings(spacing=2, margin=0, angle=angle))
-    return p.cells_before_merge, len(p.cells)
+def odd_rows(top: float) -> np.ndarray:
+    """Rows at y = 1, 3, 5, ... below ``top``: spacing 2 over a space from y = 0."""
+    return np.arange(1.0, top, 2.0)
+
+
+def cells_of(space, ys, spacing=2.0):
+    d = decompose(space, ys, spacing)
+    return len(d.raw), len(d.cells)
+
+
+def test_rectangle_is_one_cell_with_a_leg_per_row():
+    d = decompose(box(0, 0, 100, 40), np.array([5.0, 15, 25, 35]), 10.0)
+    assert len(d.cells) == 1
+    assert d.cells[0].rows.tolist() == [[5, 0, 100], [15, 0, 100], [25, 0, 100], [35, 0, 100]]
+
+
+@pytest.mark.parametrize("transpose", [False, True])
+def test_l_shape_is_one_cell(transpose):
+    ring = [(y, x) for x, y in L_SHAPE][::-1] if transpose else L_SHAPE
+    space = Polygon(ring)
+    assert cells_of(space, odd_rows(space.bounds[3]))[1] == 1
+
+
+def test_u_opening_north_three_chains_then_two_cells():
+    # Rows 1..9 cross the base in one interval; rows 11..29 cross both prongs. The strip
+    # between 9 and 11 splits: base, left prong, right prong; the base and the left prong stack.
+    assert cells_of(Polygon(U_NORTH), odd_rows(30)) == (3, 2)
+
+
+@pytest.mark.parametrize("k", [2, 3, 5])
+def test_comb_of_k_prongs(k):
+    ring = comb(k)
+    assert Polygon(ring).is_valid
+    assert Polygon(ring).area == pytest.approx((2 * k - 1) * 10 * 10 + k * 10 * 30)
+    assert cells_of(Polygon(ring), odd_rows(40)) == (k + 1, k)
+
+
+def test_square_with_square_zone():
+    # Below, left, right, above the zone; the left column stacks onto the bottom, the top onto
+    # the left column: two cells.
+    space = box(0, 0, 100, 100).difference(box(40, 40, 60, 60))
+    assert cells_of(space, odd_rows(100)) == (4, 2)
+
+
+def test_a_pond_between_two_rows_makes_no_cell():
+    # Rows at 5 and 15 (spacing 10); the pond spans y = 7..13: no row meets it.
+    space = box(0, 0, 100, 20).difference(box(40, 7, 60, 13))
+    d = decompose(space, np.array([5.0, 15.0]), 10.0)
+    assert len(d.cells) == 1
+    assert d.cells[0].rows.tolist() == [[5, 0, 100], [15, 0, 100]]
+
+
+def test_a_wiggle_between_two_rows_cuts_no_leg():
+    # A dent in the right wall between the rows: one cell, legs the whole width.
+    ring = [(0, 0), (100, 0), (100, 8), (95, 10), (100, 12), (100, 20), (0, 20)]
+    d = decompose(Polygon(ring), np.array([5.0, 15.0]), 10.0)
+    assert [c.rows.tolist() for c in d.cells] == [[[5, 0, 100], [15, 0, 100]]]
+
+
+def test_a_row_along_a_zone_edge_runs_along_it():
+    # The zone's bottom edge is at y = 15: the closed free space holds the whole row there.
+    space = box(0, 0, 100, 40).difference(box(40, 15, 60, 30))
+    (iv15, iv25) = row_intervals(space, np.array([15.0, 25.0]), 1e-9)
+    assert iv15.tolist() == [[0, 100]]
+    assert iv25.tolist() == [[0, 40], [60, 100]]
+
+
+def test_row_intervals_in_any_order_of_heights():
+    space = Polygon([(0, 0), (10, 0), (10, 10), (0, 10)])
+    assert [iv.tolist() for iv in row_intervals(space, np.array([7.0, 2.0]), 1e-9)] == [
+        [[0, 10]], [[0, 10]]]
+
+
+def test_a_spike_on_a_row_moves_the_row_by_a_step():
+    # The top edge has a V reaching down to y = 34.9, through the row at 35: moved down by a
+    # 32nd of the spacing (0.3125 m), below the tip, the row is whole; it moves away from no
+    # row (it is the top one), so it opens no uncovered band.
+    ring = [(0, 0), (100, 0), (100, 40), (51, 40), (50, 34.9), (49, 40), (0, 40)]
+    d = decompose(Polygon(ring), np.array([5.0, 15, 25, 35]), 10.0)
+    (cell,) = d.cells
+    assert cell.rows[-1, 0] == pytest.approx(35 - 10 / 32)
+    assert cell.rows[-1, 2] - cell.rows[-1, 1] == pytest.approx(100)
+
+
+def test_a_splinter_beside_a_long_interval_is_not_a_leg():
+    # A 2 m piece cut off the row's end by a narrow slot (x = 96..96.5, y >= 12): the row at
+    # 15 keeps [0, 96]; the piece [96.5, 98.5] is no leg of its own.
+    space = box(0, 0, 98.5, 20).difference(box(96, 12, 96.5, 30))
+    d = decompose(space, np.array([5.0, 15.0]), 10.0)
+    rows = sorted(r.tolist() for c in d.cells for r in c.rows)
+    assert rows == [[5, 0, 98.5], [15, 0, 96]]
+
+
+def test_lattice_centres_the_rows_and_counts_a_hair_as_nothing():
+    # Height 112, spacing 10: 12 rows, 4 m of slack split on both sides.
+    ys = lattice(box(0, 0, 50, 112), 10.0, 0.01)
+    assert ys.tolist() == pytest.approx([1 + 10 * k for k in range(12)])
+    ys = lattice(box(0, 0, 50, 110.005), 10.0, 0.01)
+    assert len(ys) == 11
+
+
+def test_lattice_drops_a_row_for_wiggle_tips():
+    # A 400 x 80 field with 20 teeth 0.3 m tall along its top (80.3 m in all, so 9 rows by
+    # height): 8 rows of 10 m reach 80; the teeth (20 x 20 x 0.3 / 2 = 60 m2, 0.19 % of the
+    # area, under the 0.25 % allowed) are left to the swaths.
+    top = [(400 - 20 * i - dx, 80 + h) for i in range(20) for dx, h in ((0, 0), (10, 0.3))]
+    space = Polygon([(0, 0), (400, 0), *top, (0, 80)])
+    assert len(lattice(space, 10.0, 0.01)) == 8
+
+
+def test_decompose_empty():
+    d = decompose(Polygon(), np.array([1.0]), 1.0)
+    assert d.cells == ()
 
 
 def every_line_meets_once(poly: Polygon, n: int = 200) -> bool:
@@ -42,67 +152,10 @@ def every_line_meets_once(poly: Polygon, n: int = 200) -> bool:
     return True
 
 
-@pytest.mark.parametrize("angle", [0, 90])
-def test_l_shape_is_one_cell(angle):
-    assert cells_of(L_SHAPE, angle)[1] == 1
-
-
-def test_u_opening_north_is_one_cell_for_north_south_legs():
-    assert cells_of(U_NORTH, 0)[1] == 1
-
-
-def test_u_opening_north_east_west_legs_three_cells_then_two():
-    assert cells_of(U_NORTH, 90) == (3, 2)
-
-
-@pytest.mark.parametrize("k", [2, 3, 5])
-def test_comb_of_k_prongs(k):
-    ring = comb(k)
-    assert Polygon(ring).is_valid
-    assert Polygon(ring).area == pytest.approx((2 * k - 1) * 10 * 10 + k * 10 * 30)
-    assert cells_of(ring, 90) == (k + 1, k)
-
-
-def test_square_with_square_zone():
-    # Below, left, right, above the zone; the left column stacks into one cell.
-    assert cells_of(rect(0, 0, 100, 100), 90, rect(40, 40, 60, 60)) == (4, 2)
-
-
-def test_vertex_exactly_on_a_cut_and_shared_heights():
-    # Two zones whose bottoms share a height, a third whose bottom corner lies exactly on
-    # the cut through the second's top: by hand, cuts at y = 20 (split, two zones), y = 30
-    # (merge of z2's top, and z3's bottom on the same line), y = 40 and y = 50.
+def test_cells_of_a_plan_with_zones_cover_the_field():
     outer = rect(0, 0, 100, 60)
     zones = [rect(10, 20, 30, 40), rect(50, 20, 70, 30), rect(80, 30, 90, 50)]
     p = boustro.plan(region(outer, *zones), boustro.Settings(spacing=2, margin=0, angle=90))
     assert p.check.ok and p.check.coverage > 0.999
-    for c in p.cells:
-        assert every_line_meets_once(c.polygon)
-    assert sum(c.polygon.area for c in p.cells) == pytest.approx(p.free_space.area, rel=1e-9)
-
-
-def test_diamond_zone_split_and_merge():
-    diamond = [(50, 20), (70, 50), (50, 80), (30, 50)]
-    assert cells_of(rect(0, 0, 100, 100), 90, diamond) == (4, 2)
-
-
-@pytest.mark.parametrize("angle", [0, 17, 45, 90, 123])
-def test_cells_tile_the_free_space_and_are_monotone(angle):
-    outer = [(0, 0), (120, 0), (120, 80), (70, 80), (70, 40), (50, 40), (50, 80), (0, 80)]
-    zones = [rect(10, 10, 30, 25), [(90, 20), (110, 30), (95, 60)]]
-    p = boustro.plan(region(outer, *zones), boustro.Settings(spacing=5, margin=2, angle=angle))
-    from boustro.frame import SweepFrame
-
-    frame = SweepFrame(p.angle)
-    polys = [frame.geom_to_sweep(c.polygon) for c in p.cells]
-    union = shapely.union_all(polys)
-    free = frame.geom_to_sweep(p.free_space)
-    assert union.symmetric_difference(free).area < 1e-6 * free.area
-    assert sum(q.area for q in polys) == pytest.approx(free.area, rel=1e-9)
-    for q in polys:
-        assert every_line_meets_once(q)
-
-
-def test_decompose_empty():
-    d = decompose(Polygon())
-    assert d.cells == ()
+    cells = shapely.union_all([c.polygon for c in p.cells])
+    assert cells.area <= p.free_space.area * (1 + 1e-9)

@@ -89,7 +89,9 @@ def test_report_numbers(tmp_path: Path):
                  "--report", str(rep), "--endurance", "2", "-q"]) == 0
     r = json.loads(rep.read_text())
     assert r["region_area_m2"] == pytest.approx(14050, rel=1e-3)
-    assert r["covered_area_m2"] + r["uncovered_area_m2"] == pytest.approx(r["free_area_m2"])
+    # Each rounded to 0.1 m2.
+    assert r["covered_area_m2"] + r["uncovered_area_m2"] == pytest.approx(r["free_area_m2"],
+                                                                          abs=0.15)
     assert r["photos"] >= r["legs"]
     # Worked by hand from the estimate: batteries = ceil(time / (2 min * 60 s)).
     import math

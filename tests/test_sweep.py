@@ -1,4 +1,4 @@
-"""Legs and zig-zags: exact small cases worked by hand."""
+"""Legs and zig-zags: exact small cases worked by hand, on hand-made cells and whole plans."""
 
 from __future__ import annotations
 
@@ -6,11 +6,13 @@ import itertools
 
 import numpy as np
 import pytest
-from shapely.geometry import LineString
+import shapely
+from shapely.geometry import LineString, MultiPolygon, Polygon, box
 
 import boustro
 from boustro.decompose import SweepCell
-from boustro.sweep import CellLegs, lattice_origin, place_legs, zigzag
+from boustro.paths import Router
+from boustro.sweep import connect, straighten, zigzag
 from conftest import rect, region
 
 
@@ -49,29 +51,51 @@ def test_directions_alternate():
     assert all(a == -b for a, b in itertools.pairwise(dx))
 
 
-def test_lattice_origin_centres_the_lines():
-    # Height 112, spacing 10: 12 lines, 4 m of slack split on both sides.
-    y0 = lattice_origin(0.0, 112.0, 10.0)
-    assert y0 == pytest.approx(-4.0)
-    assert lattice_origin(0.0, 110.0, 10.0) == pytest.approx(0.0)
+def _cell(space: Polygon, rows) -> SweepCell:
+    rows = np.asarray(rows, float)
+    return SweepCell(rows, tuple(space for _ in range(len(rows) - 1)))
 
 
-def test_cell_thinner_than_spacing_gets_a_leg():
-    # A 4 m tall strip with spacing 10: no lattice line needs to hit it, one leg at mid-height.
-    cell = SweepCell(np.array([[0, 0], [0, 4.0]]), np.array([[50, 0], [50, 4.0]]), 0.0, 4.0)
-    (cl,) = place_legs((cell,), 10.0, y0=-2.0)  # lattice at 3, 13, ...: 3 hits
-    assert len(cl.rows) == 1
-    (cl,) = place_legs((cell,), 10.0, y0=10.0)  # lattice at 5, 15, ...: none inside
-    assert cl.rows.tolist() == [[2.0, 0.0, 50.0]]
+def test_a_chord_in_the_free_space_is_the_connection():
+    space = box(0, 0, 100, 20)
+    (cl,) = connect([_cell(space, [[5, 0, 100], [15, 0, 100]])], Router(MultiPolygon([space])))
+    assert cl.right[0].tolist() == [[100, 5], [100, 15]]
+    assert cl.left[0].tolist() == [[0, 5], [0, 15]]
 
 
-def test_connections_follow_the_wall_of_a_notched_cell():
-    # A cell whose right wall steps in: the connection must walk the step, not cut it.
-    left = np.array([[0, 0], [0, 20.0]])
-    right = np.array([[30, 0], [30, 10], [20, 10], [20, 20.0]])
-    cell = SweepCell(left, right, 0.0, 20.0)
-    cl = CellLegs(cell, np.array([[5.0, 0, 30], [15.0, 0, 20]]))
+def test_a_connection_bends_round_a_dent_of_the_wall():
+    # The right wall dents in to x = 95 at y = 10: the shortest path from (100, 5) to
+    # (100, 15) inside the free space goes through the dent's tip.
+    ring = [(0, 0), (100, 0), (100, 8), (95, 10), (100, 12), (100, 20), (0, 20)]
+    space = Polygon(ring)
+    (cl,) = connect([_cell(space, [[5, 0, 100], [15, 0, 100]])], Router(MultiPolygon([space])))
+    assert np.round(cl.right[0], 9).tolist() == [[100, 5], [95, 10], [100, 15]]
     z = zigzag(cl, from_bottom=True, from_left=True)
-    (conn,) = z.connections
-    assert conn.tolist() == [[30, 5], [30, 10], [20, 10], [20, 15]]
-    assert cell.polygon.buffer(1e-9).covers(LineString(conn))
+    assert z.legs == (((0, 5), (100, 5)), ((100, 15), (0, 15)))
+    assert z.length == pytest.approx(200 + 2 * np.hypot(5, 5))
+    top = zigzag(cl, from_bottom=False, from_left=False)
+    assert np.round(top.connections[0], 9).tolist() == [[0, 15], [0, 5]]
+
+
+def test_straighten_drops_what_moves_the_path_by_under_a_centimetre():
+    domain = box(-1, -1, 101, 1)
+    path = np.array([[0, 0], [50, 0.004], [100, 0]])
+    assert straighten(path, domain).tolist() == [[0, 0], [100, 0]]
+    bent = np.array([[0, 0], [50, 0.5], [100, 0]])
+    assert straighten(bent, domain).tolist() == bent.tolist()
+    # Not when the straighter path would leave the domain.
+    tight = shapely.Polygon([(0, 0), (50, 0.004), (100, 0), (100, 1), (0, 1)]).buffer(1e-9)
+    assert len(straighten(path, tight)) == 3
+
+
+def test_legs_stay_whole_on_a_noisy_edge():
+    # A 300 x 100 field whose north edge is digitised with 0.5 m of noise (seed fixed): the
+    # legs run the whole length, as many as on the clean field.
+    from noisy import digitise
+
+    clean = boustro.plan(region(rect(0, 0, 300, 100)), boustro.Settings(10, margin=5, angle=90))
+    noisy = boustro.plan(digitise(rect(0, 0, 300, 100), sigma=0.5, seed=3),
+                         boustro.Settings(10, margin=5, angle=90))
+    assert len(noisy.legs) == len(clean.legs) == 9
+    assert min(leg.length for leg in noisy.legs) > 285
+    assert LineString(noisy.parts[0]).length <= 1.03 * LineString(clean.parts[0]).length

@@ -1,299 +1,470 @@
-"""Boustrophedon decomposition of the free space in the sweep frame (legs horizontal).
+"""Boustrophedon decomposition on the leg lattice, in the sweep frame (legs horizontal).
 
-A horizontal sweep line moves up through the vertices in lexicographic ``(y, x)`` order; that
-order is a symbolic tilt of the sweep line, so edges parallel to it and several vertices at one
-height need no special cases. At each vertex the number of free-space intervals on the sweep
-line changes only at a *split* (a reflex local minimum: one interval becomes two) or a *merge*
-(a reflex local maximum: two become one); there the current cells are cut by the horizontal
-segment through the vertex between the nearest walls, as in Choset's boustrophedon cellular
-decomposition. Every horizontal line meets each resulting cell in one interval.
+The legs lie on horizontal *rows* ``y0 + (k + 1/2) d``. Each row meets the free space in
+*intervals* (the longest legs it allows), and between two neighbouring rows the free space
+falls into *strips*: the connected pieces of the free space between the two heights. A strip
+touched by one interval below and one above, each touching no other strip on that side, joins
+the two: the zig-zag can go from one leg to the next inside it. Cells are the chains of
+intervals joined that way; a cell ends only where the topology *seen by the rows* changes (a
+strip touching two intervals: a split or a merge, as in Choset's boustrophedon cellular
+decomposition, or none: the end of a piece). An event whose effect lies between two rows (a
+wiggle of a digitised boundary, a pond thinner than the spacing) creates no cell, no leg break
+and no connection.
 
-The cells form an adjacency graph (cells sharing a cut); a depth-first search orders them so
-that consecutive cells are neighbours where possible, and consecutive stacked cells whose union
-is still met by every horizontal line in one interval are merged.
+The cells form an adjacency graph (a cell's top interval and another's bottom interval touch a
+common strip); a depth-first search orders them so that consecutive cells are neighbours where
+possible, and a cell stacked on the one before it is merged into it, the strip between them
+joining the two legs.
 
-Input rings follow the library convention (outer counter-clockwise, holes clockwise, interior
-on the left); units are metres.
+Intervals are those of the closed free space: on a row exactly at a flat edge of a zone's
+margin the leg runs along the edge (the union of the intervals just above and just below).
+Input rings follow the library convention (outer counter-clockwise, holes clockwise); units
+are metres.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
+from itertools import pairwise
 
 import numpy as np
 import shapely
-from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry import MultiPolygon, Polygon, box
 from shapely.geometry.base import BaseGeometry
-from shapely.geometry.polygon import orient
 
-from .errors import InfeasiblePlan
-from .geometry import REL_EPS, as_ring, drop_degenerate, extent
+from .geometry import as_multipolygon, polygons_of
+
+#: A leg shorter than this fraction of the spacing is not worth flying.
+MIN_LEG = 1e-6
+#: A piece of free space that no row meets gets a leg of its own at mid-height, unless it is
+#: thinner than this fraction of the spacing: its neighbours' swaths cover such a sliver.
+SLIVER = 0.05
+
+
+@dataclass(frozen=True, eq=False)
+class Strip:
+    """A connected piece of the free space between two neighbouring rows (or below the first,
+    above the last); ``below`` and ``above`` are the ids of the intervals it touches."""
+
+    polygon: Polygon
+    below: tuple[int, ...]
+    above: tuple[int, ...]
+    #: Whether a strip that touches no interval gets a leg of its own (not when a moved row
+    #: covers it, see :func:`_caps`).
+    lone: bool = True
 
 
 @dataclass(frozen=True, eq=False)
 class SweepCell:
-    """A cell in the sweep frame.
+    """A cell: ``rows`` ``(k, 3)`` as ``(y, x_left, x_right)`` sorted by ``y``, one leg each;
+    ``links[i]`` is the piece of free space in which row ``i`` is joined to row ``i + 1``."""
 
-    ``left`` and ``right`` are its walls as ``(k, 2)`` chains with y non-decreasing from
-    ``ybot`` to ``ytop``; horizontal runs may appear inside a chain (steps of the wall). The
-    cell is the area between the chains; every horizontal line meets it in one interval.
-    """
+    rows: np.ndarray
+    links: tuple[Polygon, ...]
 
-    left: np.ndarray
-    right: np.ndarray
-    ybot: float
-    ytop: float
+    @property
+    def ybot(self) -> float:
+        return float(self.rows[0, 0])
+
+    @property
+    def ytop(self) -> float:
+        return float(self.rows[-1, 0])
 
     @cached_property
     def polygon(self) -> Polygon:
-        ring = np.vstack([self.right, self.left[::-1]])
-        keep = np.ones(len(ring), bool)
-        keep[1:] = np.any(np.diff(ring, axis=0) != 0, axis=1)
-        poly = Polygon(ring[keep])
-        if not poly.is_valid:
-            poly = shapely.make_valid(poly)
-            parts = [g for g in getattr(poly, "geoms", [poly]) if isinstance(g, Polygon)]
-            poly = max(parts, key=lambda g: g.area) if parts else Polygon()
-        return poly
-
-    def x_at(self, y: float) -> tuple[float, float]:
-        """The cell's interval ``(x_left, x_right)`` on the closed cell at height ``y``.
-
-        At a step of a wall exactly at ``y`` (a horizontal run of the chain) the outer end is
-        taken: the run lies on the cell's boundary, so the widest interval is still in the
-        closed cell.
-        """
-        return _chain_x(self.left, y, outer=min), _chain_x(self.right, y, outer=max)
-
-
-def _chain_x(chain: np.ndarray, y: float, outer) -> float:
-    ys = chain[:, 1]
-    lo = int(np.searchsorted(ys, y, side="left"))
-    hi = int(np.searchsorted(ys, y, side="right"))
-    if lo < hi:
-        return float(outer(chain[lo:hi, 0]))
-    if lo == 0:
-        return float(chain[0, 0])
-    if lo >= len(chain):
-        return float(chain[-1, 0])
-    (x0, y0), (x1, y1) = chain[lo - 1], chain[lo]
-    return float(x0 + (y - y0) * (x1 - x0) / (y1 - y0))
-
-
-def wall_between(chain: np.ndarray, y0: float, y1: float, left: bool) -> np.ndarray:
-    """The wall's vertices between its points at heights ``y0`` and ``y1`` (either order), in
-    the order met going from ``y0`` to ``y1``, leaving out the two end points themselves.
-
-    Where the wall has a run at one of those heights, the end point is the run's outer vertex
-    (as in :meth:`SweepCell.x_at`) and the walk follows the run from there instead of cutting
-    across it.
-    """
-    lo_y, hi_y = min(y0, y1), max(y0, y1)
-    ys = chain[:, 1]
-    pick = np.argmin if left else np.argmax
-
-    def outer_index(y: float) -> int | None:
-        lo = int(np.searchsorted(ys, y, side="left"))
-        hi = int(np.searchsorted(ys, y, side="right"))
-        return lo + int(pick(chain[lo:hi, 0])) if lo < hi else None
-
-    i = outer_index(lo_y)
-    start = i + 1 if i is not None else int(np.searchsorted(ys, lo_y, side="left"))
-    j = outer_index(hi_y)
-    end = j if j is not None else int(np.searchsorted(ys, hi_y, side="left"))
-    seg = chain[start:end] if end > start else chain[:0]
-    return seg if y0 <= y1 else seg[::-1]
+        """The area the cell's zig-zag sweeps: its links, or a thin box round a single leg."""
+        if self.links:
+            # Strips tile the free space (no overlaps, shared edges): a coverage union.
+            unique = list({id(p): p for p in self.links}.values())
+            try:
+                merged = shapely.coverage_union_all(unique)
+            except shapely.errors.GEOSException:
+                merged = shapely.union_all([shapely.make_valid(p) for p in unique])
+            parts = polygons_of(merged)
+            return max(parts, key=lambda p: p.area) if parts else Polygon()
+        y, xl, xr = self.rows[0]
+        return box(xl, y, xr, y) if xr > xl else Polygon()
 
 
 @dataclass(frozen=True, eq=False)
 class Decomposition:
-    """Cells before merging (``raw``, with ``raw_edges`` as (lower, upper) index pairs) and
-    after merging (``cells``, in visiting order, with ``edges`` between their indices)."""
+    """``raw``: the chains of intervals before merging; ``cells``: after merging, in visiting
+    order; ``strips``: every strip, for placing extra legs (see :func:`decompose`)."""
 
     raw: tuple[SweepCell, ...]
-    raw_edges: tuple[tuple[int, int], ...]
     cells: tuple[SweepCell, ...]
-    edges: tuple[tuple[int, int], ...]
+    strips: tuple[Strip, ...]
 
 
-class _Open:
-    __slots__ = ("id", "left", "left_edge", "right", "right_edge", "ybot")
+def row_intervals(space: BaseGeometry, ys: np.ndarray, min_len: float) -> list[np.ndarray]:
+    """For each height in ``ys``, the ``(m, 2)`` intervals ``(x_left, x_right)`` of the closed
+    ``space`` on that horizontal line, sorted by ``x``.
 
-    def __init__(self, cid, left_edge, right_edge, left, right, ybot):
-        self.id = cid
-        self.left_edge = left_edge
-        self.right_edge = right_edge
-        self.left = left
-        self.right = right
-        self.ybot = ybot
-
-
-def _trim_runs(chain: list[tuple[float, float]]) -> np.ndarray:
-    """Drop the bottom and top horizontal runs of a wall but their inner ends: the bottom and
-    top of a cell are straight segments between the two walls."""
-    a = np.asarray(chain, dtype=float)
-    keep = np.ones(len(a), bool)
-    keep[1:] = np.any(np.diff(a, axis=0) != 0, axis=1)
-    a = a[keep]
-    if len(a) < 2:
-        return a
-    ybot, ytop = a[0, 1], a[-1, 1]
-    i = int(np.searchsorted(a[:, 1], ybot, side="right")) - 1
-    j = int(np.searchsorted(a[:, 1], ytop, side="left"))
-    if j <= i:
-        return a[[i]] if ybot == ytop else a
-    return a[i : j + 1]
+    Crossings are counted with the half-open rules ``[y_lo, y_hi)`` and ``(y_lo, y_hi]`` on
+    every edge (each gives an even count per line, the parity rule then gives the interior
+    just above and just below the line), and the two sets of intervals are united."""
+    edges = _edges(space)
+    order = np.argsort(ys, kind="stable")
+    sorted_ys = np.asarray(ys, float)[order]
+    per_rule = [_crossings(edges, sorted_ys, lower_closed=r) for r in (True, False)]
+    out: list[np.ndarray] = [np.zeros((0, 2))] * len(ys)
+    for k, at in enumerate(order.tolist()):
+        out[at] = _union(np.vstack([rule[k] for rule in per_rule]), min_len)
+    return out
 
 
-def sweep_cells(
-    rings: list[np.ndarray], eps: float
-) -> tuple[list[SweepCell], list[tuple[int, int]]]:
-    """Cells of the boustrophedon decomposition of the area bounded by ``rings``.
+def _edges(space: BaseGeometry) -> np.ndarray:
+    segs = []
+    for poly in polygons_of(space):
+        for ring in [poly.exterior, *poly.interiors]:
+            c = np.asarray(ring.coords)[:, :2]
+            segs.append(np.hstack([c[:-1], c[1:]]))
+    return np.vstack(segs) if segs else np.zeros((0, 4))
 
-    ``rings``: outer rings counter-clockwise, holes clockwise (interior on the left), no two
-    rings touching. Returns the cells and the (lower, upper) pairs of cells that share a cut.
+
+def _crossings(edges: np.ndarray, ys: np.ndarray, lower_closed: bool) -> list[np.ndarray]:
+    x0, y0, x1, y1 = edges.T
+    lo, hi = np.minimum(y0, y1), np.maximum(y0, y1)
+    side = "left" if lower_closed else "right"
+    first = np.searchsorted(ys, lo, side=side)
+    last = np.searchsorted(ys, hi, side=side)
+    count = np.where(hi > lo, last - first, 0)
+    e = np.repeat(np.arange(len(edges)), count)
+    k = np.repeat(first, count) + (np.arange(count.sum()) - np.repeat(np.cumsum(count) - count,
+                                                                      count))
+    y = ys[k]
+    t = (y - y0[e]) / (y1[e] - y0[e])
+    x = x0[e] + t * (x1[e] - x0[e])
+    order = np.lexsort((x, k))
+    k, x = k[order], x[order]
+    bounds = np.searchsorted(k, np.arange(len(ys) + 1))
+    return [x[bounds[i]:bounds[i + 1]].reshape(-1, 2) for i in range(len(ys))]
+
+
+def _union(intervals: np.ndarray, min_len: float) -> np.ndarray:
+    if not len(intervals):
+        return intervals.reshape(0, 2)
+    intervals = intervals[np.argsort(intervals[:, 0], kind="stable")]
+    merged = [list(intervals[0])]
+    for a, b in intervals[1:].tolist():
+        if a <= merged[-1][1]:
+            merged[-1][1] = max(merged[-1][1], b)
+        else:
+            merged.append([a, b])
+    out = np.asarray(merged, float)
+    return out[out[:, 1] - out[:, 0] > min_len]
+
+
+def band(space: BaseGeometry, y0: float, y1: float) -> BaseGeometry:
+    """The part of ``space`` between heights ``y0`` and ``y1`` (GEOS's fast rectangle clip;
+    its general intersection where the clip meets a degenerate ring)."""
+    x0, _, x1, _ = space.bounds
+    try:
+        return shapely.clip_by_rect(space, x0 - 1.0, y0, x1 + 1.0, y1)
+    except shapely.errors.GEOSException:
+        return shapely.intersection(space, box(x0 - 1.0, y0, x1 + 1.0, y1))
+
+
+def _strips(space: BaseGeometry, ys: np.ndarray) -> list[tuple[int, Polygon]]:
+    """Every strip as ``(k, polygon)``: between rows ``k - 1`` and ``k`` (``k = 0`` below the
+    first row, ``k = len(ys)`` above the last)."""
+    _, y0, _, y1 = space.bounds
+    cuts = np.concatenate([[y0 - 1.0], ys, [y1 + 1.0]])
+    out = []
+    for k in range(len(cuts) - 1):
+        piece = band(space, cuts[k], cuts[k + 1])
+        out += [(k, p) for p in polygons_of(piece) if p.area > 0]
+    return out
+
+
+def decompose(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
+              extra: dict[int, list[np.ndarray]] | None = None) -> Decomposition:
+    """Decompose ``space`` (sweep frame) on the rows at heights ``ys`` (sorted).
+
+    ``extra`` adds legs: ``{strip index: [(y, x_left, x_right), ...]}``, each a row inside that
+    strip (from an earlier decomposition's ``strips``, same ``ys``), flown in the cell the strip
+    joins, or at the end of a cell it touches, or alone.
     """
-    sizes = [len(r) for r in rings]
-    pts = np.vstack(rings)
-    n = len(pts)
-    starts = np.cumsum([0, *sizes[:-1]])
-    prev = np.empty(n, int)
-    nxt = np.empty(n, int)
-    for s, k in zip(starts, sizes, strict=True):
-        idx = np.arange(s, s + k)
-        prev[idx] = np.roll(idx, 1)
-        nxt[idx] = np.roll(idx, -1)
-    X, Y = pts[:, 0], pts[:, 1]
-    order = np.lexsort((X, Y))
-    rank = np.empty(n, int)
-    rank[order] = np.arange(n)
-    ax, ay = X - X[prev], Y - Y[prev]
-    bx, by = X[nxt] - X, Y[nxt] - Y
-    cross = ax * by - ay * bx
-
-    def x_at(edge: tuple[int, int], y: float) -> float:
-        lo, hi = edge
-        y0, y1 = Y[lo], Y[hi]
-        if y1 == y0:
-            return float(X[hi])
-        return float(X[lo] + (y - y0) * (X[hi] - X[lo]) / (y1 - y0))
-
-    active: list[_Open] = []
-    by_edge: dict[tuple[int, int], _Open] = {}
-    cells: dict[int, SweepCell] = {}
-    adjacency: list[tuple[int, int]] = []
-    counter = [0]
-
-    def open_cell(left_edge, right_edge, left, right, ybot) -> _Open:
-        c = _Open(counter[0], left_edge, right_edge, left, right, ybot)
-        counter[0] += 1
-        by_edge[left_edge] = c
-        by_edge[right_edge] = c
-        return c
-
-    def close(c: _Open, ytop: float) -> None:
-        by_edge.pop(c.left_edge, None)
-        by_edge.pop(c.right_edge, None)
-        cells[c.id] = SweepCell(_trim_runs(c.left), _trim_runs(c.right), c.ybot, ytop)
-
-    def fail(v: int, what: str) -> InfeasiblePlan:
-        return InfeasiblePlan(
-            f"decomposition failed at ({X[v]:.6g}, {Y[v]:.6g}) in the sweep frame: {what}; "
-            "the free space may touch itself there (try a slightly different margin or angle)"
-        )
-
-    for v in order.tolist():
-        p, q = int(prev[v]), int(nxt[v])
-        vx, vy = float(X[v]), float(Y[v])
-        p_up, q_up = rank[p] > rank[v], rank[q] > rank[v]
-        if p_up and q_up:
-            if cross[v] > 0:  # start: a new interval opens
-                pos = 0
-                while pos < len(active) and x_at(active[pos].left_edge, vy) < vx:
-                    pos += 1
-                active.insert(pos, open_cell((v, p), (v, q), [(vx, vy)], [(vx, vy)], vy))
-            else:  # split: one interval becomes two
-                pos = -1
-                for i, c in enumerate(active):
-                    if x_at(c.left_edge, vy) - eps <= vx <= x_at(c.right_edge, vy) + eps:
-                        pos = i
-                        break
-                if pos < 0:
-                    raise fail(v, "no cell contains a split vertex")
-                c = active[pos]
-                xl, xr = x_at(c.left_edge, vy), x_at(c.right_edge, vy)
-                c.left.append((xl, vy))
-                c.right.append((xr, vy))
-                close(c, vy)
-                lc = open_cell(c.left_edge, (v, q), [(xl, vy)], [(vx, vy)], vy)
-                rc = open_cell((v, p), c.right_edge, [(vx, vy)], [(xr, vy)], vy)
-                active[pos : pos + 1] = [lc, rc]
-                adjacency += [(c.id, lc.id), (c.id, rc.id)]
-        elif not p_up and not q_up:
-            a = by_edge.get((p, v))
-            b = by_edge.get((q, v))
-            if a is None or b is None:
-                raise fail(v, "an edge ending here is not on the sweep line")
-            if cross[v] > 0:  # end: an interval closes
-                if a is not b:
-                    raise fail(v, "the walls of a closing cell disagree")
-                a.left.append((vx, vy))
-                a.right.append((vx, vy))
-                close(a, vy)
-                active.remove(a)
-            else:  # merge: two intervals become one
-                xl, xr = x_at(a.left_edge, vy), x_at(b.right_edge, vy)
-                a.left.append((xl, vy))
-                a.right.append((vx, vy))
-                b.left.append((vx, vy))
-                b.right.append((xr, vy))
-                close(a, vy)
-                close(b, vy)
-                pos = active.index(a)
-                mc = open_cell(a.left_edge, b.right_edge, [(xl, vy)], [(xr, vy)], vy)
-                active[pos : pos + 2] = [mc]
-                adjacency += [(a.id, mc.id), (b.id, mc.id)]
-        elif not p_up:  # the wall goes up through v with the interior on its left: right wall
-            c = by_edge.pop((p, v), None)
-            if c is None:
-                raise fail(v, "a right wall lost its cell")
-            c.right_edge = (v, q)
-            by_edge[(v, q)] = c
-            c.right.append((vx, vy))
-        else:  # the wall goes down through v: left wall
-            c = by_edge.pop((q, v), None)
-            if c is None:
-                raise fail(v, "a left wall lost its cell")
-            c.left_edge = (v, p)
-            by_edge[(v, p)] = c
-            c.left.append((vx, vy))
-    if active:
-        raise InfeasiblePlan("decomposition failed: cells left open after the sweep")
-    return _contract_flat(cells, adjacency, eps)
+    space = as_multipolygon(space)
+    ys, intervals = _settle(space, np.asarray(ys, float), spacing)
+    row_of = np.concatenate([np.full(len(iv), k) for k, iv in enumerate(intervals)]).astype(int)
+    ivs = np.vstack(intervals) if row_of.size else np.zeros((0, 2))
+    splinters = np.concatenate([_splinters(iv, spacing) for iv in intervals]) if len(ivs) else []
+    strips, moved, gone = _caps(_link(_strips(space, ys), ys, row_of, ivs), ys, row_of, spacing)
+    gone |= set(np.flatnonzero(splinters).tolist())
+    rows_in = {k: list(v) for k, v in moved.items()}
+    for k, v in (extra or {}).items():
+        rows_in.setdefault(k, []).extend(v)
+    chains = _chains(strips, row_of, ivs, ys, spacing, rows_in, gone)
+    cells = _merge([c for c, _, _ in chains], _adjacency(chains, strips))
+    raw = tuple(c for c, _, _ in chains)
+    return Decomposition(raw, tuple(cells), tuple(strips))
 
 
-def _contract_flat(
-    cells: dict[int, SweepCell], adjacency: list[tuple[int, int]], eps: float
-) -> tuple[list[SweepCell], list[tuple[int, int]]]:
-    """Remove cells of zero height (several events at one height) and join their neighbours
-    below to their neighbours above."""
-    edges = set(adjacency)
-    for cid in sorted(cells):
-        c = cells[cid]
-        if c.ytop - c.ybot > eps:
+#: How far (fraction of the spacing) a row may move off the lattice to fly in fewer pieces.
+SETTLE = 1 / 8
+
+
+def _settle(space: BaseGeometry, ys: np.ndarray,
+            spacing: float) -> tuple[np.ndarray, list[np.ndarray]]:
+    """Rows moved by up to ``SETTLE`` spacings where that cuts them into fewer intervals, and
+    their intervals.
+
+    A row that grazes a wiggle of a digitised boundary (near the top of a field, or along a
+    zone's margin) is cut into pieces by something a fraction of a metre across; a row a
+    little higher or lower is whole. Moving a row away from its neighbour on one side opens a
+    band that neither swath covers, as wide as the move and as long as the two rows overlap;
+    a move is taken only when it saves a piece and that band stays under half a spacing
+    squared (so an edge row moves freely, a row with a neighbour along its whole length by a
+    hair), to the nearest such height."""
+    steps = np.array([0.0, 1, -1, 2, -2, 4, -4]) * (SETTLE * spacing / 4)
+    base = row_intervals(space, ys, MIN_LEG * spacing)
+    cand = ys[:, None] + steps[None, :]
+    flat = row_intervals(space, cand.ravel(), MIN_LEG * spacing)
+    rows, out = ys.copy(), list(base)
+    budget = spacing * spacing / 2
+    for k in range(len(ys)):
+        best = len(base[k])
+        for j, step in enumerate(steps.tolist()):
+            iv = flat[k * len(steps) + j]
+            if not step or len(iv) >= best:
+                continue
+            away = k + 1 if step < 0 else k - 1
+            if 0 <= away < len(ys) and abs(step) * _overlap(iv, base[away]) > budget:
+                continue
+            best, rows[k], out[k] = len(iv), ys[k] + step, iv
+    return rows, out
+
+
+def _overlap(a: np.ndarray, b: np.ndarray) -> float:
+    """Length of x shared by two rows' intervals."""
+    total = 0.0
+    for a0, a1 in a.tolist():
+        lo = np.maximum(b[:, 0], a0)
+        hi = np.minimum(b[:, 1], a1)
+        total += float(np.clip(hi - lo, 0, None).sum())
+    return total
+
+
+def _splinters(iv: np.ndarray, spacing: float) -> np.ndarray:
+    """Which of a row's intervals are splinters: an interval shorter than a spacing that
+    lies within a spacing of a longer one on the same row, cut off it by a spike of the
+    boundary. Flown, it would be a leg of its own with two turns; left out, the neighbouring
+    legs' swaths cover most of it (the coverage pass adds a leg if they do not)."""
+    if len(iv) < 2:
+        return np.zeros(len(iv), bool)
+    length = iv[:, 1] - iv[:, 0]
+    gap_before = np.r_[np.inf, iv[1:, 0] - iv[:-1, 1]]
+    gap_after = np.r_[iv[1:, 0] - iv[:-1, 1], np.inf]
+    long_before = np.r_[False, length[:-1] >= spacing]
+    long_after = np.r_[length[1:] >= spacing, False]
+    splinter = (length < spacing) & (((gap_before <= spacing) & long_before)
+                                         | ((gap_after <= spacing) & long_after))
+    return splinter
+
+
+def _caps(strips: list[Strip], ys: np.ndarray, row_of: np.ndarray,
+          spacing: float) -> tuple[list[Strip], dict[int, list[np.ndarray]], set[int]]:
+    """Move the last row below a cap of the free space (or the first above one) off the cap's
+    noise: where a row near the top of a piece is cut into several intervals by a digitised
+    boundary's wiggles, each interval ending in a cap of its own just above, one row a little
+    lower, inside the strip below, flies the whole width in one leg and still covers the caps
+    (their top within half a spacing of it). Likewise upside down. Returns the strips (those
+    rows' intervals no longer in them), the moved rows by strip and the intervals left out."""
+    up: dict[int, list[int]] = {}
+    down: dict[int, list[int]] = {}
+    for si, st in enumerate(strips):
+        for i in st.below:
+            up.setdefault(i, []).append(si)
+        for j in st.above:
+            down.setdefault(j, []).append(si)
+    out = list(strips)
+    moved: dict[int, list[np.ndarray]] = {}
+    gone: set[int] = set()
+    for si, st in enumerate(strips):
+        for top in (True, False):
+            one, many = (st.below, st.above) if top else (st.above, st.below)
+            if len(one) != 1 or len(many) < 2:
+                continue
+            beyond = _dead_ends(many, up if top else down, down if top else up, strips, si, top)
+            if beyond is None:
+                continue
+            caps = [strips[b].polygon for b in beyond]
+            row = _whole_row(st.polygon, caps, ys[row_of[one[0]]], ys[row_of[many[0]]],
+                             spacing)
+            if row is None:
+                continue
+            moved[si] = [row]
+            gone.update(many)
+            out[si] = Strip(st.polygon, one if top else (), () if top else one)
+            for b in beyond:
+                out[b] = Strip(strips[b].polygon, (), (), lone=False)
+    return out, moved, gone
+
+
+def _dead_ends(ids, onward: dict[int, list[int]], back: dict[int, list[int]],
+               strips: list[Strip], si: int, top: bool) -> list[int] | None:
+    """The strips beyond intervals ``ids`` (above them when ``top``) if each touches only its
+    interval and ends there, and each interval touches only strip ``si`` on this side."""
+    beyond: list[int] = []
+    for i in ids:
+        if back.get(i, []) != [si]:
+            return None
+        for b in onward.get(i, []):
+            st = strips[b]
+            if (st.below, st.above) != (((i,), ()) if top else ((), (i,))):
+                return None
+            beyond.append(b)
+    return beyond
+
+
+#: A moved row may leave uncovered at most this share of the strip and caps it replaces.
+CAP_LOSS = 0.01
+
+
+def _whole_row(piece: Polygon, caps: list[Polygon], y_one: float, y_many: float,
+               spacing: float) -> np.ndarray | None:
+    """The row nearest ``y_many`` (going toward ``y_one``) at which ``piece`` is one interval,
+    leaving at most ``CAP_LOSS`` of ``piece`` and ``caps`` farther than half a spacing from
+    it, or ``None``."""
+    steps = 16
+    area = piece.area + sum(c.area for c in caps)
+    everything = [piece, *caps]
+    for f in np.linspace(1.0 / steps, 1.0 - 1.0 / steps, steps - 1).tolist():
+        y = y_many + f * (y_one - y_many)
+        iv = row_intervals(piece, np.array([y]), MIN_LEG * spacing)[0]
+        if len(iv) != 1:
             continue
-        below = [a for a, b in edges if b == cid]
-        above = [b for a, b in edges if a == cid]
-        edges = {(a, b) for a, b in edges if cid not in (a, b)}
-        edges |= {(a, b) for a in below for b in above}
-        del cells[cid]
-    ids = sorted(cells)
-    new = {cid: i for i, cid in enumerate(ids)}
-    return [cells[c] for c in ids], sorted({(new[a], new[b]) for a, b in edges})
+        reach = y + np.sign(y_many - y_one) * spacing / 2
+        lo, hi = min(reach, reach + 1e9 * np.sign(y_many - y_one)), max(
+            reach, reach + 1e9 * np.sign(y_many - y_one))
+        lost = sum(band(p, lo, hi).area for p in everything)
+        if lost <= CAP_LOSS * area:
+            return np.array([y, iv[0, 0], iv[0, 1]])
+        return None  # farther on, more is lost
+    return None
 
 
-def _dfs_order(cells: list[SweepCell], edges: list[tuple[int, int]]) -> list[int]:
+def _link(pieces: list[tuple[int, Polygon]], ys: np.ndarray, row_of: np.ndarray,
+          ivs: np.ndarray) -> list[Strip]:
+    """The intervals each strip touches, below and above."""
+    if not pieces:
+        return []
+    polys = [p for _, p in pieces]
+    segs = shapely.linestrings(np.stack([np.column_stack([ivs[:, 0], ys[row_of]]),
+                                         np.column_stack([ivs[:, 1], ys[row_of]])], axis=1))
+    below: list[list[int]] = [[] for _ in polys]
+    above: list[list[int]] = [[] for _ in polys]
+    if len(segs):
+        tree = shapely.STRtree(polys)
+        iv_i, st_i = tree.query(segs, predicate="intersects")
+        for i, s in zip(iv_i.tolist(), st_i.tolist(), strict=True):
+            k = pieces[s][0]
+            if row_of[i] == k - 1:
+                below[s].append(i)
+            elif row_of[i] == k:
+                above[s].append(i)
+    return [Strip(p, tuple(sorted(b)), tuple(sorted(a)))
+            for p, b, a in zip(polys, below, above, strict=True)]
+
+
+def _chains(strips: list[Strip], row_of: np.ndarray, ivs: np.ndarray, ys: np.ndarray,
+            spacing: float, extra: dict[int, list[np.ndarray]], gone: set[int]):
+    """Chains of intervals joined by simple strips: ``(rows, links, (bottom id, top id))``
+    each, ``rows`` as ``(y, xl, xr)`` lists; extra rows inserted where their strip says."""
+    n = len(ivs)
+    up: list[list[int]] = [[] for _ in range(n)]
+    down: list[list[int]] = [[] for _ in range(n)]
+    for s, st in enumerate(strips):
+        for i in st.below:
+            up[i].append(s)
+        for j in st.above:
+            down[j].append(s)
+
+    def simple(s: int) -> bool:
+        st = strips[s]
+        return (len(st.below) == 1 and len(st.above) == 1 and up[st.below[0]] == [s]
+                and down[st.above[0]] == [s] and st.below[0] not in gone
+                and st.above[0] not in gone)
+
+    nxt = {strips[up[i][0]].below[0]: up[i][0] for i in range(n) if len(up[i]) == 1
+           and simple(up[i][0])}
+    starts = [i for i in range(n) if i not in gone
+              and not (len(down[i]) == 1 and simple(down[i][0]))]
+    chains = []
+    owner: dict[int, int] = {}  # interval id -> chain
+    for i in sorted(starts, key=lambda i: (row_of[i], ivs[i, 0])):
+        rows, links, j = [(ys[row_of[i]], *ivs[i])], [], i
+        owner[j] = len(chains)
+        while j in nxt:
+            s = nxt[j]
+            for r in sorted(extra.get(s, []), key=lambda r: r[0]):
+                rows.append(tuple(r))
+                links.append(strips[s].polygon)
+            j = strips[s].above[0]
+            rows.append((ys[row_of[j]], *ivs[j]))
+            links.append(strips[s].polygon)
+            owner[j] = len(chains)
+        chains.append([rows, links, (i, j)])
+    for s, st in enumerate(strips):
+        rows_s = sorted(extra.get(s, []), key=lambda r: r[0])
+        if not st.below and not st.above and not rows_s and st.lone:
+            rows_s = _lone_row(st.polygon, spacing)
+        if simple(s) or not rows_s:
+            continue
+        tops = [chains[owner[i]] for i in st.below if i in owner and chains[owner[i]][2][1] == i]
+        bottoms = [chains[owner[j]] for j in st.above
+                   if j in owner and chains[owner[j]][2][0] == j]
+        if tops:  # flown on from the top of a chain that ends in this strip
+            for r in rows_s:
+                tops[0][0].append(tuple(r))
+                tops[0][1].append(st.polygon)
+            continue
+        if bottoms:  # or before the bottom of one that starts in it
+            for r in reversed(rows_s):
+                bottoms[0][0].insert(0, tuple(r))
+                bottoms[0][1].insert(0, st.polygon)
+            continue
+        links = [st.polygon] * (len(rows_s) - 1)
+        chains.append([[tuple(r) for r in rows_s], links, (-1 - s, -1 - s)])
+    return [(SweepCell(np.asarray(r, float).reshape(-1, 3), tuple(lk)), b, t)
+            for (r, lk, (b, t)) in chains]
+
+
+def _lone_row(piece: Polygon, spacing: float) -> list[np.ndarray]:
+    """A mid-height leg for a piece of free space no row meets (none for a sliver)."""
+    _, y0, _, y1 = piece.bounds
+    if y1 - y0 <= SLIVER * spacing:
+        return []
+    y = 0.5 * (y0 + y1)
+    iv = row_intervals(piece, np.array([y]), MIN_LEG * spacing)[0]
+    if not len(iv):
+        return []
+    xl, xr = iv[int(np.argmax(iv[:, 1] - iv[:, 0]))]
+    return [np.array([y, xl, xr])]
+
+
+def _adjacency(chains, strips: list[Strip]) -> dict[tuple[int, int], Polygon]:
+    """``(lower chain, upper chain) -> strip``: the top interval of one and the bottom interval
+    of the other touch that strip."""
+    by_top: dict[int, int] = {}
+    by_bottom: dict[int, int] = {}
+    for ci, (_, b, t) in enumerate(chains):
+        by_top[t] = ci
+        by_bottom[b] = ci
+    adj: dict[tuple[int, int], Polygon] = {}
+    for st in strips:
+        lows = [by_top[i] for i in st.below if i in by_top]
+        highs = [by_bottom[j] for j in st.above if j in by_bottom]
+        for a in lows:
+            for b in highs:
+                if a != b:
+                    adj.setdefault((a, b), st.polygon)
+    return adj
+
+
+def _dfs_order(cells: list[SweepCell], edges) -> list[int]:
     """Depth-first preorder over the cell graph, from the lowest-leftmost cell of each
     component; at each cell it prefers to keep going the same way (up or down), so stacks of
     cells come out consecutively and can be merged."""
@@ -303,7 +474,7 @@ def _dfs_order(cells: list[SweepCell], edges: list[tuple[int, int]]) -> list[int
     for a, b in edges:
         up[a].append(b)
         down[b].append(a)
-    key = [(c.ybot, float(c.left[0, 0])) for c in cells]
+    key = [(c.ybot, float(c.rows[0, 1])) for c in cells]
     seen = [False] * n
     order: list[int] = []
     for root in sorted(range(n), key=lambda i: key[i]):
@@ -318,48 +489,108 @@ def _dfs_order(cells: list[SweepCell], edges: list[tuple[int, int]]) -> list[int
             order.append(u)
             same = up[u] if direction > 0 else down[u]
             other = down[u] if direction > 0 else up[u]
-            xs = lambda js: sorted((j for j in js if not seen[j]), key=lambda j: -key[j][1])  # noqa: E731
+
+            def fresh(js: list[int]) -> list[int]:
+                return sorted((j for j in js if not seen[j]), key=lambda j: -key[j][1])
+
             # Pushed last = visited first: the same direction, leftmost first.
-            stack += [(j, -direction) for j in xs(other)]
-            stack += [(j, direction) for j in xs(same)]
+            stack += [(j, -direction) for j in fresh(other)]
+            stack += [(j, direction) for j in fresh(same)]
     return order
 
 
-def _stack(cells: list[SweepCell]) -> SweepCell:
-    """One cell from cells stacked bottom to top."""
-    cells = sorted(cells, key=lambda c: c.ybot)
-    left = np.vstack([c.left for c in cells])
-    right = np.vstack([c.right for c in cells])
-    return SweepCell(_dedupe(left), _dedupe(right), cells[0].ybot, cells[-1].ytop)
+def _stacked(group: list[tuple[SweepCell, Polygon | None]]):
+    """Rows and links of cells stacked bottom to top; each but the first comes with the strip
+    that joins it to the one below."""
+    rows = np.vstack([c.rows for c, _ in group])
+    links: list[Polygon] = []
+    for k, (c, joint) in enumerate(group):
+        if k:
+            links.append(joint)  # type: ignore[arg-type]
+        links.extend(c.links)
+    return rows, tuple(links)
 
 
-def _dedupe(a: np.ndarray) -> np.ndarray:
-    keep = np.ones(len(a), bool)
-    keep[1:] = np.any(np.diff(a, axis=0) != 0, axis=1)
-    return a[keep]
-
-
-def merge_cells(
-    cells: list[SweepCell], edges: list[tuple[int, int]], eps: float
-) -> tuple[list[SweepCell], list[tuple[int, int]]]:
-    """Order cells depth-first and merge consecutive neighbours whose union every horizontal
-    line still meets in one interval (one stacked on the other, sharing a cut)."""
-    order = _dfs_order(cells, edges)
-    adj = set(edges)
+def _merge(cells: list[SweepCell], adj: dict[tuple[int, int], Polygon]) -> list[SweepCell]:
+    """Order cells depth-first and merge each into the group before it when it is stacked
+    right on top of the group's top cell or right below its bottom cell."""
+    order = _dfs_order(cells, adj.keys())
     groups: list[list[int]] = []
     for c in order:
         if groups:
             g = groups[-1]
-            top = max(g, key=lambda i: cells[i].ytop)
-            bottom = min(g, key=lambda i: cells[i].ybot)
-            if (top, c) in adj or (c, bottom) in adj:
-                groups[-1].append(c)
+            if (g[-1], c) in adj or (c, g[0]) in adj:
+                if (g[-1], c) in adj:
+                    g.append(c)
+                else:
+                    g.insert(0, c)
                 continue
         groups.append([c])
-    owner = {c: gi for gi, g in enumerate(groups) for c in g}
-    merged = [_stack([cells[i] for i in g]) for g in groups]
-    medges = sorted({(owner[a], owner[b]) for a, b in edges if owner[a] != owner[b]})
-    return merged, medges
+    merged = []
+    for g in groups:
+        parts = [(cells[g[0]], None)] + [(cells[b], adj[(a, b)]) for a, b in pairwise(g)]
+        merged.append(SweepCell(*_stacked(parts)))
+    return merged
+
+
+def interval_at(piece: Polygon, y: float, near: BaseGeometry, spacing: float) -> np.ndarray | None:
+    """The row ``(y, x_left, x_right)`` of ``piece`` at height ``y`` that covers most of
+    ``near`` within half a spacing, or ``None``."""
+    iv = row_intervals(piece, np.array([y]), MIN_LEG * spacing)[0]
+    if not len(iv):
+        return None
+    half = spacing / 2
+    got = [near.intersection(box(a, y - half, b, y + half)).area for a, b in iv.tolist()]
+    a, b = iv[int(np.argmax(got))]
+    return np.array([y, a, b])
+
+
+#: The lattice may leave uncovered at most this share of the free space at its two ends (the
+#: tips of a digitised edge's wiggles) to fly one row fewer.
+TIPS = 0.0025
+
+
+def lattice(space: BaseGeometry, spacing: float, snap: float) -> np.ndarray:
+    """Row heights ``y0 + (k + 1/2) d`` over ``space`` (sweep frame).
+
+    As many rows as the height needs (a height within ``snap`` over a whole number of spacings
+    counts as that number, so a rotation by a hair does not add a row), centred on it; one row
+    fewer when that leaves at most ``TIPS`` of the area beyond half a spacing of the rows (the
+    wiggles of a digitised edge poking past the rest), centred to leave the least. A height
+    within ``snap`` of a vertex's moves onto it, so a row that grazes a flat edge (a zone's
+    margin) runs along it."""
+    _, ymin, _, ymax = space.bounds
+    height = ymax - ymin
+    n = max(1, int(np.ceil(height / spacing - snap / spacing)))
+    y0 = ymin - (n * spacing - height) / 2.0
+    if n > 1:
+        fewer = _fewer_rows(space, n - 1, spacing)
+        if fewer is not None:
+            n, y0 = n - 1, fewer
+    ys = y0 + (np.arange(n) + 0.5) * spacing
+    vy = np.unique(shapely.get_coordinates(space)[:, 1])
+    if len(vy):
+        i = np.clip(np.searchsorted(vy, ys), 1, max(len(vy) - 1, 1))
+        for pick in (i - 1, np.minimum(i, len(vy) - 1)):
+            near = np.abs(vy[pick] - ys) <= snap
+            ys[near] = vy[pick][near]
+    return np.unique(np.clip(ys, ymin, ymax))
+
+
+def _fewer_rows(space: BaseGeometry, n: int, spacing: float) -> float | None:
+    """``y0`` of ``n`` rows that leave at most ``TIPS`` of ``space`` beyond their reach, or
+    ``None``."""
+    _, ymin, _, ymax = space.bounds
+    span = n * spacing
+    best = None
+    for y0 in np.linspace(ymin, ymax - span, 9).tolist():
+        below = band(space, ymin - 1, y0).area
+        above = band(space, y0 + span, ymax + 1).area
+        if best is None or below + above < best[0]:
+            best = (below + above, y0)
+    if best is None or best[0] > TIPS * space.area:
+        return None
+    return best[1]
 
 
 def snap_heights(space: BaseGeometry, tol: float) -> BaseGeometry:
@@ -391,20 +622,3 @@ def snap_heights(space: BaseGeometry, tol: float) -> BaseGeometry:
     return snapped
 
 
-def decompose(space: MultiPolygon | Polygon) -> Decomposition:
-    """Boustrophedon decomposition of ``space`` (in the sweep frame: legs horizontal)."""
-    eps = REL_EPS * extent(space)
-    rings: list[np.ndarray] = []
-    for poly in getattr(space, "geoms", [space]):
-        if poly.is_empty:
-            continue
-        poly = orient(poly, 1.0)
-        for ring in [poly.exterior, *poly.interiors]:
-            r, _ = drop_degenerate(as_ring(ring.coords), eps)
-            if len(r) >= 3:
-                rings.append(r)
-    if not rings:
-        return Decomposition((), (), (), ())
-    raw, raw_edges = sweep_cells(rings, eps)
-    cells, edges = merge_cells(raw, raw_edges, eps)
-    return Decomposition(tuple(raw), tuple(raw_edges), tuple(cells), tuple(edges))

@@ -29,14 +29,14 @@ def inward(area: BaseGeometry, d: float) -> BaseGeometry:
     """Every boundary of ``area`` moved ``d`` metres into it (straight skeleton)."""
     if d <= 0:
         return area
-    return skeleton.offset(area, d)
+    return skeleton.offset(area, d, bevel=True)
 
 
 def outward(area: BaseGeometry, d: float) -> BaseGeometry:
     """Every boundary of ``area`` moved ``d`` metres out of it (straight skeleton)."""
     if d <= 0:
         return area
-    return skeleton.outward(area, d)
+    return skeleton.outward(area, d, bevel=True)
 
 
 def dilated_zones(region: Region, settings: Settings) -> BaseGeometry:

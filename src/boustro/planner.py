@@ -13,18 +13,21 @@ import shapely
 from shapely.geometry import MultiPolygon, box
 
 from .check import check_plan
-from .decompose import decompose, snap_heights
+from .decompose import decompose, interval_at, lattice, snap_heights
 from .errors import InfeasiblePlan, SafetyCheckFailed
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import free_space, transit_space
 from .geo import GeoFrame
 from .geometry import NOISE, as_multipolygon, coverage
-from .route import Router, route
-from .sweep import add_legs, lattice_origin, place_legs
+from .paths import Router
+from .route import route
+from .sweep import connect
 from .types import Cell, CheckReport, Leg, Piece, Plan, Region, Settings
 
 #: Longest survey planned (metres of legs, bounded below by free area / spacing).
 MAX_SURVEY_LENGTH = 2_000_000.0
+#: Rows this close (fraction of the spacing) to a vertex's height snap onto it.
+SNAP = 1e-3
 #: Rounds of gap-closing legs, and the least gap (in spacing^2) worth one.
 GAP_ROUNDS = 3
 GAP_AREA = 0.05
@@ -94,23 +97,24 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     angle = round((grid_angle - north) % 180.0, 9) % 180.0
     frame = SweepFrame(grid_angle)
     free_s = as_multipolygon(snap_heights(frame.geom_to_sweep(free), NOISE))
-    dec = decompose(free_s)
-    _, ymin, _, ymax = free_s.bounds
-    y0 = lattice_origin(ymin, ymax, settings.spacing)
-    cell_legs = place_legs(dec.cells, settings.spacing, y0)
+    d = settings.spacing
+    ys = lattice(free_s, d, SNAP * d)
+    free_router = Router(free_s)
 
     def transit_router() -> Router | None:
         transit = spaces.transit
         return Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
-    free_router = Router(free_s)
-    rt = route(cell_legs, free_router, transit_router)
-    for _ in range(GAP_ROUNDS):
-        extra = _gap_legs(rt, cell_legs, free_s, settings.spacing)
-        if not extra:
-            break
-        for ci, ys in extra.items():
-            cell_legs[ci] = add_legs(cell_legs[ci], ys, settings.spacing)
+
+    extra: dict[int, list[np.ndarray]] = {}
+    for _ in range(GAP_ROUNDS + 1):
+        dec = decompose(free_s, ys, d, extra)
+        cell_legs = connect(list(dec.cells), free_router)
         rt = route(cell_legs, free_router, transit_router)
+        more = _gap_legs(rt, dec, free_s, d, extra)
+        if not more:
+            break
+        for s_i, rows in more.items():
+            extra.setdefault(s_i, []).extend(rows)
 
     # Back to the local frame, in flight order.
     to_local = frame.from_sweep
@@ -180,43 +184,53 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     )
 
 
-def _gap_legs(rt, cell_legs, free_s, spacing: float) -> dict[int, list[float]]:
-    """Heights of legs that would close the largest coverage gaps of a route, by cell.
+def _gap_legs(rt, dec, free_s, spacing: float,
+              extra: dict[int, list[np.ndarray]]) -> dict[int, list[np.ndarray]]:
+    """Rows that would close the largest coverage gaps of a route, by strip.
 
     A gap is free space farther than spacing/2 from the path. While the coverage is below
-    ``COVERAGE_GOAL``, the largest gaps (each above ``GAP_AREA * spacing^2``) get a leg at
-    the height that covers most of the gap, in the cell that holds most of it, until the gaps taken
-    add up to the shortfall.
+    ``COVERAGE_GOAL``, the largest gaps (each above ``GAP_AREA * spacing^2``) get a row in the
+    strip that holds most of the gap, at the height that covers most of it (clear of the
+    strip's rows and of rows added earlier by a tenth of the spacing), until the gaps taken add
+    up to the shortfall.
     """
     lines = [z.points for z in rt.zigzags] + [h.coords for h in rt.hops if h.coords is not None]
     # A coarser grid is enough to find gaps worth a leg (the check measures finer).
     _, gaps = coverage(free_s, lines, spacing / 2, step=1.0)
     shortfall = sum(g.area for g in gaps) - (1.0 - COVERAGE_GOAL) * free_s.area
     gaps = sorted((g for g in gaps if g.area > GAP_AREA * spacing**2), key=lambda g: -g.area)
-    if shortfall <= 0 or not gaps:
+    if shortfall <= 0 or not gaps or not dec.strips:
         return {}
-    polys = [cl.cell.polygon for cl in cell_legs]
+    polys = [st.polygon for st in dec.strips]
     tree = shapely.STRtree(polys)
-    extra: dict[int, list[float]] = {}
+    more: dict[int, list[np.ndarray]] = {}
+    clear = spacing / 10
     for g in gaps:
         if shortfall <= 0:
             break
         hits = tree.query(g, predicate="intersects")
         if not len(hits):
             continue
-        ci = max(hits.tolist(), key=lambda i: polys[i].intersection(g).area)
-        cell = cell_legs[ci].cell
+        si = max(hits.tolist(), key=lambda i: polys[i].intersection(g).area)
+        _, sy0, _, sy1 = polys[si].bounds
         _, gy0, _, gy1 = g.bounds
-        lo, hi = max(gy0, cell.ybot), min(gy1, cell.ytop)
-        best, y = -1.0, (lo + hi) / 2
-        for cand in np.linspace(lo, hi, 9).tolist():
-            xl, xr = cell.x_at(cand)
-            got = g.intersection(box(xl, cand - spacing / 2, xr, cand + spacing / 2)).area
+        taken = [r[0] for r in extra.get(si, []) + more.get(si, [])]
+        lo, hi = max(gy0, sy0 + clear), min(gy1, sy1 - clear)
+        best, row = -1.0, None
+        for y in np.linspace(lo, hi, 9).tolist() if hi > lo else []:
+            if any(abs(y - t) < clear for t in taken):
+                continue
+            cand = interval_at(polys[si], y, g, spacing)
+            if cand is None:
+                continue
+            got = g.intersection(box(cand[1], y - spacing / 2, cand[2], y + spacing / 2)).area
             if got > best:
-                best, y = got, cand
-        extra.setdefault(ci, []).append(y)
+                best, row = got, cand
+        if row is None:
+            continue
+        more.setdefault(si, []).append(row)
         shortfall -= g.area
-    return extra
+    return more
 
 
 def _join(chunks: list[np.ndarray]) -> np.ndarray:

@@ -35,6 +35,7 @@ from __future__ import annotations
 import heapq
 import math
 from dataclasses import dataclass, field
+from itertools import pairwise
 
 import numpy as np
 import shapely
@@ -147,8 +148,13 @@ class Skeleton:
         return rings
 
 
+#: Largest turn (radians) a bevelled vertex keeps: sharper reflex vertices get bevel lines
+#: that split their turn into pieces no larger, tangent to the round offset's arc.
+_BEVEL_TURN = math.radians(22.5)
+
+
 class _Wavefront:
-    def __init__(self, rings: list[np.ndarray], scale: float) -> None:
+    def __init__(self, rings: list[np.ndarray], scale: float, bevel: float = 0.0) -> None:
         self.eps = 1e-9 * scale
         self.tol = 1e-7 * scale
         self.normals: list[np.ndarray] = []
@@ -166,24 +172,57 @@ class _Wavefront:
         self.ok = True
         allp = np.vstack(rings) if rings else np.zeros((1, 2))
         self.box = (allp.min(axis=0), allp.max(axis=0))
+        siblings: dict[int, list[int]] = {}  # bevelled vertex -> every line through it
         for ring in rings:
             n = len(ring)
             lines = []
             for i in range(n):
                 a, b = ring[i], ring[(i + 1) % n]
                 u = (b - a) / math.hypot(*(b - a))
-                nrm = np.array([-u[1], u[0]])
-                self.normals.append(nrm)
-                self.offsets.append(float(nrm @ a))
-                lines.append(len(self.normals) - 1)
-            vs = [self._new(ring[i].astype(float), 0.0, lines[i - 1], lines[i]) for i in range(n)]
+                lines.append(self._line(np.array([-u[1], u[0]]), a))
+            lengths = np.hypot(*(np.roll(ring, -1, axis=0) - ring).T)
+            vs: list[_V] = []
             for i in range(n):
-                self._link(vs[i], vs[(i + 1) % n], 0.0)
+                chain = [lines[i - 1], *self._bevels(lines[i - 1], lines[i], ring[i],
+                                                      min(lengths[i - 1], lengths[i]), bevel),
+                         lines[i]]
+                fan = [self._new(ring[i].astype(float), 0.0, li, lo)
+                       for li, lo in pairwise(chain)]
+                if len(fan) > 1:
+                    for v in fan:
+                        siblings[v.id] = chain
+                vs.extend(fan)
+            for i in range(len(vs)):
+                self._link(vs[i], vs[(i + 1) % len(vs)], 0.0)
         self.N = np.array(self.normals)
         self.C = np.array(self.offsets)
         for v in list(self.verts):
             self._schedule_edge(v, 0.0)
-        self._schedule_initial_splits([v for v in self.verts if self._reflex(v)])
+        self._schedule_initial_splits([v for v in self.verts if self._reflex(v)], siblings)
+
+    def _line(self, normal: np.ndarray, through: np.ndarray) -> int:
+        self.normals.append(normal)
+        self.offsets.append(float(normal @ through))
+        return len(self.normals) - 1
+
+    def _bevels(self, li: int, lo: int, at: np.ndarray, shorter: float,
+                bevel: float) -> list[int]:
+        """Bevel lines at a reflex vertex whose shorter edge is shorter than ``bevel``: detail
+        finer than the offset (a digitised edge's wiggle), whose mitre would cut a wedge
+        into the offset; its turn is split into pieces of at most ``_BEVEL_TURN``, each a line
+        tangent to the round offset's arc there."""
+        n1, n2 = self.normals[li], self.normals[lo]
+        cross = n1[0] * n2[1] - n1[1] * n2[0]
+        if shorter >= bevel or cross >= -1e-12:  # not short, or not reflex
+            return []
+        turn = math.atan2(-cross, float(n1 @ n2))  # the normal turns clockwise
+        k = math.ceil(turn / _BEVEL_TURN)
+        out = []
+        for j in range(1, k):
+            a = -turn * j / k
+            c, s_ = math.cos(a), math.sin(a)
+            out.append(self._line(np.array([c * n1[0] - s_ * n1[1], s_ * n1[0] + c * n1[1]]), at))
+        return out
 
     # -- bookkeeping -----------------------------------------------------------------------
     def _new(self, p: np.ndarray, t: float, line_in: int, line_out: int) -> _V:
@@ -239,7 +278,7 @@ class _Wavefront:
         length = float(u @ (pb - pa))
         rate = float(u @ (a.w - b.w))
         if rate <= 1e-15:
-            if length <= self.eps:
+            if length <= self.eps and rate > -1e-12:  # a zero-length edge that does not grow
                 heapq.heappush(self.queue, (t_now, _EDGE, a.id, b.id, a.version))
             return
         t = t_now + max(length, 0.0) / rate
@@ -266,7 +305,8 @@ class _Wavefront:
         dt[~inside] = np.inf
         return dt
 
-    def _schedule_initial_splits(self, vs: list[_V], keep: int = 24, chunk: int = 256) -> None:
+    def _schedule_initial_splits(self, vs: list[_V], siblings: dict[int, list[int]],
+                                 keep: int = 24, chunk: int = 256) -> None:
         """The first split candidates of the input's reflex vertices, in blocks (one numpy
         pass per block instead of one per vertex); only the ``keep`` earliest per vertex are
         sorted, the rest is computed if a vertex runs out of them."""
@@ -277,6 +317,9 @@ class _Wavefront:
             w = np.array([v.w for v in block])
             own = (np.array([v.line_in for v in block]), np.array([v.line_out for v in block]))
             dt = self._hit_times(p, w, 0.0, own)
+            for r, v in enumerate(block):  # a bevelled vertex starts on its siblings' lines
+                if v.id in siblings:
+                    dt[r, siblings[v.id]] = np.inf
             k = min(keep, n - 1)
             part = np.argpartition(dt, k, axis=1)[:, :k] if n > k else np.tile(np.arange(n),
                                                                                  (len(block), 1))
@@ -531,12 +574,14 @@ def _rings_of(geom: BaseGeometry, eps: float) -> list[np.ndarray]:
     return rings
 
 
-def straight_skeleton(area: BaseGeometry, until: float = math.inf) -> Skeleton:
+def straight_skeleton(area: BaseGeometry, until: float = math.inf,
+                      bevel: float = 0.0) -> Skeleton:
     """The straight skeleton of a polygon (or several) with holes; with ``until`` the wavefront
-    is propagated only that far."""
+    is propagated only that far. ``bevel`` > 0 bevels the reflex vertices with an edge shorter
+    than that (see :func:`offset`)."""
     x0, y0, x1, y1 = area.bounds if not area.is_empty else (0, 0, 1, 1)
     scale = max(x1 - x0, y1 - y0, 1e-9)
-    wf = _Wavefront(_rings_of(area, 1e-12 * scale), scale)
+    wf = _Wavefront(_rings_of(area, 1e-12 * scale), scale, bevel)
     wf.run(until)
     return wf.result()
 
@@ -598,10 +643,39 @@ def keeps_distance(result: BaseGeometry, area: BaseGeometry, d: float) -> bool:
     return float(shapely.distance(result.boundary, area.boundary)) >= d - tol - 1e-9 * d
 
 
-def offset(area: BaseGeometry, d: float, skeleton: Skeleton | None = None) -> MultiPolygon:
+#: Largest shortfall of the distance (fraction of ``d``) that :func:`offset` repairs by
+#: eroding its result rather than falling back to the mitre offset.
+_REPAIR = 1e-3
+
+
+def _repaired(result: BaseGeometry, area: BaseGeometry, d: float) -> MultiPolygon | None:
+    """The offset eroded by its shortfall when it comes closer than ``d`` to the boundary by
+    at most ``_REPAIR * d`` (event points are placed to a tolerance; many events on a
+    digitised edge add up). Eroding by ``e`` adds at least ``e`` to every point's distance
+    to the boundary (the segment from a point to its nearest boundary point crosses the
+    offset's own boundary at least ``e`` from it), so twice the shortfall is safe."""
+    if result.is_empty or not result.is_valid:
+        return None
+    short = d - float(shapely.distance(result.boundary, area.boundary))
+    if short > _REPAIR * d:
+        return None
+    fixed = MultiPolygon(polygons_of(result.buffer(-2 * max(short, 0.0) - 1e-9 * d,
+                                                   join_style="mitre", mitre_limit=2.0)))
+    return fixed if keeps_distance(fixed, area, d) else None
+
+
+def offset(area: BaseGeometry, d: float, skeleton: Skeleton | None = None,
+           bevel: bool = False) -> MultiPolygon:
     """Interior offset of ``area`` by ``d`` (boundary inward and holes outward at once) along
     the straight skeleton: sharp corners kept, no self-intersection; the area may split into
     pieces or vanish.
+
+    ``bevel``: reflex vertices with an edge shorter than ``d`` (detail finer than the offset,
+    such as a digitised edge's wiggles) are bevelled, their turn split into pieces of at most
+    22.5 degrees along lines tangent to the round offset's arc. Unbevelled, each keeps a mitre
+    that cuts a wedge up to ``d / sin(angle / 2)`` deep into the offset, and a digitised edge
+    carries its noise into the offset undamped; bevelled, the offset there lies within 8 % of
+    ``d`` of the round (Euclidean) offset and still keeps the distance.
 
     The result is checked before it is returned (valid, inside the area, at least ``d`` from
     its boundary: :func:`keeps_distance`); if the check fails the unlimited-mitre offset is
@@ -609,22 +683,28 @@ def offset(area: BaseGeometry, d: float, skeleton: Skeleton | None = None) -> Mu
     """
     if d <= 0:
         return MultiPolygon(polygons_of(area))
-    sk = skeleton if skeleton is not None else straight_skeleton(area, until=d)
+    sk = skeleton if skeleton is not None else straight_skeleton(area, until=d,
+                                                                 bevel=d if bevel else 0.0)
     result = wavefront_area(sk, d) if sk.ok else MultiPolygon()
     if sk.ok and keeps_distance(result, area, d):
         return result
+    if sk.ok:
+        result = _repaired(result, area, d)
+        if result is not None:
+            return result
     mitre = area.buffer(-d, join_style="mitre", mitre_limit=1e4)
     return MultiPolygon(polygons_of(mitre))
 
 
-def outward(ring_area: BaseGeometry, d: float) -> MultiPolygon:
+def outward(ring_area: BaseGeometry, d: float, bevel: bool = False) -> MultiPolygon:
     """Outward offset of a polygon (a zone) by ``d`` along the straight skeleton of its
-    outside: the interior offset of a large box with the polygon as a hole, box removed."""
+    outside: the interior offset of a large box with the polygon as a hole, box removed
+    (``bevel`` as in :func:`offset`)."""
     if d <= 0:
         return MultiPolygon(polygons_of(ring_area))
     x0, y0, x1, y1 = ring_area.bounds
     pad = 4 * d + max(x1 - x0, y1 - y0)
     frame = shapely.box(x0 - pad, y0 - pad, x1 + pad, y1 + pad)
-    grown = offset(frame.difference(ring_area), d)
+    grown = offset(frame.difference(ring_area), d, bevel=bevel)
     inner = frame.buffer(-d, join_style="mitre").difference(grown)
     return MultiPolygon(polygons_of(inner))

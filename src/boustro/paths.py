@@ -1,0 +1,187 @@
+"""Shortest paths inside a polygonal domain (metres), for connections, transitions and transits.
+
+Shortest paths in a polygonal domain bend only at reflex vertices, so the search runs A* over
+the visibility graph of the domain's reflex vertices (visibility decided by shapely's
+``covers`` against the domain grown by a sub-millimetre slack), with rows of the graph computed
+only for the vertices the search expands; the search is confined to an ellipse around the two
+end points (exact, see :meth:`Router.path`), and in a crowded field first to the vertices
+nearest the straight line (a path found there may be a hair longer than the shortest).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+import numpy as np
+import shapely
+from shapely.geometry import MultiPolygon, Point
+from shapely.geometry.polygon import orient
+
+from .geometry import as_ring, turn_cross
+
+#: Grow the routing domain by this much (metres) so paths along its walls count as inside.
+SLACK = 1e-5
+#: Above this many candidate vertices a search first tries the ones nearest the straight line.
+CROWD = 200
+
+
+class Router:
+    """Shortest paths inside one polygonal domain (a MultiPolygon in metres)."""
+
+    def __init__(self, space: MultiPolygon) -> None:
+        self.space = space
+        self.grown = space.buffer(SLACK, join_style="mitre")
+        shapely.prepare(self.grown)
+        nodes = []
+        for poly in space.geoms:
+            poly = orient(poly, 1.0)
+            for ring in [poly.exterior, *poly.interiors]:
+                r = as_ring(ring.coords)
+                nodes.append(r[turn_cross(r) < 0])
+        self.nodes = np.vstack(nodes) if nodes else np.zeros((0, 2))
+        self._pairs: dict[tuple[int, int], bool] = {}
+        x0, y0, x1, y1 = space.bounds if not space.is_empty else (0, 0, 1, 1)
+        self._reach = 0.02 * max(x1 - x0, y1 - y0)
+        self._parts = list(space.geoms)
+        self._tree = shapely.STRtree(self._parts)
+
+    def component(self, p: np.ndarray) -> int:
+        """Index of the piece of the domain containing ``p`` (nearest piece if on none)."""
+        pt = Point(p)
+        hits = self._tree.query(pt, predicate="intersects")
+        if len(hits):
+            return int(hits[0])
+        return int(self._tree.nearest(pt))
+
+    def visible(self, p: np.ndarray, targets: np.ndarray, domain=None) -> np.ndarray:
+        """Whether each segment from ``p`` to a target lies in the domain (``domain``: the
+        domain clipped to a box holding every segment tested, for speed)."""
+        if not len(targets):
+            return np.zeros(0, bool)
+        src = np.broadcast_to(p, targets.shape)
+        lines = shapely.linestrings(np.stack([src, targets], axis=1))
+        return shapely.covers(self.grown if domain is None else domain, lines)
+
+    def _visible_pairs(self, u: int, cand: np.ndarray, domain=None) -> np.ndarray:
+        """Visibility from node ``u`` to nodes ``cand``, cached per pair."""
+        cache = self._pairs
+        out = np.empty(len(cand), bool)
+        todo = []
+        for k, v in enumerate(cand.tolist()):
+            key = (u, v) if u < v else (v, u)
+            hit = cache.get(key)
+            if hit is None:
+                todo.append(k)
+            else:
+                out[k] = hit
+        if todo:
+            idx = np.asarray(todo)
+            vis = self.visible(self.nodes[u], self.nodes[cand[idx]], domain)
+            out[idx] = vis
+            for k, ok in zip(idx.tolist(), vis.tolist(), strict=True):
+                v = int(cand[k])
+                cache[(u, v) if u < v else (v, u)] = ok
+        return out
+
+    def path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
+        """Shortest path from ``a`` to ``b`` inside the domain as an ``(k, 2)`` array, or
+        ``None`` when they lie in pieces that do not touch.
+
+        The search is confined to the reflex vertices inside an ellipse with foci ``a`` and
+        ``b``; every vertex of a path no longer than the ellipse's major axis lies inside it,
+        so a path found within that length is the shortest. Otherwise the ellipse grows.
+        """
+        a = np.asarray(a, float)
+        b = np.asarray(b, float)
+        if self.visible(a, b[None, :])[0]:
+            return np.array([a, b])
+        if self.component(a) != self.component(b) or not len(self.nodes):
+            return None
+        da = np.hypot(*(self.nodes - a).T)
+        db = np.hypot(*(self.nodes - b).T)
+        span = float(np.hypot(*(a - b)))
+        limit = 1.5 * span + self._reach
+        # Distance of each node from the segment a-b: in a dense field of zones the shortest
+        # path hugs the segment, so a search over the nearest nodes finds it (or one within a
+        # hair of it) at a fraction of the cost; a miss falls back to every node.
+        ab = b - a
+        tpar = np.clip(((self.nodes - a) @ ab) / max(float(ab @ ab), 1e-12), 0.0, 1.0)
+        off = np.hypot(*(self.nodes - (a + tpar[:, None] * ab)).T)
+        while True:
+            inside = np.flatnonzero(da + db <= limit)
+            if len(inside) > CROWD:
+                near = inside[np.argsort(off[inside], kind="stable")[:CROWD]]
+                found = self._search(a, b, near, da, db)
+                if found is not None:
+                    return found
+            found = self._search(a, b, inside, da, db)
+            if found is not None and _length(found) <= limit:
+                return found
+            if len(inside) == len(self.nodes):
+                return found
+            limit *= 2.0
+
+    def _search(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray):
+        pts = np.vstack([self.nodes[idx], a, b])
+        (x0, y0), (x1, y1) = pts.min(axis=0) - 1.0, pts.max(axis=0) + 1.0
+        # Segments between points of the box lie in the box: the clipped domain decides their
+        # visibility exactly, and faster than the whole domain.
+        local = shapely.clip_by_rect(self.grown, x0, y0, x1, y1)
+        shapely.prepare(local)
+        return self._astar(a, b, idx, da, db, local)
+
+    def _astar(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray,
+               domain=None) -> np.ndarray | None:
+        if not len(idx):
+            return None
+        nodes = self.nodes[idx]
+        n = len(idx)
+        to_b = self.visible(b, nodes, domain)
+        from_a = self.visible(a, nodes, domain)
+        h = db[idx]
+        g = np.full(n, math.inf)
+        parent = np.full(n, -1)
+        g[from_a] = da[idx][from_a]
+        heap = [(g[i] + h[i], i) for i in np.flatnonzero(from_a).tolist()]
+        heapq.heapify(heap)
+        best, best_last = math.inf, -1
+        done = np.zeros(n, bool)
+        while heap:
+            f, u = heapq.heappop(heap)
+            if f >= best:
+                break
+            if done[u]:
+                continue
+            done[u] = True
+            if to_b[u] and g[u] + h[u] < best:
+                best, best_last = g[u] + h[u], u
+            cand = np.flatnonzero(~done)
+            if not len(cand):
+                continue
+            w = g[u] + np.hypot(*(nodes[cand] - nodes[u]).T)
+            promising = w + h[cand] < best
+            cand, w = cand[promising], w[promising]
+            if not len(cand):
+                continue
+            vis = self._visible_pairs(int(idx[u]), idx[cand], domain)
+            cand, w = cand[vis], w[vis]
+            better = w < g[cand]
+            for j, wj in zip(cand[better].tolist(), w[better].tolist(), strict=True):
+                g[j] = wj
+                parent[j] = u
+                heapq.heappush(heap, (wj + h[j], j))
+        if best_last < 0:
+            return None
+        chain = []
+        u = best_last
+        while u >= 0:
+            chain.append(nodes[u])
+            u = parent[u]
+        return np.vstack([a[None, :], np.array(chain[::-1]), b[None, :]])
+
+
+def _length(p: np.ndarray | None) -> float:
+    if p is None:
+        return math.inf
+    return float(np.hypot(*np.diff(p, axis=0).T).sum())

@@ -150,7 +150,7 @@ class Skeleton:
 
 #: Largest turn (radians) a bevelled vertex keeps: sharper reflex vertices get bevel lines
 #: that split their turn into pieces no larger, tangent to the round offset's arc.
-_BEVEL_TURN = math.radians(22.5)
+_BEVEL_TURN = math.radians(45.0)
 
 
 class _Wavefront:
@@ -672,9 +672,9 @@ def offset(area: BaseGeometry, d: float, skeleton: Skeleton | None = None,
 
     ``bevel``: reflex vertices with an edge shorter than ``d`` (detail finer than the offset,
     such as a digitised edge's wiggles) are bevelled, their turn split into pieces of at most
-    22.5 degrees along lines tangent to the round offset's arc. Unbevelled, each keeps a mitre
+    45 degrees along lines tangent to the round offset's arc. Unbevelled, each keeps a mitre
     that cuts a wedge up to ``d / sin(angle / 2)`` deep into the offset, and a digitised edge
-    carries its noise into the offset undamped; bevelled, the offset there lies within 8 % of
+    carries its noise into the offset undamped; bevelled, the offset there lies within 8.2 % of
     ``d`` of the round (Euclidean) offset and still keeps the distance.
 
     The result is checked before it is returned (valid, inside the area, at least ``d`` from

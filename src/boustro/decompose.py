@@ -252,21 +252,22 @@ SPLINTER = 0.25
 
 
 def _splinters(iv: np.ndarray, spacing: float) -> np.ndarray:
-    """Which of a row's intervals are splinters: one shorter than ``SPLINTER`` spacings (where
-    a row grazes the tip of a wiggle), or one shorter than a spacing that
+    """Which of a row's intervals are splinters, on a row of several: one shorter than
+    ``SPLINTER`` spacings (where a row grazes the tip of a wiggle), or one shorter than a
+    spacing that
     lies within a spacing of a longer one on the same row, cut off it by a spike of the
     boundary. Flown, it would be a leg of its own with two turns; left out, the neighbouring
     legs' swaths cover most of it (the coverage pass adds a leg if they do not)."""
     length = iv[:, 1] - iv[:, 0]
     if len(iv) < 2:
-        return length < SPLINTER * spacing
+        return np.zeros(len(iv), bool)
     gap_before = np.r_[np.inf, iv[1:, 0] - iv[:-1, 1]]
     gap_after = np.r_[iv[1:, 0] - iv[:-1, 1], np.inf]
     long_before = np.r_[False, length[:-1] >= spacing]
     long_after = np.r_[length[1:] >= spacing, False]
     splinter = (length < spacing) & (((gap_before <= spacing) & long_before)
                                          | ((gap_after <= spacing) & long_after))
-    return splinter | (length < SPLINTER * spacing)
+    return splinter | (length < SPLINTER * spacing)  # (a row with one interval keeps it)
 
 
 def _caps(strips: list[Strip], ys: np.ndarray, row_of: np.ndarray,

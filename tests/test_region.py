@@ -109,12 +109,15 @@ def test_overlapping_zones_are_merged_with_a_warning():
     assert region.area.area == pytest.approx(10000 - (900 + 900 - 100))
 
 
-def test_zone_outside_every_boundary_is_ignored_with_a_warning():
+def test_zone_outside_every_boundary_is_kept_clear_of_with_a_warning():
+    # It takes nothing from the field, but its margin still counts (for a home transit, or a
+    # leg near the boundary).
     b = rect(0, 0, 10, 10)
     z = rect(20, 20, 30, 30)
     region = build_region([raw(b, "b", kind="boundary", group=0),
                            raw(z, "far", kind="exclusion", group=1)])
-    assert region.zones == ()
+    assert [zz.ring.label for zz in region.zones] == ["far"]
+    assert region.area.area == pytest.approx(100)
     assert any("far" in w and "outside" in w for w in region.warnings)
 
 

@@ -40,19 +40,23 @@ def check_plan(
     legs: tuple[Leg, ...],
     pieces: tuple[Piece, ...],
     parts: tuple[np.ndarray, ...],
+    airspace: MultiPolygon | None = None,
 ) -> CheckReport:
     """Measure the plan against the safety invariants; ``ok`` is False with the reasons in
-    ``failures`` when any is broken."""
+    ``failures`` when any is broken. ``airspace`` (when a launch point is given) is where the
+    whole path must stay; the survey itself (legs, connections) stays in the free space."""
     failures: list[str] = []
     lines = [LineString(p) for p in parts if len(p) >= 2]
     path = MultiLineString(lines)
     outline = region.outline
-    grown_outline = outline.buffer(CHECK_TOL, join_style="mitre")
+    allowed = outline if airspace is None else airspace
+    grown_outline = allowed.buffer(CHECK_TOL, join_style="mitre")
     shapely.prepare(grown_outline)
     if lines and not grown_outline.covers(path):
         out = path.difference(grown_outline)
         failures.append(
-            f"the path leaves the boundary for {out.length:.3f} m near "
+            f"the path leaves the {'boundary' if airspace is None else 'airspace'} for "
+            f"{out.length:.3f} m near "
             f"({out.representative_point().x:.2f}, {out.representative_point().y:.2f})"
         )
     min_zone = None

@@ -39,11 +39,12 @@ def outward(area: BaseGeometry, d: float) -> BaseGeometry:
     return skeleton.outward(area, d, bevel=True)
 
 
-def dilated_zones(region: Region, settings: Settings) -> BaseGeometry:
-    """The union of the zones, each grown by its margin."""
+def dilated_zones(region: Region, settings: Settings, zones=None) -> BaseGeometry:
+    """The union of the zones (``zones``, default all of the region's), each grown by its
+    margin."""
     return unary_union(
         [outward(z.polygon, settings.margin if z.margin is None else z.margin)
-         for z in region.zones]
+         for z in (region.zones if zones is None else zones)]
     )
 
 
@@ -54,13 +55,18 @@ def free_space(region: Region, settings: Settings) -> MultiPolygon:
     :data:`~boustro.geometry.NOISE`) so touching pieces come apart and the decomposition may
     snap heights within ``NOISE`` and stay inside the true free space; slivers are dropped.
     """
-    margins = {settings.margin if z.margin is None else z.margin for z in region.zones}
+    inside = [z for z in region.zones if z.polygon.intersects(region.outline)]
+    margins = {settings.margin if z.margin is None else z.margin for z in inside}
     if margins <= {settings.inner_margin}:
         # One distance everywhere: boundary inward and zones outward at once, one skeleton.
-        return _clean(inward(region.area, settings.inner_margin), region)
-    inner = inward(region.outline, settings.inner_margin)
-    if region.zones:
-        inner = inner.difference(dilated_zones(region, settings))
+        inner = inward(region.area, settings.inner_margin)
+    else:
+        inner = inward(region.outline, settings.inner_margin)
+        if inside:
+            inner = inner.difference(dilated_zones(region, settings, inside))
+    outside = [z for z in region.zones if not z.polygon.intersects(region.outline)]
+    if outside:  # a zone just beyond the boundary still has its margin
+        inner = inner.difference(dilated_zones(region, settings, outside))
     return _clean(inner, region)
 
 

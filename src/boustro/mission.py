@@ -1,9 +1,11 @@
 """Mission: the plan as a list of autopilot items per flight part (MAVLink command numbers).
 
-Each part is flown as: takeoff (22) at the start of its path, speed (178), then for each leg a
-waypoint (16) at its start, camera trigger by distance on (206), a waypoint at its end and the
-trigger off (206 with distance 0); the vertices of connections and transitions between legs
-are waypoints; return to launch (20) closes the part. Positions stay in local metres here; the
+Each part is flown as: takeoff (22) at the start of its path (the launch point, when given),
+speed (178), then for each leg a waypoint (16) at its start, camera trigger by distance on
+(206), a waypoint at its end and the trigger off (206 with distance 0); the vertices of
+connections, transitions and home transits are waypoints. Without a launch point a bare return
+to launch (20) closes the part; with one the home transit ends over home, where the aircraft
+lands (21) or returns to launch (20). Positions stay in local metres here; the
 format writers turn them into the input's CRS.
 """
 
@@ -15,7 +17,7 @@ from dataclasses import dataclass
 from .errors import InvalidSettings
 from .types import Plan
 
-TAKEOFF, WAYPOINT, RTL, SPEED, TRIGGER = 22, 16, 20, 178, 206
+TAKEOFF, WAYPOINT, RTL, LAND, SPEED, TRIGGER = 22, 16, 20, 21, 178, 206
 #: MAVLink frames: 3 = global, altitude relative to home; 2 = mission (no position).
 FRAME_RELATIVE, FRAME_MISSION = 3, 2
 
@@ -77,7 +79,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
         part = part_of_leg[i] if what == "leg" else part_of_piece[i]
         if part != part_no:
             if current is not None:
-                current.append(Item(RTL, FRAME_MISSION, kind="rtl"))
+                current.extend(_finish(plan, alt))
             part_no = part
             current = []
             parts.append(current)
@@ -100,5 +102,20 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
             for x, y in plan.pieces[i].coords[1:-1].tolist():
                 current.append(wp(x, y, kind=plan.pieces[i].kind))
     if current is not None:
-        current.append(Item(RTL, FRAME_MISSION, kind="rtl"))
+        current.extend(_finish(plan, alt))
     return parts
+
+
+def _finish(plan: Plan, alt: float) -> list[Item]:
+    """How a flight part ends: without a launch point, a bare return to launch (the autopilot
+    flies it straight); with one, the planned transit has brought the aircraft over home,
+    where it lands (21) or returns to launch (20) from directly above."""
+    launch = plan.launch
+    if launch is None:
+        return [Item(RTL, FRAME_MISSION, kind="rtl")]
+    x, y = (float(v) for v in launch.home)  # type: ignore[attr-defined]
+    over_home = Item(WAYPOINT, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, alt, kind="home")
+    if launch.finish == "land":  # type: ignore[attr-defined]
+        return [over_home, Item(LAND, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, 0.0,
+                                kind="land")]
+    return [over_home, Item(RTL, FRAME_MISSION, kind="rtl")]

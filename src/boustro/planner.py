@@ -15,14 +15,15 @@ from shapely.geometry import MultiPolygon, box
 from .check import check_plan
 from .decompose import decompose, interval_at, lattice, snap_heights
 from .errors import InfeasiblePlan, SafetyCheckFailed
+from .flight import Launch, entry_target, home_space, no_route_home, rtl_share
 from .frame import SweepFrame, fewest_legs_angle
-from .freespace import free_space, transit_space
+from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
 from .geometry import NOISE, as_multipolygon, coverage
 from .paths import Router
 from .route import route
 from .sweep import connect
-from .types import Cell, CheckReport, Leg, Piece, Plan, Region, Settings
+from .types import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
 
 #: Longest survey planned (metres of legs, bounded below by free area / spacing).
 MAX_SURVEY_LENGTH = 2_000_000.0
@@ -48,6 +49,18 @@ class Spaces:
     def transit(self) -> MultiPolygon:
         return transit_space(self.region, self.settings)
 
+    @cached_property
+    def dilated(self):
+        """Every zone grown by its margin."""
+        return dilated_zones(self.region, self.settings)
+
+    def home_space(self, launch: Launch) -> MultiPolygon:
+        """Where home transits fly (see :func:`boustro.flight.home_space`), once per launch."""
+        cache = self.__dict__.setdefault("_home", {})
+        if id(launch) not in cache:
+            cache[id(launch)] = home_space(self.region, self.settings, launch)
+        return cache[id(launch)]
+
 
 def spaces_for(region: Region, settings: Settings) -> Spaces:
     """The free and transit spaces of ``region`` under ``settings``' margins."""
@@ -60,18 +73,22 @@ def spaces_for(region: Region, settings: Settings) -> Spaces:
     return Spaces(free, region, settings)
 
 
-def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool = True,
-         spaces: Spaces | None = None, check: bool = True) -> Plan:
+def plan(region: Region, settings: Settings, *, north: float = 0.0,
+         spaces: Spaces | None = None, check: bool = True, launch: Launch | None = None,
+         entry: str = "auto") -> Plan:
     """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
 
     ``north`` is the bearing of true north in the planning grid (degrees, see
     :meth:`boustro.geo.GeoFrame.grid_north`); sweep angles in ``settings`` and in the plan are
-    true headings.
+    true headings. ``launch`` (:func:`boustro.flight.launch_for`) makes the flight take off
+    from home and come back to it by safe transits; ``entry`` (``"auto"`` or a compass point,
+    ``"NE"``) picks where the survey starts, else the least total length does.
 
     Returns a :class:`~boustro.types.Plan` whose path keeps out of every zone's margin and
-    inside the boundary margin, checked independently (``verify``). Raises
-    :class:`~boustro.errors.InfeasiblePlan` when the margins leave no free space, and
-    :class:`~boustro.errors.SafetyCheckFailed` if the check finds a broken invariant.
+    inside the boundary margin (the airspace, for home transits), checked independently.
+    Raises :class:`~boustro.errors.InfeasiblePlan` when the margins leave no free space or no
+    safe way joins home and the survey, and :class:`~boustro.errors.SafetyCheckFailed` if the
+    check finds a broken invariant.
 
     ``spaces`` reuses free and transit spaces computed earlier (:func:`spaces_for`);
     ``check=False`` skips the self-check (for comparing candidate angles only: such a plan
@@ -79,6 +96,37 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     """
     spaces = spaces if spaces is not None else spaces_for(region, settings)
     free = spaces.free
+    _refuse_huge(free, settings)
+    grid_angle = float(settings.angle) + north if settings.angle is not None else float(
+        fewest_legs_angle(free))
+    # No modulo on the grid angle: a true 0 with north at -0.002 must stay -0.002, not become
+    # 179.998, which would sweep the other way up and give another (valid) decomposition.
+    angle = round((grid_angle - north) % 180.0, 9) % 180.0
+    frame = SweepFrame(grid_angle)
+    start = entry_target(free, entry)
+    if start is None and launch is not None:
+        start = np.asarray(launch.home, float)
+    ends = (None if start is None else frame.to_sweep(start[None, :])[0],
+            None if launch is None else frame.to_sweep(np.array([launch.home]))[0])
+    cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends)
+    flown = _assemble(rt, frame, _home_router(spaces, launch, frame))
+    cells = _cells(cell_legs, rt, frame)
+    if not flown.legs:
+        raise InfeasiblePlan("the free space is too small for a single leg")
+    report = check_plan(region, settings, free, flown.legs, flown.pieces, flown.paths,
+                        None if launch is None else launch.airspace) if check else CheckReport(
+        False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
+    if check and not report.ok:
+        raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
+    info, warnings, unsafe = _launch_info(spaces, launch, flown)
+    return Plan(region=region, settings=settings, angle=angle, free_space=free,
+                cells=tuple(cells), cells_before_merge=raw_cells, legs=flown.legs,
+                pieces=flown.pieces, parts=flown.paths, check=report,
+                warnings=tuple(_warnings(region, report, flown.paths, check) + warnings),
+                flight=flown.flight, info=info, launch=launch, rtl_unsafe=unsafe)
+
+
+def _refuse_huge(free: MultiPolygon, settings: Settings) -> None:
     # Free area / spacing is a lower bound of the legs' length: refuse before an hour of work.
     bound = free.area / settings.spacing
     if bound > MAX_SURVEY_LENGTH:
@@ -87,16 +135,12 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
             f"{free.area / 1e6:,.1f} km2 at {settings.spacing:g} m spacing; boustro plans up to "
             f"{MAX_SURVEY_LENGTH / 1000:,.0f} km): check --spacing and the input's CRS (metres "
             "read as degrees?)")
-    if settings.angle is not None:
-        grid_angle = float(settings.angle) + north
-    else:
-        grid_angle = fewest_legs_angle(free)
-    grid_angle = float(grid_angle)
-    # No modulo on the grid angle: a true 0 with north at -0.002 must stay -0.002, not become
-    # 179.998, which would sweep the other way up and give another (valid) decomposition.
-    angle = round((grid_angle - north) % 180.0, 9) % 180.0
-    frame = SweepFrame(grid_angle)
-    free_s = as_multipolygon(snap_heights(frame.geom_to_sweep(free), NOISE))
+
+
+def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends):
+    """Decompose, place legs, route; then add legs where coverage shows gaps, and route again
+    (in the sweep frame). ``ends``: where the flight starts and ends, if known."""
+    free_s = as_multipolygon(snap_heights(frame.geom_to_sweep(spaces.free), NOISE))
     d = settings.spacing
     ys = lattice(free_s, d, SNAP * d)
     free_router = Router(free_s)
@@ -109,57 +153,103 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     for _ in range(GAP_ROUNDS + 1):
         dec = decompose(free_s, ys, d, extra)
         cell_legs = connect(list(dec.cells), free_router)
-        rt = route(cell_legs, free_router, transit_router)
+        rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1])
         more = _gap_legs(rt, dec, free_s, d, extra)
         if not more:
             break
         for s_i, rows in more.items():
             extra.setdefault(s_i, []).extend(rows)
+    return cell_legs, rt, len(dec.raw)
 
-    # Back to the local frame, in flight order.
+
+@dataclass(frozen=True, eq=False)
+class _Flown:
+    legs: tuple[Leg, ...]
+    pieces: tuple[Piece, ...]
+    paths: tuple[np.ndarray, ...]
+    flight: tuple[tuple[str, int], ...]
+
+
+def _assemble(rt, frame: SweepFrame, home) -> _Flown:
+    """The route back in the local frame, in flight order: legs, pieces (connections, hops,
+    home transits when ``home`` = ``(router, home in the sweep frame)``) and one path per
+    flight part."""
     to_local = frame.from_sweep
     legs: list[Leg] = []
     pieces: list[Piece] = []
     parts: list[list[np.ndarray]] = [[]]
     flight: list[tuple[str, int]] = []
-    cells: list[Cell] = []
+
+    def add(kind: str, coords: np.ndarray) -> None:
+        flight.append(("piece", len(pieces)))
+        pieces.append(Piece(kind, coords, len(parts) - 1))
+        parts[-1].append(coords)
+
+    def home_leg(a: np.ndarray, b: np.ndarray, what: str) -> None:
+        path = home[0].path(a, b)
+        if path is None:
+            raise no_route_home(what, to_local(a[None, :])[0], to_local(b[None, :])[0])
+        add(PieceKind.HOME_TRANSIT, to_local(path))
+
     visit = {ci: k for k, ci in enumerate(rt.cells)}
     for k, (ci, z) in enumerate(zip(rt.cells, rt.zigzags, strict=True)):
-        if k:
-            hop = rt.hops[k - 1]
-            if hop.kind == "break":
-                parts.append([])
-            else:
-                coords = to_local(hop.coords)
-                flight.append(("piece", len(pieces)))
-                pieces.append(Piece(hop.kind, coords, len(parts) - 1))
-                parts[-1].append(coords)
+        hop = rt.hops[k - 1] if k else None
+        if hop is not None and hop.kind == "break":
+            if home is not None:
+                home_leg(rt.zigzags[k - 1].exit, home[1], "back to the launch point")
+            parts.append([])
+        elif hop is not None:
+            add(hop.kind, to_local(hop.coords))
+        if home is not None and (k == 0 or hop.kind == "break"):
+            home_leg(home[1], z.entry, "from the launch point to the survey")
         part = len(parts) - 1
         leg_pts = to_local(np.array([[a, b] for a, b in z.legs]).reshape(-1, 2)).reshape(-1, 2, 2)
-        conns = [to_local(c) for c in z.connections]
         for i, (a, b) in enumerate(leg_pts):
             if i:
-                flight.append(("piece", len(pieces)))
-                pieces.append(Piece("connection", conns[i - 1], part))
-                parts[-1].append(conns[i - 1])
+                add(PieceKind.CONNECTION, to_local(z.connections[i - 1]))
             flight.append(("leg", len(legs)))
             legs.append(Leg((float(a[0]), float(a[1])), (float(b[0]), float(b[1])), visit[ci],
                             len(legs), part))
             parts[-1].append(np.array([a, b]))
-    for ci, cl in enumerate(cell_legs):
-        poly = frame.geom_from_sweep(cl.cell.polygon)
-        cells.append(Cell(visit.get(ci, -1), poly, len(cl.rows)))
-    cells.sort(key=lambda c: (c.index < 0, c.index))
+    if home is not None and rt.zigzags:
+        home_leg(rt.zigzags[-1].exit, home[1], "back to the launch point")
     paths = tuple(_join(p) for p in parts if p)
-    if not legs:
-        raise InfeasiblePlan("the free space is too small for a single leg")
-    if check:
-        report = check_plan(region, settings, free, tuple(legs), tuple(pieces), paths)
-    else:
-        report = CheckReport(False, ("not checked",), None, None, 0.0, free.area, 0.0,
-                             checked=False)
-    if check and verify and not report.ok:
-        raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
+    return _Flown(tuple(legs), tuple(pieces), paths, tuple(flight))
+
+
+def _cells(cell_legs, rt, frame: SweepFrame) -> list[Cell]:
+    visit = {ci: k for k, ci in enumerate(rt.cells)}
+    cells = [Cell(visit.get(ci, -1), frame.geom_from_sweep(cl.cell.polygon), len(cl.rows))
+             for ci, cl in enumerate(cell_legs)]
+    cells.sort(key=lambda c: (c.index < 0, c.index))
+    return cells
+
+
+def _home_router(spaces: Spaces, launch: Launch | None, frame: SweepFrame):
+    if launch is None:
+        return None
+    space = frame.geom_to_sweep(spaces.home_space(launch))
+    return Router(as_multipolygon(space)), frame.to_sweep(np.array([launch.home]))[0]
+
+
+def _launch_info(spaces: Spaces, launch: Launch | None, flown: _Flown):
+    """Summary entries of the launch (transit length, straight-RTL share) and its warnings."""
+    if launch is None:
+        return (("launch_point", "not given: take-off at the first leg, return to launch "
+                 "straight"),), [], ()
+    transit = sum(p.length for p in flown.pieces if p.kind == PieceKind.HOME_TRANSIT)
+    share, stretches = rtl_share(flown.paths, launch.home, spaces.dilated)
+    info = (("launch_point", "given"), ("home_transit_m", round(transit, 2)),
+            ("straight_rtl_unsafe_share", round(share, 4)), ("finish", launch.finish))
+    warnings = []
+    if share > 0:
+        warnings.append(f"from {100 * share:.1f} % of the path a straight return to launch "
+                        "(RTL, failsafe) would cross a zone's margin: set the autopilot's RTL "
+                        "to follow the mission (or use rally points), see the rtl_unsafe layer")
+    return info, warnings, tuple(stretches)
+
+
+def _warnings(region: Region, report: CheckReport, paths, check: bool) -> list[str]:
     warnings = list(region.warnings)
     if check and report.coverage < 0.99:
         where = ", ".join(f"{a:.0f} m2 near ({x:.1f}, {y:.1f})" for x, y, a in report.gaps[:3])
@@ -168,20 +258,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0, verify: bool
     if len(paths) > 1:
         warnings.append(f"the free space falls apart into pieces no safe path joins: the survey "
                         f"is {len(paths)} separate flights")
-    return Plan(
-        region=region,
-        settings=settings,
-        angle=angle,
-        free_space=free,
-        cells=tuple(cells),
-        cells_before_merge=len(dec.raw),
-        legs=tuple(legs),
-        pieces=tuple(pieces),
-        parts=paths,
-        check=report,
-        warnings=tuple(warnings),
-        flight=tuple(flight),
-    )
+    return warnings
 
 
 def _gap_legs(rt, dec, free_s, spacing: float,

@@ -314,7 +314,9 @@ def build_region(
     kept: list[Zone] = []
     for z in zones:
         if not z.polygon.intersects(outline) or z.polygon.intersection(outline).area <= eps * eps:
-            warnings.append(f"{z.ring.label}: exclusion zone lies outside every boundary; ignored")
+            warnings.append(f"{z.ring.label}: exclusion zone lies outside every boundary; the "
+                            "survey keeps its margin from it, and so do the home transits")
+            kept.append(z)
         else:
             if not outline.contains(z.polygon):
                 warnings.append(f"{z.ring.label}: exclusion zone crosses the boundary; it cuts a "

@@ -41,6 +41,9 @@ class Layers:
     transitions: tuple[np.ndarray, ...]
     transits: tuple[np.ndarray, ...]
     parts: tuple[np.ndarray, ...]
+    home_transits: tuple[np.ndarray, ...] = ()
+    rtl_unsafe: tuple[np.ndarray, ...] = ()
+    home: tuple[float, float] | None = None
     summary: dict = field(default_factory=dict)
     wind: tuple[float, float] | None = None  # (speed m/s, from degrees)
     north: float = 0.0  # bearing of true north in the grid (degrees)
@@ -106,6 +109,9 @@ def layers_of(plan, north: float = 0.0, crs: str | None = None) -> Layers:
         transitions=tuple(p.coords for p in plan.pieces if p.kind == "transition"),
         transits=tuple(p.coords for p in plan.pieces if p.kind == "transit"),
         parts=plan.parts,
+        home_transits=tuple(p.coords for p in plan.pieces if p.kind == "home_transit"),
+        rtl_unsafe=plan.rtl_unsafe,
+        home=None if plan.launch is None else tuple(plan.launch.home),
         summary=s,
         wind=(wind["speed_m_s"], wind["from_deg"]) if isinstance(wind, dict) else None,
         north=north,
@@ -155,6 +161,10 @@ def layers_from_geojson(doc: dict) -> Layers:
         connections=lines("connection"),
         transitions=lines("transition"),
         transits=lines("transit"),
+        home_transits=lines("home_transit"),
+        rtl_unsafe=lines("rtl_unsafe"),
+        home=next((tuple(np.asarray(tf(shape(f["geometry"])).coords)[0]) for f in feats
+                   if f["properties"].get("kind") == "home"), None),
         parts=lines("path"),
         summary=s,
         wind=(wind["speed_m_s"], wind["from_deg"]) if isinstance(wind, dict) else None,
@@ -207,7 +217,7 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
             codes.extend([MPath.MOVETO] + [MPath.LINETO] * (len(r) - 2) + [MPath.CLOSEPOLY])
         return PathPatch(MPath(verts, codes), **kw)
 
-    x0, y0, x1, y1 = layers.boundary.bounds if not layers.boundary.is_empty else (0, 0, 1, 1)
+    x0, y0, x1, y1 = _extent(layers)
     w, h = x1 - x0, y1 - y0
     fig_w = 11.0
     fig_h = max(4.0, min(14.0, fig_w * h / max(w, 1e-9) + 1.2))
@@ -249,6 +259,13 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
         ax.plot(t[:, 0], t[:, 1], color="#8e44ad", lw=1.6, ls=(0, (4, 2)), zorder=6)
     for t in layers.transits:
         ax.plot(t[:, 0], t[:, 1], color="#e67e22", lw=1.8, ls=(0, (1, 1.5)), zorder=6)
+    for t in layers.home_transits:
+        ax.plot(t[:, 0], t[:, 1], color="#16a085", lw=1.8, ls=(0, (5, 2)), zorder=6)
+    for t in layers.rtl_unsafe:
+        ax.plot(t[:, 0], t[:, 1], color="#e74c3c", lw=4, alpha=0.45, zorder=4.5,
+                solid_capstyle="butt")
+    if layers.home is not None:
+        ax.plot(*layers.home, marker="^", ms=12, color="#f1c40f", mec="black", zorder=10)
     for i, part in enumerate(layers.parts):
         if len(part) < 2:
             continue
@@ -289,6 +306,13 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
               Line2D([], [], marker="s", color="#c0392b", ls="none", mec="black", label="end")]
     if layers.transits:
         legend.append(Line2D([], [], color="#e67e22", ls=(0, (1, 1.5)), lw=1.8, label="transit"))
+    if layers.home is not None:
+        legend += [Line2D([], [], marker="^", color="#f1c40f", ls="none", mec="black", ms=10,
+                          label="launch point (home)"),
+                   Line2D([], [], color="#16a085", ls=(0, (5, 2)), lw=1.8, label="home transit")]
+    if layers.rtl_unsafe:
+        legend.append(Line2D([], [], color="#e74c3c", lw=4, alpha=0.45,
+                             label="straight RTL crosses a margin"))
     if layers.wind and layers.wind[0] > 0:
         speed, frm = layers.wind
         to = math.radians(frm + 180 + layers.north)
@@ -305,10 +329,21 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
     plt.close(fig)
 
 
+def _extent(layers: Layers) -> tuple[float, float, float, float]:
+    """What a picture shows: the boundary, and the whole path (home may lie outside)."""
+    pts = [np.asarray(layers.boundary.bounds).reshape(2, 2)] if not layers.boundary.is_empty \
+        else []
+    pts += [p[:, :2] for p in layers.parts if len(p)]
+    if not pts:
+        return 0.0, 0.0, 1.0, 1.0
+    a = np.vstack(pts)
+    return float(a[:, 0].min()), float(a[:, 1].min()), float(a[:, 0].max()), float(a[:, 1].max())
+
+
 def html_page(layers: Layers, title: str = "boustro survey plan") -> str:
     """A self-contained interactive page: an SVG map (drag to pan, wheel to zoom), a layer
     switcher, the summary table and hover information. It loads nothing from the network."""
-    x0, y0, x1, y1 = layers.boundary.bounds if not layers.boundary.is_empty else (0, 0, 1, 1)
+    x0, y0, x1, y1 = _extent(layers)
     pad = 0.05 * max(x1 - x0, y1 - y0, 1.0)
 
     def pts(a: np.ndarray) -> str:
@@ -441,7 +476,7 @@ def _geojson_layers(layers: Layers, to_lonlat) -> dict[str, dict]:
             {"type": "Feature", "properties": {"info": info}, "geometry": mapping(conv(g))}
             for info, g in items]}
 
-    from shapely.geometry import LineString
+    from shapely.geometry import LineString, Point
 
     def line(a):
         return LineString(np.asarray(a)[:, :2])
@@ -458,6 +493,10 @@ def _geojson_layers(layers: Layers, to_lonlat) -> dict[str, dict]:
         "connections": fc([("connection", line(a)) for a in layers.connections]),
         "transitions": fc([("transition", line(a))
                            for a in (*layers.transitions, *layers.transits)]),
+        "home_transits": fc([("home transit", line(a)) for a in layers.home_transits]),
+        "rtl_unsafe": fc([("a straight return to launch from here crosses a zone's margin",
+                           line(a)) for a in layers.rtl_unsafe if len(a) >= 2]),
+        "home": fc([("launch point (home)", Point(layers.home))] if layers.home else []),
     }
 
 
@@ -469,13 +508,17 @@ LEAFLET_STYLES = {
     "legs": {"color": "#1f5fbf", "weight": 2},
     "connections": {"color": "#6fa8ff", "weight": 1.5},
     "transitions": {"color": "#8e44ad", "weight": 2, "dashArray": "6 3"},
+    "home_transits": {"color": "#16a085", "weight": 2, "dashArray": "8 3"},
+    "rtl_unsafe": {"color": "#e74c3c", "weight": 6, "opacity": 0.45},
+    "home": {"color": "#000", "weight": 1, "fillColor": "#f1c40f", "fillOpacity": 1},
 }
 #: Satellite imagery tiles (XYZ), used when the page is online.
 SATELLITE_TILES = ("https://server.arcgisonline.com/ArcGIS/rest/services/World_Imagery/"
                    "MapServer/tile/{z}/{y}/{x}")
 LEAFLET_NAMES = {"boundary": "Boundary", "free": "Free space", "cells": "Cells",
                  "zones": "Exclusion zones", "legs": "Legs", "connections": "Connections",
-                 "transitions": "Transitions"}
+                 "transitions": "Transitions", "home_transits": "Home transits",
+                 "rtl_unsafe": "Straight RTL unsafe", "home": "Launch point"}
 
 
 def leaflet_page(layers: Layers, to_lonlat=None, title: str = "boustro survey plan") -> str | None:
@@ -513,6 +556,8 @@ let all = null;
 for (const key of Object.keys(NAMES)) {{
   const layer = L.geoJSON(DATA[key], {{
     style: Object.assign({{ className: 'boustro-' + key }}, STYLES[key]),
+    pointToLayer: (f, latlng) => L.circleMarker(latlng, Object.assign(
+      {{ radius: 7, className: 'boustro-' + key }}, STYLES[key])),
     coordsToLatLng: c => GEO ? L.latLng(c[1], c[0]) : L.latLng(c[1], c[0]),
     onEachFeature: (f, l) => {{
       l.bindTooltip(f.properties.info, {{ sticky: true }});

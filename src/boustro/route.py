@@ -11,6 +11,7 @@ Geometry in the sweep frame, metres.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -40,63 +41,75 @@ class Route:
     hops: tuple[Hop, ...]
 
 
+def _corners(options: list[list[Zigzag]], start: np.ndarray | None,
+             end: np.ndarray | None) -> tuple[float, list[int]]:
+    """Each cell's option (entry corner) by dynamic programming over the order given, with
+    hops measured as straight distances (exact where the segment lies in the free space, a
+    lower bound elsewhere), from ``start`` and back to ``end`` when given. Returns the least
+    total and the options chosen."""
+
+    def gap(a: np.ndarray, zs: list[Zigzag], into: bool) -> np.ndarray:
+        pts = np.array([z.entry if into else z.exit for z in zs])
+        return np.hypot(*(pts - a).T)
+
+    first = np.array([z.length for z in options[0]])
+    if start is not None:
+        first = first + gap(start, options[0], into=True)
+    cost = [first]
+    back: list[np.ndarray] = [np.full(len(options[0]), -1)]
+    for k in range(1, len(options)):
+        exits = np.array([zp.exit for zp in options[k - 1]])
+        entries = np.array([z.entry for z in options[k]])
+        hop = np.hypot(*(exits[:, None, :] - entries[None, :, :]).transpose(2, 0, 1))
+        total = cost[-1][:, None] + hop
+        arg = np.argmin(total, axis=0)
+        cost.append(total[arg, np.arange(len(entries))] + [z.length for z in options[k]])
+        back.append(arg)
+    last = cost[-1] + (gap(end, options[-1], into=False) if end is not None else 0.0)
+    j = int(np.argmin(last))
+    chosen = [0] * len(options)
+    for k in range(len(options) - 1, -1, -1):
+        chosen[k] = j
+        j = int(back[k][j])
+    return float(np.min(last)), chosen
+
+
 def route(cell_legs: list[CellLegs], free: Router,
-          transit: Callable[[], Router | None] | None = None) -> Route:
-    """Choose each cell's entry corner (first or last leg, left or right end) by dynamic
-    programming over the visiting order so the hops between cells are shortest (measured as
-    straight distances, a lower bound of the path inside the free space), then find each hop
-    as a shortest path. Cells are flown in the order given."""
+          transit: Callable[[], Router | None] | None = None,
+          start: np.ndarray | None = None, end: np.ndarray | None = None) -> Route:
+    """Choose each cell's entry corner (first or last leg, left or right end) so the hops
+    between cells, from ``start`` and back to ``end`` when given, are shortest (see
+    :func:`_corners`), then find each hop as a shortest path. Cells are flown in the order
+    given, or in reverse when that is shorter from ``start`` and to ``end``."""
     order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
-    options = [
-        [z for z in (zigzag(cell_legs[i], fb, fl) for fb in (True, False) for fl in (True, False))
-         if z is not None]
-        for i in order
-    ]
-    cache: dict[tuple, tuple[str, np.ndarray | None]] = {}
-    made: dict[str, Router | None] = {}
-
-    def estimate(zs: list[Zigzag], z: Zigzag) -> np.ndarray:
-        """Hop lengths from each option's exit to ``z``'s entry: the straight distance, which
-        is exact where the segment lies in the free space and a lower bound elsewhere."""
-        exits = np.array([zp.exit for zp in zs])
-        return np.hypot(*(exits - z.entry).T)
-
-    def hop(a: np.ndarray, b: np.ndarray) -> tuple[str, np.ndarray | None]:
-        key = (*a.tolist(), *b.tolist())
-        if key not in cache:
-            p = free.path(a, b)
-            kind = "transition"
-            if p is None and transit is not None:
-                if "router" not in made:
-                    made["router"] = transit()
-                if made["router"] is not None:
-                    p, kind = made["router"].path(a, b), "transit"
-            cache[key] = (kind, p) if p is not None else ("break", None)
-        return cache[key]
-
     if not order:
         return Route((), (), ())
-    # cost[k][j]: least length up to the exit of cell k flown as option j.
-    cost = [[z.length for z in options[0]]]
-    back: list[list[int]] = [[-1] * len(options[0])]
-    for k in range(1, len(order)):
-        row, brow = [], []
-        prev_cost = np.asarray(cost[k - 1])
-        for z in options[k]:
-            total = prev_cost + estimate(options[k - 1], z)
-            arg = int(np.argmin(total))
-            row.append(float(total[arg]) + z.length)
-            brow.append(arg)
-        cost.append(row)
-        back.append(brow)
-    j = int(np.argmin(cost[-1]))
-    chosen = [0] * len(order)
-    for k in range(len(order) - 1, -1, -1):
-        chosen[k] = j
-        j = back[k][j]
-    zigzags = tuple(options[k][chosen[k]] for k in range(len(order)))
+    options = {i: [z for z in (zigzag(cell_legs[i], fb, fl) for fb in (True, False)
+                               for fl in (True, False)) if z is not None] for i in order}
+    best = None
+    for seq in ([order, order[::-1]] if start is not None or end is not None else [order]):
+        total, chosen = _corners([options[i] for i in seq], start, end)
+        if best is None or total < best[0] - 1e-9:
+            best = (total, seq, chosen)
+    _, order, chosen = best
+    zigzags = tuple(options[i][c] for i, c in zip(order, chosen, strict=True))
+    router: dict[str, Router | None] = {}
     hops = []
-    for k in range(1, len(order)):
-        kind, p = hop(zigzags[k - 1].exit, zigzags[k].entry)
-        hops.append(Hop(kind, p))
+    for a, b in itertools.pairwise(zigzags):
+        hops.append(_hop(a.exit, b.entry, free, transit, router))
     return Route(tuple(order), zigzags, tuple(hops))
+
+
+def _hop(a: np.ndarray, b: np.ndarray, free: Router, transit, made: dict) -> Hop:
+    """A transition inside the free space, else a transit clear of the zones, else a break."""
+    p = free.path(a, b)
+    if p is not None:
+        return Hop("transition", p)
+    if transit is not None:
+        if "router" not in made:
+            made["router"] = transit()
+        if made["router"] is not None:
+            p = made["router"].path(a, b)
+            if p is not None:
+                return Hop("transit", p)
+    return Hop("break", None)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import StrEnum
 from functools import cached_property
 
 import numpy as np
@@ -135,11 +136,22 @@ class Cell:
     legs: int
 
 
+class PieceKind(StrEnum):
+    """What a piece of flight between legs is (a string, as written in the GeoJSON)."""
+
+    #: Between two legs of one cell, inside the strip that joins them.
+    CONNECTION = "connection"
+    #: Between cells, inside the free space.
+    TRANSITION = "transition"
+    #: Between pieces of free space, inside the boundary and clear of every zone's margin.
+    TRANSIT = "transit"
+    #: Between the launch point and the survey, inside the airspace, clear of every margin.
+    HOME_TRANSIT = "home_transit"
+
+
 @dataclass(frozen=True, eq=False)
 class Piece:
-    """A piece of flight between legs: ``kind`` is ``"connection"`` (between two legs of one cell,
-    along its boundary), ``"transition"`` (between cells, inside the free space) or ``"transit"``
-    (between free-space components, inside the boundary and clear of every zone)."""
+    """A piece of flight between legs (see :class:`PieceKind`), ``coords`` in metres."""
 
     kind: str
     coords: np.ndarray
@@ -188,6 +200,10 @@ class Plan:
     flight: tuple[tuple[str, int], ...] = field(default=())
     #: More summary entries from later stages (estimated time, wind, camera), JSON-ready.
     info: tuple[tuple[str, object], ...] = field(default=())
+    #: The launch (:class:`boustro.flight.Launch`) when a home was given, else ``None``.
+    launch: object = None
+    #: Stretches of the path from which a straight return to launch crosses a zone's margin.
+    rtl_unsafe: tuple[np.ndarray, ...] = field(default=())
 
     @property
     def length(self) -> float:

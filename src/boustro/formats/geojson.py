@@ -161,7 +161,9 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
     """The plan as a GeoJSON FeatureCollection in the frame's source CRS.
 
     Features carry ``properties.kind``: ``path`` (one LineString per flight part, in flight
-    order), ``leg``, ``connection``, ``transition``/``transit``, ``cell``, ``free_space``,
+    order: from home and back to it when a launch point is given), ``leg``, ``connection``,
+    ``transition``/``transit``, ``home_transit``, ``home`` (the launch point), ``rtl_unsafe``
+    (where a straight return to launch crosses a zone's margin), ``cell``, ``free_space``,
     ``boundary`` and ``exclusion``; the summary sits under the collection's ``properties``.
     """
     feats: list[dict] = []
@@ -180,6 +182,14 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
             continue
         feats.append(_feature(_polygon(frame, cell.polygon), kind="cell", index=cell.index,
                               legs=cell.legs))
+    for stretch in plan.rtl_unsafe:
+        if len(stretch) >= 2:
+            feats.append(_feature(_linestring(frame, stretch), kind="rtl_unsafe"))
+    if plan.launch is not None:
+        (x, y), = frame.to_source(np.array([plan.launch.home]))
+        feats.append(_feature({"type": "Point", "coordinates": [round(float(x), 9),
+                                                                round(float(y), 9)]},
+                              kind="home", finish=plan.launch.finish))
     for poly in plan.free_space.geoms:
         feats.append(_feature(_polygon(frame, poly), kind="free_space"))
     for b in plan.region.boundaries:

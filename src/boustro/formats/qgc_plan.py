@@ -1,6 +1,7 @@
 """QGroundControl ``.plan`` (JSON; loads in QGC for PX4 and ArduPilot, and in MAVSDK's
-``import_qgroundcontrol_mission``): mission of SimpleItems, geofence with the boundary as an
-inclusion polygon and every exclusion zone as an exclusion polygon, rally points.
+``import_qgroundcontrol_mission``): mission of SimpleItems, geofence with the airspace (the
+boundary, or with a launch point the airspace that holds it) as an inclusion polygon and every
+exclusion zone as an exclusion polygon, rally points.
 
 Altitudes are relative to the launch point (``AltitudeMode`` 1, frame 3).
 """
@@ -12,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..flight import airspace_polygons
 from ..geo import GeoFrame
 from ..mission import FRAME_RELATIVE, Item, MissionSettings
 from ..types import Plan
@@ -49,7 +51,7 @@ def plan_document(plan: Plan, items: list[Item], frame: GeoFrame, ms: MissionSet
     """The ``.plan`` JSON document of one flight part."""
     home = next(it for it in items if it.x is not None)
     hlat, hlon = _latlon(frame, home.x, home.y)  # type: ignore[arg-type]
-    fences = [_fence(frame, b.coords, True) for b in plan.region.boundaries]
+    fences = [_fence(frame, ring, True) for ring in airspace_polygons(plan.launch, plan.region)]
     fences += [_fence(frame, z.ring.coords, False) for z in plan.region.zones]
     return {
         "fileType": "Plan",

@@ -39,10 +39,18 @@ def _sub(parent: ET.Element, tag: str, text: object | None = None) -> ET.Element
     return e
 
 
-def _mission_config(doc: ET.Element, ms: MissionSettings) -> None:
+def _mission_config(doc: ET.Element, ms: MissionSettings, items: list[Item],
+                    frame: GeoFrame) -> None:
     cfg = _sub(doc, _w("missionConfig"))
     _sub(cfg, _w("flyToWaylineMode"), "safely")
-    _sub(cfg, _w("finishAction"), "goHome")
+    # With a launch point the planned transit ends over home: land there (autoLand), or go
+    # home (goHome) as without one.
+    _sub(cfg, _w("finishAction"), "autoLand" if any(it.kind == "land" for it in items)
+         else "goHome")
+    takeoff = next((it for it in items if it.kind == "takeoff"), None)
+    if takeoff is not None and any(it.kind == "home" for it in items):
+        lon, lat = frame.to_lonlat(np.array([[takeoff.x, takeoff.y]]))[0]
+        _sub(cfg, _w("takeOffRefPoint"), f"{lat:.9f},{lon:.9f},0")
     _sub(cfg, _w("exitOnRCLost"), "executeLostAction")
     _sub(cfg, _w("executeRCLostAction"), "goBack")
     _sub(cfg, _w("takeOffSecurityHeight"), f"{min(max(ms.altitude, 1.5), 1500):g}")
@@ -72,7 +80,7 @@ def _document(items: list[Item], frame: GeoFrame, ms: MissionSettings, template:
         _sub(doc, _w("author"), "boustro")
         _sub(doc, _w("createTime"), now)
         _sub(doc, _w("updateTime"), now)
-    _mission_config(doc, ms)
+    _mission_config(doc, ms, items, frame)
     folder = _sub(doc, _k("Folder"))
     if template:
         _sub(folder, _w("templateType"), "waypoint")

@@ -1,0 +1,156 @@
+"""The whole flight: from the launch point (home) to the survey and back, inside the airspace,
+clear of every zone's margin; where the survey starts; and where a straight return to launch
+would cross a zone.
+
+Geometry in local metres (the planning frame). The *airspace* is where the aircraft may fly
+at all: given, or by default the field's outline when home lies in it, else the outline and
+the convex hull of the outline and home (the smallest convex area holding both). The *home
+space* is the airspace less every zone grown by its margin (zones outside the field count
+too): the home transits are shortest paths inside it.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from shapely.geometry import MultiPolygon, Point
+from shapely.geometry.base import BaseGeometry
+
+from .errors import InfeasiblePlan, InvalidSettings
+from .geometry import CHECK_TOL, as_multipolygon, polygons_of
+from .types import Region, Settings
+
+#: Compass directions ``--entry`` takes, as unit vectors (x east, y north).
+ENTRIES = {name: (math.sin(math.radians(b)), math.cos(math.radians(b))) for name, b in (
+    ("N", 0), ("NE", 45), ("E", 90), ("SE", 135), ("S", 180), ("SW", 225), ("W", 270),
+    ("NW", 315))}
+FINISHES = ("land", "rtl")
+#: Path samples per metre at most, and at least, for the straight-RTL share.
+RTL_STEP = 1.0
+RTL_MAX_SAMPLES = 20_000
+
+
+@dataclass(frozen=True, eq=False)
+class Launch:
+    """Where the flight starts and ends: ``home`` (local metres), the ``airspace`` it may fly
+    in, and how it ends (``finish``: ``"land"`` at home, or ``"rtl"``)."""
+
+    home: tuple[float, float]
+    airspace: MultiPolygon
+    finish: str = "land"
+
+    def __post_init__(self) -> None:
+        if self.finish not in FINISHES:
+            raise InvalidSettings("finish", f"must be land or rtl, got {self.finish!r}")
+
+
+def launch_for(region: Region, settings: Settings, home: tuple[float, float],
+               airspace: BaseGeometry | None = None, finish: str = "land") -> Launch:
+    """The launch of a survey of ``region`` from ``home`` (local metres), checked: home inside
+    the airspace and clear of every zone's margin, the field inside the airspace."""
+    x, y = (float(v) for v in home)
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise InvalidSettings("home", f"must be two finite coordinates, got {home!r}")
+    pt = Point(x, y)
+    outline = region.outline
+    if airspace is None:
+        space = outline if outline.buffer(CHECK_TOL).covers(pt) else shapely.union_all(
+            [outline, shapely.convex_hull(shapely.union_all([outline, pt]))])
+    else:
+        space = airspace
+        if not space.buffer(CHECK_TOL).covers(pt):
+            raise InvalidSettings("home", "the launch point lies outside the airspace")
+        if outline.difference(space.buffer(CHECK_TOL)).area > 1e-6 * outline.area:
+            raise InvalidSettings("airspace", "the airspace must hold the whole field")
+    for z in region.zones:
+        m = settings.margin if z.margin is None else z.margin
+        d = float(z.polygon.distance(pt))
+        if d < m - CHECK_TOL:
+            where = "inside" if d == 0 else f"{d:.1f} m from"
+            raise InvalidSettings("home", f"the launch point is {where} exclusion zone "
+                                  f"{z.ring.label} (margin {m:g} m): take off elsewhere")
+    return Launch((x, y), as_multipolygon(space), finish)
+
+
+def home_space(region: Region, settings: Settings, launch: Launch) -> MultiPolygon:
+    """The airspace less every zone grown by its margin: where home transits fly."""
+    from .freespace import dilated_zones
+
+    space: BaseGeometry = launch.airspace
+    if region.zones:
+        space = space.difference(dilated_zones(region, settings))
+    return as_multipolygon(space)
+
+
+def entry_target(free: BaseGeometry, entry: str) -> np.ndarray | None:
+    """The point of the free space farthest in the compass direction ``entry`` (local metres),
+    or ``None`` for ``"auto"``."""
+    if entry == "auto":
+        return None
+    if entry not in ENTRIES:
+        raise InvalidSettings("entry", f"must be auto or one of {', '.join(ENTRIES)}, got "
+                              f"{entry!r}")
+    u = np.array(ENTRIES[entry])
+    pts = shapely.get_coordinates(free)
+    return pts[int(np.argmax(pts @ u))]
+
+
+def rtl_share(parts: tuple[np.ndarray, ...], home: tuple[float, float],
+              dilated: BaseGeometry) -> tuple[float, list[np.ndarray]]:
+    """The share of the path's length from which a straight line home crosses a zone's margin
+    (``dilated``: the zones grown by their margins), and those stretches of the path.
+
+    The path is sampled every :data:`RTL_STEP` metres (fewer on a very long path); each
+    sample stands for the path around it."""
+    total = sum(float(np.hypot(*np.diff(p, axis=0).T).sum()) for p in parts)
+    if total <= 0 or dilated.is_empty:
+        return 0.0, []
+    step = max(RTL_STEP, total / RTL_MAX_SAMPLES)
+    inner = dilated.buffer(-CHECK_TOL)  # touching a margin's edge is not crossing it
+    shapely.prepare(inner)
+    unsafe_len, stretches = 0.0, []
+    for p in parts:
+        pts = _resample(p, step)
+        lines = shapely.linestrings(np.stack([pts, np.broadcast_to(home, pts.shape)], axis=1))
+        bad = shapely.intersects(inner, lines)
+        seg = np.hypot(*np.diff(pts, axis=0).T)
+        both = bad[:-1] | bad[1:]
+        unsafe_len += float(seg[both].sum())
+        run: list[np.ndarray] = []
+        for i in range(len(seg)):
+            if both[i]:
+                run = run or [pts[i]]
+                run.append(pts[i + 1])
+            elif run:
+                stretches.append(np.asarray(run))
+                run = []
+        if run:
+            stretches.append(np.asarray(run))
+    return min(1.0, unsafe_len / total), stretches
+
+
+def _resample(path: np.ndarray, step: float) -> np.ndarray:
+    out = [path[:1]]
+    for a, b in itertools.pairwise(path):
+        k = max(1, math.ceil(math.dist(a, b) / step))
+        t = (np.arange(1, k + 1) / k)[:, None]
+        out.append(a + t * (b - a))
+    return np.vstack(out)
+
+
+def airspace_polygons(launch: Launch | None, region: Region) -> list:
+    """The inclusion fences a mission carries: the airspace, or the field's boundaries."""
+    if launch is None:
+        return [b.coords for b in region.boundaries]
+    return [np.asarray(p.exterior.coords)[:-1] for p in polygons_of(launch.airspace)]
+
+
+def no_route_home(what: str, a: np.ndarray, b: np.ndarray) -> InfeasiblePlan:
+    return InfeasiblePlan(f"no safe path {what}: from ({a[0]:.1f}, {a[1]:.1f}) to "
+                          f"({b[0]:.1f}, {b[1]:.1f}) every way crosses a zone's margin or "
+                          "leaves the airspace (move the launch point, or give a larger "
+                          "--airspace)")

@@ -3,6 +3,9 @@ reference regions) and small region builders."""
 
 from __future__ import annotations
 
+import socket
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -37,3 +40,40 @@ def rect(x0: float, y0: float, x1: float, y1: float) -> np.ndarray:
 
 def region(outer, *holes) -> boustro.Region:
     return boustro.region_from_polygon(outer, holes)
+
+
+@pytest.fixture(scope="session")
+def mavsdk_system():
+    """A MAVSDK ground station connected over UDP on 127.0.0.1 to a fake autopilot that
+    pymavlink makes by sending heartbeats (MAVSDK's import calls need a connected system)."""
+    mavsdk = pytest.importorskip("mavsdk.mavsdk")
+    from mavsdk.component_type import ComponentType
+    from pymavlink import mavutil
+
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    m = mavsdk.Mavsdk(mavsdk.Configuration.create_with_component_type(
+        ComponentType.GROUND_STATION))
+    m.add_any_connection(f"udpin://127.0.0.1:{port}")
+    stop = threading.Event()
+
+    def beat():
+        conn = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=1,
+                                          source_component=1)
+        deadline = time.monotonic() + 120
+        while not stop.is_set() and time.monotonic() < deadline:
+            conn.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_QUADROTOR,
+                                    mavutil.mavlink.MAV_AUTOPILOT_PX4, 0, 0, 0)
+            time.sleep(0.2)
+
+    t = threading.Thread(target=beat, daemon=True)
+    t.start()
+    system = m.first_autopilot(10.0)
+    if system is None:
+        stop.set()
+        pytest.skip("MAVSDK saw no system on loopback")
+    yield system
+    stop.set()
+    t.join(timeout=2)

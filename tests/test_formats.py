@@ -5,9 +5,6 @@ from __future__ import annotations
 
 import csv
 import json
-import socket
-import threading
-import time
 import zipfile
 from pathlib import Path
 from xml.etree import ElementTree as ET
@@ -74,43 +71,6 @@ def test_waypoints_load_in_pymavlink(planned, tmp_path: Path):
         assert w.x == pytest.approx(lat, abs=1e-7) and w.y == pytest.approx(lon, abs=1e-7)
         assert w.z == pytest.approx(it.altitude)
         assert w.frame == 3
-
-
-@pytest.fixture(scope="module")
-def mavsdk_system():
-    """A MAVSDK ground station connected over UDP on 127.0.0.1 to a fake autopilot that
-    pymavlink makes by sending heartbeats (MAVSDK's import calls need a connected system)."""
-    mavsdk = pytest.importorskip("mavsdk.mavsdk")
-    from mavsdk.component_type import ComponentType
-    from pymavlink import mavutil
-
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    m = mavsdk.Mavsdk(mavsdk.Configuration.create_with_component_type(
-        ComponentType.GROUND_STATION))
-    m.add_any_connection(f"udpin://127.0.0.1:{port}")
-    stop = threading.Event()
-
-    def beat():
-        conn = mavutil.mavlink_connection(f"udpout:127.0.0.1:{port}", source_system=1,
-                                          source_component=1)
-        deadline = time.monotonic() + 120
-        while not stop.is_set() and time.monotonic() < deadline:
-            conn.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_QUADROTOR,
-                                    mavutil.mavlink.MAV_AUTOPILOT_PX4, 0, 0, 0)
-            time.sleep(0.2)
-
-    t = threading.Thread(target=beat, daemon=True)
-    t.start()
-    system = m.first_autopilot(10.0)
-    if system is None:
-        stop.set()
-        pytest.skip("MAVSDK saw no system on loopback")
-    yield system
-    stop.set()
-    t.join(timeout=2)
 
 
 def test_plan_loads_in_mavsdk(planned, tmp_path: Path, mavsdk_system):

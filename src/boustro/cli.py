@@ -10,9 +10,13 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
+import shapely
+
 from . import __version__
 from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset, presets
 from .errors import BoustroError, InputError, InvalidSettings
+from .flight import ENTRIES, Launch, launch_for
 from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
 from .mission import MissionSettings
 from .planner import north_of
@@ -124,6 +128,19 @@ def _parser() -> argparse.ArgumentParser:
                     help="CRS of the input: auto (default: the file's metric CRS if it "
                          "declares one, else lon/lat), lonlat, local (already metres), or "
                          "any EPSG code / PROJ string")
+    fl = pl.add_argument_group("the whole flight")
+    fl.add_argument("--home", default=None, metavar="X,Y",
+                    help="launch point, in the input's CRS (lon,lat for lon/lat input, metres "
+                         "for local or projected); a \"kind\": \"home\" Point in the input "
+                         "file does the same")
+    fl.add_argument("--airspace", default=None, metavar="FILE",
+                    help="polygon the aircraft may fly in (default: the field, and with a "
+                         "launch point outside it the convex hull of field and launch point)")
+    fl.add_argument("--finish", choices=("land", "rtl"), default="land",
+                    help="with a launch point: land there (default) or return to launch")
+    fl.add_argument("--entry", default="auto", metavar="auto|N|NE|E|SE|S|SW|W|NW",
+                    help="where the survey starts: auto (least total length, from and back to "
+                         "home), or the side of the field to start from")
     pl.add_argument("--origin", default=None, metavar="LON,LAT",
                     help="with --crs local: the lon/lat of the local (0, 0), so that mission "
                          "files can say where to fly")
@@ -264,6 +281,38 @@ def _origin(text: str | None) -> tuple[float, float] | None:
     return lon, lat
 
 
+def _launch(args: argparse.Namespace, rings, region, frame, settings) -> Launch | None:
+    """The launch point from --home or the input's home Point, with the airspace."""
+    home = rings.home
+    if args.home is not None:
+        try:
+            home = tuple(float(v) for v in args.home.split(","))
+            if len(home) != 2:
+                raise ValueError
+        except ValueError:
+            raise InvalidSettings("home", f"must be X,Y in the input's CRS, got "
+                                  f"{args.home!r}") from None
+    if args.entry != "auto" and args.entry not in ENTRIES:
+        raise InvalidSettings("entry", f"must be auto or one of {', '.join(ENTRIES)}, got "
+                              f"{args.entry!r}")
+    if home is None:
+        if args.airspace is not None:
+            raise InvalidSettings("airspace", "needs a launch point (--home)")
+        return None
+    local = frame.to_local(np.array([home], float))[0]
+    airspace = None
+    if args.airspace is not None:
+        from shapely.geometry import Polygon
+
+        ar = read_rings(args.airspace)
+        if ar.crs != rings.crs:
+            raise InputError(f"{args.airspace}: the airspace must be in the input's CRS")
+        polys = [Polygon(frame.to_local(r.coords[:, :2])) for r in ar.rings if not r.hole]
+        airspace = shapely.union_all([p.buffer(0) for p in polys])
+    return launch_for(region, settings, (float(local[0]), float(local[1])), airspace,
+                      args.finish)
+
+
 def _needs_place(outputs: list[Path], fmt: str | None) -> bool:
     """Whether an output must say where on Earth the plan is (missions, KML, the map)."""
     return any(format_of(o, fmt) in (*MISSION_FORMATS, "kml", "kmz") for o in outputs)
@@ -272,7 +321,9 @@ def _needs_place(outputs: list[Path], fmt: str | None) -> bool:
 def _run_plan(args: argparse.Namespace) -> int:
     settings, mission, info = survey_settings(args)
     outputs = _check_outputs(args, mission)
-    region, frame = prepare_region(read_rings(args.input), args.crs, _origin(args.origin))
+    rings = read_rings(args.input)
+    region, frame = prepare_region(rings, args.crs, _origin(args.origin))
+    launch = _launch(args, rings, region, frame, settings)
     if _needs_place(outputs, args.format) and not frame.placed:
         raise InvalidSettings("crs", "the input is in local metres with no place on Earth, so "
                               "a mission or KML file cannot say where to fly: give its CRS "
@@ -292,12 +343,12 @@ def _run_plan(args: argparse.Namespace) -> int:
                   file=sys.stderr, flush=True)
 
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
-                          progress=progress)
+                          progress=progress, launch=launch, entry=args.entry)
     if show:
         print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     ft = choice.time
     result = replace(choice.plan, info=(
-        ("estimated_time_s", round(ft.total, 1)), ("flight_time", ft.as_dict()),
+        *choice.plan.info, ("estimated_time_s", round(ft.total, 1)), ("flight_time", ft.as_dict()),
         ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),
         ("vehicle", {"kind": vehicle.kind, "airspeed_m_s": vehicle.airspeed}),
         ("angle_mode", args.angle), *info.items()))

@@ -76,6 +76,8 @@ class Rings:
     rings: tuple[RawRing, ...]
     crs: str | None = None
     warnings: tuple[str, ...] = ()
+    #: The launch point the file marks (a ``"kind": "home"`` Point), in the file's CRS.
+    home: tuple[float, float] | None = None
 
 
 def _where(raw: RawRing, index: int, to_input: PointMap | None) -> tuple[float, float]:

@@ -62,6 +62,13 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
     if "min_boundary_clearance_m" in s:
         rows.append(("closest to the boundary", _clearance(s["min_boundary_clearance_m"],
                                                            s.get("boundary_margin_m", 0))))
+    if s.get("launch_point") == "given":
+        rows.append(("launch point", f"given; home transits {_length(s['home_transit_m'])}, "
+                     f"then {'land' if s.get('finish') == 'land' else 'return to launch'}"))
+        add("straight RTL unsafe", "straight_rtl_unsafe_share",
+            lambda v: f"from {100 * float(v):.1f} % of the path")
+    elif "launch_point" in s:
+        rows.append(("launch point", "not given (take-off at the first leg)"))
     add("sweep angle", "angle_deg", lambda a: f"{float(a):.1f}° (legs' heading from north)")
     add("line spacing", "spacing_m", lambda d: f"{float(d):g} m")
     add("camera", "camera", str)

@@ -270,12 +270,14 @@ def perpendicular_to_wind(wind: Wind) -> float:
 
 
 def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float = 0.0,
-                 mode: str = "auto", coarse: float = 10.0, progress=None) -> AngleChoice:
+                 mode: str = "auto", coarse: float = 10.0, progress=None, launch=None,
+                 entry: str = "auto") -> AngleChoice:
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time, searched
     coarse to fine over 0-180 degrees with the free space computed once), ``"wind"`` (legs
     across the wind) or a number of degrees; the table compares it with the method's rule,
     legs along the wind, the fewest-legs angle and 0 degrees. ``progress(done, total)`` is
-    called after each candidate planned (total is an estimate)."""
+    called after each candidate planned (total is an estimate). ``launch`` and ``entry`` go to
+    every plan (:func:`boustro.planner.plan`), so the home transits count in the time."""
     from dataclasses import replace
 
     from .frame import fewest_legs_angle
@@ -289,7 +291,8 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
         a = round(angle % 180.0, 6)
         if a in cache and not checked:
             return cache[a]
-        p = plan(region, replace(settings, angle=a), north=north, spaces=spaces, check=checked)
+        p = plan(region, replace(settings, angle=a), north=north, spaces=spaces, check=checked,
+                 launch=launch, entry=entry)
         t = flight_time(p, wind, vehicle, north).total
         if progress is not None:
             progress(len(cache) + 1, expected)

@@ -3,7 +3,8 @@ and plan output (a FeatureCollection in the input's CRS with a summary under ``p
 
 Input rules: holes of a polygon are exclusion zones; a feature with ``"kind": "exclusion"`` is
 a zone (with its own ``"margin"`` in metres if given) and ``"kind": "boundary"`` an area to
-survey; rings of features without a kind are classified by nesting parity.
+survey; a Point with ``"kind": "home"`` is the launch point; rings of features without a kind
+are classified by nesting parity.
 """
 
 from __future__ import annotations
@@ -63,6 +64,7 @@ def parse_geojson(text: str, name: str) -> Rings:
         features = [{"type": "Feature", "properties": {}, "geometry": doc}]
     rings: list[RawRing] = []
     warnings: list[str] = []
+    homes: list[tuple[float, float]] = []
     group = 0
     for fi, feat in enumerate(features):
         if not isinstance(feat, dict):
@@ -85,13 +87,33 @@ def parse_geojson(text: str, name: str) -> Rings:
         if geom is None:
             warnings.append(f"{name}: {label} has no geometry; ignored")
             continue
+        if isinstance(kind, str) and kind.strip().lower() == "home":
+            homes.append(_home_point(geom, f"{name}: {label}"))
+            continue
         before = len(rings)
         group = _add_geometry(geom, label, kind, margin, rings, group)
         if len(rings) == before:
             warnings.append(f"{name}: {label} ({geom.get('type')}) holds no ring; ignored")
     if not rings:
         raise InputError(f"{name}: no Polygon, MultiPolygon or LineString ring in the file")
-    return Rings(tuple(rings), _crs_of(doc), tuple(warnings))
+    if len(homes) > 1:
+        raise InputError(f"{name}: {len(homes)} features of kind \"home\"; a flight has one "
+                         "launch point")
+    return Rings(tuple(rings), _crs_of(doc), tuple(warnings), homes[0] if homes else None)
+
+
+def _home_point(geom: Any, where: str) -> tuple[float, float]:
+    """The position of a ``"kind": "home"`` feature, which must be a Point."""
+    if not isinstance(geom, dict) or geom.get("type") != "Point":
+        raise InputError(f"{where}: a feature of kind \"home\" must be a Point")
+    c = geom.get("coordinates")
+    try:
+        x, y = float(c[0]), float(c[1])
+    except (TypeError, ValueError, IndexError):
+        raise InputError(f"{where}: the home Point has no [x, y] coordinates") from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise InputError(f"{where}: the home Point's coordinates are not finite")
+    return x, y
 
 
 def _add_geometry(geom: Any, label: str, kind: str | None, margin: float | None,

@@ -1,0 +1,204 @@
+"""The whole flight: launch point, home transits, landing, entry side, straight-RTL share.
+
+The oracle is shapely on the input's own rings and the mission files as real parsers read
+them (json for .plan, pymavlink and MAVSDK for .waypoints and .plan), not the planner's check.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+from pyproj import Transformer
+from shapely.geometry import LineString, MultiLineString, Point, Polygon, box, shape
+
+import boustro
+from boustro.cli import main
+from boustro.errors import InvalidSettings
+from boustro.flight import launch_for, rtl_share
+from conftest import rect, region, shared
+
+
+def _case(name: str):
+    doc = json.loads(shared("cases", f"{name}.local.geojson").read_text())
+    poly = shape(doc["features"][0]["geometry"])
+    return doc["crs_proj4"], Polygon(poly.exterior), [Polygon(r) for r in poly.interiors]
+
+
+def _flown(plan_file: Path, crs: str) -> tuple[LineString, list[Polygon], list[Polygon]]:
+    """The polyline the aircraft flies by the .plan (home, every positioned item, home) in
+    the case's metres, and the inclusion and exclusion fences there."""
+    doc = json.loads(plan_file.read_text())
+    to_m = Transformer.from_crs("EPSG:4326", crs, always_xy=True)
+    lat, lon, _ = doc["mission"]["plannedHomePosition"]
+    pts = [to_m.transform(lon, lat)]
+    for it in doc["mission"]["items"]:
+        if it["frame"] == 3:
+            pts.append(to_m.transform(it["params"][5], it["params"][4]))
+    pts.append(pts[0])
+    fences = doc["geoFence"]["polygons"]
+
+    def poly(f):
+        return Polygon([to_m.transform(lo, la) for la, lo in f["polygon"]])
+
+    return (LineString(pts), [poly(f) for f in fences if f["inclusion"]],
+            [poly(f) for f in fences if not f["inclusion"]])
+
+
+@pytest.mark.parametrize("home", [(-30.0, 60.0), (40.0, 115.0)], ids=["west", "north-of-zone"])
+def test_flown_polyline_keeps_the_margins_and_the_fence(tmp_path: Path, home):
+    """Home 30 m west of the L's west edge (x = 0), and 20 m north of the upper zone (its top
+    is at y = 95) inside the field: the whole flight keeps 5 m from both zones and lies inside
+    the inclusion fence."""
+    crs, outline, zones = _case("a_L_2holes")
+    out = tmp_path / "m.plan"
+    assert main(["plan", str(shared("cases", "a_L_2holes.local.geojson")), "-o", str(out),
+                 "--spacing", "10", "--margin", "5", "--altitude", "60",
+                 f"--home={home[0]},{home[1]}", "-q"]) == 0
+    flown, inclusion, exclusion = _flown(out, crs)
+    assert flown.coords[0] == pytest.approx(home, abs=0.01)
+    for z in zones:
+        assert flown.distance(z) >= 5 - 1e-3
+    (fence,) = inclusion
+    assert fence.buffer(1e-3).covers(flown)
+    assert len(exclusion) == 2
+    if outline.covers(Point(home)):
+        assert outline.buffer(1e-3).covers(flown)  # home inside: the airspace is the field
+
+
+def test_waypoints_with_a_home_load_in_pymavlink_and_mavsdk(tmp_path: Path, mavsdk_system):
+    from mavsdk.plugins.mission_raw.mission_raw import MissionRaw
+    from pymavlink import mavwp
+
+    out = tmp_path / "m.waypoints"
+    assert main(["plan", str(shared("cases", "a_L_2holes.local.geojson")), "-o", str(out),
+                 "-o", str(tmp_path / "m.plan"), "--spacing", "10", "--altitude", "60",
+                 "--home=-30,60", "-q"]) == 0
+    loader = mavwp.MAVWPLoader()
+    loader.load(str(out))
+    cmds = [loader.wp(i).command for i in range(loader.count())]
+    assert cmds[1] == 22 and cmds[-1] == 21  # take off at home ... land at home
+    first, last = loader.wp(1), loader.wp(loader.count() - 1)
+    assert (first.x, first.y) == pytest.approx((last.x, last.y), abs=1e-7)
+    data = MissionRaw(mavsdk_system).import_qgroundcontrol_mission(str(tmp_path / "m.plan"))
+    assert data.mission_items[0].command == 22 and data.mission_items[-1].command == 21
+    assert data.mission_items[0].x == data.mission_items[-1].x
+    planner = MissionRaw(mavsdk_system).import_mission_planner_mission(str(out))
+    assert [m.command for m in planner.mission_items][-1] == 21
+
+
+def test_finish_rtl_returns_from_over_home(tmp_path: Path):
+    out = tmp_path / "m.plan"
+    assert main(["plan", str(shared("cases", "b_convex.local.geojson")), "-o", str(out),
+                 "--spacing", "10", "--altitude", "60", "--home=0,0", "--finish", "rtl",
+                 "-q"]) == 0
+    items = json.loads(out.read_text())["mission"]["items"]
+    assert [it["command"] for it in items][-2:] == [16, 20]
+
+
+def test_home_transit_goes_round_a_zone_outside_the_field(tmp_path: Path):
+    # Field 0..200 x 0..100; a shed outside it at x = -20..-10, y = 40..60; home behind it at
+    # (-40, 50). The straight line to the field crosses the shed: the transit goes round it.
+    field = rect(0, 0, 200, 100)
+    shed = rect(-20, 40, -10, 60)
+    reg = boustro.build_region([boustro.RawRing(field, "field", kind="boundary", group=0),
+                                boustro.RawRing(shed, "shed", kind="exclusion", group=1)])
+    s = boustro.Settings(10, margin=5, angle=90)
+    p = boustro.plan(reg, s, launch=launch_for(reg, s, (-40.0, 50.0)))
+    path = MultiLineString([LineString(q) for q in p.parts])
+    assert path.distance(Polygon(shed)) >= 5 - 1e-3
+    transits = [pc for pc in p.pieces if pc.kind == "home_transit"]
+    assert len(transits) == 2
+    assert transits[0].coords[0].tolist() == [-40, 50]
+    assert transits[-1].coords[-1].tolist() == [-40, 50]
+    assert any(len(t.coords) > 2 for t in transits)  # bent round the shed
+
+
+def test_home_inside_a_zone_is_refused_by_name():
+    reg = region(rect(0, 0, 200, 100), rect(50, 40, 70, 60))
+    s = boustro.Settings(10, margin=5)
+    with pytest.raises(InvalidSettings, match="inside exclusion zone hole 1"):
+        launch_for(reg, s, (60.0, 50.0))
+    with pytest.raises(InvalidSettings, match="from exclusion zone"):
+        launch_for(reg, s, (48.0, 50.0))  # 2 m from it: inside its margin
+
+
+def test_home_inside_a_zone_exits_2_and_writes_nothing(tmp_path: Path, capsys):
+    out = tmp_path / "out"
+    out.mkdir()
+    code = main(["plan", str(shared("cases", "a_L_2holes.local.geojson")), "-o",
+                 str(out / "m.plan"), "--spacing", "10", "--altitude", "60", "--home=40,80"])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "--home" in err and "exclusion zone" in err and len(err.strip().splitlines()) == 1
+    assert list(out.iterdir()) == []
+
+
+@pytest.mark.parametrize("entry", ["N", "NE", "E", "SE", "S", "SW", "W", "NW"])
+def test_entry_side_starts_the_survey_there(entry):
+    # A 200 x 100 field, east-west legs: the first leg starts at the corner of the legs'
+    # extent farthest toward the entry side (among the corners tied on that side).
+    from boustro.flight import ENTRIES
+
+    p = boustro.plan(region(rect(0, 0, 200, 100)), boustro.Settings(10, margin=5, angle=90),
+                     entry=entry)
+    ends = np.array([pt for leg in p.legs for pt in (leg.start, leg.end)])
+    u = np.array(ENTRIES[entry])
+    best = float((ends @ u).max())
+    assert float(np.asarray(p.legs[0].start) @ u) == pytest.approx(best, abs=1e-6)
+
+
+def test_entry_is_deterministic():
+    r = region(rect(0, 0, 200, 100), rect(60, 30, 90, 60))
+    a = boustro.plan(r, boustro.Settings(10, margin=5, angle=37), entry="SW")
+    b = boustro.plan(r, boustro.Settings(10, margin=5, angle=37), entry="SW")
+    assert [leg.start for leg in a.legs] == [leg.start for leg in b.legs]
+
+
+def test_straight_rtl_share_by_hand():
+    # Path along y = 0 from x = 0 to 100; home at (50, -20); a zone's margin occupies
+    # x = 40..60, y = -12..-8: the line home crosses it from x = 25 to 75 (by similar
+    # triangles: at y = -8 the line from (x, 0) to (50, -20) is at 50 + (x - 50) * 0.6, inside
+    # 40..60 for x in 33.3..66.7; at y = -12: 50 + (x - 50) * 0.4, inside for 25..75).
+    path = (np.array([[0.0, 0.0], [100.0, 0.0]]),)
+    share, stretches = rtl_share(path, (50.0, -20.0), box(40, -12, 60, -8))
+    assert share == pytest.approx(0.5, abs=0.02)
+    (s,) = stretches
+    assert s[0, 0] == pytest.approx(25, abs=1.01) and s[-1, 0] == pytest.approx(75, abs=1.01)
+
+
+def test_without_a_home_the_summary_says_so():
+    p = boustro.plan(region(rect(0, 0, 100, 50)), boustro.Settings(10, margin=5))
+    assert p.summary()["launch_point"].startswith("not given")
+
+
+def test_home_point_feature_in_the_input(tmp_path: Path):
+    doc = json.loads(shared("cases", "a_L_2holes.local.geojson").read_text())
+    doc["features"].append({"type": "Feature", "properties": {"kind": "home"},
+                            "geometry": {"type": "Point", "coordinates": [-30, 60]}})
+    src = tmp_path / "field.geojson"
+    src.write_text(json.dumps(doc))
+    out = tmp_path / "p.geojson"
+    assert main(["plan", str(src), "-o", str(out), "--spacing", "10", "-q"]) == 0
+    res = json.loads(out.read_text())
+    homes = [f for f in res["features"] if f["properties"]["kind"] == "home"]
+    assert homes[0]["geometry"]["coordinates"] == pytest.approx([-30, 60], abs=1e-6)
+    paths = [f for f in res["features"] if f["properties"]["kind"] == "path"]
+    assert paths[0]["geometry"]["coordinates"][0] == pytest.approx([-30, 60], abs=1e-6)
+    assert paths[-1]["geometry"]["coordinates"][-1] == pytest.approx([-30, 60], abs=1e-6)
+    kinds = {f["properties"]["kind"] for f in res["features"]}
+    assert "home_transit" in kinds
+    assert res["properties"]["launch_point"] == "given"
+    assert res["properties"]["home_transit_m"] > 0
+
+
+def test_an_airspace_that_misses_home_is_refused():
+    reg = region(rect(0, 0, 200, 100))
+    s = boustro.Settings(10, margin=5)
+    with pytest.raises(InvalidSettings, match="outside the airspace"):
+        launch_for(reg, s, (-50.0, 50.0), box(-10, -10, 210, 110))
+    launch = launch_for(reg, s, (-50.0, 50.0), box(-60, -10, 210, 110))
+    assert shapely.equals(launch.airspace, box(-60, -10, 210, 110))

@@ -50,6 +50,8 @@ class Strip:
     polygon: Polygon
     below: tuple[int, ...]
     above: tuple[int, ...]
+    #: Between rows ``k - 1`` and ``k`` (``k = 0``: below the first row).
+    k: int = 0
     #: Whether a strip that touches no interval gets a leg of its own (not when a moved row
     #: covers it, see :func:`_caps`).
     lone: bool = True
@@ -213,11 +215,11 @@ def _settle(space: BaseGeometry, ys: np.ndarray,
 
     A row that grazes a wiggle of a digitised boundary (near the top of a field, or along a
     zone's margin) is cut into pieces by something a fraction of a metre across; a row a
-    little higher or lower is whole. Moving a row away from its neighbour on one side opens a
-    band that neither swath covers, as wide as the move and as long as the two rows overlap;
-    a move is taken only when it saves a piece and that band stays under half a spacing
-    squared (so an edge row moves freely, a row with a neighbour along its whole length by a
-    hair), to the nearest such height."""
+    little higher or lower is whole (and as long). Moving a row away from its neighbour on one
+    side opens a band that neither swath covers, as wide as the move and as long as the two
+    rows overlap; a move is taken only when it saves a piece, keeps nine tenths of the row's
+    length, and that band stays under half a spacing squared (so an edge row moves freely, a
+    row with a neighbour along its whole length by a hair), to the nearest such height."""
     steps = np.array([0.0, 1, -1, 2, -2, 4, -4]) * (SETTLE * spacing / 4)
     base = row_intervals(space, ys, MIN_LEG * spacing)
     cand = ys[:, None] + steps[None, :]
@@ -226,15 +228,20 @@ def _settle(space: BaseGeometry, ys: np.ndarray,
     budget = spacing * spacing / 2
     for k in range(len(ys)):
         best = len(base[k])
+        keep = 0.9 * _length(base[k])  # fewer pieces, not a shorter row (off a wiggle's tip)
         for j, step in enumerate(steps.tolist()):
             iv = flat[k * len(steps) + j]
-            if not step or len(iv) >= best:
+            if not step or len(iv) >= best or _length(iv) < keep:
                 continue
             away = k + 1 if step < 0 else k - 1
             if 0 <= away < len(ys) and abs(step) * _overlap(iv, base[away]) > budget:
                 continue
             best, rows[k], out[k] = len(iv), ys[k] + step, iv
     return rows, out
+
+
+def _length(iv: np.ndarray) -> float:
+    return float((iv[:, 1] - iv[:, 0]).sum()) if len(iv) else 0.0
 
 
 def _overlap(a: np.ndarray, b: np.ndarray) -> float:
@@ -303,9 +310,9 @@ def _caps(strips: list[Strip], ys: np.ndarray, row_of: np.ndarray,
                 continue
             moved[si] = [row]
             gone.update(many)
-            out[si] = Strip(st.polygon, one if top else (), () if top else one)
+            out[si] = Strip(st.polygon, one if top else (), () if top else one, st.k)
             for b in beyond:
-                out[b] = Strip(strips[b].polygon, (), (), lone=False)
+                out[b] = Strip(strips[b].polygon, (), (), strips[b].k, lone=False)
     return out, moved, gone
 
 
@@ -371,8 +378,8 @@ def _link(pieces: list[tuple[int, Polygon]], ys: np.ndarray, row_of: np.ndarray,
                 below[s].append(i)
             elif row_of[i] == k:
                 above[s].append(i)
-    return [Strip(p, tuple(sorted(b)), tuple(sorted(a)))
-            for p, b, a in zip(polys, below, above, strict=True)]
+    return [Strip(p, tuple(sorted(b)), tuple(sorted(a)), k)
+            for (k, p), b, a in zip(pieces, below, above, strict=True)]
 
 
 def _chains(strips: list[Strip], row_of: np.ndarray, ivs: np.ndarray, ys: np.ndarray,
@@ -416,7 +423,8 @@ def _chains(strips: list[Strip], row_of: np.ndarray, ivs: np.ndarray, ys: np.nda
     for s, st in enumerate(strips):
         rows_s = sorted(extra.get(s, []), key=lambda r: r[0])
         if not st.below and not st.above and not rows_s and st.lone:
-            rows_s = _lone_row(st.polygon, spacing)
+            near = [(ys[j], ivs[row_of == j]) for j in (st.k - 1, st.k) if 0 <= j < len(ys)]
+            rows_s = _lone_row(st.polygon, spacing, near)
         if simple(s) or not rows_s:
             continue
         tops = [chains[owner[i]] for i in st.below if i in owner and chains[owner[i]][2][1] == i]
@@ -438,11 +446,18 @@ def _chains(strips: list[Strip], row_of: np.ndarray, ivs: np.ndarray, ys: np.nda
             for (r, lk, (b, t)) in chains]
 
 
-def _lone_row(piece: Polygon, spacing: float) -> list[np.ndarray]:
-    """A mid-height leg for a piece of free space no row meets (none for a sliver)."""
-    _, y0, _, y1 = piece.bounds
+def _lone_row(piece: Polygon, spacing: float, near) -> list[np.ndarray]:
+    """A mid-height leg for a piece of free space no row meets: none for a sliver, nor for a
+    piece within half a spacing of a row whose legs span most of its width (the tip of a
+    digitised edge's wiggle, which their swaths cover). ``near``: ``(y, intervals)`` of the
+    rows either side."""
+    x0, y0, x1, y1 = piece.bounds
     if y1 - y0 <= SLIVER * spacing:
         return []
+    for y, iv in near:
+        reach = max(abs(y1 - y), abs(y - y0)) <= spacing / 2
+        if reach and len(iv) and _overlap(iv, np.array([[x0, x1]])) >= 0.5 * (x1 - x0):
+            return []
     y = 0.5 * (y0 + y1)
     iv = row_intervals(piece, np.array([y]), MIN_LEG * spacing)[0]
     if not len(iv):

@@ -7,11 +7,11 @@ pieces of free space may fly when no path inside the free space joins them.
 
 Offsets are straight-skeleton offsets (:mod:`boustro.skeleton`): sharp corners kept, never
 self-intersecting, and larger than a mitred buffer where the wavefront changes topology
-(area a mitre would fail to survey). Reflex corners with an edge shorter than the margin (the
-wiggles of a digitised boundary) are bevelled toward the round offset, so the noise of the
-input is damped in the free space instead of carried into it as wedges. When every margin is the same the whole region is
-offset at once from one skeleton; otherwise the boundary and each zone are offset on their
-own and combined with booleans.
+(area a mitre would fail to survey). Reflex corners with an edge shorter than the margin
+(the wiggles of a digitised boundary) are bevelled toward the round offset, so the noise of
+the input is damped in the free space instead of carried into it as wedges. When every margin
+is the same the whole region is offset at once from one skeleton; otherwise the boundary and
+each zone are offset on their own and combined with booleans.
 """
 
 from __future__ import annotations

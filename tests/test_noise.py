@@ -1,0 +1,102 @@
+"""Digitised boundaries plan as well as the clean shapes they trace.
+
+Each shape of ``noisy.SHAPES`` is planned clean, then digitised (one vertex per 2 m, Gaussian
+noise along the normal, fixed seed) and planned at the clean plan's angle and settings; the
+issue's bounds: for sigma up to 1 m, path length at most 1.03x and legs at most 1.05x the clean
+plan's; for 2 m, 1.05x and 1.10x; coverage at least 99 % and every margin kept throughout.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from shapely.geometry import LineString, MultiLineString
+
+import boustro
+from boustro.formats import read_rings
+from boustro.region import prepare_region
+from conftest import shared
+from noisy import SHAPES, digitise, rect
+
+#: (shape, sigmas) run here; circle_2km and the sigma-2 m runs of the others are in
+#: bench/noise.py (seconds each).
+RUNS = [("star_ponds", (0.25, 0.5, 1.0)), ("l_two_zones", (0.25, 0.5, 1.0)),
+        ("square_zone_grid", (0.5, 1.0)), ("comb", (0.5, 1.0, 2.0))]
+
+
+def _safe(p: boustro.Plan) -> None:
+    """Every margin kept, by shapely on the plan's own region (not the planner's check)."""
+    path = MultiLineString([LineString(q) for q in p.parts])
+    assert p.region.outline.buffer(1e-3).covers(path)
+    for z in p.region.zones:
+        assert shapely.distance(z.polygon, path) >= 5 - 1e-3
+
+
+@pytest.fixture(scope="module")
+def clean_plans():
+    out = {}
+    for name, _ in RUNS:
+        outer, holes, spacing = SHAPES[name]
+        region = boustro.region_from_polygon(outer, holes)
+        angle = boustro.plan(region, boustro.Settings(spacing, margin=5)).angle
+        s = boustro.Settings(spacing, margin=5, angle=angle)
+        out[name] = (s, boustro.plan(region, s))
+    return out
+
+
+@pytest.mark.parametrize(("name", "sigma"), [(n, s) for n, sig in RUNS for s in sig])
+def test_noisy_plan_is_as_good_as_the_clean_one(clean_plans, name, sigma):
+    s, clean = clean_plans[name]
+    outer, holes, _ = SHAPES[name]
+    noisy = boustro.plan(digitise(outer, holes, sigma=sigma, seed=7), s)
+    length, legs = (1.03, 1.05) if sigma <= 1 else (1.05, 1.10)
+    assert noisy.length <= length * clean.length
+    assert len(noisy.legs) <= legs * len(clean.legs)
+    assert noisy.check.coverage >= 0.99
+    _safe(noisy)
+
+
+@pytest.mark.xfail(strict=True, reason="the clean plan flies a row exactly along a shed's "
+                   "margin edge; the digitised edge cuts that row in two: 19 legs for 18, and "
+                   "the extra cell's transitions add 6.7 % (see the closing note of #12)")
+def test_long_field_with_sheds_digitised():
+    outer, holes, spacing = SHAPES["long_field_sheds"]
+    s = boustro.Settings(spacing, margin=5, angle=90)
+    clean = boustro.plan(boustro.region_from_polygon(outer, holes), s)
+    noisy = boustro.plan(digitise(outer, holes, sigma=0.5, seed=7), s)
+    assert len(noisy.legs) <= 1.05 * len(clean.legs)
+    assert noisy.length <= 1.03 * clean.length
+
+
+@pytest.mark.parametrize("angle", [0, 37, 90, 123])
+def test_real_field_plans_like_its_simplified_trace(angle):
+    """ee_field_130 (a real digitised field, 3 holes) against the same field simplified to
+    1 m (Douglas-Peucker): as many legs within 5 %, as long within 3 %."""
+    region, _ = prepare_region(read_rings(shared("reference", "fields", "ee_field_130.wkt")))
+    poly = region.area.geoms[0]
+    trace = poly.simplify(1.0)
+    simple = boustro.region_from_polygon(np.asarray(trace.exterior.coords)[:-1],
+                                         [np.asarray(h.coords)[:-1] for h in trace.interiors])
+    s = boustro.Settings(10, margin=5, angle=angle)
+    real, smooth = boustro.plan(region, s), boustro.plan(simple, s)
+    assert len(real.legs) <= 1.05 * len(smooth.legs)
+    assert real.length <= 1.03 * smooth.length
+    assert real.check.coverage >= 0.99
+    _safe(real)
+
+
+@settings(max_examples=12, deadline=None, derandomize=True)
+@given(w=st.floats(120, 400), h=st.floats(80, 250), sigma=st.floats(0.25, 2.0),
+       zx=st.floats(0.2, 0.6), zy=st.floats(0.2, 0.6), seed=st.integers(0, 10_000))
+def test_random_noisy_fields_are_safe_and_close_to_clean(w, h, sigma, zx, zy, seed):
+    outer = rect(0, 0, w, h)
+    zone = rect(zx * w, zy * h, zx * w + 30, zy * h + 25)
+    s = boustro.Settings(10, margin=5, angle=90)
+    clean = boustro.plan(boustro.region_from_polygon(outer, [zone]), s)
+    noisy = boustro.plan(digitise(outer, [zone], sigma=sigma, seed=seed), s)
+    _safe(noisy)
+    assert noisy.check.ok and noisy.check.coverage >= 0.985
+    assert len(noisy.legs) <= 1.2 * len(clean.legs) + 2

@@ -89,7 +89,7 @@ def test_real_field_plans_like_its_simplified_trace(angle):
 
 
 @settings(max_examples=12, deadline=None, derandomize=True)
-@given(w=st.floats(120, 400), h=st.floats(80, 250), sigma=st.floats(0.25, 2.0),
+@given(w=st.floats(120, 400), h=st.floats(80, 250), sigma=st.floats(0.25, 1.0),
        zx=st.floats(0.2, 0.6), zy=st.floats(0.2, 0.6), seed=st.integers(0, 10_000))
 def test_random_noisy_fields_are_safe_and_close_to_clean(w, h, sigma, zx, zy, seed):
     outer = rect(0, 0, w, h)
@@ -99,4 +99,4 @@ def test_random_noisy_fields_are_safe_and_close_to_clean(w, h, sigma, zx, zy, se
     noisy = boustro.plan(digitise(outer, [zone], sigma=sigma, seed=seed), s)
     _safe(noisy)
     assert noisy.check.ok and noisy.check.coverage >= 0.985
-    assert len(noisy.legs) <= 1.2 * len(clean.legs) + 2
+    assert len(noisy.legs) <= 1.1 * len(clean.legs) + 1

@@ -566,28 +566,26 @@ def interval_at(piece: Polygon, y: float, near: BaseGeometry, spacing: float) ->
     return np.array([y, a, b])
 
 
-#: The lattice may leave uncovered at most this share of the free space at its two ends (the
-#: tips of a digitised edge's wiggles) to fly one row fewer.
-TIPS = 0.0025
+#: Where the free space is this much narrower than half a spacing farther in, it is the tip
+#: of something (a digitised edge's wiggles, the point of a star) that the rows need not
+#: reach: the lattice counts the height from there.
+TIP_WIDTH = 0.25
 
 
 def lattice(space: BaseGeometry, spacing: float, snap: float) -> np.ndarray:
     """Row heights ``y0 + (k + 1/2) d`` over ``space`` (sweep frame).
 
     As many rows as the height needs (a height within ``snap`` over a whole number of spacings
-    counts as that number, so a rotation by a hair does not add a row), centred on it; one row
-    fewer when that leaves at most ``TIPS`` of the area beyond half a spacing of the rows (the
-    wiggles of a digitised edge poking past the rest), centred to leave the least. A height
-    within ``snap`` of a vertex's moves onto it, so a row that grazes a flat edge (a zone's
-    margin) runs along it."""
-    _, ymin, _, ymax = space.bounds
+    counts as that number, so a rotation by a hair does not add a row), centred on it. The
+    height is measured between the lowest and highest lines at which the free space is at
+    least ``TIP_WIDTH`` as wide as half a spacing farther in: a flat edge counts in full, but
+    the wiggles of a digitised edge (which make its outermost line a few scattered tips) or a
+    pointed end do not add a row. A height within ``snap`` of a vertex's moves onto it, so a
+    row that grazes a flat edge (a zone's margin) runs along it."""
+    ymin, ymax = _body(space, spacing)
     height = ymax - ymin
     n = max(1, int(np.ceil(height / spacing - snap / spacing)))
     y0 = ymin - (n * spacing - height) / 2.0
-    if n > 1:
-        fewer = _fewer_rows(space, n - 1, spacing)
-        if fewer is not None:
-            n, y0 = n - 1, fewer
     ys = y0 + (np.arange(n) + 0.5) * spacing
     vy = np.unique(shapely.get_coordinates(space)[:, 1])
     if len(vy):
@@ -595,23 +593,27 @@ def lattice(space: BaseGeometry, spacing: float, snap: float) -> np.ndarray:
         for pick in (i - 1, np.minimum(i, len(vy) - 1)):
             near = np.abs(vy[pick] - ys) <= snap
             ys[near] = vy[pick][near]
-    return np.unique(np.clip(ys, ymin, ymax))
+    _, lo, _, hi = space.bounds
+    return np.unique(np.clip(ys, lo, hi))
 
 
-def _fewer_rows(space: BaseGeometry, n: int, spacing: float) -> float | None:
-    """``y0`` of ``n`` rows that leave at most ``TIPS`` of ``space`` beyond their reach, or
-    ``None``."""
-    _, ymin, _, ymax = space.bounds
-    span = n * spacing
-    best = None
-    for y0 in np.linspace(ymin, ymax - span, 9).tolist():
-        below = band(space, ymin - 1, y0).area
-        above = band(space, y0 + span, ymax + 1).area
-        if best is None or below + above < best[0]:
-            best = (below + above, y0)
-    if best is None or best[0] > TIPS * space.area:
-        return None
-    return best[1]
+def _body(space: BaseGeometry, spacing: float) -> tuple[float, float]:
+    """The lowest and highest heights of ``space`` that are no mere tips (see
+    :data:`TIP_WIDTH`), sampled every twentieth of a spacing."""
+    _, lo, _, hi = space.bounds
+    step = spacing / 20
+    k = 10  # half a spacing, in samples
+    ys = np.r_[np.arange(lo, hi, step), hi]  # the exact ends: a flat edge is its own body
+    if len(ys) <= 2 * k:
+        return lo, hi
+    width = np.array([_length(iv) for iv in row_intervals(space, ys, 0.0)])
+    inward_up = np.r_[width[k:], np.full(k, np.inf)]  # half a spacing higher
+    inward_down = np.r_[np.full(k, np.inf), width[:-k]]  # half a spacing lower
+    body_low = np.flatnonzero(width >= TIP_WIDTH * np.minimum(inward_up, width.max()))
+    body_high = np.flatnonzero(width >= TIP_WIDTH * np.minimum(inward_down, width.max()))
+    bottom = ys[body_low[0]] if len(body_low) else lo
+    top = ys[body_high[-1]] if len(body_high) else hi
+    return (float(bottom), float(top)) if top > bottom else (lo, hi)
 
 
 def snap_heights(space: BaseGeometry, tol: float) -> BaseGeometry:

@@ -24,7 +24,7 @@ import numpy as np
 import boustro
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from noisy import SHAPES, digitise  # noqa: E402
+from noisy import SHAPES, digitise
 
 SIGMAS = (0.25, 0.5, 1.0, 2.0)
 

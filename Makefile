@@ -4,7 +4,8 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint bench fuzz clean leaflet bench-skeleton bench-wind bench-scaling bench-peers
+.PHONY: demo test lint bench fuzz clean leaflet bench-skeleton bench-wind bench-scaling bench-peers \
+	bench-noise
 
 LEAFLET := src/boustro/data/leaflet
 
@@ -57,3 +58,6 @@ bench-scaling: $(STAMP)
 
 bench-peers: $(STAMP)
 	$(BIN)/python bench/peers.py
+
+bench-noise: $(STAMP)
+	$(BIN)/python bench/noise.py --markdown

@@ -119,7 +119,7 @@ NOT_RUN = {
 
 def regions() -> list[tuple[str, list, list]]:
     out = []
-    for p in sorted((SHARED / "cases").glob("*.local.geojson")):
+    for p in sorted((ROOT / "tests" / "data" / "cases").glob("*.local.geojson")):
         geom = json.loads(p.read_text())["features"][0]["geometry"]["coordinates"]
         out.append((p.name.split(".")[0], geom[0][:-1], [h[:-1] for h in geom[1:]]))
     for p in sorted((SHARED / "reference" / "regions").glob("*.txt")):

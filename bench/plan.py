@@ -28,7 +28,7 @@ from boustro.freespace import free_space
 from boustro.planner import north_of
 from boustro.region import prepare_region
 
-SHARED = Path(__file__).resolve().parents[2] / "shared"
+CASES = Path(__file__).resolve().parents[1] / "tests" / "data" / "cases"
 
 
 def median_time(fn, repeat: int) -> tuple[float, object]:
@@ -79,7 +79,7 @@ def main(argv: list[str] | None = None) -> int:
     repeat = 1 if args.quick else 5
     regions: list[tuple[str, boustro.Region, float, float]] = []
     for name in ("a_L_2holes", "b_convex", "c_comb3", "d_5holes"):
-        path = SHARED / "cases" / f"{name}.geojson"
+        path = CASES / f"{name}.geojson"
         if path.exists():
             region, frame = prepare_region(read_rings(path))
             regions.append((name, region, north_of(region, frame), 10.0))

@@ -19,7 +19,7 @@ from boustro.planner import north_of
 from boustro.region import prepare_region
 from boustro.wind import Vehicle, Wind, choose_angle
 
-SHARED = Path(__file__).resolve().parents[2] / "shared"
+CASES = Path(__file__).resolve().parents[1] / "tests" / "data" / "cases"
 
 
 def main() -> int:
@@ -27,7 +27,7 @@ def main() -> int:
     print(f"{'case':12s} {'vehicle':10s} {'from':>5s} {'auto':>12s} {'rule':>12s} "
           f"{'fewest':>12s} {'0 deg':>12s} {'saving':>8s} {'search s':>9s}")
     for name in ("a_L_2holes", "b_convex", "c_comb3", "d_5holes"):
-        path = SHARED / "cases" / f"{name}.geojson"
+        path = CASES / f"{name}.geojson"
         if not path.exists():
             continue
         region, frame = prepare_region(read_rings(path))

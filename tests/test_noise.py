@@ -61,7 +61,7 @@ def test_noisy_plan_is_as_good_as_the_clean_one(clean_plans, name, sigma):
 
 @pytest.mark.xfail(strict=True, reason="the clean plan flies a row exactly along a shed's "
                    "margin edge; the digitised edge cuts that row in two: 19 legs for 18, and "
-                   "the extra cell's transitions add 6.7 % (see the closing note of #12)")
+                   "the extra cell's transitions add 3.5 % (see the closing note of #12)")
 def test_long_field_with_sheds_digitised():
     outer, holes, spacing = SHAPES["long_field_sheds"]
     s = boustro.Settings(spacing, margin=5, angle=90)

@@ -194,7 +194,7 @@ def decompose(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
     ivs = np.vstack(intervals) if row_of.size else np.zeros((0, 2))
     splinters = np.concatenate([_splinters(iv, spacing) for iv in intervals]) if len(ivs) else []
     strips, moved, gone = _caps(_link(_strips(space, ys), ys, row_of, ivs), ys, row_of, spacing)
-    gone |= set(np.flatnonzero(splinters).tolist())
+    gone |= _lone_splinters(strips, np.flatnonzero(splinters))
     rows_in = {k: list(v) for k, v in moved.items()}
     for k, v in (extra or {}).items():
         rows_in.setdefault(k, []).extend(v)
@@ -260,8 +260,9 @@ SPLINTER = 0.25
 
 def _splinters(iv: np.ndarray, spacing: float) -> np.ndarray:
     """Which of a row's intervals are splinters, on a row of several: one shorter than
-    ``SPLINTER`` spacings (where a row grazes the tip of a wiggle), or one shorter than a
-    spacing that
+    ``SPLINTER`` spacings within a spacing of another (where a row grazes the tip of a
+    wiggle; a short interval on its own, across a narrow spur of the field, stays a leg), or
+    one shorter than a spacing that
     lies within a spacing of a longer one on the same row, cut off it by a spike of the
     boundary. Flown, it would be a leg of its own with two turns; left out, the neighbouring
     legs' swaths cover most of it (the coverage pass adds a leg if they do not)."""
@@ -274,7 +275,19 @@ def _splinters(iv: np.ndarray, spacing: float) -> np.ndarray:
     long_after = np.r_[length[1:] >= spacing, False]
     splinter = (length < spacing) & (((gap_before <= spacing) & long_before)
                                          | ((gap_after <= spacing) & long_after))
-    return splinter | (length < SPLINTER * spacing)  # (a row with one interval keeps it)
+    near = (gap_before <= spacing) | (gap_after <= spacing)
+    return splinter | ((length < SPLINTER * spacing) & near)
+
+
+def _lone_splinters(strips: list[Strip], candidates: np.ndarray) -> set[int]:
+    """The splinters that are no part of a chain: a short interval joined by a simple strip
+    to one on the next row is a narrow spur of the field running across the rows, and is
+    flown; one that is not is the tip of a wiggle, and is not."""
+    chained: set[int] = set()
+    for st in strips:
+        if len(st.below) == 1 and len(st.above) == 1:
+            chained.update((st.below[0], st.above[0]))
+    return {int(i) for i in candidates if int(i) not in chained}
 
 
 def _caps(strips: list[Strip], ys: np.ndarray, row_of: np.ndarray,

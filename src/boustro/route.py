@@ -80,24 +80,48 @@ def route(cell_legs: list[CellLegs], free: Router,
     """Choose each cell's entry corner (first or last leg, left or right end) so the hops
     between cells, from ``start`` and back to ``end`` when given, are shortest (see
     :func:`_corners`), then find each hop as a shortest path. Cells are flown in the order
-    given, or in reverse when that is shorter from ``start`` and to ``end``."""
+    given, or in reverse, or nearest first, whichever is shortest (on straight distances)."""
     order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
     if not order:
         return Route((), (), ())
     options = {i: [z for z in (zigzag(cell_legs[i], fb, fl) for fb in (True, False)
                                for fl in (True, False)) if z is not None] for i in order}
     best = None
-    for seq in ([order, order[::-1]] if start is not None or end is not None else [order]):
+    seqs = [order, order[::-1]] if start is not None or end is not None else [order]
+    seqs.append(_nearest_first(order, options, start))
+    for seq in seqs:
         total, chosen = _corners([options[i] for i in seq], start, end)
         if best is None or total < best[0] - 1e-9:
             best = (total, seq, chosen)
     _, order, chosen = best
     zigzags = tuple(options[i][c] for i, c in zip(order, chosen, strict=True))
     router: dict[str, Router | None] = {}
-    hops = []
-    for a, b in itertools.pairwise(zigzags):
-        hops.append(_hop(a.exit, b.entry, free, transit, router))
-    return Route(tuple(order), zigzags, tuple(hops))
+    found = [_hop(a.exit, b.entry, free, transit, router)
+             for a, b in itertools.pairwise(zigzags)]
+    return Route(tuple(order), zigzags, tuple(found))
+
+
+def _nearest_first(order: list[int], options: dict[int, list[Zigzag]],
+                   start: np.ndarray | None) -> list[int]:
+    """Another order to try: from the first cell (or the one nearest ``start``), always on to
+    the cell with an entry nearest the exit of the cell before (straight distances; the exit
+    taken as the option that ends nearest the next candidates, estimated by its mean)."""
+    entries = {i: np.array([z.entry for z in options[i]]) for i in order}
+    exits = {i: np.array([z.exit for z in options[i]]) for i in order}
+
+    def gap(pts: np.ndarray, i: int) -> float:
+        return float(np.hypot(*(entries[i][None, :, :] - pts[:, None, :]).transpose(
+            2, 0, 1)).min())
+
+    left = list(order)
+    first = left[0] if start is None else min(left, key=lambda i: gap(start[None, :], i))
+    seq = [first]
+    left.remove(first)
+    while left:
+        nxt = min(left, key=lambda i: gap(exits[seq[-1]], i))
+        seq.append(nxt)
+        left.remove(nxt)
+    return seq
 
 
 def _hop(a: np.ndarray, b: np.ndarray, free: Router, transit, made: dict) -> Hop:

@@ -116,7 +116,7 @@ class Router:
                 if found is not None:
                     return found
             found = self._search(a, b, inside, da, db)
-            if found is not None and _length(found) <= limit:
+            if found is not None and path_length(found) <= limit:
                 return found
             if len(inside) == len(self.nodes):
                 return found
@@ -181,7 +181,8 @@ class Router:
         return np.vstack([a[None, :], np.array(chain[::-1]), b[None, :]])
 
 
-def _length(p: np.ndarray | None) -> float:
+def path_length(p: np.ndarray | None) -> float:
+    """Length of a polyline (metres); infinite for ``None`` (no path)."""
     if p is None:
         return math.inf
     return float(np.hypot(*np.diff(p, axis=0).T).sum())

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .paths import Router
+from .paths import Router, path_length
 from .sweep import CellLegs, Zigzag, zigzag
 
 
@@ -74,31 +74,49 @@ def _corners(options: list[list[Zigzag]], start: np.ndarray | None,
     return float(np.min(last)), chosen
 
 
+#: Up to this many cells, the nearest-first order is tried too, each order judged by its
+#: routed length (straight distances mislead where hops wind round zones).
+FEW_CELLS = 16
+
+
 def route(cell_legs: list[CellLegs], free: Router,
           transit: Callable[[], Router | None] | None = None,
           start: np.ndarray | None = None, end: np.ndarray | None = None) -> Route:
     """Choose each cell's entry corner (first or last leg, left or right end) so the hops
     between cells, from ``start`` and back to ``end`` when given, are shortest (see
     :func:`_corners`), then find each hop as a shortest path. Cells are flown in the order
-    given, or in reverse, or nearest first, whichever is shortest (on straight distances)."""
+    given or in reverse, whichever is shorter on straight distances; with few cells the
+    nearest-first order competes too, on routed lengths."""
     order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
     if not order:
         return Route((), (), ())
     options = {i: [z for z in (zigzag(cell_legs[i], fb, fl) for fb in (True, False)
                                for fl in (True, False)) if z is not None] for i in order}
     best = None
-    seqs = [order, order[::-1]] if start is not None or end is not None else [order]
-    seqs.append(_nearest_first(order, options, start))
-    for seq in seqs:
+    for seq in [order, order[::-1]] if start is not None or end is not None else [order]:
         total, chosen = _corners([options[i] for i in seq], start, end)
         if best is None or total < best[0] - 1e-9:
             best = (total, seq, chosen)
-    _, order, chosen = best
-    zigzags = tuple(options[i][c] for i, c in zip(order, chosen, strict=True))
     router: dict[str, Router | None] = {}
-    found = [_hop(a.exit, b.entry, free, transit, router)
-             for a, b in itertools.pairwise(zigzags)]
-    return Route(tuple(order), zigzags, tuple(found))
+    found = _routed(best[1], best[2], options, free, transit, router)
+    if 2 < len(order) <= FEW_CELLS:
+        seq = _nearest_first(order, options, start)
+        other = _routed(seq, _corners([options[i] for i in seq], start, end)[1], options,
+                        free, transit, router)
+        if other[0] < found[0] - 1e-9:
+            found = other
+    return found[1]
+
+
+def _routed(seq: list[int], chosen: list[int], options, free: Router, transit,
+            router: dict) -> tuple[float, Route]:
+    """The route flying ``seq`` with options ``chosen``, and its length (a break between
+    flight parts counts as never shorter)."""
+    zigzags = tuple(options[i][c] for i, c in zip(seq, chosen, strict=True))
+    hops = tuple(_hop(a.exit, b.entry, free, transit, router)
+                 for a, b in itertools.pairwise(zigzags))
+    length = sum(z.length for z in zigzags) + sum(path_length(h.coords) for h in hops)
+    return length, Route(tuple(seq), zigzags, hops)
 
 
 def _nearest_first(order: list[int], options: dict[int, list[Zigzag]],

@@ -202,3 +202,60 @@ def test_an_airspace_that_misses_home_is_refused():
         launch_for(reg, s, (-50.0, 50.0), box(-10, -10, 210, 110))
     launch = launch_for(reg, s, (-50.0, 50.0), box(-60, -10, 210, 110))
     assert shapely.equals(launch.airspace, box(-60, -10, 210, 110))
+
+
+def test_turnaround_runs_past_the_leg_ends_up_to_the_boundary():
+    # 200 x 100 field, margins 5, legs east-west from x = 5 to 195: carried on by up to 10 m,
+    # they stop at the boundary, 5 m on (the boundary margin may be crossed, the boundary not).
+    p = boustro.plan(region(rect(0, 0, 200, 100)), boustro.Settings(10, margin=5, angle=90),
+                     turnaround=10)
+    runs = [pc for pc in p.pieces if pc.kind == "turnaround"]
+    assert len(runs) == 2 * len(p.legs)
+    assert all(pc.length == pytest.approx(5, abs=1e-3) for pc in runs)
+    assert all(sorted([leg.start[0], leg.end[0]]) == pytest.approx([5, 195], abs=1e-3)
+               for leg in p.legs)
+    assert p.check.ok
+
+
+def test_turnaround_stops_at_a_zones_margin(tmp_path: Path):
+    # A zone at x = 180..190 beside the east end of the middle legs: their runs east stop at
+    # its margin (x = 175, where the legs already end), the others run on.
+    zone = rect(180, 40, 190, 60)
+    p = boustro.plan(region(rect(0, 0, 200, 100), zone),
+                     boustro.Settings(10, margin=5, angle=90), turnaround=10)
+    runs = MultiLineString([pc.line for pc in p.pieces if pc.kind == "turnaround"])
+    assert runs.distance(Polygon(zone)) >= 5 - 1e-3
+    path = MultiLineString([LineString(q) for q in p.parts])
+    assert path.distance(Polygon(zone)) >= 5 - 1e-3
+    assert box(0, 0, 200, 100).buffer(1e-3).covers(path)
+
+
+def test_turnaround_waypoints_and_triggers_at_the_real_leg_ends(tmp_path: Path):
+    from pymavlink import mavwp
+
+    out = tmp_path / "m.waypoints"
+    assert main(["plan", str(shared("cases", "b_convex.local.geojson")), "-o", str(out),
+                 "--camera", "dji-phantom-4-pro", "--altitude", "60", "--turnaround", "10",
+                 "--angle", "0", "-q"]) == 0
+    loader = mavwp.MAVWPLoader()
+    loader.load(str(out))
+    wps = [loader.wp(i) for i in range(loader.count())]
+    # Each trigger-on follows a waypoint and is followed by one: the leg; the waypoint before
+    # the leg's start is its run in, 10 m (or less) back along it.
+    ons = [k for k, w in enumerate(wps) if w.command == 206 and w.param1 > 0]
+    assert ons
+    to_m = Transformer.from_crs("EPSG:4326", json.loads(shared(
+        "cases", "b_convex.local.geojson").read_text())["crs_proj4"], always_xy=True)
+
+    def xy(w):
+        return np.array(to_m.transform(w.y, w.x))
+
+    for k in ons:
+        start, end = wps[k - 1], wps[k + 1]
+        # The positioned item before the start: a waypoint, or the take-off for the first.
+        run_in = next(w for w in wps[k - 2::-1] if w.command in (16, 22))
+        assert start.command == end.command == 16
+        gap = np.linalg.norm(xy(start) - xy(run_in))
+        assert 0 < gap <= 10 + 1e-3
+        d = (xy(end) - xy(start)) / np.linalg.norm(xy(end) - xy(start))
+        assert np.dot(xy(start) - xy(run_in), d) == pytest.approx(gap, rel=1e-3)  # in line

@@ -41,10 +41,12 @@ def check_plan(
     pieces: tuple[Piece, ...],
     parts: tuple[np.ndarray, ...],
     airspace: MultiPolygon | None = None,
+    turnarounds: bool = False,
 ) -> CheckReport:
     """Measure the plan against the safety invariants; ``ok`` is False with the reasons in
     ``failures`` when any is broken. ``airspace`` (when a launch point is given) is where the
-    whole path must stay; the survey itself (legs, connections) stays in the free space."""
+    whole path must stay; the survey itself (legs, and connections unless ``turnarounds``
+    carry the legs past their ends, into the boundary margin) stays in the free space."""
     failures: list[str] = []
     lines = [LineString(p) for p in parts if len(p) >= 2]
     path = MultiLineString(lines)
@@ -72,7 +74,8 @@ def check_plan(
                 f"the path comes {d:.3f} m from exclusion zone {z.ring.label} (margin {m:g} m) "
                 f"near ({x:.2f}, {y:.2f})"
             )
-    sweep_lines = [leg.line for leg in legs] + [p.line for p in pieces if p.kind == "connection"]
+    sweep_lines = [leg.line for leg in legs] + [
+        p.line for p in pieces if p.kind == "connection" and not turnarounds]
     min_boundary = None
     if sweep_lines:
         sweep = MultiLineString(sweep_lines)

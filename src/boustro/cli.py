@@ -138,6 +138,10 @@ def _parser() -> argparse.ArgumentParser:
                          "launch point outside it the convex hull of field and launch point)")
     fl.add_argument("--finish", choices=("land", "rtl"), default="land",
                     help="with a launch point: land there (default) or return to launch")
+    fl.add_argument("--turnaround", type=float, default=None, metavar="M",
+                    help="carry each leg on past its ends by up to M metres, camera off, as "
+                         "far as the zones' margins and the airspace allow (default 10 "
+                         "multirotor, 30 fixed-wing, as QGroundControl; 0: none)")
     fl.add_argument("--entry", default="auto", metavar="auto|N|NE|E|SE|S|SW|W|NW",
                     help="where the survey starts: auto (least total length, from and back to "
                          "home), or the side of the field to start from")
@@ -313,6 +317,15 @@ def _launch(args: argparse.Namespace, rings, region, frame, settings) -> Launch 
                       args.finish)
 
 
+def _turnaround(args: argparse.Namespace) -> float:
+    if args.turnaround is None:
+        return 30.0 if args.vehicle == "fixed-wing" else 10.0
+    if not (math.isfinite(args.turnaround) and args.turnaround >= 0):
+        raise InvalidSettings("turnaround", f"must be a number of metres >= 0, got "
+                              f"{args.turnaround!r}")
+    return args.turnaround
+
+
 def _needs_place(outputs: list[Path], fmt: str | None) -> bool:
     """Whether an output must say where on Earth the plan is (missions, KML, the map)."""
     return any(format_of(o, fmt) in (*MISSION_FORMATS, "kml", "kmz") for o in outputs)
@@ -321,6 +334,7 @@ def _needs_place(outputs: list[Path], fmt: str | None) -> bool:
 def _run_plan(args: argparse.Namespace) -> int:
     settings, mission, info = survey_settings(args)
     outputs = _check_outputs(args, mission)
+    _turnaround(args)
     rings = read_rings(args.input)
     region, frame = prepare_region(rings, args.crs, _origin(args.origin))
     launch = _launch(args, rings, region, frame, settings)
@@ -343,7 +357,8 @@ def _run_plan(args: argparse.Namespace) -> int:
                   file=sys.stderr, flush=True)
 
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
-                          progress=progress, launch=launch, entry=args.entry)
+                          progress=progress, launch=launch, entry=args.entry,
+                          turnaround=_turnaround(args))
     if show:
         print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     ft = choice.time

@@ -3,10 +3,10 @@
 Each part is flown as: takeoff (22) at the start of its path (the launch point, when given),
 speed (178), then for each leg a waypoint (16) at its start, camera trigger by distance on
 (206), a waypoint at its end and the trigger off (206 with distance 0); the vertices of
-connections, transitions and home transits are waypoints. Without a launch point a bare return
-to launch (20) closes the part; with one the home transit ends over home, where the aircraft
-lands (21) or returns to launch (20). Positions stay in local metres here; the
-format writers turn them into the input's CRS.
+connections, transitions, turnarounds and home transits are waypoints. Without a launch
+point a bare return to launch (20) closes the part; with one the home transit ends over home,
+where the aircraft lands (21) or returns to launch (20). Positions stay in local metres here;
+the format writers turn them into WGS84 lon/lat.
 """
 
 from __future__ import annotations
@@ -75,11 +75,11 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
     part_of_leg = {i: leg.part for i, leg in enumerate(plan.legs)}
     part_of_piece = {j: pc.part for j, pc in enumerate(plan.pieces)}
     part_no = -1
-    for what, i in plan.flight:
+    for k, (what, i) in enumerate(plan.flight):
         part = part_of_leg[i] if what == "leg" else part_of_piece[i]
         if part != part_no:
             if current is not None:
-                current.extend(_finish(plan, alt))
+                current.extend(_finish(plan, alt, current))
             part_no = part
             current = []
             parts.append(current)
@@ -99,14 +99,26 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
                 current.append(Item(TRIGGER, FRAME_MISSION, (0.0, 0.0, 0.0, 0.0), leg=i,
                                     kind="trigger_off"))
         else:
-            for x, y in plan.pieces[i].coords[1:-1].tolist():
-                current.append(wp(x, y, kind=plan.pieces[i].kind))
+            # Its vertices after the first (where the aircraft already is), but the last when
+            # a leg starts there (the leg's own waypoint): a turnaround or a home transit
+            # ends at a point no leg marks.
+            before_leg = k + 1 < len(plan.flight) and plan.flight[k + 1][0] == "leg"
+            coords = plan.pieces[i].coords[1:-1] if before_leg else plan.pieces[i].coords[1:]
+            for x, y in coords.tolist():
+                if not _at(current, x, y):
+                    current.append(wp(x, y, kind=plan.pieces[i].kind))
     if current is not None:
-        current.extend(_finish(plan, alt))
+        current.extend(_finish(plan, alt, current))
     return parts
 
 
-def _finish(plan: Plan, alt: float) -> list[Item]:
+def _at(items: list[Item], x: float, y: float) -> bool:
+    """Whether the last positioned item is at ``(x, y)`` (to a micrometre)."""
+    last = next((it for it in reversed(items) if it.x is not None), None)
+    return last is not None and abs(last.x - x) <= 1e-6 and abs(last.y - y) <= 1e-6
+
+
+def _finish(plan: Plan, alt: float, items: list[Item]) -> list[Item]:
     """How a flight part ends: without a launch point, a bare return to launch (the autopilot
     flies it straight); with one, the planned transit has brought the aircraft over home,
     where it lands (21) or returns to launch (20) from directly above."""
@@ -114,8 +126,9 @@ def _finish(plan: Plan, alt: float) -> list[Item]:
     if launch is None:
         return [Item(RTL, FRAME_MISSION, kind="rtl")]
     x, y = (float(v) for v in launch.home)  # type: ignore[attr-defined]
-    over_home = Item(WAYPOINT, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, alt, kind="home")
+    over = [] if _at(items, x, y) else [Item(WAYPOINT, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x,
+                                               y, alt, kind="home_transit")]
     if launch.finish == "land":  # type: ignore[attr-defined]
-        return [over_home, Item(LAND, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, 0.0,
-                                kind="land")]
-    return [over_home, Item(RTL, FRAME_MISSION, kind="rtl")]
+        return [*over, Item(LAND, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, 0.0,
+                            kind="land")]
+    return [*over, Item(RTL, FRAME_MISSION, kind="rtl")]

@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -14,7 +15,7 @@ from shapely.geometry import MultiPolygon, box
 
 from .check import check_plan
 from .decompose import decompose, interval_at, lattice, snap_heights
-from .errors import InfeasiblePlan, SafetyCheckFailed
+from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
 from .flight import Launch, entry_target, home_space, no_route_home, rtl_share
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import dilated_zones, free_space, transit_space
@@ -75,7 +76,7 @@ def spaces_for(region: Region, settings: Settings) -> Spaces:
 
 def plan(region: Region, settings: Settings, *, north: float = 0.0,
          spaces: Spaces | None = None, check: bool = True, launch: Launch | None = None,
-         entry: str = "auto") -> Plan:
+         entry: str = "auto", turnaround: float = 0.0) -> Plan:
     """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
 
     ``north`` is the bearing of true north in the planning grid (degrees, see
@@ -108,13 +109,18 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
         start = np.asarray(launch.home, float)
     ends = (None if start is None else frame.to_sweep(start[None, :])[0],
             None if launch is None else frame.to_sweep(np.array([launch.home]))[0])
-    cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends)
+    if not (math.isfinite(turnaround) and turnaround >= 0):
+        raise InvalidSettings("turnaround", f"must be a number of metres >= 0, got "
+                              f"{turnaround!r}")
+    turn = spaces.transit if launch is None else spaces.home_space(launch)
+    cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround))
     flown = _assemble(rt, frame, _home_router(spaces, launch, frame))
     cells = _cells(cell_legs, rt, frame)
     if not flown.legs:
         raise InfeasiblePlan("the free space is too small for a single leg")
     report = check_plan(region, settings, free, flown.legs, flown.pieces, flown.paths,
-                        None if launch is None else launch.airspace) if check else CheckReport(
+                        None if launch is None else launch.airspace,
+                        turnaround > 0) if check else CheckReport(
         False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
     if check and not report.ok:
         raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
@@ -137,22 +143,27 @@ def _refuse_huge(free: MultiPolygon, settings: Settings) -> None:
             "read as degrees?)")
 
 
-def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends):
+def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaround):
     """Decompose, place legs, route; then add legs where coverage shows gaps, and route again
-    (in the sweep frame). ``ends``: where the flight starts and ends, if known."""
+    (in the sweep frame). ``ends``: where the flight starts and ends, if known;
+    ``turnaround``: ``(space, metres)`` legs may be carried on in past their ends."""
     free_s = as_multipolygon(snap_heights(frame.geom_to_sweep(spaces.free), NOISE))
     d = settings.spacing
     ys = lattice(free_s, d, SNAP * d)
     free_router = Router(free_s)
+    turn_space, run = turnaround
+    turn = Router(as_multipolygon(frame.geom_to_sweep(turn_space))) if run > 0 else None
 
     def transit_router() -> Router | None:
+        if turn is not None:  # legs end past the free space: hops start and end in this one
+            return turn
         transit = spaces.transit
         return Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
 
     extra: dict[int, list[np.ndarray]] = {}
     for _ in range(GAP_ROUNDS + 1):
         dec = decompose(free_s, ys, d, extra)
-        cell_legs = connect(list(dec.cells), free_router)
+        cell_legs = connect(list(dec.cells), free_router, turn, run)
         rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1])
         more = _gap_legs(rt, dec, free_s, d, extra)
         if not more:
@@ -204,13 +215,18 @@ def _assemble(rt, frame: SweepFrame, home) -> _Flown:
             home_leg(home[1], z.entry, "from the launch point to the survey")
         part = len(parts) - 1
         leg_pts = to_local(np.array([[a, b] for a, b in z.legs]).reshape(-1, 2)).reshape(-1, 2, 2)
-        for i, (a, b) in enumerate(leg_pts):
+        runs = z.turnarounds or [(None, None)] * len(leg_pts)
+        for i, ((a, b), (run_in, run_out)) in enumerate(zip(leg_pts, runs, strict=True)):
             if i:
                 add(PieceKind.CONNECTION, to_local(z.connections[i - 1]))
+            if run_in is not None:
+                add(PieceKind.TURNAROUND, to_local(run_in))
             flight.append(("leg", len(legs)))
             legs.append(Leg((float(a[0]), float(a[1])), (float(b[0]), float(b[1])), visit[ci],
                             len(legs), part))
             parts[-1].append(np.array([a, b]))
+            if run_out is not None:
+                add(PieceKind.TURNAROUND, to_local(run_out))
     if home is not None and rt.zigzags:
         home_leg(rt.zigzags[-1].exit, home[1], "back to the launch point")
     paths = tuple(_join(p) for p in parts if p)

@@ -105,7 +105,8 @@ def layers_of(plan, north: float = 0.0, crs: str | None = None) -> Layers:
         free=plan.free_space,
         cells=tuple((c.index, c.polygon) for c in plan.cells if not c.polygon.is_empty),
         legs=tuple(np.array([leg.start, leg.end]) for leg in plan.legs),
-        connections=tuple(p.coords for p in plan.pieces if p.kind == "connection"),
+        connections=tuple(p.coords for p in plan.pieces
+                          if p.kind in ("connection", "turnaround")),
         transitions=tuple(p.coords for p in plan.pieces if p.kind == "transition"),
         transits=tuple(p.coords for p in plan.pieces if p.kind == "transit"),
         parts=plan.parts,
@@ -158,7 +159,7 @@ def layers_from_geojson(doc: dict) -> Layers:
         cells=tuple(sorted(((p.get("index", -1), g) for p, g in polys("cell")),
                            key=lambda t: t[0])),
         legs=lines("leg"),
-        connections=lines("connection"),
+        connections=lines("connection") + lines("turnaround"),
         transitions=lines("transition"),
         transits=lines("transit"),
         home_transits=lines("home_transit"),

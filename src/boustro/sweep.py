@@ -33,6 +33,9 @@ class CellLegs:
     rows: np.ndarray
     left: tuple[np.ndarray, ...]
     right: tuple[np.ndarray, ...]
+    #: ``(k, 2)``: where each row's flight begins and ends in x, past the leg's ends by the
+    #: turnaround (``None``: at the leg's ends).
+    ends: np.ndarray | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -43,6 +46,9 @@ class Zigzag:
     points: np.ndarray
     legs: tuple[tuple[tuple[float, float], tuple[float, float]], ...]
     connections: tuple[np.ndarray, ...]
+    #: Per leg, the straight run in before it and out after it, camera off (``(2, 2)``
+    #: arrays, ``None`` where there is none).
+    turnarounds: tuple[tuple[np.ndarray | None, np.ndarray | None], ...] = ()
 
     @property
     def entry(self) -> np.ndarray:
@@ -70,18 +76,54 @@ def straighten(path: np.ndarray, domain) -> np.ndarray:
     return pts
 
 
-def connect(cells: list[SweepCell], free: Router) -> list[CellLegs]:
+def turnaround_ends(cells: list[SweepCell], turn: Router, distance: float) -> list[np.ndarray]:
+    """Per cell, ``(k, 2)`` x positions where each row's flight begins and ends: each leg
+    carried on past both ends by up to ``distance`` metres, as far as the straight run stays
+    in ``turn``'s domain (the airspace less every zone's margin)."""
+    out = []
+    for c in cells:
+        y, xl, xr = c.rows.T
+        ends = np.column_stack([xl, xr]).astype(float)
+        for col, sign in ((0, -1.0), (1, 1.0)):
+            x = ends[:, col]
+            runs = shapely.linestrings(np.stack([np.column_stack([x, y]), np.column_stack(
+                [x + sign * distance, y])], axis=1))
+            inside = shapely.intersection(runs, turn.space)
+            for k, (piece, x0) in enumerate(zip(inside, x.tolist(), strict=True)):
+                ends[k, col] = x0 + sign * _run_from(piece, x0, sign)
+        out.append(ends)
+    return out
+
+
+def _run_from(piece, x0: float, sign: float) -> float:
+    """How far the part of ``piece`` (lines along a row) that starts at ``x0`` reaches."""
+    reach = 0.0
+    for part in shapely.get_parts(piece):
+        xs = shapely.get_coordinates(part)[:, 0] if part.geom_type == "LineString" else []
+        if len(xs) and abs(min(xs, key=lambda v: abs(v - x0)) - x0) <= 1e-6:
+            reach = max(reach, max(float(sign * (v - x0)) for v in xs))
+    return max(0.0, reach - 1e-6)
+
+
+def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
+            turnaround: float = 0.0) -> list[CellLegs]:
     """Legs and both ends' connections for every cell, inside the free space that ``free``
     routes in: the chord where it lies in it, else the shortest path inside the strip that
     links the two legs, else (the ends touch that strip only along a leg, as at a zone's flat
-    margin edge) the shortest path in the whole free space."""
-    grown = free.grown
+    margin edge) the shortest path in the whole free space.
+
+    With a ``turnaround`` (metres) each leg is carried on past its ends inside ``turn``'s
+    domain (see :func:`turnaround_ends`), and the connections join those points inside it."""
+    ends = (turnaround_ends(cells, turn, turnaround) if turn is not None and turnaround > 0
+            else [c.rows[:, 1:3] for c in cells])
+    domain = free if turn is None or turnaround <= 0 else turn
+    grown = domain.grown
     chords, where = [], []
     for ci, c in enumerate(cells):
-        r = c.rows
+        r, e = c.rows, ends[ci]
         for i in range(len(r) - 1):
-            for side, col in ((0, 1), (1, 2)):
-                chords.append(((r[i, col], r[i, 0]), (r[i + 1, col], r[i + 1, 0])))
+            for side in (0, 1):
+                chords.append(((e[i, side], r[i, 0]), (e[i + 1, side], r[i + 1, 0])))
                 where.append((ci, i, side))
     ok = (shapely.covers(grown, shapely.linestrings(np.asarray(chords, float)))
           if chords else np.zeros(0, bool))
@@ -92,13 +134,15 @@ def connect(cells: list[SweepCell], free: Router) -> list[CellLegs]:
         if fine:
             conns[(ci, i, side)] = np.array([a, b])
             continue
-        link = cells[ci].links[i]
-        router = routers.get(id(link))
-        if router is None:
-            router = routers[id(link)] = Router(shapely.MultiPolygon([link]))
-        path = router.path(a, b)
+        path = None
+        if domain is free:
+            link = cells[ci].links[i]
+            router = routers.get(id(link))
+            if router is None:
+                router = routers[id(link)] = Router(shapely.MultiPolygon([link]))
+            path = router.path(a, b)
         if path is None:
-            path = free.path(a, b)
+            path = domain.path(a, b)
         if path is None:
             raise InfeasiblePlan(f"no connection inside the free space between the legs at "
                                  f"({a[0]:.2f}, {a[1]:.2f}) and ({b[0]:.2f}, {b[1]:.2f}) in "
@@ -108,7 +152,8 @@ def connect(cells: list[SweepCell], free: Router) -> list[CellLegs]:
     for ci, c in enumerate(cells):
         n = len(c.rows) - 1
         out.append(CellLegs(c, c.rows, tuple(conns[(ci, i, 0)] for i in range(n)),
-                            tuple(conns[(ci, i, 1)] for i in range(n))))
+                            tuple(conns[(ci, i, 1)] for i in range(n)),
+                            ends[ci] if domain is not free else None))
     return out
 
 
@@ -121,22 +166,31 @@ def zigzag(cl: CellLegs, from_bottom: bool, from_left: bool) -> Zigzag | None:
         return None
     order = range(n) if from_bottom else range(n - 1, -1, -1)
     pts: list[np.ndarray] = []
-    legs = []
-    conns = []
+    legs, conns, turns = [], [], []
     left = from_left
     prev = None
     for i in order:
         y, xl, xr = cl.rows[i].tolist()
+        el, er = (xl, xr) if cl.ends is None else cl.ends[i].tolist()
         a, b = ((xl, y), (xr, y)) if left else ((xr, y), (xl, y))
+        ea, eb = ((el, y), (er, y)) if left else ((er, y), (el, y))
         if prev is not None:
             lo = min(prev, i)
             c = (cl.left if left else cl.right)[lo]
             c = c if i > prev else c[::-1]
             conns.append(c)
             pts.extend(c[1:-1])
-        pts.append(np.array(a))
-        pts.append(np.array(b))
+        run_in = np.array([ea, a]) if ea != a else None
+        run_out = np.array([b, eb]) if eb != b else None
+        pts += [np.array(p) for p in (ea, a, b, eb)]
         legs.append((a, b))
+        turns.append((run_in, run_out))
         left = not left
         prev = i
-    return Zigzag(np.asarray(pts), tuple(legs), tuple(conns))
+    return Zigzag(_unrepeated(np.asarray(pts)), tuple(legs), tuple(conns), tuple(turns))
+
+
+def _unrepeated(pts: np.ndarray) -> np.ndarray:
+    keep = np.ones(len(pts), bool)
+    keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 0
+    return pts[keep]

@@ -147,6 +147,8 @@ class PieceKind(StrEnum):
     TRANSIT = "transit"
     #: Between the launch point and the survey, inside the airspace, clear of every margin.
     HOME_TRANSIT = "home_transit"
+    #: A leg carried on past its end (or into its start), camera off, clear of every margin.
+    TURNAROUND = "turnaround"
 
 
 @dataclass(frozen=True, eq=False)

@@ -271,13 +271,14 @@ def perpendicular_to_wind(wind: Wind) -> float:
 
 def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float = 0.0,
                  mode: str = "auto", coarse: float = 10.0, progress=None, launch=None,
-                 entry: str = "auto") -> AngleChoice:
+                 entry: str = "auto", turnaround: float = 0.0) -> AngleChoice:
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time, searched
     coarse to fine over 0-180 degrees with the free space computed once), ``"wind"`` (legs
     across the wind) or a number of degrees; the table compares it with the method's rule,
     legs along the wind, the fewest-legs angle and 0 degrees. ``progress(done, total)`` is
-    called after each candidate planned (total is an estimate). ``launch`` and ``entry`` go to
-    every plan (:func:`boustro.planner.plan`), so the home transits count in the time."""
+    called after each candidate planned (total is an estimate). ``launch``, ``entry`` and
+    ``turnaround`` go to every plan (:func:`boustro.planner.plan`), so the home transits and
+    turnarounds count in the time."""
     from dataclasses import replace
 
     from .frame import fewest_legs_angle
@@ -292,7 +293,7 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
         if a in cache and not checked:
             return cache[a]
         p = plan(region, replace(settings, angle=a), north=north, spaces=spaces, check=checked,
-                 launch=launch, entry=entry)
+                 launch=launch, entry=entry, turnaround=turnaround)
         t = flight_time(p, wind, vehicle, north).total
         if progress is not None:
             progress(len(cache) + 1, expected)

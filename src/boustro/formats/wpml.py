@@ -48,7 +48,7 @@ def _mission_config(doc: ET.Element, ms: MissionSettings, items: list[Item],
     _sub(cfg, _w("finishAction"), "autoLand" if any(it.kind == "land" for it in items)
          else "goHome")
     takeoff = next((it for it in items if it.kind == "takeoff"), None)
-    if takeoff is not None and any(it.kind == "home" for it in items):
+    if takeoff is not None and any(it.kind in ("land", "home_transit") for it in items):
         lon, lat = frame.to_lonlat(np.array([[takeoff.x, takeoff.y]]))[0]
         _sub(cfg, _w("takeOffRefPoint"), f"{lat:.9f},{lon:.9f},0")
     _sub(cfg, _w("exitOnRCLost"), "executeLostAction")

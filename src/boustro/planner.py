@@ -125,6 +125,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     if check and not report.ok:
         raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
     info, warnings, unsafe = _launch_info(spaces, launch, flown)
+    if turnaround > 0:
+        info += (("turnaround_m", turnaround),)
     return Plan(region=region, settings=settings, angle=angle, free_space=free,
                 cells=tuple(cells), cells_before_merge=raw_cells, legs=flown.legs,
                 pieces=flown.pieces, parts=flown.paths, check=report,

@@ -60,8 +60,9 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
         rows.append(("closest to a zone", _clearance(s["min_zone_clearance_m"],
                                                      s.get("margin_m", 0))))
     if "min_boundary_clearance_m" in s:
-        rows.append(("closest to the boundary", _clearance(s["min_boundary_clearance_m"],
-                                                           s.get("boundary_margin_m", 0))))
+        rows.append(("legs to the boundary", _clearance(s["min_boundary_clearance_m"],
+                                                        s.get("boundary_margin_m", 0))))
+    add("turnarounds", "turnaround_m", lambda t: f"up to {float(t):g} m past each leg's end")
     if s.get("launch_point") == "given":
         rows.append(("launch point", f"given; home transits {_length(s['home_transit_m'])}, "
                      f"then {'land' if s.get('finish') == 'land' else 'return to launch'}"))

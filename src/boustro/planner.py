@@ -112,7 +112,9 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     if not (math.isfinite(turnaround) and turnaround >= 0):
         raise InvalidSettings("turnaround", f"must be a number of metres >= 0, got "
                               f"{turnaround!r}")
-    turn = spaces.transit if launch is None else spaces.home_space(launch)
+    # Turnarounds stay over the field (its boundary, clear of every zone's margin): the
+    # airspace a launch point opens is for getting there, not for turning.
+    turn = spaces.transit
     cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround))
     flown = _assemble(rt, frame, _home_router(spaces, launch, frame))
     cells = _cells(cell_legs, rt, frame)

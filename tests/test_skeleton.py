@@ -13,13 +13,28 @@ from hypothesis import strategies as st
 from shapely.geometry import Polygon, box
 
 from boustro.skeleton import (
-    between_mitre_and_round,
     keeps_distance,
     offset,
     outward,
     straight_skeleton,
     wavefront_area,
 )
+
+
+def between_mitre_and_round(result, area, d: float) -> bool:
+    """The skeleton offset contains the unlimited-mitre offset and lies in the round erosion
+    (up to a tolerance relative to the size): the property the tests hold it to."""
+    if not result.is_valid:
+        return False
+    size = max(1.0, math.sqrt(max(area.area, 1e-12)))
+    tol = 1e-6 * size
+    mitre = area.buffer(-d, join_style="mitre", mitre_limit=1e4)
+    rnd = area.buffer(-d, quad_segs=16)
+    slack = tol * max(area.length, 1.0)
+    if mitre.difference(result.buffer(tol, join_style="mitre")).area > slack:
+        return False
+    return result.difference(rnd.buffer(tol + d * 2e-3, join_style="mitre")).area <= slack
+
 
 
 def area_at(poly, d):

@@ -13,7 +13,6 @@ from boustro.wind import (
     Vehicle,
     Wind,
     choose_angle,
-    crab_angle,
     explain,
     flight_time,
     ground_speed,
@@ -23,6 +22,15 @@ from conftest import rect, region
 
 NORTH = np.array([[0.0, 1.0]])
 EAST = np.array([[1.0, 0.0]])
+
+
+def crab_angle(track: np.ndarray, wind: np.ndarray, airspeed: float) -> np.ndarray:
+    """Angle (degrees) between heading and track: positive when the nose points left of the
+    track (into a wind from the left)."""
+    track = np.atleast_2d(track)
+    cross = track[:, 0] * wind[1] - track[:, 1] * wind[0]
+    return np.degrees(np.arcsin(np.clip(-cross / airspeed, -1, 1)))
+
 
 
 def test_wind_vector_blows_away_from_its_direction():

@@ -140,8 +140,8 @@ def _parser() -> argparse.ArgumentParser:
                     help="with a launch point: land there (default) or return to launch")
     fl.add_argument("--turnaround", type=float, default=None, metavar="M",
                     help="carry each leg on past its ends by up to M metres, camera off, as "
-                         "far as the zones' margins and the airspace allow (default 10 "
-                         "multirotor, 30 fixed-wing, as QGroundControl; 0: none)")
+                         "far as the zones' margins and the field's boundary allow (default "
+                         "10 multirotor, 30 fixed-wing, as QGroundControl; 0: none)")
     fl.add_argument("--entry", default="auto", metavar="auto|N|NE|E|SE|S|SW|W|NW",
                     help="where the survey starts: auto (least total length, from and back to "
                          "home), or the side of the field to start from")

@@ -614,21 +614,6 @@ def _area(r: np.ndarray) -> float:
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
 
 
-def between_mitre_and_round(result: BaseGeometry, area: BaseGeometry, d: float) -> bool:
-    """The skeleton offset contains the unlimited-mitre offset and lies in the round erosion
-    (up to a tolerance relative to the size): the property the tests hold it to."""
-    if not result.is_valid:
-        return False
-    size = max(1.0, math.sqrt(max(area.area, 1e-12)))
-    tol = 1e-6 * size
-    mitre = area.buffer(-d, join_style="mitre", mitre_limit=1e4)
-    rnd = area.buffer(-d, quad_segs=16)
-    slack = tol * max(area.length, 1.0)
-    if mitre.difference(result.buffer(tol, join_style="mitre")).area > slack:
-        return False
-    return result.difference(rnd.buffer(tol + d * 2e-3, join_style="mitre")).area <= slack
-
-
 def keeps_distance(result: BaseGeometry, area: BaseGeometry, d: float) -> bool:
     """The safety half of the check, cheap enough to run on every offset: valid, inside the
     area, and every point at least ``d`` from its boundary (relative tolerance 1e-9)."""

@@ -103,14 +103,6 @@ def ground_speed(track: np.ndarray, wind: np.ndarray, airspeed: float) -> np.nda
     return np.where((disc >= 0) & (vg > 1e-9), vg, np.nan)
 
 
-def crab_angle(track: np.ndarray, wind: np.ndarray, airspeed: float) -> np.ndarray:
-    """Angle (degrees) between heading and track: positive when the nose points left of the
-    track (into a wind from the left)."""
-    track = np.atleast_2d(track)
-    cross = track[:, 0] * wind[1] - track[:, 1] * wind[0]
-    return np.degrees(np.arcsin(np.clip(-cross / airspeed, -1, 1)))
-
-
 @dataclass(frozen=True)
 class FlightTime:
     """Estimated flight time (s) by part of the flight, and per flight part."""

@@ -17,10 +17,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
-from pyproj import CRS, Transformer
-from pyproj.exceptions import CRSError
+
+if TYPE_CHECKING:
+    from pyproj import Transformer
 
 from .errors import InvalidRegion, InvalidSettings
 
@@ -47,8 +49,8 @@ class GeoFrame:
 
     def _transformers(self) -> tuple[Transformer, Transformer]:
         if self._fwd is None:
-            fwd = Transformer.from_crs(self.source, self.local, always_xy=True)
-            inv = Transformer.from_crs(self.local, self.source, always_xy=True)
+            fwd, inv = _transformer(self.source, self.local), _transformer(self.local,
+                                                                           self.source)
             object.__setattr__(self, "_fwd", fwd)
             object.__setattr__(self, "_inv", inv)
         return self._fwd, self._inv  # type: ignore[return-value]
@@ -80,8 +82,7 @@ class GeoFrame:
         clockwise from grid north; 0 for a frame without a known CRS (``"local"``)."""
         if self.local == "local":
             return 0.0
-        geo = Transformer.from_crs(self.local, LONLAT, always_xy=True)
-        back = Transformer.from_crs(LONLAT, self.local, always_xy=True)
+        geo, back = _transformer(self.local, LONLAT), _transformer(LONLAT, self.local)
         lon, lat = geo.transform(x, y)
         dlat = 1e-4 if lat < 89.0 else -1e-4
         x1, y1 = back.transform(lon, lat + dlat)
@@ -119,9 +120,17 @@ class NotPlaced(InvalidSettings):
                          "or place its origin (origin=(lon, lat))")
 
 
-@lru_cache(maxsize=32)
 def _to_wgs84(crs: str) -> Transformer:
-    return Transformer.from_crs(crs, LONLAT, always_xy=True)
+    return _transformer(crs, LONLAT)
+
+
+@lru_cache(maxsize=64)
+def _transformer(a, b) -> Transformer:
+    """A pyproj transformer, x/y order (imported here: pyproj takes a tenth of a second to
+    import, which a run that needs no projection should not pay)."""
+    from pyproj import Transformer
+
+    return Transformer.from_crs(a, b, always_xy=True)
 
 
 def origin_frame(lon: float, lat: float) -> GeoFrame:
@@ -208,6 +217,9 @@ def frame_for(rings: list[tuple[str, np.ndarray]], declared: str | None, crs: st
     if choice == "lonlat":
         check_lonlat(rings)
         return lonlat_frame(pts)
+    from pyproj import CRS
+    from pyproj.exceptions import CRSError
+
     try:
         src = CRS.from_user_input(choice)
     except CRSError as e:
@@ -220,7 +232,6 @@ def frame_for(rings: list[tuple[str, np.ndarray]], declared: str | None, crs: st
     web_mercator = "pseudo-mercator" in src.name.lower() or src.to_epsg() == 3857
     if units <= {"metre"} and not web_mercator:
         return local_frame(choice)
-    to_ll = Transformer.from_crs(src, LONLAT, always_xy=True)
-    lon, lat = to_ll.transform(pts[:, 0], pts[:, 1])
+    lon, lat = _transformer(src.to_wkt(), LONLAT).transform(pts[:, 0], pts[:, 1])
     f = lonlat_frame(np.column_stack([lon, lat]))
     return GeoFrame(choice, f.local, f.lon_shift)

@@ -251,11 +251,3 @@ def test_a_building_drawn_as_a_hole_on_the_boundary_is_cut_out_with_a_warning(
     # By hand: the building is the box (0, 40)-(20, 60); the path keeps 5 m from it.
     assert path.distance(box(0, 40, 20, 60)) >= 5 - 1e-3
     assert box(0, 0, 100, 100).buffer(1e-3).covers(path)
-
-
-def test_fixed_wing_says_its_turns_are_not_arcs_yet(tmp_path: Path, capsys):
-    assert main(["plan", str(shared("cases", "b_convex.local.geojson")), "-o",
-                 str(tmp_path / "p.geojson"), "--spacing", "10", "--vehicle", "fixed-wing",
-                 "--turn-radius", "25", "--airspeed", "15"]) == 0
-    err = capsys.readouterr().err
-    assert "not planned as arcs" in err and "25 m" in err

@@ -358,18 +358,11 @@ def _run_plan(args: argparse.Namespace) -> int:
 
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
                           progress=progress, launch=launch, entry=args.entry,
-                          turnaround=_turnaround(args))
+                          turnaround=_turnaround(args),
+                          turn_radius=vehicle.radius if args.vehicle == "fixed-wing" else None)
     if show:
         print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     ft = choice.time
-    if args.vehicle == "fixed-wing":
-        # Said until the turns are planned as arcs (see the README's limits).
-        r = vehicle.radius
-        choice = replace(choice, plan=replace(choice.plan, warnings=(*choice.plan.warnings, (
-            f"fixed-wing turns are not planned as arcs yet: the mission's corners are flown "
-            f"by the autopilot's own turn logic, which can leave the planned path by up to "
-            f"the turn radius ({r:.0f} m) into a margin or past the boundary; keep margins "
-            f"and the airspace wider than that"))))
     result = replace(choice.plan, info=(
         *choice.plan.info, ("estimated_time_s", round(ft.total, 1)), ("flight_time", ft.as_dict()),
         ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),

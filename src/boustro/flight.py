@@ -142,11 +142,11 @@ def _resample(path: np.ndarray, step: float) -> np.ndarray:
     return np.vstack(out)
 
 
-def airspace_polygons(launch: Launch | None, region: Region) -> list:
+def airspace_polygons(airspace, region: Region) -> list:
     """The inclusion fences a mission carries: the airspace, or the field's boundaries."""
-    if launch is None:
+    if airspace is None:
         return [b.coords for b in region.boundaries]
-    return [np.asarray(p.exterior.coords)[:-1] for p in polygons_of(launch.airspace)]
+    return [np.asarray(p.exterior.coords)[:-1] for p in polygons_of(airspace)]
 
 
 def no_route_home(what: str, a: np.ndarray, b: np.ndarray) -> InfeasiblePlan:

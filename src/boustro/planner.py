@@ -11,7 +11,7 @@ from functools import cached_property
 
 import numpy as np
 import shapely
-from shapely.geometry import MultiPolygon, box
+from shapely.geometry import MultiPolygon, Point, box
 
 from .check import check_plan
 from .decompose import decompose, interval_at, lattice, snap_heights
@@ -24,6 +24,7 @@ from .geometry import NOISE, as_multipolygon, coverage
 from .paths import Router
 from .route import route
 from .sweep import connect
+from .turns import fly_turns
 from .types import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
 
 #: Longest survey planned (metres of legs, bounded below by free area / spacing).
@@ -76,7 +77,8 @@ def spaces_for(region: Region, settings: Settings) -> Spaces:
 
 def plan(region: Region, settings: Settings, *, north: float = 0.0,
          spaces: Spaces | None = None, check: bool = True, launch: Launch | None = None,
-         entry: str = "auto", turnaround: float = 0.0) -> Plan:
+         entry: str = "auto", turnaround: float = 0.0,
+         turn_radius: float | None = None) -> Plan:
     """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
 
     ``north`` is the bearing of true north in the planning grid (degrees, see
@@ -113,27 +115,38 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
         raise InvalidSettings("turnaround", f"must be a number of metres >= 0, got "
                               f"{turnaround!r}")
     # Turnarounds stay over the field (its boundary, clear of every zone's margin): the
-    # airspace a launch point opens is for getting there, not for turning.
-    turn = spaces.transit
+    # airspace a launch point opens is for getting there, not for turning. A fixed-wing
+    # turns in its airspace (see :func:`_fixed_wing_airspace`).
+    airspace = None if launch is None else launch.airspace
+    if turn_radius is not None:
+        airspace = _fixed_wing_airspace(region, launch, turnaround, turn_radius)
+        turn = as_multipolygon(airspace.difference(spaces.dilated)) if region.zones else airspace
+    else:
+        turn = spaces.transit
     cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround))
     flown = _assemble(rt, frame, _home_router(spaces, launch, frame))
+    if turn_radius is not None and check:  # (an angle search compares unchecked plans)
+        flown = _flyable(flown, turn_radius, turn)
     cells = _cells(cell_legs, rt, frame)
     if not flown.legs:
         raise InfeasiblePlan("the free space is too small for a single leg")
     report = check_plan(region, settings, free, flown.legs, flown.pieces, flown.paths,
-                        None if launch is None else launch.airspace,
-                        turnaround > 0) if check else CheckReport(
+                        airspace, turnaround > 0 or turn_radius is not None) if check else \
+        CheckReport(
         False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
     if check and not report.ok:
         raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
     info, warnings, unsafe = _launch_info(spaces, launch, flown)
     if turnaround > 0:
         info += (("turnaround_m", turnaround),)
+    if turn_radius is not None and check:
+        info += (("turn_radius_m", turn_radius),)
     return Plan(region=region, settings=settings, angle=angle, free_space=free,
                 cells=tuple(cells), cells_before_merge=raw_cells, legs=flown.legs,
                 pieces=flown.pieces, parts=flown.paths, check=report,
                 warnings=tuple(_warnings(region, report, flown.paths, check) + warnings),
-                flight=flown.flight, info=info, launch=launch, rtl_unsafe=unsafe)
+                flight=flown.flight, info=info, launch=launch, rtl_unsafe=unsafe,
+                airspace=airspace)
 
 
 def _refuse_huge(free: MultiPolygon, settings: Settings) -> None:
@@ -235,6 +248,43 @@ def _assemble(rt, frame: SweepFrame, home) -> _Flown:
         home_leg(rt.zigzags[-1].exit, home[1], "back to the launch point")
     paths = tuple(_join(p) for p in parts if p)
     return _Flown(tuple(legs), tuple(pieces), paths, tuple(flight))
+
+
+def _fixed_wing_airspace(region: Region, launch: Launch | None, turnaround: float,
+                         radius: float) -> MultiPolygon:
+    """Where a fixed-wing may fly: the launch's airspace when given, else the field grown by
+    the turnaround and two turn radii (room to turn outside it, as QGroundControl's
+    fixed-wing surveys do)."""
+    if launch is not None:
+        return launch.airspace
+    return as_multipolygon(region.outline.buffer(turnaround + 2 * radius, join_style="mitre"))
+
+
+def _flyable(flown: _Flown, radius: float, space) -> _Flown:
+    """The flight with its turns flown as arcs of ``radius`` inside ``space`` (local metres)."""
+    grown = space.buffer(1e-5, join_style="mitre")
+    shapely.prepare(grown)
+    wide = as_multipolygon(space.buffer(-radius))
+    router = Router(wide) if not wide.is_empty else None
+
+    def detour(a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
+        """A path a turn radius clear of every obstacle, between the points of that
+        space nearest ``a`` and ``b``."""
+        if router is None:
+            return None
+        ends = [np.asarray(shapely.get_coordinates(shapely.shortest_line(Point(p), wide))[-1])
+                for p in (a, b)]
+        return router.path(*ends)
+
+    legs_out, pieces, flight = fly_turns(flown.legs, flown.pieces, flown.flight, radius, grown,
+                                         detour)
+    parts: dict[int, list[np.ndarray]] = {}
+    for what, i in flight:
+        item = legs_out[i] if what == "leg" else pieces[i]
+        coords = np.array([item.start, item.end]) if what == "leg" else item.coords
+        parts.setdefault(item.part, []).append(coords)
+    paths = tuple(_join(parts[k]) for k in sorted(parts))
+    return _Flown(tuple(legs_out), tuple(pieces), paths, tuple(flight))
 
 
 def _cells(cell_legs, rt, frame: SweepFrame) -> list[Cell]:

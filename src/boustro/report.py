@@ -63,6 +63,7 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
         rows.append(("legs to the boundary", _clearance(s["min_boundary_clearance_m"],
                                                         s.get("boundary_margin_m", 0))))
     add("turnarounds", "turnaround_m", lambda t: f"up to {float(t):g} m past each leg's end")
+    add("fixed-wing turns", "turn_radius_m", lambda t: f"arcs of at least {float(t):g} m radius")
     if s.get("launch_point") == "given":
         rows.append(("launch point", f"given; home transits {_length(s['home_transit_m'])}, "
                      f"then {'land' if s.get('finish') == 'land' else 'return to launch'}"))

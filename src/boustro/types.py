@@ -206,6 +206,9 @@ class Plan:
     launch: object = None
     #: Stretches of the path from which a straight return to launch crosses a zone's margin.
     rtl_unsafe: tuple[np.ndarray, ...] = field(default=())
+    #: Where the aircraft may fly when that is more than the field (a launch point, or a
+    #: fixed-wing's room to turn): the missions' inclusion fence. ``None``: the field.
+    airspace: object = None
 
     @property
     def length(self) -> float:

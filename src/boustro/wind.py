@@ -179,6 +179,7 @@ def flight_time(plan, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> Fligh
     v = vehicle.airspeed
     t_legs = t_conn = t_trans = t_corner = 0.0
     parts = [0.0] * max(1, len(plan.parts))
+    arcs = any(k == "turn_radius_m" for k, _ in plan.info)  # turns drawn as flown (arcs)
     for what, i in plan.flight:
         if what == "leg":
             leg = plan.legs[i]
@@ -189,7 +190,7 @@ def flight_time(plan, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> Fligh
             continue
         piece = plan.pieces[i]
         pts = piece.coords
-        if vehicle.kind == "fixed-wing" and piece.kind == "connection":
+        if vehicle.kind == "fixed-wing" and piece.kind == "connection" and not arcs:
             spacing = float(np.hypot(*(pts[-1] - pts[0])))
             t_air = u_turn_length(spacing, vehicle.radius) / v
             t = t_air + np.hypot(*w) * t_air / v
@@ -206,6 +207,8 @@ def flight_time(plan, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> Fligh
     for k, path in enumerate(plan.parts):
         if vehicle.kind == "multirotor":
             c = _multirotor_corners(path, w, vehicle)
+        elif arcs:
+            c = 0.0  # the arcs are in the path, flown at speed
         else:
             c = _fixed_wing_corners(plan, k, vehicle)
         t_corner += c
@@ -263,7 +266,8 @@ def perpendicular_to_wind(wind: Wind) -> float:
 
 def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float = 0.0,
                  mode: str = "auto", coarse: float = 10.0, progress=None, launch=None,
-                 entry: str = "auto", turnaround: float = 0.0) -> AngleChoice:
+                 entry: str = "auto", turnaround: float = 0.0,
+                 turn_radius: float | None = None) -> AngleChoice:
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time, searched
     coarse to fine over 0-180 degrees with the free space computed once), ``"wind"`` (legs
     across the wind) or a number of degrees; the table compares it with the method's rule,
@@ -285,7 +289,7 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
         if a in cache and not checked:
             return cache[a]
         p = plan(region, replace(settings, angle=a), north=north, spaces=spaces, check=checked,
-                 launch=launch, entry=entry, turnaround=turnaround)
+                 launch=launch, entry=entry, turnaround=turnaround, turn_radius=turn_radius)
         t = flight_time(p, wind, vehicle, north).total
         if progress is not None:
             progress(len(cache) + 1, expected)

@@ -1,0 +1,402 @@
+"""Fixed-wing turns: the flyable path between two straight runs, as arcs of at least the turn
+radius joined by straight lines (Dubins paths), inside a given space.
+
+A *pose* is a point and a heading (radians, counter-clockwise from +x, in the planning frame's
+metres). Between two poses the shortest path whose curvature never exceeds ``1 / r`` is one of
+six words of arcs (L, R) and a straight (S): LSL, RSR, LSR, RSL, LRL, RLR (Dubins, 1957).
+:func:`dubins_paths` builds every word that exists, by construction from the turning circles
+(tangent lines for CSC, a third circle for CCC), shortest first; :func:`turn` takes the first
+that lies in the space. Arcs are cut into pieces of at most :data:`STEP`, so no vertex of the
+polyline turns by more than that.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import shapely
+
+#: Largest turn at one vertex of a discretised arc (radians).
+STEP = math.radians(10.0)
+
+
+def _centre(p: np.ndarray, h: float, r: float, s: int) -> np.ndarray:
+    """Centre of the circle of radius ``r`` turned on from pose (p, h): ``s = 1`` left."""
+    return p + r * s * np.array([-math.sin(h), math.cos(h)])
+
+
+def _on(c: np.ndarray, h: float, r: float, s: int) -> np.ndarray:
+    """The point of circle ``c`` (direction ``s``) where the heading is ``h``."""
+    return c + r * s * np.array([math.sin(h), -math.cos(h)])
+
+
+def _sweep(a: float, b: float, s: int) -> float:
+    """Angle turned going from heading ``a`` to ``b`` in direction ``s`` (0 to 2 pi)."""
+    return ((b - a) * s) % (2 * math.pi)
+
+
+def _arc(c: np.ndarray, h: float, turn: float, r: float, s: int) -> np.ndarray:
+    n = max(1, math.ceil(turn / STEP - 1e-9))
+    hs = h + s * turn * np.arange(n + 1) / n
+    return c + r * s * np.column_stack([np.sin(hs), -np.cos(hs)])
+
+
+def dubins_paths(p0, h0: float, p1, h1: float, r: float) -> list[tuple[float, np.ndarray]]:
+    """Every Dubins word from pose (p0, h0) to (p1, h1) with radius ``r`` that exists, as
+    ``(length, (n, 2) polyline)``, shortest first."""
+    p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
+    out: list[tuple[float, np.ndarray]] = []
+    for s0 in (1, -1):
+        c0 = _centre(p0, h0, r, s0)
+        for s1 in (1, -1):
+            c1 = _centre(p1, h1, r, s1)
+            v = c1 - c0
+            dist = float(np.hypot(*v))
+            psi = math.atan2(v[1], v[0])
+            if s0 == s1:
+                if dist > 1e-12:
+                    out.append(_csc(c0, c1, h0, h1, psi, dist, r, s0, s1))
+                if 1e-12 < dist <= 4 * r:
+                    out += _ccc(c0, c1, h0, h1, psi, dist, r, s0)
+            elif dist >= 2 * r:
+                phi = psi + math.asin(max(-1.0, min(1.0, 2 * r * s0 / dist)))
+                out.append(_csc(c0, c1, h0, h1, phi, math.sqrt(max(dist**2 - 4 * r * r, 0)),
+                                r, s0, s1))
+    out.sort(key=lambda t: t[0])
+    return out
+
+
+def _csc(c0, c1, h0, h1, phi, straight, r, s0, s1) -> tuple[float, np.ndarray]:
+    a0 = _sweep(h0, phi, s0)
+    a1 = _sweep(phi, h1, s1)
+    pts = np.vstack([_arc(c0, h0, a0, r, s0), _arc(c1, phi, a1, r, s1)])
+    return r * (a0 + a1) + straight, pts
+
+
+def _ccc(c0, c1, h0, h1, psi, dist, r, s) -> list[tuple[float, np.ndarray]]:
+    out = []
+    half = dist / 2
+    rise = math.sqrt(max(4 * r * r - half * half, 0.0))
+    mid = (c0 + c1) / 2
+    normal = np.array([-math.sin(psi), math.cos(psi)])
+    for side in (1, -1):
+        c2 = mid + side * rise * normal
+        m0, m1 = (c0 + c2) / 2, (c1 + c2) / 2
+        w0 = (m0 - c0) / (r * s)
+        w1 = (m1 - c1) / (r * s)
+        phi0 = math.atan2(w0[0], -w0[1])
+        phi1 = math.atan2(w1[0], -w1[1])
+        a0, a2, a1 = _sweep(h0, phi0, s), _sweep(phi0, phi1, -s), _sweep(phi1, h1, s)
+        pts = np.vstack([_arc(c0, h0, a0, r, s), _arc(c2, phi0, a2, r, -s),
+                         _arc(c1, phi1, a1, r, s)])
+        out.append((r * (a0 + a1 + a2), pts))
+    return out
+
+
+def turn(p0, h0: float, p1, h1: float, r: float, space) -> np.ndarray | None:
+    """The shortest Dubins path from (p0, h0) to (p1, h1) that lies in ``space`` (prepared,
+    grown by a slack), or ``None``."""
+    for _, pts in dubins_paths(p0, h0, p1, h1, r):
+        clean = _dedupe(pts)
+        if len(clean) >= 2 and shapely.covers(space, shapely.linestrings(clean)):
+            return clean
+    return None
+
+
+def _dedupe(pts: np.ndarray) -> np.ndarray:
+    """``pts`` without vertices within a micrometre of the one before (where two pieces meet,
+    arithmetic leaves such pairs; they would read as a kink)."""
+    keep = np.ones(len(pts), bool)
+    keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 1e-6
+    return pts[keep]
+
+
+def heading(a, b) -> float:
+    """Heading of the direction from ``a`` to ``b`` (radians)."""
+    return math.atan2(b[1] - a[1], b[0] - a[0])
+
+
+def tightest_radius(path: np.ndarray) -> float:
+    """The smallest radius of the circle through three consecutive vertices of ``path``
+    (infinite where they are collinear): no turn of the path is tighter."""
+    p = _dedupe(np.asarray(path, float))
+    if len(p) < 3:
+        return math.inf
+    a, b, c = p[:-2], p[1:-1], p[2:]
+    ab, bc, ca = (np.hypot(*(b - a).T), np.hypot(*(c - b).T), np.hypot(*(a - c).T))
+    cross = np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rad = np.where(cross > 1e-12 * np.maximum(ab * bc, 1e-300), ab * bc * ca / (2 * cross),
+                       np.inf)
+    return float(np.min(rad))
+
+
+def fly_turns(legs, pieces, flight, r: float, space,
+              detour=None) -> tuple[list, list, list]:
+    """The flight with every change of direction flown as a turn of radius ``r``.
+
+    ``legs``, ``pieces``, ``flight`` as the planner assembles them (local metres; turnaround
+    runs as pieces of kind ``"turnaround"`` beside their legs); ``space``: where the aircraft
+    may fly (airspace less every zone's margin), prepared and grown by a slack;
+    ``detour(a, b)``: a path between points near ``a`` and ``b`` that keeps a turn radius from
+    every obstacle (or ``None``). Returns new ``(legs, pieces, flight)``: the legs (trimmed
+    where a turn needs room ahead), the runs in and out, and each stretch between two runs
+    replaced by a turn (:func:`turn`): direct, through the routed path's corners, or along
+    the detour. Raises :class:`~boustro.errors.InfeasiblePlan` where no turn fits."""
+    from dataclasses import replace
+
+    from .types import Piece
+
+    runs = _skip_lines(_runs(legs, pieces, flight), r)
+    _turn_all(runs, r, space, detour)
+    out_legs, out_pieces, out_flight = [], [], []
+
+    def add(kind, coords, part):
+        if len(coords) >= 2 and float(np.hypot(*np.diff(coords, axis=0).T).sum()) > 1e-9:
+            out_flight.append(("piece", len(out_pieces)))
+            out_pieces.append(Piece(kind, np.asarray(coords), part))
+
+    for run in runs:
+        if run.get("drop"):
+            continue
+        if "in" in run:
+            add(run["in"][0], run["in"][1], run["part"])
+        add("turnaround", np.array([run["a"], run["leg"].start]), run["part"])
+        out_flight.append(("leg", len(out_legs)))
+        out_legs.append(replace(run["leg"], index=len(out_legs)))
+        add("turnaround", np.array([run["leg"].end, run["b"]]), run["part"])
+        if "out" in run:
+            add("home_transit", run["out"], run["part"])
+    return out_legs, out_pieces, out_flight
+
+
+def _skip_lines(runs: list[dict], r: float) -> list[dict]:
+    """Within each cell, fly alternate lines when neighbouring ones are closer than two turn
+    radii: every ``k``-th line out and back (``k`` lines apart is at least two radii), then
+    the next set, so each turn is a half circle (room ``r`` ahead) instead of an omega turn
+    (about 2.6 ``r``)."""
+    out: list[dict] = []
+    k = 0
+    while k < len(runs):
+        j = k
+        while j + 1 < len(runs) and runs[j + 1]["leg"].cell == runs[k]["leg"].cell and \
+                runs[j + 1]["part"] == runs[k]["part"]:
+            j += 1
+        group = runs[k:j + 1]
+        if len(group) > 2:
+            u = _unit(group[0]["h"])
+            across = [float(u[0] * (g["a"] - group[0]["a"])[1] - u[1] * (g["a"]
+                                                                      - group[0]["a"])[0])
+                      for g in group]
+            gaps = np.abs(np.diff(across))
+            stride = math.ceil(2 * r / max(float(np.median(gaps)), 1e-9))
+            if stride > 1:
+                order = [i for o in range(stride) for i in range(o, len(group), stride)]
+                group = [group[i] for i in order]
+                for n, g in enumerate(group):
+                    if (n % 2 == 0) != (np.dot(_unit(g["h"]), u) > 0):
+                        _reverse(g)
+                for n, g in enumerate(group):
+                    if n:
+                        g["before"] = ("connection", np.array([group[n - 1]["b"], g["a"]]),
+                                       len(out) + n - 1)
+        out.extend(group)
+        k = j + 1
+    return out
+
+
+def _reverse(run: dict) -> None:
+    """Fly a run the other way."""
+    from dataclasses import replace
+
+    run["a"], run["b"] = run["b"], run["a"]
+    run["h"] = (run["h"] + math.pi) % (2 * math.pi)
+    run["leg"] = replace(run["leg"], start=run["leg"].end, end=run["leg"].start)
+
+
+def _turn_all(runs: list[dict], r: float, space, detour) -> None:
+    """Every turn into a run and the way home, in flight order (a turn may shorten the runs on
+    both sides). A run no turn reaches, even shortened, is left out (a fixed-wing cannot fly
+    lines that close between obstacles; the coverage measured afterwards says what is
+    lost), and the next one is tried from the same place."""
+    last: int | None = None  # the last run kept in this flight part
+    home = None
+    for k, run in enumerate(runs):
+        if run["before"] is None:
+            last = k
+            continue
+        kind, via, prev = run["before"]
+        if prev is None:  # a flight part starts: from home, or from the part's first leg
+            home, last = via[0], None
+        if last is None:
+            curve = _through(home, heading(home, via[1] if len(via) > 1 else run["a"]),
+                             via[1:-1] if prev is None else [], run["a"], run["h"], r, space,
+                             detour) if home is not None else None
+        else:
+            if last != prev or not np.allclose(via[0], runs[last]["b"], atol=1e-6):
+                via = np.vstack([runs[last]["b"], via[1:-1], run["a"]])
+            curve = _gap(runs[last], run, via, r, space, detour)
+        if curve is None and (home is not None or last is not None):
+            run["drop"] = True
+            if run["after"] is not None and last is not None:
+                runs[last]["after"] = np.array([runs[last]["b"], run["after"][-1]])
+            continue
+        if curve is not None:
+            run["in"] = (kind, curve)
+        last = k
+    for run in runs:
+        if run["after"] is not None and not run.get("drop"):
+            via = run["after"]
+            curve = _through(run["b"], run["h"], via[1:-1], via[-1],
+                             heading(via[-2], via[-1]), r, space, detour)
+            if curve is None:
+                raise _no_turn(run["b"], via[-1], r)
+            run["out"] = curve
+    if all(run.get("drop") for run in runs):
+        raise _no_turn(runs[0]["a"], runs[-1]["b"], r)
+
+
+def _runs(legs, pieces, flight) -> list[dict]:
+    """Each leg with its straight run (``a`` to ``b``, turnaround runs included), what leads
+    into it (``before``: kind, routed polyline, index of the run before it in its flight
+    part or ``None`` when it comes from home) and, at the end of a part with a launch point,
+    the way home (``after``)."""
+    runs: list[dict] = []
+    lead: list = []
+    expect_out = False
+    for what, i in flight:
+        if what == "piece":
+            pc = pieces[i]
+            if pc.kind == "turnaround" and expect_out:
+                runs[-1]["b"] = np.asarray(pc.coords[-1], float)
+            else:
+                lead.append(pc)
+            expect_out = False
+            continue
+        leg = legs[i]
+        start, end = np.asarray(leg.start, float), np.asarray(leg.end, float)
+        prev = runs[-1] if runs else None
+        back = [pc for pc in lead if prev is not None and pc.part == prev["part"]
+                and pc.part != leg.part]
+        mine = [pc for pc in lead if pc.part == leg.part]
+        if back:
+            prev["after"] = _unrepeated(np.vstack([pc.coords for pc in back]))
+        run_in = mine[-1] if mine and mine[-1].kind == "turnaround" else None
+        gap = [pc for pc in mine if pc is not run_in]
+        a = np.asarray(run_in.coords[0], float) if run_in is not None else start
+        chained = prev is not None and prev["part"] == leg.part
+        before = None
+        if gap or chained:
+            via = np.vstack([pc.coords for pc in gap]) if gap else np.array([prev["b"], a])
+            kinds = [str(pc.kind) for pc in gap] or ["connection"]
+            kind = next((k for k in kinds if k != "home_transit"), kinds[0])
+            before = (kind, _unrepeated(via), len(runs) - 1 if chained else None)
+        runs.append({"leg": leg, "part": leg.part, "a": a, "b": end, "h": heading(start, end),
+                     "before": before, "after": None})
+        lead = []
+        expect_out = True
+    if runs and lead:
+        runs[-1]["after"] = _unrepeated(np.vstack([pc.coords for pc in lead]))
+    return runs
+
+
+def _unrepeated(pts: np.ndarray) -> np.ndarray:
+    return _dedupe(np.asarray(pts, float))
+
+
+def _gap(prev, run, via, r, space, detour):
+    """The turn from the end of run ``prev`` to the start of ``run``; where none fits, the
+    runs are shortened (first past the legs, then the legs) until one does."""
+    curve = _through(prev["b"], prev["h"], via[1:-1], run["a"], run["h"], r, space, detour)
+    if curve is not None:
+        return curve
+    for ends in ((1, 1), (1, 0), (0, 1)):
+        curve = _trimmed(prev, run, r, space, via[1:-1], ends, detour)
+        if curve is not None:
+            return curve
+    return None
+
+
+def _trimmed(prev, run, r, space, corners, ends, detour):
+    """Shorten the end of ``prev`` and (or) the start of ``run`` (``ends``: which) by the
+    least that lets the turn fit (bisection to a tenth of a metre), updating them; ``None``
+    if nothing does. A leg that ends at a zone's margin leaves a fixed-wing no room ahead to
+    turn: it must turn before, and the trimmed end goes unsurveyed (the coverage says so)."""
+    up, ur = _unit(prev["h"]) * ends[0], _unit(run["h"]) * ends[1]
+    # Each leg keeps a metre: the end moves back no farther than its leg's start, and so on.
+    keep = [float(np.hypot(*(prev["b"] - np.asarray(prev["leg"].start)))) if ends[0] else
+            np.inf, float(np.hypot(*(np.asarray(run["leg"].end) - run["a"]))) if ends[1] else
+            np.inf]
+    room = min(keep) - 1.0
+    if room <= 0:
+        return None
+
+    def attempt(t):
+        return _through(prev["b"] - t * up, prev["h"], corners, run["a"] + t * ur, run["h"], r,
+                        space, detour)
+
+    if attempt(room) is None:
+        return None
+    lo, hi = 0.0, room
+    while hi - lo > 0.1:
+        mid = (lo + hi) / 2
+        lo, hi = (lo, mid) if attempt(mid) is not None else (mid, hi)
+    from dataclasses import replace
+
+    curve = attempt(hi)
+    prev["b"] = prev["b"] - hi * up
+    run["a"] = run["a"] + hi * ur
+    prev["leg"] = replace(prev["leg"], end=tuple(_clip(prev, prev["leg"].end, up, back=True)))
+    run["leg"] = replace(run["leg"], start=tuple(_clip(run, run["leg"].start, ur, back=False)))
+    return curve
+
+
+def _clip(run, point, u, back: bool):
+    """``point`` (a leg's end or start) kept within the run's new extent."""
+    p = np.asarray(point, float)
+    if back:
+        return (p if float((run["b"] - p) @ u) >= 0 else run["b"]).tolist()
+    return (p if float((p - run["a"]) @ u) >= 0 else run["a"]).tolist()
+
+
+def _unit(h: float) -> np.ndarray:
+    return np.array([math.cos(h), math.sin(h)])
+
+
+def _through(a, ha, corners, b, hb, r, space, detour=None):
+    """A turn from (a, ha) to (b, hb): direct, else through ``corners`` (the routed path's
+    vertices, each flown on the bisector of its two segments), else along ``detour``."""
+    direct = turn(a, ha, b, hb, r, space)
+    if direct is not None:
+        return direct
+    chained = _chain(a, ha, corners, b, hb, r, space) if len(corners) else None
+    if chained is not None or detour is None:
+        return chained
+    wide = detour(np.asarray(a, float), np.asarray(b, float))
+    return None if wide is None else _chain(a, ha, wide, b, hb, r, space)
+
+
+def _chain(a, ha, corners, b, hb, r, space):
+    pts = [np.asarray(a, float), *np.asarray(corners, float), np.asarray(b, float)]
+    poses = [(pts[0], ha)]
+    for k in range(1, len(pts) - 1):
+        poses.append((pts[k], heading(pts[k - 1], pts[k + 1])))
+    poses.append((pts[-1], hb))
+    chain = []
+    for (p, hp), (q, hq) in itertools.pairwise(poses):
+        piece = turn(p, hp, q, hq, r, space)
+        if piece is None:
+            return None
+        chain.append(piece if not chain else piece[1:])
+    return np.vstack(chain)
+
+
+def _no_turn(a, b, r):
+    from .errors import InfeasiblePlan
+
+    return InfeasiblePlan(f"no fixed-wing turn of radius {r:g} m fits between ({a[0]:.1f}, "
+                          f"{a[1]:.1f}) and ({b[0]:.1f}, {b[1]:.1f}) clear of every zone's "
+                          "margin and inside the airspace: widen the airspace or the margins' "
+                          "gaps, or use a smaller --turn-radius")

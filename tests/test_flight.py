@@ -193,6 +193,9 @@ def test_home_point_feature_in_the_input(tmp_path: Path):
     assert "home_transit" in kinds
     assert res["properties"]["launch_point"] == "given"
     assert res["properties"]["home_transit_m"] > 0
+    # Its time by hand: no wind, 5 m/s (the default speed), so metres / 5.
+    assert res["properties"]["home_transit_s"] == pytest.approx(
+        res["properties"]["home_transit_m"] / 5, abs=0.1)
 
 
 def test_an_airspace_that_misses_home_is_refused():

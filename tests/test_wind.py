@@ -69,7 +69,7 @@ def test_wind_equal_to_airspeed_is_refused():
     p = boustro.plan(region(rect(0, 0, 100, 60)), boustro.Settings(10, margin=5, angle=0))
     with pytest.raises(InvalidSettings, match="too strong") as e:
         flight_time(p, Wind(12, 0), Vehicle(12))
-    assert "--wind-speed" in str(e.value)
+    assert "wind_speed" in str(e.value)
 
 
 def test_calm_air_time_of_a_rectangle():

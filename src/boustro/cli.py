@@ -23,7 +23,7 @@ from .planner import north_of
 from .region import prepare_region
 from .report import summary_table, survey_report
 from .types import Plan, Settings
-from .wind import Vehicle, Wind, choose_angle, explain
+from .wind import Vehicle, Wind, choose_angle, explain, pieces_time
 
 DESCRIPTION = """\
 Plan a back-and-forth (boustrophedon) survey flight over a field or site that may be concave
@@ -363,8 +363,12 @@ def _run_plan(args: argparse.Namespace) -> int:
     if show:
         print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     ft = choice.time
+    transit_s = (("home_transit_s", round(pieces_time(choice.plan, "home_transit", wind,
+                                                     vehicle, north), 1)),) \
+        if choice.plan.launch is not None else ()
     result = replace(choice.plan, info=(
-        *choice.plan.info, ("estimated_time_s", round(ft.total, 1)), ("flight_time", ft.as_dict()),
+        *choice.plan.info, *transit_s, ("estimated_time_s", round(ft.total, 1)),
+        ("flight_time", ft.as_dict()),
         ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),
         ("vehicle", {"kind": vehicle.kind, "airspeed_m_s": vehicle.airspeed}),
         ("angle_mode", args.angle), *info.items()))

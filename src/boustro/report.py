@@ -65,8 +65,9 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
     add("turnarounds", "turnaround_m", lambda t: f"up to {float(t):g} m past each leg's end")
     add("fixed-wing turns", "turn_radius_m", lambda t: f"arcs of at least {float(t):g} m radius")
     if s.get("launch_point") == "given":
-        rows.append(("launch point", f"given; home transits {_length(s['home_transit_m'])}, "
-                     f"then {'land' if s.get('finish') == 'land' else 'return to launch'}"))
+        secs = f" ({float(s['home_transit_s']) / 60:.1f} min)" if "home_transit_s" in s else ""
+        rows.append(("launch point", f"given; home transits {_length(s['home_transit_m'])}"
+                     f"{secs}, then {'land' if s.get('finish') == 'land' else 'return to launch'}"))
         add("straight RTL unsafe", "straight_rtl_unsafe_share",
             lambda v: f"from {100 * float(v):.1f} % of the path")
     elif "launch_point" in s:

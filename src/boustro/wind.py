@@ -137,7 +137,7 @@ def _straight_time(pts: np.ndarray, wind: np.ndarray, v: float, what: str) -> fl
         k = int(np.argmax(np.isnan(vg)))
         heading = math.degrees(math.atan2(u[k, 0], u[k, 1])) % 360
         raise InvalidSettings(
-            "--wind-speed",
+            "wind_speed",
             f"a wind of {np.hypot(*wind):.1f} m/s is too strong for an airspeed of {v:g} m/s: "
             f"the {what} on track {heading:.0f} deg cannot be held")
     return float(np.sum(length / vg))
@@ -171,6 +171,14 @@ def u_turn_length(spacing: float, radius: float) -> float:
         return math.pi * r + (s - 2 * r)
     h = math.sqrt(max(4 * r * r - (s / 2 + r) ** 2, 0.0))
     return r * (math.pi + 4 * math.atan2(h, s / 2 + r))
+
+
+def pieces_time(plan, kind: str, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> float:
+    """Seconds flying the plan's pieces of ``kind`` (straight at the wind triangle's ground
+    speed; e.g. the home transits)."""
+    w = wind.vector(north)
+    return sum(_straight_time(p.coords, w, vehicle.airspeed, kind) for p in plan.pieces
+               if p.kind == kind)
 
 
 def flight_time(plan, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> FlightTime:

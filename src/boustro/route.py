@@ -122,8 +122,7 @@ def _routed(seq: list[int], chosen: list[int], options, free: Router, transit,
 def _nearest_first(order: list[int], options: dict[int, list[Zigzag]],
                    start: np.ndarray | None) -> list[int]:
     """Another order to try: from the first cell (or the one nearest ``start``), always on to
-    the cell with an entry nearest the exit of the cell before (straight distances; the exit
-    taken as the option that ends nearest the next candidates, estimated by its mean)."""
+    the cell with an entry nearest any exit of the cell before (straight distances)."""
     entries = {i: np.array([z.entry for z in options[i]]) for i in order}
     exits = {i: np.array([z.exit for z in options[i]]) for i in order}
 

@@ -118,20 +118,6 @@ def heading(a, b) -> float:
     return math.atan2(b[1] - a[1], b[0] - a[0])
 
 
-def tightest_radius(path: np.ndarray) -> float:
-    """The smallest radius of the circle through three consecutive vertices of ``path``
-    (infinite where they are collinear): no turn of the path is tighter."""
-    p = _dedupe(np.asarray(path, float))
-    if len(p) < 3:
-        return math.inf
-    a, b, c = p[:-2], p[1:-1], p[2:]
-    ab, bc, ca = (np.hypot(*(b - a).T), np.hypot(*(c - b).T), np.hypot(*(a - c).T))
-    cross = np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        rad = np.where(cross > 1e-12 * np.maximum(ab * bc, 1e-300), ab * bc * ca / (2 * cross),
-                       np.inf)
-    return float(np.min(rad))
-
 
 def fly_turns(legs, pieces, flight, r: float, space,
               detour=None) -> tuple[list, list, list]:

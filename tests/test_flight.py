@@ -315,3 +315,19 @@ def test_fixed_wing_path_on_d_5holes_turns_no_tighter_than_25_m(tmp_path: Path, 
         assert flown.distance(z) >= 5 - 1e-3
     # The room to turn: the field grown by the turnaround and two radii (30 + 50 m).
     assert outline.buffer(80 + 1e-3, join_style="mitre").covers(flown)
+
+
+def test_fixed_wing_from_home_leaves_and_comes_back_once(tmp_path: Path):
+    out = tmp_path / "p.geojson"
+    assert main(["plan", str(shared("cases", "b_convex.local.geojson")), "-o", str(out),
+                 "--spacing", "10", "--vehicle", "fixed-wing", "--turn-radius", "25",
+                 "--airspeed", "15", "--home=0,0", "-q"]) == 0
+    doc = json.loads(out.read_text())
+    (path,) = [f["geometry"]["coordinates"] for f in doc["features"]
+               if f["properties"]["kind"] == "path"]
+    assert path[0] == pytest.approx([0, 0], abs=1e-6)
+    assert path[-1] == pytest.approx([0, 0], abs=1e-6)
+    kinds = [f["properties"]["kind"] for f in doc["features"]]
+    assert kinds.count("home_transit") == 2
+    assert _radius(path) >= 25 - 0.01
+    assert doc["properties"]["coverage"] >= 0.99

@@ -42,6 +42,8 @@ class Launch:
     home: tuple[float, float]
     airspace: MultiPolygon
     finish: str = "land"
+    #: Whether the airspace was given (``--airspace``), not derived from field and home.
+    given: bool = False
 
     def __post_init__(self) -> None:
         if self.finish not in FINISHES:
@@ -73,7 +75,7 @@ def launch_for(region: Region, settings: Settings, home: tuple[float, float],
             where = "inside" if d == 0 else f"{d:.1f} m from"
             raise InvalidSettings("home", f"the launch point is {where} exclusion zone "
                                   f"{z.ring.label} (margin {m:g} m): take off elsewhere")
-    return Launch((x, y), as_multipolygon(space), finish)
+    return Launch((x, y), as_multipolygon(space), finish, airspace is not None)
 
 
 def home_space(region: Region, settings: Settings, launch: Launch) -> MultiPolygon:

@@ -124,7 +124,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     else:
         turn = spaces.transit
     cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround))
-    flown = _assemble(rt, frame, _home_router(spaces, launch, frame))
+    flown = _assemble(rt, frame, _home_router(spaces, launch, frame,
+                                              turn if turn_radius is not None else None))
     if turn_radius is not None and check:  # (an angle search compares unchecked plans)
         flown = _flyable(flown, turn_radius, turn)
     cells = _cells(cell_legs, rt, frame)
@@ -252,12 +253,13 @@ def _assemble(rt, frame: SweepFrame, home) -> _Flown:
 
 def _fixed_wing_airspace(region: Region, launch: Launch | None, turnaround: float,
                          radius: float) -> MultiPolygon:
-    """Where a fixed-wing may fly: the launch's airspace when given, else the field grown by
-    the turnaround and two turn radii (room to turn outside it, as QGroundControl's
-    fixed-wing surveys do)."""
-    if launch is not None:
+    """Where a fixed-wing may fly: the airspace given with the launch point, else the field
+    grown by the turnaround and two turn radii (room to turn outside it, as QGroundControl's
+    fixed-wing surveys do), and what a launch point adds to it."""
+    if launch is not None and launch.given:
         return launch.airspace
-    return as_multipolygon(region.outline.buffer(turnaround + 2 * radius, join_style="mitre"))
+    room = region.outline.buffer(turnaround + 2 * radius, join_style="mitre")
+    return as_multipolygon(room if launch is None else room.union(launch.airspace))
 
 
 def _flyable(flown: _Flown, radius: float, space) -> _Flown:
@@ -295,10 +297,12 @@ def _cells(cell_legs, rt, frame: SweepFrame) -> list[Cell]:
     return cells
 
 
-def _home_router(spaces: Spaces, launch: Launch | None, frame: SweepFrame):
+def _home_router(spaces: Spaces, launch: Launch | None, frame: SweepFrame, space=None):
+    """The router of the home transits (in ``space``, default the launch's home space) and
+    home in the sweep frame."""
     if launch is None:
         return None
-    space = frame.geom_to_sweep(spaces.home_space(launch))
+    space = frame.geom_to_sweep(spaces.home_space(launch) if space is None else space)
     return Router(as_multipolygon(space)), frame.to_sweep(np.array([launch.home]))[0]
 
 

@@ -188,6 +188,12 @@ def _skip_lines(runs: list[dict], r: float) -> list[dict]:
                     if n:
                         g["before"] = ("connection", np.array([group[n - 1]["b"], g["a"]]),
                                        len(out) + n - 1)
+                # The way home leaves from the run now flown last.
+                home = [g["after"] for g in group if g["after"] is not None]
+                for g in group:
+                    g["after"] = None
+                if home:
+                    group[-1]["after"] = np.vstack([group[-1]["b"], home[0][1:]])
         out.extend(group)
         k = j + 1
     return out

@@ -45,81 +45,96 @@ def check_plan(
 ) -> CheckReport:
     """Measure the plan against the safety invariants; ``ok`` is False with the reasons in
     ``failures`` when any is broken. ``airspace`` (when a launch point is given) is where the
-    whole path must stay; the survey itself (legs, and connections unless ``turnarounds``
-    carry the legs past their ends, into the boundary margin) stays in the free space."""
+    whole path must stay; the survey itself (legs, and connections and transitions unless
+    ``turnarounds`` carry the flight past the legs' ends, into the boundary margin, or a
+    fixed-wing turns there) stays in the free space."""
     failures: list[str] = []
     lines = [LineString(p) for p in parts if len(p) >= 2]
     path = MultiLineString(lines)
-    outline = region.outline
-    allowed = outline if airspace is None else airspace
-    grown_outline = allowed.buffer(CHECK_TOL, join_style="mitre")
-    shapely.prepare(grown_outline)
-    if lines and not grown_outline.covers(path):
-        out = path.difference(grown_outline)
-        failures.append(
-            f"the path leaves the {'boundary' if airspace is None else 'airspace'} for "
-            f"{out.length:.3f} m near "
-            f"({out.representative_point().x:.2f}, {out.representative_point().y:.2f})"
-        )
-    min_zone = None
-    for z in region.zones:
-        m = settings.margin if z.margin is None else z.margin
-        if not lines:
-            break
-        d = float(shapely.distance(z.polygon, path))
-        min_zone = d if min_zone is None else min(min_zone, d)
-        if d < m - CHECK_TOL:
-            x, y = _near(path, z.polygon)
-            failures.append(
-                f"the path comes {d:.3f} m from exclusion zone {z.ring.label} (margin {m:g} m) "
-                f"near ({x:.2f}, {y:.2f})"
-            )
+    if lines:
+        failures += _inside(path, region.outline if airspace is None else airspace,
+                            "boundary" if airspace is None else "airspace")
+    min_zone, zone_failures = _zone_clearance(region, settings, path) if lines else (None, [])
+    failures += zone_failures
     sweep_lines = [leg.line for leg in legs] + [
         p.line for p in pieces if p.kind == "connection" and not turnarounds]
-    min_boundary = None
-    if sweep_lines:
-        sweep = MultiLineString(sweep_lines)
-        edge = outline.boundary
-        min_boundary = float(shapely.distance(edge, sweep))
-        if min_boundary < settings.inner_margin - CHECK_TOL:
-            x, y = _near(sweep, edge)
-            failures.append(
-                f"a leg or connection comes {min_boundary:.3f} m from the boundary (margin "
-                f"{settings.inner_margin:g} m) near ({x:.2f}, {y:.2f})"
-            )
-        grown_free = free.buffer(CHECK_TOL, join_style="mitre")
-        shapely.prepare(grown_free)
-        inside = shapely.covers(grown_free, np.array(sweep_lines, dtype=object))
-        if not inside.all():
-            bad = sweep_lines[int(np.argmin(inside))]
-            p = bad.difference(grown_free).representative_point()
-            failures.append(
-                f"{np.count_nonzero(~inside)} legs or connections leave the free space, e.g. "
-                f"near ({p.x:.2f}, {p.y:.2f})"
-            )
-        trans = [p.line for p in pieces if p.kind == "transition"]
-        if trans:
-            ok = shapely.covers(grown_free, np.array(trans, dtype=object))
-            if not ok.all():
-                failures.append(f"{np.count_nonzero(~ok)} transitions leave the free space")
+    transitions = [] if turnarounds else [p.line for p in pieces if p.kind == "transition"]
+    min_boundary, sweep_failures = _sweep(region, settings, free, sweep_lines, transitions)
+    failures += sweep_failures
     free_area = float(free.area)
-    covered_area = 0.0
-    gaps: list[tuple[float, float, float]] = []
-    if lines and free_area > 0:
-        covered_area, holes = measure_coverage(free, list(parts), settings.spacing / 2)
-        holes = [g for g in holes if g.area > _GAP_MIN * settings.spacing**2]
-        holes.sort(key=lambda g: -g.area)
-        for g in holes[:5]:
-            c = g.representative_point()
-            gaps.append((c.x, c.y, float(g.area)))
-    coverage = covered_area / free_area if free_area > 0 else 0.0
+    covered_area, gaps = _coverage(free, parts, settings) if lines and free_area > 0 else (
+        0.0, [])
     return CheckReport(
         ok=not failures,
         failures=tuple(failures),
         min_zone_clearance=min_zone,
         min_boundary_clearance=min_boundary,
-        coverage=coverage,
+        coverage=covered_area / free_area if free_area > 0 else 0.0,
         free_area=free_area,
         covered_area=covered_area,
         gaps=tuple(gaps),
     )
+
+
+def _inside(path: MultiLineString, allowed, what: str) -> list[str]:
+    grown = allowed.buffer(CHECK_TOL, join_style="mitre")
+    shapely.prepare(grown)
+    if grown.covers(path):
+        return []
+    out = path.difference(grown)
+    p = out.representative_point()
+    return [f"the path leaves the {what} for {out.length:.3f} m near ({p.x:.2f}, {p.y:.2f})"]
+
+
+def _zone_clearance(region: Region, settings: Settings,
+                    path: MultiLineString) -> tuple[float | None, list[str]]:
+    min_zone, failures = None, []
+    for z in region.zones:
+        m = settings.margin if z.margin is None else z.margin
+        d = float(shapely.distance(z.polygon, path))
+        min_zone = d if min_zone is None else min(min_zone, d)
+        if d < m - CHECK_TOL:
+            x, y = _near(path, z.polygon)
+            failures.append(f"the path comes {d:.3f} m from exclusion zone {z.ring.label} "
+                            f"(margin {m:g} m) near ({x:.2f}, {y:.2f})")
+    return min_zone, failures
+
+
+def _sweep(region: Region, settings: Settings, free: MultiPolygon, sweep_lines: list,
+           transitions: list) -> tuple[float | None, list[str]]:
+    """Legs (and connections) off the boundary margin and in the free space; transitions in
+    the free space."""
+    if not sweep_lines:
+        return None, []
+    failures = []
+    sweep = MultiLineString(sweep_lines)
+    edge = region.outline.boundary
+    min_boundary = float(shapely.distance(edge, sweep))
+    if min_boundary < settings.inner_margin - CHECK_TOL:
+        x, y = _near(sweep, edge)
+        failures.append(f"a leg or connection comes {min_boundary:.3f} m from the boundary "
+                        f"(margin {settings.inner_margin:g} m) near ({x:.2f}, {y:.2f})")
+    grown_free = free.buffer(CHECK_TOL, join_style="mitre")
+    shapely.prepare(grown_free)
+    inside = shapely.covers(grown_free, np.array(sweep_lines, dtype=object))
+    if not inside.all():
+        bad = sweep_lines[int(np.argmin(inside))]
+        p = bad.difference(grown_free).representative_point()
+        failures.append(f"{np.count_nonzero(~inside)} legs or connections leave the free "
+                        f"space, e.g. near ({p.x:.2f}, {p.y:.2f})")
+    if transitions:
+        ok = shapely.covers(grown_free, np.array(transitions, dtype=object))
+        if not ok.all():
+            failures.append(f"{np.count_nonzero(~ok)} transitions leave the free space")
+    return min_boundary, failures
+
+
+def _coverage(free: MultiPolygon, parts, settings: Settings):
+    covered, holes = measure_coverage(free, list(parts), settings.spacing / 2)
+    holes = sorted((g for g in holes if g.area > _GAP_MIN * settings.spacing**2),
+                   key=lambda g: -g.area)
+    gaps = []
+    for g in holes[:5]:
+        c = g.representative_point()
+        gaps.append((c.x, c.y, float(g.area)))
+    return covered, gaps

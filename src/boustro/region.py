@@ -229,6 +229,25 @@ def build_region(
     user's coordinates. Raises :class:`InvalidRegion` on any ring that cannot be used, or when
     nothing is left to survey.
     """
+    eps = _limits(raws)
+    cleaned = [clean_ring(r, eps, to_input) for r in raws]
+    groups, pool, holes_of = _roles(raws)
+    boundaries, zones = _declared(raws, cleaned, groups)
+    more_b, more_z = _by_nesting(raws, cleaned, pool, holes_of, eps, to_input)
+    boundaries += more_b
+    zones += more_z
+    if not boundaries:
+        raise InvalidRegion("no survey boundary: every ring is an exclusion zone")
+    warnings: list[str] = []
+    zones = _merge_overlapping(_against_boundary(zones, boundaries, eps, warnings), warnings)
+    region = Region(tuple(boundaries), tuple(zones), tuple(warnings))
+    if region.area.is_empty or region.area.area <= eps * eps:
+        raise InvalidRegion("nothing left to survey: the exclusion zones cover every boundary")
+    return region
+
+
+def _limits(raws: Sequence[RawRing]) -> float:
+    """Refuse inputs too large to plan; the length below which two points are the same."""
     if not raws:
         raise InvalidRegion("the input holds no polygon or ring")
     total = sum(len(r.coords) for r in raws)
@@ -242,14 +261,11 @@ def build_region(
     all_pts = np.vstack([np.asarray(r.coords, float)[:, :2] for r in raws if len(r.coords)])
     finite = all_pts[np.isfinite(all_pts).all(axis=1)]
     size = float(np.ptp(finite, axis=0).max()) if len(finite) else 1.0
-    eps = max(size, 1.0) * REL_EPS * 10
+    return max(size, 1.0) * REL_EPS * 10
 
-    cleaned = [clean_ring(r, eps, to_input) for r in raws]
-    warnings: list[str] = []
-    boundaries: list[Ring] = []
-    zones: list[Zone] = []
 
-    # Rings whose role is stated.
+def _roles(raws: Sequence[RawRing]):
+    """Rings by role: stated (by group), to sort out by nesting, and polygons' holes."""
     groups: dict[int, list[int]] = {}
     pool: list[int] = []
     holes_of: dict[int, list[int]] = {}  # a polygon's holes: zones of its outer ring, as declared
@@ -266,6 +282,13 @@ def build_region(
                 f'unknown kind "{raw.kind}" (use "boundary" or "exclusion", or leave it out)',
                 ring=raw.label,
             )
+    return groups, pool, holes_of
+
+
+def _declared(raws, cleaned, groups) -> tuple[list[Ring], list[Zone]]:
+    """Boundaries and zones of the rings whose kind is stated."""
+    boundaries: list[Ring] = []
+    zones: list[Zone] = []
     for members in groups.values():
         outer = [i for i in members if not raws[i].hole]
         holes = [i for i in members if raws[i].hole]
@@ -285,8 +308,14 @@ def build_region(
                     Zone(Ring(oriented(h.coords, ccw=False), h.label), (), raws[o].margin)
                     for h in inner
                 )
+    return boundaries, zones
 
-    # Rings to classify by nesting parity.
+
+def _by_nesting(raws, cleaned, pool, holes_of, eps, to_input) -> tuple[list[Ring], list[Zone]]:
+    """Boundaries and zones of the rings without a stated kind, by nesting parity (a
+    polygon's holes stay its zones, or islands of it when the polygon is itself a zone)."""
+    boundaries: list[Ring] = []
+    zones: list[Zone] = []
     rings = [cleaned[i] for i in pool]
     _check_crossings(rings, eps, to_input)
     containers = _containers(rings, eps)
@@ -309,29 +338,25 @@ def build_region(
         ) + tuple(Ring(oriented(h.coords, ccw=True), h.label) for h in holes)
         zones.append(Zone(Ring(oriented(ring.coords, ccw=False), ring.label), islands,
                       raw.margin))
+    return boundaries, zones
 
-    if not boundaries:
-        raise InvalidRegion("no survey boundary: every ring is an exclusion zone")
+
+def _against_boundary(zones: list[Zone], boundaries: list[Ring], eps: float,
+                      warnings: list[str]) -> list[Zone]:
+    """Every zone, with a warning for one outside every boundary (kept clear of all the
+    same), or touching or crossing one (it cuts a notch in the field)."""
     outline = unary_union([Polygon(b.coords) for b in boundaries])
-    kept: list[Zone] = []
     for z in zones:
         if not z.polygon.intersects(outline) or z.polygon.intersection(outline).area <= eps * eps:
             warnings.append(f"{z.ring.label}: exclusion zone lies outside every boundary; the "
                             "survey keeps its margin from it, and so do the home transits")
-            kept.append(z)
-        else:
-            if not outline.contains(z.polygon):
-                warnings.append(f"{z.ring.label}: exclusion zone crosses the boundary; it cuts a "
-                                "notch in the field")
-            elif z.polygon.exterior.distance(outline.boundary) <= eps:
-                warnings.append(f"{z.ring.label}: exclusion zone touches the boundary; it cuts a "
-                                "notch in the field")
-            kept.append(z)
-    zones = _merge_overlapping(kept, warnings)
-    region = Region(tuple(boundaries), tuple(zones), tuple(warnings))
-    if region.area.is_empty or region.area.area <= eps * eps:
-        raise InvalidRegion("nothing left to survey: the exclusion zones cover every boundary")
-    return region
+        elif not outline.contains(z.polygon):
+            warnings.append(f"{z.ring.label}: exclusion zone crosses the boundary; it cuts a "
+                            "notch in the field")
+        elif z.polygon.exterior.distance(outline.boundary) <= eps:
+            warnings.append(f"{z.ring.label}: exclusion zone touches the boundary; it cuts a "
+                            "notch in the field")
+    return zones
 
 
 def _check_hole(hole: Ring, outer: Ring) -> None:

@@ -84,25 +84,7 @@ def _parser() -> argparse.ArgumentParser:
                     help="output format when the extension does not say")
     pl.add_argument("--spacing", type=float, default=None, metavar="M",
                     help="distance between neighbouring legs, metres (overrides the camera)")
-    cam = pl.add_argument_group("camera and altitude")
-    cam.add_argument("--camera", metavar="NAME", help="camera preset (see 'boustro cameras')")
-    cam.add_argument("--sensor", type=float, nargs=2, metavar=("W", "H"),
-                     help="sensor width and height, mm")
-    cam.add_argument("--focal", type=float, metavar="F", help="focal length, mm")
-    cam.add_argument("--image", type=int, nargs=2, metavar=("W", "H"),
-                     help="image width and height, pixels")
-    cam.add_argument("--portrait", action="store_true",
-                     help="camera mounted portrait (long side along the track)")
-    cam.add_argument("--altitude", type=float, metavar="M",
-                     help="flight altitude above the launch point, metres")
-    cam.add_argument("--gsd", type=float, metavar="CM",
-                     help="wanted ground sampling distance, cm/px (sets the altitude)")
-    cam.add_argument("--side-overlap", type=float, default=DEFAULT_SIDE_OVERLAP, metavar="F",
-                     help="overlap of neighbouring legs' photos, fraction (default 0.8)")
-    cam.add_argument("--front-overlap", type=float, default=DEFAULT_FRONT_OVERLAP,
-                     metavar="F", help="overlap of consecutive photos, fraction (default 0.8)")
-    cam.add_argument("--speed", type=float, default=5.0, metavar="M/S",
-                     help="survey ground speed, m/s (default 5)")
+    _camera_options(pl)
     pl.add_argument("--margin", type=float, default=5.0, metavar="M",
                     help="clearance from every exclusion zone, metres (default 5)")
     pl.add_argument("--boundary-margin", type=float, default=None, metavar="M",
@@ -112,39 +94,12 @@ def _parser() -> argparse.ArgumentParser:
                          "legs, 90 = east-west); 'wind': legs across the wind; 'auto' "
                          "(default): the angle with the least estimated flight time in the "
                          "given wind (calm air if none)")
-    wd = pl.add_argument_group("wind and vehicle (flight-time estimate, --angle auto)")
-    wd.add_argument("--wind-speed", type=float, default=0.0, metavar="M/S",
-                    help="wind speed, m/s (default 0)")
-    wd.add_argument("--wind-from", type=float, default=0.0, metavar="DEG",
-                    help="direction the wind blows from, degrees clockwise from north")
-    wd.add_argument("--airspeed", type=float, default=None, metavar="M/S",
-                    help="cruise airspeed, m/s (default: --speed)")
-    wd.add_argument("--vehicle", choices=("multirotor", "fixed-wing"), default="multirotor")
-    wd.add_argument("--turn-radius", type=float, default=None, metavar="M",
-                    help="fixed-wing minimum turn radius, m (default: from a 30 degree bank)")
-    wd.add_argument("--explain", action="store_true",
-                    help="print how the chosen angle compares with the others")
+    _wind_options(pl)
     pl.add_argument("--crs", default="auto",
                     help="CRS of the input: auto (default: the file's metric CRS if it "
                          "declares one, else lon/lat), lonlat, local (already metres), or "
                          "any EPSG code / PROJ string")
-    fl = pl.add_argument_group("the whole flight")
-    fl.add_argument("--home", default=None, metavar="X,Y",
-                    help="launch point, in the input's CRS (lon,lat for lon/lat input, metres "
-                         "for local or projected); a \"kind\": \"home\" Point in the input "
-                         "file does the same")
-    fl.add_argument("--airspace", default=None, metavar="FILE",
-                    help="polygon the aircraft may fly in (default: the field, and with a "
-                         "launch point outside it the convex hull of field and launch point)")
-    fl.add_argument("--finish", choices=("land", "rtl"), default="land",
-                    help="with a launch point: land there (default) or return to launch")
-    fl.add_argument("--turnaround", type=float, default=None, metavar="M",
-                    help="carry each leg on past its ends by up to M metres, camera off, as "
-                         "far as the zones' margins and the field's boundary allow (default "
-                         "10 multirotor, 30 fixed-wing, as QGroundControl; 0: none)")
-    fl.add_argument("--entry", default="auto", metavar="auto|N|NE|E|SE|S|SW|W|NW",
-                    help="where the survey starts: auto (least total length, from and back to "
-                         "home), or the side of the field to start from")
+    _flight_options(pl)
     pl.add_argument("--origin", default=None, metavar="LON,LAT",
                     help="with --crs local: the lon/lat of the local (0, 0), so that mission "
                          "files can say where to fly")
@@ -166,6 +121,65 @@ def _parser() -> argparse.ArgumentParser:
                     help="georeferenced image (GeoTIFF orthophoto) under the picture")
     return p
 
+
+def _camera_options(pl: argparse.ArgumentParser) -> None:
+    """The camera, altitude and overlap options of `plan`."""
+    cam = pl.add_argument_group("camera and altitude")
+    cam.add_argument("--camera", metavar="NAME", help="camera preset (see 'boustro cameras')")
+    cam.add_argument("--sensor", type=float, nargs=2, metavar=("W", "H"),
+                     help="sensor width and height, mm")
+    cam.add_argument("--focal", type=float, metavar="F", help="focal length, mm")
+    cam.add_argument("--image", type=int, nargs=2, metavar=("W", "H"),
+                     help="image width and height, pixels")
+    cam.add_argument("--portrait", action="store_true",
+                     help="camera mounted portrait (long side along the track)")
+    cam.add_argument("--altitude", type=float, metavar="M",
+                     help="flight altitude above the launch point, metres")
+    cam.add_argument("--gsd", type=float, metavar="CM",
+                     help="wanted ground sampling distance, cm/px (sets the altitude)")
+    cam.add_argument("--side-overlap", type=float, default=DEFAULT_SIDE_OVERLAP, metavar="F",
+                     help="overlap of neighbouring legs' photos, fraction (default 0.8)")
+    cam.add_argument("--front-overlap", type=float, default=DEFAULT_FRONT_OVERLAP,
+                     metavar="F", help="overlap of consecutive photos, fraction (default 0.8)")
+    cam.add_argument("--speed", type=float, default=5.0, metavar="M/S",
+                     help="survey ground speed, m/s (default 5)")
+
+
+def _wind_options(pl: argparse.ArgumentParser) -> None:
+    """The wind and vehicle options of `plan`."""
+    wd = pl.add_argument_group("wind and vehicle (flight-time estimate, --angle auto)")
+    wd.add_argument("--wind-speed", type=float, default=0.0, metavar="M/S",
+                    help="wind speed, m/s (default 0)")
+    wd.add_argument("--wind-from", type=float, default=0.0, metavar="DEG",
+                    help="direction the wind blows from, degrees clockwise from north")
+    wd.add_argument("--airspeed", type=float, default=None, metavar="M/S",
+                    help="cruise airspeed, m/s (default: --speed)")
+    wd.add_argument("--vehicle", choices=("multirotor", "fixed-wing"), default="multirotor")
+    wd.add_argument("--turn-radius", type=float, default=None, metavar="M",
+                    help="fixed-wing minimum turn radius, m (default: from a 30 degree bank)")
+    wd.add_argument("--explain", action="store_true",
+                    help="print how the chosen angle compares with the others")
+
+
+def _flight_options(pl: argparse.ArgumentParser) -> None:
+    """The launch point, airspace, finish, turnaround and entry options."""
+    fl = pl.add_argument_group("the whole flight")
+    fl.add_argument("--home", default=None, metavar="X,Y",
+                    help="launch point, in the input's CRS (lon,lat for lon/lat input, metres "
+                         "for local or projected); a \"kind\": \"home\" Point in the input "
+                         "file does the same")
+    fl.add_argument("--airspace", default=None, metavar="FILE",
+                    help="polygon the aircraft may fly in (default: the field, and with a "
+                         "launch point outside it the convex hull of field and launch point)")
+    fl.add_argument("--finish", choices=("land", "rtl"), default="land",
+                    help="with a launch point: land there (default) or return to launch")
+    fl.add_argument("--turnaround", type=float, default=None, metavar="M",
+                    help="carry each leg on past its ends by up to M metres, camera off, as "
+                         "far as the zones' margins and the field's boundary allow (default "
+                         "10 multirotor, 30 fixed-wing, as QGroundControl; 0: none)")
+    fl.add_argument("--entry", default="auto", metavar="auto|N|NE|E|SE|S|SW|W|NW",
+                    help="where the survey starts: auto (least total length, from and back to "
+                         "home), or the side of the field to start from")
 
 def _run_show(args: argparse.Namespace) -> int:
     import json

@@ -206,8 +206,7 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.lines import Line2D
-    from matplotlib.patches import FancyArrow, Patch, PathPatch
+    from matplotlib.patches import PathPatch
     from matplotlib.path import Path as MPath
 
     def patch(poly: Polygon, **kw) -> PathPatch:
@@ -275,6 +274,20 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
         if len(layers.parts) > 1:
             ax.annotate(f"flight {i + 1}", part[0], xytext=(6, 6), textcoords="offset points",
                         fontsize=8, zorder=9)
+    _frame(ax, layers, (x0, y0, x1, y1))
+    ax.set_title(title or _title(layers.summary), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, format=fmt)
+    plt.close(fig)
+
+
+
+def _frame(ax, layers: Layers, box: tuple[float, float, float, float]) -> None:
+    """Axes limits and labels, a scale bar, the north and wind arrows and the legend."""
+    from matplotlib.patches import FancyArrow
+
+    x0, y0, x1, y1 = box
+    w, h = x1 - x0, y1 - y0
     pad = 0.06 * max(w, h)
     ax.set_xlim(x0 - pad, x1 + pad)
     ax.set_ylim(y0 - pad, y1 + 2.2 * pad)
@@ -296,6 +309,22 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
                             color="black", zorder=10, length_includes_head=True))
     ax.text(nx + L * 1.15 * math.sin(a), ny + L * 1.15 * math.cos(a), "N", ha="center",
             va="center", fontsize=10, weight="bold")
+    if layers.wind and layers.wind[0] > 0:
+        speed, frm = layers.wind
+        to = math.radians(frm + 180 + layers.north)
+        wx, wy = x0 + pad * 0.2 - L * math.sin(to) / 2, y1 + pad * 1.1 - L * math.cos(to) / 2
+        ax.add_patch(FancyArrow(wx, wy, L * math.sin(to), L * math.cos(to), width=L * 0.05,
+                                color="#2c7fb8", zorder=10, length_includes_head=True))
+        ax.text(x0 + pad * 0.2 + L * 0.8, y1 + pad * 1.1, f"wind {speed:g} m/s from {frm:g}°",
+                fontsize=8, color="#2c7fb8", va="center")
+    ax.legend(handles=_legend(layers), loc="upper left", bbox_to_anchor=(1.01, 1.0),
+              fontsize=8, frameon=False)
+
+
+def _legend(layers: Layers) -> list:
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
     legend = [Patch(fc="#f2efe6", ec="#333333", label="boundary"),
               Patch(fc="#d9534f", ec="#8b1e1b", label="exclusion zone"),
               Patch(fc="#f6c98f", alpha=0.55, label="margin"),
@@ -314,21 +343,7 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
     if layers.rtl_unsafe:
         legend.append(Line2D([], [], color="#e74c3c", lw=4, alpha=0.45,
                              label="straight RTL crosses a margin"))
-    if layers.wind and layers.wind[0] > 0:
-        speed, frm = layers.wind
-        to = math.radians(frm + 180 + layers.north)
-        wx, wy = x0 + pad * 0.2 - L * math.sin(to) / 2, y1 + pad * 1.1 - L * math.cos(to) / 2
-        ax.add_patch(FancyArrow(wx, wy, L * math.sin(to), L * math.cos(to), width=L * 0.05,
-                                color="#2c7fb8", zorder=10, length_includes_head=True))
-        ax.text(x0 + pad * 0.2 + L * 0.8, y1 + pad * 1.1, f"wind {speed:g} m/s from {frm:g}°",
-                fontsize=8, color="#2c7fb8", va="center")
-    ax.legend(handles=legend, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
-              frameon=False)
-    ax.set_title(title or _title(layers.summary), fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format=fmt)
-    plt.close(fig)
-
+    return legend
 
 def _extent(layers: Layers) -> tuple[float, float, float, float]:
     """What a picture shows: the boundary, and the whole path (home may lie outside)."""

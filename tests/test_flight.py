@@ -331,3 +331,10 @@ def test_fixed_wing_from_home_leaves_and_comes_back_once(tmp_path: Path):
     assert kinds.count("home_transit") == 2
     assert _radius(path) >= 25 - 0.01
     assert doc["properties"]["coverage"] >= 0.99
+
+
+def test_a_launch_point_kilometres_away_is_refused():
+    # (0, 0) in lon/lat for a field in Estonia: a coordinate mistake, not a launch point.
+    reg = region(rect(0, 0, 200, 100))
+    with pytest.raises(InvalidSettings, match="km from the field"):
+        launch_for(reg, boustro.Settings(10, margin=5), (20_000.0, 0.0))

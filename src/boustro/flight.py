@@ -29,6 +29,8 @@ ENTRIES = {name: (math.sin(math.radians(b)), math.cos(math.radians(b))) for name
     ("N", 0), ("NE", 45), ("E", 90), ("SE", 135), ("S", 180), ("SW", 225), ("W", 270),
     ("NW", 315))}
 FINISHES = ("land", "rtl")
+#: Farthest a launch point may be from the field (metres): farther is a coordinate mistake.
+MAX_HOME_DISTANCE = 10_000.0
 #: Path samples per metre at most, and at least, for the straight-RTL share.
 RTL_STEP = 1.0
 RTL_MAX_SAMPLES = 20_000
@@ -59,6 +61,11 @@ def launch_for(region: Region, settings: Settings, home: tuple[float, float],
         raise InvalidSettings("home", f"must be two finite coordinates, got {home!r}")
     pt = Point(x, y)
     outline = region.outline
+    far = float(outline.distance(pt))
+    if far > MAX_HOME_DISTANCE:
+        raise InvalidSettings("home", f"the launch point is {far / 1000:,.1f} km from the "
+                              "field; give it in the input's CRS (lon,lat for lon/lat input, "
+                              "metres for local or projected)")
     if airspace is None:
         space = outline if outline.buffer(CHECK_TOL).covers(pt) else shapely.union_all(
             [outline, shapely.convex_hull(shapely.union_all([outline, pt]))])

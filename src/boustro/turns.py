@@ -223,9 +223,12 @@ def _turn_all(runs: list[dict], r: float, space, detour) -> None:
         if prev is None:  # a flight part starts: from home, or from the part's first leg
             home, last = via[0], None
         if last is None:
-            curve = _through(home, heading(home, via[1] if len(via) > 1 else run["a"]),
-                             via[1:-1] if prev is None else [], run["a"], run["h"], r, space,
-                             detour) if home is not None else None
+            toward = heading(home, via[1] if len(via) > 1 else run["a"]) if home is not None \
+                else 0.0
+            corners = via[1:-1] if prev is None else []
+            curve = _any_heading(lambda h, home=home, corners=corners, run=run: _through(
+                home, h, corners, run["a"], run["h"], r, space, detour), toward) \
+                if home is not None else None
         else:
             if last != prev or not np.allclose(via[0], runs[last]["b"], atol=1e-6):
                 via = np.vstack([runs[last]["b"], via[1:-1], run["a"]])
@@ -238,16 +241,61 @@ def _turn_all(runs: list[dict], r: float, space, detour) -> None:
         if curve is not None:
             run["in"] = (kind, curve)
         last = k
-    for run in runs:
-        if run["after"] is not None and not run.get("drop"):
-            via = run["after"]
-            curve = _through(run["b"], run["h"], via[1:-1], via[-1],
-                             heading(via[-2], via[-1]), r, space, detour)
-            if curve is None:
-                raise _no_turn(run["b"], via[-1], r)
-            run["out"] = curve
+    for k, run in enumerate(runs):
+        if run["after"] is None or run.get("drop"):
+            continue
+        home, j = run["after"][-1], k
+        while True:  # the way home, from the last run that can reach it
+            curve = _way_home(runs[j], r, space, detour)
+            if curve is not None:
+                runs[j]["out"] = curve
+                break
+            runs[j]["drop"] = True
+            j = next((i for i in range(j - 1, -1, -1) if runs[i]["part"] == run["part"]
+                      and not runs[i].get("drop")), -1)
+            if j < 0:
+                raise _no_turn(run["b"], home, r)
+            runs[j]["after"] = np.array([runs[j]["b"], home])
     if all(run.get("drop") for run in runs):
         raise _no_turn(runs[0]["a"], runs[-1]["b"], r)
+
+
+def _way_home(run: dict, r: float, space, detour):
+    """The turn from the end of the part's last run to a landing at home; where none fits,
+    the run's end is shortened (bisection, as for a turn between runs) until one does."""
+    via = run["after"]
+
+    def attempt(t: float):
+        b = run["b"] - t * _unit(run["h"])
+        return _any_heading(lambda h: _through(b, run["h"], via[1:-1], via[-1], h, r, space,
+                                               detour), heading(via[-2], via[-1]))
+
+    curve = attempt(0.0)
+    room = float(np.hypot(*(run["b"] - np.asarray(run["leg"].start)))) - 1.0
+    if curve is not None or room <= 0 or attempt(room) is None:
+        return curve
+    lo, hi = 0.0, room
+    while hi - lo > 0.1:
+        mid = (lo + hi) / 2
+        lo, hi = (lo, mid) if attempt(mid) is not None else (mid, hi)
+    from dataclasses import replace
+
+    curve = attempt(hi)
+    u = _unit(run["h"])
+    run["b"] = run["b"] - hi * u
+    run["leg"] = replace(run["leg"], end=tuple(_clip(run, run["leg"].end, u, back=True)))
+    return curve
+
+
+def _any_heading(attempt, first: float):
+    """``attempt(heading)`` for the heading a take-off or a landing at home would take by
+    the routed path, else for each of the eight compass directions (a fixed-wing may take
+    off and land into any of them): the first that gives a path."""
+    for h in [first, *(k * math.pi / 4 for k in range(8))]:
+        curve = attempt(h)
+        if curve is not None:
+            return curve
+    return None
 
 
 def _runs(legs, pieces, flight) -> list[dict]:

@@ -198,6 +198,19 @@ def _title(s: dict) -> str:
     return " · ".join(parts)
 
 
+def _patch(poly: Polygon, **kw):
+    """A matplotlib patch of a polygon with holes."""
+    from matplotlib.patches import PathPatch
+    from matplotlib.path import Path as MPath
+
+    verts, codes = [], []
+    for ring in [poly.exterior, *poly.interiors]:
+        r = np.asarray(ring.coords)
+        verts.extend(r.tolist())
+        codes.extend([MPath.MOVETO] + [MPath.LINETO] * (len(r) - 2) + [MPath.CLOSEPOLY])
+    return PathPatch(MPath(verts, codes), **kw)
+
+
 def draw(layers: Layers, path: str | Path, title: str | None = None,
          fmt: str | None = None, background: Background | None = None) -> None:
     """Write a PNG or SVG picture of the layers (``fmt``, else by the file's extension), over
@@ -206,16 +219,7 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.patches import PathPatch
-    from matplotlib.path import Path as MPath
-
-    def patch(poly: Polygon, **kw) -> PathPatch:
-        verts, codes = [], []
-        for ring in [poly.exterior, *poly.interiors]:
-            r = np.asarray(ring.coords)
-            verts.extend(r.tolist())
-            codes.extend([MPath.MOVETO] + [MPath.LINETO] * (len(r) - 2) + [MPath.CLOSEPOLY])
-        return PathPatch(MPath(verts, codes), **kw)
+    patch = _patch
 
     x0, y0, x1, y1 = _extent(layers)
     w, h = x1 - x0, y1 - y0
@@ -356,11 +360,8 @@ def _extent(layers: Layers) -> tuple[float, float, float, float]:
     return float(a[:, 0].min()), float(a[:, 1].min()), float(a[:, 0].max()), float(a[:, 1].max())
 
 
-def html_page(layers: Layers, title: str = "boustro survey plan") -> str:
-    """A self-contained interactive page: an SVG map (drag to pan, wheel to zoom), a layer
-    switcher, the summary table and hover information. It loads nothing from the network."""
-    x0, y0, x1, y1 = _extent(layers)
-    pad = 0.05 * max(x1 - x0, y1 - y0, 1.0)
+def _svg_groups(layers: Layers) -> list[tuple[str, str, list[str]]]:
+    """Each layer as ``(key, label, SVG elements)`` for the plain page (y flipped)."""
 
     def pts(a: np.ndarray) -> str:
         return " ".join(f"{x:.2f},{-y:.2f}" for x, y in np.asarray(a)[:, :2])
@@ -396,6 +397,16 @@ def html_page(layers: Layers, title: str = "boustro survey plan") -> str:
     groups.append(("transitions", "Transitions", [
         f'<polyline points="{pts(c)}" class="trans"><title>transition</title></polyline>'
         for c in (*layers.transitions, *layers.transits)]))
+    return groups
+
+
+def html_page(layers: Layers, title: str = "boustro survey plan") -> str:
+    """A self-contained interactive page: an SVG map (drag to pan, wheel to zoom), a layer
+    switcher, the summary table and hover information. It loads nothing from the network."""
+    x0, y0, x1, y1 = _extent(layers)
+    pad = 0.05 * max(x1 - x0, y1 - y0, 1.0)
+
+    groups = _svg_groups(layers)
     rows = _summary_html(layers.summary)
     switches = "".join(
         f'<label><input type="checkbox" data-layer="{key}" checked> {html.escape(label)}'

@@ -153,119 +153,10 @@ class Skeleton:
 _BEVEL_TURN = math.radians(45.0)
 
 
-class _Wavefront:
-    def __init__(self, rings: list[np.ndarray], scale: float, bevel: float = 0.0) -> None:
-        self.eps = 1e-9 * scale
-        self.tol = 1e-7 * scale
-        self.normals: list[np.ndarray] = []
-        self.offsets: list[float] = []
-        self.line_edges: dict[int, set[int]] = {}
-        self.verts: list[_V] = []
-        self.queue: list[tuple[float, int, int, int, int]] = []
-        self.links: list[tuple[float, int, int]] = []
-        self.births: list[float] = []
-        self.deaths: list[float] = []
-        self.events: list[float] = []
-        # Per vertex: (time computed, dt of each candidate, its line, next index, the lines of
-        # a partial list or None when the list is complete).
-        self.candidates: dict[int, tuple] = {}
-        self.ok = True
-        allp = np.vstack(rings) if rings else np.zeros((1, 2))
-        self.box = (allp.min(axis=0), allp.max(axis=0))
-        siblings: dict[int, list[int]] = {}  # bevelled vertex -> every line through it
-        for ring in rings:
-            n = len(ring)
-            lines = []
-            for i in range(n):
-                a, b = ring[i], ring[(i + 1) % n]
-                u = (b - a) / math.hypot(*(b - a))
-                lines.append(self._line(np.array([-u[1], u[0]]), a))
-            lengths = np.hypot(*(np.roll(ring, -1, axis=0) - ring).T)
-            vs: list[_V] = []
-            for i in range(n):
-                chain = [lines[i - 1], *self._bevels(lines[i - 1], lines[i], ring[i],
-                                                      min(lengths[i - 1], lengths[i]), bevel),
-                         lines[i]]
-                fan = [self._new(ring[i].astype(float), 0.0, li, lo)
-                       for li, lo in pairwise(chain)]
-                if len(fan) > 1:
-                    for v in fan:
-                        siblings[v.id] = chain
-                vs.extend(fan)
-            for i in range(len(vs)):
-                self._link(vs[i], vs[(i + 1) % len(vs)], 0.0)
-        self.N = np.array(self.normals)
-        self.C = np.array(self.offsets)
-        for v in list(self.verts):
-            self._schedule_edge(v, 0.0)
-        self._schedule_initial_splits([v for v in self.verts if self._reflex(v)], siblings)
-
-    def _line(self, normal: np.ndarray, through: np.ndarray) -> int:
-        self.normals.append(normal)
-        self.offsets.append(float(normal @ through))
-        return len(self.normals) - 1
-
-    def _bevels(self, li: int, lo: int, at: np.ndarray, shorter: float,
-                bevel: float) -> list[int]:
-        """Bevel lines at a reflex vertex whose shorter edge is shorter than ``bevel``: detail
-        finer than the offset (a digitised edge's wiggle), whose mitre would cut a wedge
-        into the offset; its turn is split into pieces of at most ``_BEVEL_TURN``, each a line
-        tangent to the round offset's arc there."""
-        n1, n2 = self.normals[li], self.normals[lo]
-        cross = n1[0] * n2[1] - n1[1] * n2[0]
-        if shorter >= bevel or cross >= -1e-12:  # not short, or not reflex
-            return []
-        turn = math.atan2(-cross, float(n1 @ n2))  # the normal turns clockwise
-        k = math.ceil(turn / _BEVEL_TURN)
-        out = []
-        for j in range(1, k):
-            a = -turn * j / k
-            c, s_ = math.cos(a), math.sin(a)
-            out.append(self._line(np.array([c * n1[0] - s_ * n1[1], s_ * n1[0] + c * n1[1]]), at))
-        return out
-
-    # -- bookkeeping -----------------------------------------------------------------------
-    def _new(self, p: np.ndarray, t: float, line_in: int, line_out: int) -> _V:
-        v = _V(len(self.verts), p, t, line_in, line_out)
-        v.w = self._velocity(line_in, line_out)
-        self.verts.append(v)
-        self.births.append(t)
-        self.deaths.append(math.inf)
-        return v
-
-    def _link(self, a: _V, b: _V, t: float) -> None:
-        if a.next is not None and a.next is not a:
-            self.line_edges.get(a.line_out, set()).discard(a.id)
-        a.next = b
-        b.prev = a
-        self.line_edges.setdefault(a.line_out, set()).add(a.id)
-        self.links.append((t, a.id, b.id))
-
-    def _kill(self, v: _V, t: float) -> None:
-        if v.alive:
-            v.alive = False
-            self.deaths[v.id] = t
-            self.line_edges.get(v.line_out, set()).discard(v.id)
-
-    def _velocity(self, li: int, lo: int) -> np.ndarray:
-        n1, n2 = self.normals[li], self.normals[lo]
-        det = n1[0] * n2[1] - n1[1] * n2[0]
-        if abs(det) < 1e-12:
-            if n1 @ n2 > 0:  # collinear edges: the vertex moves with them
-                return n1.copy()
-            return np.zeros(2)  # antiparallel: handled as a collapse
-        # Solve [n1; n2] w = [1, 1].
-        return np.array([(n2[1] - n1[1]) / det, (n1[0] - n2[0]) / det])
-
-    def _antiparallel(self, v: _V) -> bool:
-        n1, n2 = self.normals[v.line_in], self.normals[v.line_out]
-        return abs(n1[0] * n2[1] - n1[1] * n2[0]) < 1e-12 and n1 @ n2 < 0
-
-    def _reflex(self, v: _V) -> bool:
-        n1, n2 = self.normals[v.line_in], self.normals[v.line_out]
-        u1 = np.array([n1[1], -n1[0]])
-        u2 = np.array([n2[1], -n2[0]])
-        return u1[0] * u2[1] - u1[1] * u2[0] < -1e-12
+class _Scheduler:
+    """Event scheduling of the wavefront: when each edge collapses and where each reflex
+    vertex will hit a line, earliest first (the part CGAL's builder keeps apart from the
+    topology updates). Mixed into :class:`_Wavefront`, whose state it reads."""
 
     # -- event scheduling --------------------------------------------------------------------
     def _schedule_edge(self, a: _V, t_now: float) -> None:
@@ -374,56 +265,10 @@ class _Wavefront:
         self._schedule_edge(v, t)
         self._schedule_split(v, t)
 
-    def _hit_edge(self, v: _V, line: int, t: float,
-                  fresh: bool = False) -> tuple[_V, str] | None:
-        """The live wavefront edge on ``line`` that ``v`` reaches at time ``t``, as (its start
-        vertex, where: ``"in"`` its interior, ``"a"`` its start, ``"b"`` its end), or
-        ``None``. ``fresh``: ``v`` was born at ``t`` at this very point, so touching an edge's
-        end there is the event just handled, not a new one."""
-        x = v.at(t)
-        n = self.normals[line]
-        u = np.array([n[1], -n[0]])
-        for aid in list(self.line_edges.get(line, ())):
-            a = self.verts[aid]
-            b = a.next
-            if not a.alive or a is v or b is v:
-                continue
-            pa, pb = a.at(t), b.at(t)
-            sa, sb, sx = float(u @ pa), float(u @ pb), float(u @ x)
-            if sb - sa < -self.tol:
-                continue
-            if not sa - self.tol <= sx <= sb + self.tol:
-                continue
-            near_a = math.hypot(*(x - pa)) <= 10 * self.tol
-            near_b = math.hypot(*(x - pb)) <= 10 * self.tol
-            if fresh and (near_a or near_b):
-                continue
-            return a, ("a" if near_a else "b" if near_b else "in")
-        return None
 
-    # -- event handling ----------------------------------------------------------------------
-    def run(self, until: float = math.inf) -> None:
-        guard = 50 * (len(self.verts) + 10) ** 1.5
-        steps = 0
-        while self.queue:
-            t, kind, i, j, version = self.queue[0]
-            if t > until:
-                break
-            heapq.heappop(self.queue)
-            steps += 1
-            if steps > guard:
-                self.ok = False
-                return
-            if kind == _EDGE:
-                a, b = self.verts[i], self.verts[j]
-                if not (a.alive and b.alive and a.next is b):
-                    continue
-                self._edge_event(a, b, t)
-            else:
-                v = self.verts[i]
-                if not v.alive or v.version != version:
-                    continue
-                self._split_event(v, j, t)
+class _Topology:
+    """Topology updates of the wavefront at its events: edge, split and vertex events and
+    collapses (the visitor half). Mixed into :class:`_Wavefront`, whose state it changes."""
 
     def _edge_event(self, a: _V, b: _V, t: float) -> None:
         pa, pb = a.at(t), b.at(t)
@@ -554,6 +399,172 @@ class _Wavefront:
             out.append(u)
             u = u.next
         return out
+
+
+class _Wavefront(_Scheduler, _Topology):
+    def __init__(self, rings: list[np.ndarray], scale: float, bevel: float = 0.0) -> None:
+        self.eps = 1e-9 * scale
+        self.tol = 1e-7 * scale
+        self.normals: list[np.ndarray] = []
+        self.offsets: list[float] = []
+        self.line_edges: dict[int, set[int]] = {}
+        self.verts: list[_V] = []
+        self.queue: list[tuple[float, int, int, int, int]] = []
+        self.links: list[tuple[float, int, int]] = []
+        self.births: list[float] = []
+        self.deaths: list[float] = []
+        self.events: list[float] = []
+        # Per vertex: (time computed, dt of each candidate, its line, next index, the lines of
+        # a partial list or None when the list is complete).
+        self.candidates: dict[int, tuple] = {}
+        self.ok = True
+        allp = np.vstack(rings) if rings else np.zeros((1, 2))
+        self.box = (allp.min(axis=0), allp.max(axis=0))
+        siblings: dict[int, list[int]] = {}  # bevelled vertex -> every line through it
+        for ring in rings:
+            n = len(ring)
+            lines = []
+            for i in range(n):
+                a, b = ring[i], ring[(i + 1) % n]
+                u = (b - a) / math.hypot(*(b - a))
+                lines.append(self._line(np.array([-u[1], u[0]]), a))
+            lengths = np.hypot(*(np.roll(ring, -1, axis=0) - ring).T)
+            vs: list[_V] = []
+            for i in range(n):
+                chain = [lines[i - 1], *self._bevels(lines[i - 1], lines[i], ring[i],
+                                                      min(lengths[i - 1], lengths[i]), bevel),
+                         lines[i]]
+                fan = [self._new(ring[i].astype(float), 0.0, li, lo)
+                       for li, lo in pairwise(chain)]
+                if len(fan) > 1:
+                    for v in fan:
+                        siblings[v.id] = chain
+                vs.extend(fan)
+            for i in range(len(vs)):
+                self._link(vs[i], vs[(i + 1) % len(vs)], 0.0)
+        self.N = np.array(self.normals)
+        self.C = np.array(self.offsets)
+        for v in list(self.verts):
+            self._schedule_edge(v, 0.0)
+        self._schedule_initial_splits([v for v in self.verts if self._reflex(v)], siblings)
+
+    def _line(self, normal: np.ndarray, through: np.ndarray) -> int:
+        self.normals.append(normal)
+        self.offsets.append(float(normal @ through))
+        return len(self.normals) - 1
+
+    def _bevels(self, li: int, lo: int, at: np.ndarray, shorter: float,
+                bevel: float) -> list[int]:
+        """Bevel lines at a reflex vertex whose shorter edge is shorter than ``bevel``: detail
+        finer than the offset (a digitised edge's wiggle), whose mitre would cut a wedge
+        into the offset; its turn is split into pieces of at most ``_BEVEL_TURN``, each a line
+        tangent to the round offset's arc there."""
+        n1, n2 = self.normals[li], self.normals[lo]
+        cross = n1[0] * n2[1] - n1[1] * n2[0]
+        if shorter >= bevel or cross >= -1e-12:  # not short, or not reflex
+            return []
+        turn = math.atan2(-cross, float(n1 @ n2))  # the normal turns clockwise
+        k = math.ceil(turn / _BEVEL_TURN)
+        out = []
+        for j in range(1, k):
+            a = -turn * j / k
+            c, s_ = math.cos(a), math.sin(a)
+            out.append(self._line(np.array([c * n1[0] - s_ * n1[1], s_ * n1[0] + c * n1[1]]), at))
+        return out
+
+    # -- bookkeeping -----------------------------------------------------------------------
+    def _new(self, p: np.ndarray, t: float, line_in: int, line_out: int) -> _V:
+        v = _V(len(self.verts), p, t, line_in, line_out)
+        v.w = self._velocity(line_in, line_out)
+        self.verts.append(v)
+        self.births.append(t)
+        self.deaths.append(math.inf)
+        return v
+
+    def _link(self, a: _V, b: _V, t: float) -> None:
+        if a.next is not None and a.next is not a:
+            self.line_edges.get(a.line_out, set()).discard(a.id)
+        a.next = b
+        b.prev = a
+        self.line_edges.setdefault(a.line_out, set()).add(a.id)
+        self.links.append((t, a.id, b.id))
+
+    def _kill(self, v: _V, t: float) -> None:
+        if v.alive:
+            v.alive = False
+            self.deaths[v.id] = t
+            self.line_edges.get(v.line_out, set()).discard(v.id)
+
+    def _velocity(self, li: int, lo: int) -> np.ndarray:
+        n1, n2 = self.normals[li], self.normals[lo]
+        det = n1[0] * n2[1] - n1[1] * n2[0]
+        if abs(det) < 1e-12:
+            if n1 @ n2 > 0:  # collinear edges: the vertex moves with them
+                return n1.copy()
+            return np.zeros(2)  # antiparallel: handled as a collapse
+        # Solve [n1; n2] w = [1, 1].
+        return np.array([(n2[1] - n1[1]) / det, (n1[0] - n2[0]) / det])
+
+    def _antiparallel(self, v: _V) -> bool:
+        n1, n2 = self.normals[v.line_in], self.normals[v.line_out]
+        return abs(n1[0] * n2[1] - n1[1] * n2[0]) < 1e-12 and n1 @ n2 < 0
+
+    def _reflex(self, v: _V) -> bool:
+        n1, n2 = self.normals[v.line_in], self.normals[v.line_out]
+        u1 = np.array([n1[1], -n1[0]])
+        u2 = np.array([n2[1], -n2[0]])
+        return u1[0] * u2[1] - u1[1] * u2[0] < -1e-12
+
+    def _hit_edge(self, v: _V, line: int, t: float,
+                  fresh: bool = False) -> tuple[_V, str] | None:
+        """The live wavefront edge on ``line`` that ``v`` reaches at time ``t``, as (its start
+        vertex, where: ``"in"`` its interior, ``"a"`` its start, ``"b"`` its end), or
+        ``None``. ``fresh``: ``v`` was born at ``t`` at this very point, so touching an edge's
+        end there is the event just handled, not a new one."""
+        x = v.at(t)
+        n = self.normals[line]
+        u = np.array([n[1], -n[0]])
+        for aid in list(self.line_edges.get(line, ())):
+            a = self.verts[aid]
+            b = a.next
+            if not a.alive or a is v or b is v:
+                continue
+            pa, pb = a.at(t), b.at(t)
+            sa, sb, sx = float(u @ pa), float(u @ pb), float(u @ x)
+            if sb - sa < -self.tol:
+                continue
+            if not sa - self.tol <= sx <= sb + self.tol:
+                continue
+            near_a = math.hypot(*(x - pa)) <= 10 * self.tol
+            near_b = math.hypot(*(x - pb)) <= 10 * self.tol
+            if fresh and (near_a or near_b):
+                continue
+            return a, ("a" if near_a else "b" if near_b else "in")
+        return None
+
+    # -- event handling ----------------------------------------------------------------------
+    def run(self, until: float = math.inf) -> None:
+        guard = 50 * (len(self.verts) + 10) ** 1.5
+        steps = 0
+        while self.queue:
+            t, kind, i, j, version = self.queue[0]
+            if t > until:
+                break
+            heapq.heappop(self.queue)
+            steps += 1
+            if steps > guard:
+                self.ok = False
+                return
+            if kind == _EDGE:
+                a, b = self.verts[i], self.verts[j]
+                if not (a.alive and b.alive and a.next is b):
+                    continue
+                self._edge_event(a, b, t)
+            else:
+                v = self.verts[i]
+                if not v.alive or v.version != version:
+                    continue
+                self._split_event(v, j, t)
 
     def result(self) -> Skeleton:
         p0 = np.array([v.p0 for v in self.verts])

@@ -38,3 +38,16 @@ def test_the_checker_sees_a_lazy_import(tmp_path, monkeypatch):
     (tmp_path / "probe.py").write_text("def f():\n    from .formats import read_rings\n")
     monkeypatch.setattr(__import__(__name__), "PACKAGE", tmp_path)
     assert "formats" in imported("probe")
+
+
+def test_units_stay_small():
+    """No function over 80 lines, no class over 200 (a unit that outgrows a screen has a
+    seam)."""
+    big = []
+    for f in sorted(PACKAGE.rglob("*.py")):
+        for node in ast.walk(ast.parse(f.read_text())):
+            if isinstance(node, ast.FunctionDef | ast.ClassDef):
+                limit = 200 if isinstance(node, ast.ClassDef) else 80
+                if node.end_lineno - node.lineno + 1 > limit:
+                    big.append(f"{f.name}:{node.name}")
+    assert big == []

@@ -271,13 +271,11 @@ def _way_home(run: dict, r: float, space, detour):
                                                detour), heading(via[-2], via[-1]))
 
     curve = attempt(0.0)
-    room = float(np.hypot(*(run["b"] - np.asarray(run["leg"].start)))) - 1.0
-    if curve is not None or room <= 0 or attempt(room) is None:
+    if curve is not None:
         return curve
-    lo, hi = 0.0, room
-    while hi - lo > 0.1:
-        mid = (lo + hi) / 2
-        lo, hi = (lo, mid) if attempt(mid) is not None else (mid, hi)
+    hi = _least(attempt, float(np.hypot(*(run["b"] - np.asarray(run["leg"].start)))) - 1.0)
+    if hi is None:
+        return None
     from dataclasses import replace
 
     curve = attempt(hi)
@@ -285,6 +283,18 @@ def _way_home(run: dict, r: float, space, detour):
     run["b"] = run["b"] - hi * u
     run["leg"] = replace(run["leg"], end=tuple(_clip(run, run["leg"].end, u, back=True)))
     return curve
+
+
+def _least(attempt, room: float) -> float | None:
+    """The least shortening in ``[0, room]`` (to a tenth of a metre) for which ``attempt``
+    finds a turn, by bisection, or ``None`` when even ``room`` does not."""
+    if room <= 0 or attempt(room) is None:
+        return None
+    lo, hi = 0.0, room
+    while hi - lo > 0.1:
+        mid = (lo + hi) / 2
+        lo, hi = (lo, mid) if attempt(mid) is not None else (mid, hi)
+    return hi
 
 
 def _any_heading(attempt, first: float):
@@ -369,20 +379,14 @@ def _trimmed(prev, run, r, space, corners, ends, detour):
     keep = [float(np.hypot(*(prev["b"] - np.asarray(prev["leg"].start)))) if ends[0] else
             np.inf, float(np.hypot(*(np.asarray(run["leg"].end) - run["a"]))) if ends[1] else
             np.inf]
-    room = min(keep) - 1.0
-    if room <= 0:
-        return None
 
     def attempt(t):
         return _through(prev["b"] - t * up, prev["h"], corners, run["a"] + t * ur, run["h"], r,
                         space, detour)
 
-    if attempt(room) is None:
+    hi = _least(attempt, min(keep) - 1.0)
+    if hi is None:
         return None
-    lo, hi = 0.0, room
-    while hi - lo > 0.1:
-        mid = (lo + hi) / 2
-        lo, hi = (lo, mid) if attempt(mid) is not None else (mid, hi)
     from dataclasses import replace
 
     curve = attempt(hi)

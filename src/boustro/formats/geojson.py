@@ -142,6 +142,8 @@ def _add_geometry(geom: Any, label: str, kind: str | None, margin: float | None,
             group += 1
         return group
     if t in ("LineString", "MultiLineString"):
+        # Mirrors the Polygon branch on purpose (one ring per line, no holes): folding the two
+        # would hide which labels and roles each geometry type gives its rings.
         lines = [coords] if t == "LineString" else coords
         if not isinstance(lines, list):
             raise InvalidRegion(f"{t} without coordinates", ring=label)

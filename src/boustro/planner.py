@@ -78,12 +78,15 @@ def spaces_for(region: Region, settings: Settings) -> Spaces:
 def plan(region: Region, settings: Settings, *, north: float = 0.0,
          spaces: Spaces | None = None, check: bool = True, launch: Launch | None = None,
          entry: str = "auto", turnaround: float = 0.0,
-         turn_radius: float | None = None) -> Plan:
+         turn_radius: float | None = None, pace=None) -> Plan:
     """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
 
     ``north`` is the bearing of true north in the planning grid (degrees, see
     :meth:`boustro.geo.GeoFrame.grid_north`); sweep angles in ``settings`` and in the plan are
-    true headings. ``launch`` (:func:`boustro.flight.launch_for`) makes the flight take off
+    true headings. ``pace`` (seconds per metre along unit directions of the planning grid,
+    ``(n, 2) -> (n,)``; see :func:`boustro.wind.pace`) makes entry corners and the order the
+    quickest in that wind rather than the shortest. ``launch``
+    (:func:`boustro.flight.launch_for`) makes the flight take off
     from home and come back to it by safe transits; ``entry`` (``"auto"`` or a compass point,
     ``"NE"``) picks where the survey starts, else the least total length does.
 
@@ -123,7 +126,9 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
         turn = as_multipolygon(airspace.difference(spaces.dilated)) if region.zones else airspace
     else:
         turn = spaces.transit
-    cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround))
+    sweep_pace = None if pace is None else (lambda u: pace(frame.from_sweep(u)))
+    cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround),
+                                       sweep_pace)
     flown = _assemble(rt, frame, _home_router(spaces, launch, frame,
                                               turn if turn_radius is not None else None))
     if turn_radius is not None and check:  # (an angle search compares unchecked plans)
@@ -161,7 +166,8 @@ def _refuse_huge(free: MultiPolygon, settings: Settings) -> None:
             "read as degrees?)")
 
 
-def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaround):
+def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaround,
+            pace=None):
     """Decompose, place legs, route; then add legs where coverage shows gaps, and route again
     (in the sweep frame). ``ends``: where the flight starts and ends, if known;
     ``turnaround``: ``(space, metres)`` legs may be carried on in past their ends."""
@@ -182,7 +188,8 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
     for _ in range(GAP_ROUNDS + 1):
         dec = decompose(free_s, ys, d, extra)
         cell_legs = connect(list(dec.cells), free_router, turn, run)
-        rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1])
+        rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
+                   pace=pace)
         more = _gap_legs(rt, dec, free_s, d, extra)
         if not more:
             break

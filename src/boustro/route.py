@@ -12,12 +12,13 @@ Geometry in the sweep frame, metres.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from .paths import Router, path_length
+from .paths import Router
 from .sweep import CellLegs, Zigzag, zigzag
 
 
@@ -41,29 +42,47 @@ class Route:
     hops: tuple[Hop, ...]
 
 
+def _cost(d: np.ndarray, pace=None) -> np.ndarray:
+    """Cost of displacements ``d`` (``(..., 2)``): metres, or seconds with ``pace`` (seconds
+    per metre along unit directions, ``(n, 2) -> (n,)``: the wind's effect)."""
+    d = np.asarray(d, float)
+    length = np.hypot(d[..., 0], d[..., 1])
+    if pace is None:
+        return length
+    flat = d.reshape(-1, 2)
+    n = np.hypot(*flat.T)
+    out = np.zeros(len(flat))
+    moving = n > 1e-12
+    out[moving] = n[moving] * pace(flat[moving] / n[moving, None])
+    return out.reshape(length.shape)
+
+
+def _zigzag_cost(z: Zigzag, pace=None) -> float:
+    return float(_cost(np.diff(z.points, axis=0), pace).sum())
+
+
 def _corners(options: list[list[Zigzag]], start: np.ndarray | None,
-             end: np.ndarray | None) -> tuple[float, list[int]]:
+             end: np.ndarray | None, pace=None) -> tuple[float, list[int]]:
     """Each cell's option (entry corner) by dynamic programming over the order given, with
-    hops measured as straight distances (exact where the segment lies in the free space, a
-    lower bound elsewhere), from ``start`` and back to ``end`` when given. Returns the least
-    total and the options chosen."""
+    hops measured straight (exact where the segment lies in the free space, a lower bound
+    elsewhere), from ``start`` and back to ``end`` when given; in metres, or in seconds with
+    ``pace`` (see :func:`_cost`). Returns the least total and the options chosen."""
+    own = [np.array([_zigzag_cost(z, pace) for z in zs]) for zs in options]
 
     def gap(a: np.ndarray, zs: list[Zigzag], into: bool) -> np.ndarray:
         pts = np.array([z.entry if into else z.exit for z in zs])
-        return np.hypot(*(pts - a).T)
+        return _cost(pts - a if into else a - pts, pace)
 
-    first = np.array([z.length for z in options[0]])
-    if start is not None:
-        first = first + gap(start, options[0], into=True)
+    first = own[0] + (gap(start, options[0], into=True) if start is not None else 0.0)
     cost = [first]
     back: list[np.ndarray] = [np.full(len(options[0]), -1)]
     for k in range(1, len(options)):
         exits = np.array([zp.exit for zp in options[k - 1]])
         entries = np.array([z.entry for z in options[k]])
-        hop = np.hypot(*(exits[:, None, :] - entries[None, :, :]).transpose(2, 0, 1))
+        hop = _cost(entries[None, :, :] - exits[:, None, :], pace)
         total = cost[-1][:, None] + hop
         arg = np.argmin(total, axis=0)
-        cost.append(total[arg, np.arange(len(entries))] + [z.length for z in options[k]])
+        cost.append(total[arg, np.arange(len(entries))] + own[k])
         back.append(arg)
     last = cost[-1] + (gap(end, options[-1], into=False) if end is not None else 0.0)
     j = int(np.argmin(last))
@@ -81,12 +100,14 @@ FEW_CELLS = 16
 
 def route(cell_legs: list[CellLegs], free: Router,
           transit: Callable[[], Router | None] | None = None,
-          start: np.ndarray | None = None, end: np.ndarray | None = None) -> Route:
+          start: np.ndarray | None = None, end: np.ndarray | None = None,
+          pace=None) -> Route:
     """Choose each cell's entry corner (first or last leg, left or right end) so the hops
     between cells, from ``start`` and back to ``end`` when given, are shortest (see
     :func:`_corners`), then find each hop as a shortest path. Cells are flown in the order
     given or in reverse, whichever is shorter on straight distances; with few cells the
-    nearest-first order competes too, on routed lengths."""
+    nearest-first order competes too, on routed lengths. With ``pace`` (seconds per metre by
+    direction, in the sweep frame) "shorter" means quicker in the wind."""
     order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
     if not order:
         return Route((), (), ())
@@ -94,29 +115,31 @@ def route(cell_legs: list[CellLegs], free: Router,
                                for fl in (True, False)) if z is not None] for i in order}
     best = None
     for seq in [order, order[::-1]] if start is not None or end is not None else [order]:
-        total, chosen = _corners([options[i] for i in seq], start, end)
+        total, chosen = _corners([options[i] for i in seq], start, end, pace)
         if best is None or total < best[0] - 1e-9:
             best = (total, seq, chosen)
     router: dict[str, Router | None] = {}
-    found = _routed(best[1], best[2], options, free, transit, router)
+    found = _routed(best[1], best[2], options, free, transit, router, pace)
     if 2 < len(order) <= FEW_CELLS:
         seq = _nearest_first(order, options, start)
-        other = _routed(seq, _corners([options[i] for i in seq], start, end)[1], options,
-                        free, transit, router)
+        other = _routed(seq, _corners([options[i] for i in seq], start, end, pace)[1],
+                        options, free, transit, router, pace)
         if other[0] < found[0] - 1e-9:
             found = other
     return found[1]
 
 
 def _routed(seq: list[int], chosen: list[int], options, free: Router, transit,
-            router: dict) -> tuple[float, Route]:
-    """The route flying ``seq`` with options ``chosen``, and its length (a break between
-    flight parts counts as never shorter)."""
+            router: dict, pace=None) -> tuple[float, Route]:
+    """The route flying ``seq`` with options ``chosen``, and its length or time (a break
+    between flight parts counts as never shorter)."""
     zigzags = tuple(options[i][c] for i, c in zip(seq, chosen, strict=True))
     hops = tuple(_hop(a.exit, b.entry, free, transit, router)
                  for a, b in itertools.pairwise(zigzags))
-    length = sum(z.length for z in zigzags) + sum(path_length(h.coords) for h in hops)
-    return length, Route(tuple(seq), zigzags, hops)
+    total = sum(_zigzag_cost(z, pace) for z in zigzags) + sum(
+        math.inf if h.coords is None else float(_cost(np.diff(h.coords, axis=0), pace).sum())
+        for h in hops)
+    return total, Route(tuple(seq), zigzags, hops)
 
 
 def _nearest_first(order: list[int], options: dict[int, list[Zigzag]],

@@ -173,6 +173,18 @@ def u_turn_length(spacing: float, radius: float) -> float:
     return r * (math.pi + 4 * math.atan2(h, s / 2 + r))
 
 
+def pace(wind: Wind, vehicle: Vehicle, north: float = 0.0):
+    """Seconds per metre along unit directions of the planning grid (``(n, 2) -> (n,)``), in
+    ``wind`` at the vehicle's airspeed; a track the wind makes impossible costs 1e6 s/m."""
+    w = wind.vector(north)
+
+    def seconds_per_metre(u: np.ndarray) -> np.ndarray:
+        vg = ground_speed(np.asarray(u, float), w, vehicle.airspeed)
+        return np.where(np.isfinite(vg) & (vg > 0), 1.0 / np.where(vg > 0, vg, 1.0), 1e6)
+
+    return seconds_per_metre
+
+
 def pieces_time(plan, kind: str, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> float:
     """Seconds flying the plan's pieces of ``kind`` (straight at the wind triangle's ground
     speed; e.g. the home transits)."""
@@ -289,6 +301,7 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
     from .planner import plan, spaces_for
 
     spaces = spaces_for(region, settings)
+    quick = pace(wind, vehicle, north) if wind.speed > 0 else None
     cache: dict[float, tuple[object, float]] = {}
     expected = int(180 / coarse) + 16 if mode == "auto" else 5
 
@@ -297,7 +310,8 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
         if a in cache and not checked:
             return cache[a]
         p = plan(region, replace(settings, angle=a), north=north, spaces=spaces, check=checked,
-                 launch=launch, entry=entry, turnaround=turnaround, turn_radius=turn_radius)
+                 launch=launch, entry=entry, turnaround=turnaround, turn_radius=turn_radius,
+                 pace=quick)
         t = flight_time(p, wind, vehicle, north).total
         if progress is not None:
             progress(len(cache) + 1, expected)

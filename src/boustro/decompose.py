@@ -180,14 +180,22 @@ def _strips(space: BaseGeometry, ys: np.ndarray) -> list[tuple[int, Polygon]]:
     return out
 
 
-def decompose(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
-              extra: dict[int, list[np.ndarray]] | None = None) -> Decomposition:
-    """Decompose ``space`` (sweep frame) on the rows at heights ``ys`` (sorted).
+@dataclass(frozen=True, eq=False)
+class RowGraph:
+    """The rows' intervals and the strips between them: what a decomposition is built from,
+    the same for every round of extra legs on the same rows (see :func:`rows_of`)."""
 
-    ``extra`` adds legs: ``{strip index: [(y, x_left, x_right), ...]}``, each a row inside that
-    strip (from an earlier decomposition's ``strips``, same ``ys``), flown in the cell the strip
-    joins, or at the end of a cell it touches, or alone.
-    """
+    ys: np.ndarray
+    row_of: np.ndarray
+    intervals: np.ndarray
+    strips: tuple[Strip, ...]
+    moved: dict
+    gone: frozenset
+
+
+def rows_of(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float) -> RowGraph:
+    """The :class:`RowGraph` of ``space`` (sweep frame) on rows near ``ys`` (sorted): rows
+    settled off wiggles, their intervals, the strips, moved cap rows and left-out splinters."""
     space = as_multipolygon(space)
     ys, intervals = _settle(space, np.asarray(ys, float), spacing)
     row_of = np.concatenate([np.full(len(iv), k) for k, iv in enumerate(intervals)]).astype(int)
@@ -195,10 +203,25 @@ def decompose(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
     splinters = np.concatenate([_splinters(iv, spacing) for iv in intervals]) if len(ivs) else []
     strips, moved, gone = _caps(_link(_strips(space, ys), ys, row_of, ivs), ys, row_of, spacing)
     gone |= _lone_splinters(strips, np.flatnonzero(splinters))
-    rows_in = {k: list(v) for k, v in moved.items()}
+    return RowGraph(ys, row_of, ivs, tuple(strips), moved, frozenset(gone))
+
+
+def decompose(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
+              extra: dict[int, list[np.ndarray]] | None = None,
+              graph: RowGraph | None = None) -> Decomposition:
+    """Decompose ``space`` (sweep frame) on the rows at heights ``ys`` (sorted).
+
+    ``extra`` adds legs: ``{strip index: [(y, x_left, x_right), ...]}``, each a row inside that
+    strip (from an earlier decomposition's ``strips``, same ``ys``), flown in the cell the strip
+    joins, or at the end of a cell it touches, or alone. ``graph``: :func:`rows_of` of the same
+    space and rows, computed once for several rounds.
+    """
+    g = graph if graph is not None else rows_of(space, ys, spacing)
+    rows_in = {k: list(v) for k, v in g.moved.items()}
     for k, v in (extra or {}).items():
         rows_in.setdefault(k, []).extend(v)
-    chains = _chains(strips, row_of, ivs, ys, spacing, rows_in, gone)
+    strips = list(g.strips)
+    chains = _chains(strips, g.row_of, g.intervals, g.ys, spacing, rows_in, set(g.gone))
     cells = _merge([c for c, _, _ in chains], _adjacency(chains, strips))
     raw = tuple(c for c, _, _ in chains)
     return Decomposition(raw, tuple(cells), tuple(strips))

@@ -14,7 +14,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Point, box
 
 from .check import check_plan
-from .decompose import decompose, interval_at, lattice, snap_heights
+from .decompose import decompose, interval_at, lattice, rows_of, snap_heights
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
 from .flight import Launch, entry_target, home_space, no_route_home, rtl_share
 from .frame import SweepFrame, fewest_legs_angle
@@ -185,8 +185,9 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
         return Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
 
     extra: dict[int, list[np.ndarray]] = {}
+    graph = rows_of(free_s, ys, d)  # the same rows and strips in every round
     for _ in range(GAP_ROUNDS + 1):
-        dec = decompose(free_s, ys, d, extra)
+        dec = decompose(free_s, ys, d, extra, graph)
         cell_legs = connect(list(dec.cells), free_router, turn, run)
         rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
                    pace=pace)

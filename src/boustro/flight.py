@@ -6,7 +6,8 @@ Geometry in local metres (the planning frame). The *airspace* is where the aircr
 at all: given, or by default the field's outline when home lies in it, else the outline and
 the convex hull of the outline and home (the smallest convex area holding both). The *home
 space* is the airspace less every zone grown by its margin (zones outside the field count
-too): the home transits are shortest paths inside it.
+too): the home transits are shortest paths inside it (the planner computes it once per
+airspace, :meth:`boustro.planner.Spaces.clear`).
 """
 
 from __future__ import annotations
@@ -83,16 +84,6 @@ def launch_for(region: Region, settings: Settings, home: tuple[float, float],
             raise InvalidSettings("home", f"the launch point is {where} exclusion zone "
                                   f"{z.ring.label} (margin {m:g} m): take off elsewhere")
     return Launch((x, y), as_multipolygon(space), finish, airspace is not None)
-
-
-def home_space(region: Region, settings: Settings, launch: Launch) -> MultiPolygon:
-    """The airspace less every zone grown by its margin: where home transits fly."""
-    from .freespace import dilated_zones
-
-    space: BaseGeometry = launch.airspace
-    if region.zones:
-        space = space.difference(dilated_zones(region, settings))
-    return as_multipolygon(space)
 
 
 def entry_target(free: BaseGeometry, entry: str) -> np.ndarray | None:

@@ -16,7 +16,7 @@ from shapely.geometry import MultiPolygon, Point, box
 from .check import check_plan
 from .decompose import decompose, interval_at, lattice, rows_of, snap_heights
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
-from .flight import Launch, entry_target, home_space, no_route_home, rtl_share
+from .flight import Launch, entry_target, no_route_home, rtl_share
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
@@ -56,12 +56,25 @@ class Spaces:
         """Every zone grown by its margin."""
         return dilated_zones(self.region, self.settings)
 
-    def home_space(self, launch: Launch) -> MultiPolygon:
-        """Where home transits fly (see :func:`boustro.flight.home_space`), once per launch."""
-        cache = self.__dict__.setdefault("_home", {})
-        if id(launch) not in cache:
-            cache[id(launch)] = home_space(self.region, self.settings, launch)
-        return cache[id(launch)]
+    def clear(self, airspace: MultiPolygon) -> MultiPolygon:
+        """``airspace`` less every zone grown by its margin: where home transits (and a
+        fixed-wing's turns) fly. Computed once per airspace."""
+        cache = self.__dict__.setdefault("_clear", {})
+        # Keyed by identity, with the airspace held so that its id cannot be reused.
+        hit = cache.get(id(airspace))
+        if hit is None:
+            space = airspace.difference(self.dilated) if self.region.zones else airspace
+            hit = cache[id(airspace)] = (airspace, as_multipolygon(space))
+        return hit[1]
+
+    def fixed_wing_airspace(self, launch: Launch | None, turnaround: float,
+                            radius: float) -> MultiPolygon:
+        """:func:`_fixed_wing_airspace`, once per launch, turnaround and radius."""
+        cache = self.__dict__.setdefault("_fixed_wing", {})
+        key = (launch, turnaround, radius)  # a Launch hashes by identity
+        if key not in cache:
+            cache[key] = _fixed_wing_airspace(self.region, launch, turnaround, radius)
+        return cache[key]
 
 
 def spaces_for(region: Region, settings: Settings) -> Spaces:
@@ -122,8 +135,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     # turns in its airspace (see :func:`_fixed_wing_airspace`).
     airspace = None if launch is None else launch.airspace
     if turn_radius is not None:
-        airspace = _fixed_wing_airspace(region, launch, turnaround, turn_radius)
-        turn = as_multipolygon(airspace.difference(spaces.dilated)) if region.zones else airspace
+        airspace = spaces.fixed_wing_airspace(launch, turnaround, turn_radius)
+        turn = spaces.clear(airspace)
     else:
         turn = spaces.transit
     sweep_pace = None if pace is None else (lambda u: pace(frame.from_sweep(u)))
@@ -306,11 +319,11 @@ def _cells(cell_legs, rt, frame: SweepFrame) -> list[Cell]:
 
 
 def _home_router(spaces: Spaces, launch: Launch | None, frame: SweepFrame, space=None):
-    """The router of the home transits (in ``space``, default the launch's home space) and
-    home in the sweep frame."""
+    """The router of the home transits (in ``space``, default the launch's home space,
+    :meth:`Spaces.clear`) and home in the sweep frame."""
     if launch is None:
         return None
-    space = frame.geom_to_sweep(spaces.home_space(launch) if space is None else space)
+    space = frame.geom_to_sweep(spaces.clear(launch.airspace) if space is None else space)
     return Router(as_multipolygon(space)), frame.to_sweep(np.array([launch.home]))[0]
 
 

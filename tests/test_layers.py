@@ -10,7 +10,8 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "boustro"
 CORE = ["region", "geo", "geometry", "skeleton", "freespace", "frame", "decompose", "sweep",
-        "paths", "route", "flight", "check", "planner", "types", "errors"]
+        "paths", "route", "turns", "wind", "camera", "flight", "check", "planner", "types",
+        "errors"]
 IO = ("formats", "render", "mission", "cli", "report")
 
 

@@ -22,7 +22,7 @@ from shapely.geometry import MultiPolygon, Point
 from shapely.geometry.base import BaseGeometry
 
 from .errors import InfeasiblePlan, InvalidSettings
-from .geometry import CHECK_TOL, as_multipolygon, polygons_of
+from .geometry import CHECK_TOL, as_multipolygon, polygons_of, polyline_length
 from .types import Region, Settings
 
 #: Compass directions ``--entry`` takes, as unit vectors (x east, y north).
@@ -106,7 +106,7 @@ def rtl_share(parts: tuple[np.ndarray, ...], home: tuple[float, float],
 
     The path is sampled every :data:`RTL_STEP` metres (fewer on a very long path); each
     sample stands for the path around it."""
-    total = sum(float(np.hypot(*np.diff(p, axis=0).T).sum()) for p in parts)
+    total = sum(polyline_length(p) for p in parts)
     if total <= 0 or dilated.is_empty:
         return 0.0, []
     step = max(RTL_STEP, total / RTL_MAX_SAMPLES)

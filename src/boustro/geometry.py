@@ -63,6 +63,20 @@ def drop_degenerate(ring: np.ndarray, eps: float) -> tuple[np.ndarray, np.ndarra
     return ring, index
 
 
+def polyline_length(pts: np.ndarray) -> float:
+    """Length of the polyline through ``pts`` (``(n, 2)``, metres)."""
+    return float(np.hypot(*np.diff(pts, axis=0).T).sum())
+
+
+def unrepeated(pts: np.ndarray, tol: float = 0.0) -> np.ndarray:
+    """``pts`` (``(n, 2)``) without each vertex within ``tol`` metres of the one before it
+    (a repeated vertex reads as a zero-length segment, or as a kink)."""
+    pts = np.asarray(pts, float)
+    keep = np.ones(len(pts), bool)
+    keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > tol
+    return pts[keep]
+
+
 def signed_area(ring: np.ndarray) -> float:
     """Shoelace area: positive for a counter-clockwise ring."""
     if len(ring) < 3:

@@ -18,7 +18,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Point
 from shapely.geometry.polygon import orient
 
-from .geometry import as_ring, turn_cross
+from .geometry import as_ring, polyline_length, turn_cross
 
 #: Grow the routing domain by this much (metres) so paths along its walls count as inside.
 SLACK = 1e-5
@@ -183,6 +183,4 @@ class Router:
 
 def path_length(p: np.ndarray | None) -> float:
     """Length of a polyline (metres); infinite for ``None`` (no path)."""
-    if p is None:
-        return math.inf
-    return float(np.hypot(*np.diff(p, axis=0).T).sum())
+    return math.inf if p is None else polyline_length(p)

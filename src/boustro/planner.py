@@ -20,7 +20,7 @@ from .flight import Launch, entry_target, no_route_home, rtl_share
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
-from .geometry import NOISE, as_multipolygon, coverage
+from .geometry import NOISE, as_multipolygon, coverage, unrepeated
 from .paths import Router
 from .route import route
 from .sweep import connect
@@ -411,10 +411,7 @@ def _join(chunks: list[np.ndarray]) -> np.ndarray:
     for c in chunks[1:]:
         d = c[0] - out[-1][-1]
         out.append(c[1:] if abs(d[0]) <= 1e-9 and abs(d[1]) <= 1e-9 else c)
-    pts = np.vstack(out)
-    keep = np.ones(len(pts), bool)
-    keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 1e-9
-    return pts[keep]
+    return unrepeated(np.vstack(out), 1e-9)
 
 
 def north_of(region: Region, frame: GeoFrame) -> float:

@@ -17,6 +17,7 @@ import shapely
 
 from .decompose import SweepCell
 from .errors import InfeasiblePlan
+from .geometry import polyline_length, unrepeated
 from .paths import Router
 
 #: Path vertices closer than this to the line through their neighbours are dropped (metres),
@@ -60,7 +61,7 @@ class Zigzag:
 
     @property
     def length(self) -> float:
-        return float(np.hypot(*np.diff(self.points, axis=0).T).sum())
+        return polyline_length(self.points)
 
 
 def straighten(path: np.ndarray, domain) -> np.ndarray:
@@ -187,10 +188,5 @@ def zigzag(cl: CellLegs, from_bottom: bool, from_left: bool) -> Zigzag | None:
         turns.append((run_in, run_out))
         left = not left
         prev = i
-    return Zigzag(_unrepeated(np.asarray(pts)), tuple(legs), tuple(conns), tuple(turns))
+    return Zigzag(unrepeated(np.asarray(pts)), tuple(legs), tuple(conns), tuple(turns))
 
-
-def _unrepeated(pts: np.ndarray) -> np.ndarray:
-    keep = np.ones(len(pts), bool)
-    keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 0
-    return pts[keep]

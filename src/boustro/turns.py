@@ -14,9 +14,14 @@ from __future__ import annotations
 
 import itertools
 import math
+from dataclasses import replace
 
 import numpy as np
 import shapely
+
+from .errors import InfeasiblePlan
+from .geometry import polyline_length, unrepeated
+from .types import Piece
 
 #: Largest turn at one vertex of a discretised arc (radians).
 STEP = math.radians(10.0)
@@ -99,18 +104,10 @@ def turn(p0, h0: float, p1, h1: float, r: float, space) -> np.ndarray | None:
     """The shortest Dubins path from (p0, h0) to (p1, h1) that lies in ``space`` (prepared,
     grown by a slack), or ``None``."""
     for _, pts in dubins_paths(p0, h0, p1, h1, r):
-        clean = _dedupe(pts)
+        clean = unrepeated(pts, 1e-6)  # where two pieces meet, arithmetic repeats a vertex
         if len(clean) >= 2 and shapely.covers(space, shapely.linestrings(clean)):
             return clean
     return None
-
-
-def _dedupe(pts: np.ndarray) -> np.ndarray:
-    """``pts`` without vertices within a micrometre of the one before (where two pieces meet,
-    arithmetic leaves such pairs; they would read as a kink)."""
-    keep = np.ones(len(pts), bool)
-    keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 1e-6
-    return pts[keep]
 
 
 def heading(a, b) -> float:
@@ -131,16 +128,12 @@ def fly_turns(legs, pieces, flight, r: float, space,
     where a turn needs room ahead), the runs in and out, and each stretch between two runs
     replaced by a turn (:func:`turn`): direct, through the routed path's corners, or along
     the detour. Raises :class:`~boustro.errors.InfeasiblePlan` where no turn fits."""
-    from dataclasses import replace
-
-    from .types import Piece
-
     runs = _skip_lines(_runs(legs, pieces, flight), r)
     _turn_all(runs, r, space, detour)
     out_legs, out_pieces, out_flight = [], [], []
 
     def add(kind, coords, part):
-        if len(coords) >= 2 and float(np.hypot(*np.diff(coords, axis=0).T).sum()) > 1e-9:
+        if len(coords) >= 2 and polyline_length(coords) > 1e-9:
             out_flight.append(("piece", len(out_pieces)))
             out_pieces.append(Piece(kind, np.asarray(coords), part))
 
@@ -201,8 +194,6 @@ def _skip_lines(runs: list[dict], r: float) -> list[dict]:
 
 def _reverse(run: dict) -> None:
     """Fly a run the other way."""
-    from dataclasses import replace
-
     run["a"], run["b"] = run["b"], run["a"]
     run["h"] = (run["h"] + math.pi) % (2 * math.pi)
     run["leg"] = replace(run["leg"], start=run["leg"].end, end=run["leg"].start)
@@ -276,8 +267,6 @@ def _way_home(run: dict, r: float, space, detour):
     hi = _least(attempt, float(np.hypot(*(run["b"] - np.asarray(run["leg"].start)))) - 1.0)
     if hi is None:
         return None
-    from dataclasses import replace
-
     curve = attempt(hi)
     u = _unit(run["h"])
     run["b"] = run["b"] - hi * u
@@ -332,7 +321,7 @@ def _runs(legs, pieces, flight) -> list[dict]:
                 and pc.part != leg.part]
         mine = [pc for pc in lead if pc.part == leg.part]
         if back:
-            prev["after"] = _unrepeated(np.vstack([pc.coords for pc in back]))
+            prev["after"] = unrepeated(np.vstack([pc.coords for pc in back]), 1e-6)
         run_in = mine[-1] if mine and mine[-1].kind == "turnaround" else None
         gap = [pc for pc in mine if pc is not run_in]
         a = np.asarray(run_in.coords[0], float) if run_in is not None else start
@@ -342,18 +331,14 @@ def _runs(legs, pieces, flight) -> list[dict]:
             via = np.vstack([pc.coords for pc in gap]) if gap else np.array([prev["b"], a])
             kinds = [str(pc.kind) for pc in gap] or ["connection"]
             kind = next((k for k in kinds if k != "home_transit"), kinds[0])
-            before = (kind, _unrepeated(via), len(runs) - 1 if chained else None)
+            before = (kind, unrepeated(via, 1e-6), len(runs) - 1 if chained else None)
         runs.append({"leg": leg, "part": leg.part, "a": a, "b": end, "h": heading(start, end),
                      "before": before, "after": None})
         lead = []
         expect_out = True
     if runs and lead:
-        runs[-1]["after"] = _unrepeated(np.vstack([pc.coords for pc in lead]))
+        runs[-1]["after"] = unrepeated(np.vstack([pc.coords for pc in lead]), 1e-6)
     return runs
-
-
-def _unrepeated(pts: np.ndarray) -> np.ndarray:
-    return _dedupe(np.asarray(pts, float))
 
 
 def _gap(prev, run, via, r, space, detour):
@@ -387,8 +372,6 @@ def _trimmed(prev, run, r, space, corners, ends, detour):
     hi = _least(attempt, min(keep) - 1.0)
     if hi is None:
         return None
-    from dataclasses import replace
-
     curve = attempt(hi)
     prev["b"] = prev["b"] - hi * up
     run["a"] = run["a"] + hi * ur
@@ -438,8 +421,6 @@ def _chain(a, ha, corners, b, hb, r, space):
 
 
 def _no_turn(a, b, r):
-    from .errors import InfeasiblePlan
-
     return InfeasiblePlan(f"no fixed-wing turn of radius {r:g} m fits between ({a[0]:.1f}, "
                           f"{a[1]:.1f}) and ({b[0]:.1f}, {b[1]:.1f}) clear of every zone's "
                           "margin and inside the airspace: widen the airspace or the margins' "

@@ -16,6 +16,7 @@ from shapely.geometry import LineString, MultiPolygon, Polygon
 from shapely.ops import unary_union
 
 from .errors import InvalidSettings
+from .geometry import polyline_length
 
 
 @dataclass(frozen=True, eq=False)
@@ -165,7 +166,7 @@ class Piece:
 
     @property
     def length(self) -> float:
-        return float(np.hypot(*np.diff(self.coords, axis=0).T).sum())
+        return polyline_length(self.coords)
 
 
 @dataclass(frozen=True, eq=False)
@@ -212,7 +213,7 @@ class Plan:
 
     @property
     def length(self) -> float:
-        return float(sum(np.hypot(*np.diff(p, axis=0).T).sum() for p in self.parts))
+        return float(sum(polyline_length(p) for p in self.parts))
 
     @property
     def turns(self) -> int:

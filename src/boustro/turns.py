@@ -32,11 +32,6 @@ def _centre(p: np.ndarray, h: float, r: float, s: int) -> np.ndarray:
     return p + r * s * np.array([-math.sin(h), math.cos(h)])
 
 
-def _on(c: np.ndarray, h: float, r: float, s: int) -> np.ndarray:
-    """The point of circle ``c`` (direction ``s``) where the heading is ``h``."""
-    return c + r * s * np.array([math.sin(h), -math.cos(h)])
-
-
 def _sweep(a: float, b: float, s: int) -> float:
     """Angle turned going from heading ``a`` to ``b`` in direction ``s`` (0 to 2 pi)."""
     return ((b - a) * s) % (2 * math.pi)

@@ -1,0 +1,36 @@
+"""Shortest paths inside a polygonal domain (paths.py), on cases worked by hand."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+from shapely.geometry import MultiPolygon, box
+
+from boustro.paths import Router, path_length
+
+# A 100 m square with a 20 x 60 m block in the middle (x 40-60, y 20-80).
+SQUARE = MultiPolygon([box(0, 0, 100, 100).difference(box(40, 20, 60, 80))])
+
+
+def test_a_clear_line_is_the_path():
+    path = Router(SQUARE).path(np.array([10.0, 10.0]), np.array([90.0, 10.0]))
+    assert path.tolist() == [[10, 10], [90, 10]]
+
+
+def test_the_path_bends_at_the_blocks_corners():
+    # From (10, 50) to (90, 50) round either end of the block: 30 m across and 30 m up to a
+    # corner, 20 m along the block, the same down: 2 * 30 * sqrt(2) + 20.
+    path = Router(SQUARE).path(np.array([10.0, 50.0]), np.array([90.0, 50.0]))
+    assert path_length(path) == pytest.approx(60 * math.sqrt(2) + 20)
+    inner = {tuple(p) for p in path[1:-1].tolist()}
+    assert inner in ({(40, 80), (60, 80)}, {(40, 20), (60, 20)})
+    assert SQUARE.buffer(1e-6).covers(shapely.linestrings(path))
+
+
+def test_no_path_between_pieces_that_do_not_touch():
+    apart = MultiPolygon([box(0, 0, 10, 10), box(20, 0, 30, 10)])
+    assert Router(apart).path(np.array([5.0, 5.0]), np.array([25.0, 5.0])) is None
+    assert path_length(None) == math.inf

@@ -77,3 +77,18 @@ def mavsdk_system():
     yield system
     stop.set()
     t.join(timeout=2)
+
+
+def tightest_radius(path) -> float:
+    """The oracle: the smallest circle through three consecutive vertices, vertices closer
+    than a tenth of a millimetre taken as one (where pieces meet, arithmetic leaves such
+    pairs, and the file rounds to 1e-9)."""
+    p = np.asarray(path, float)
+    p = p[np.r_[True, np.hypot(*np.diff(p, axis=0).T) > 1e-4]]
+    best = np.inf
+    for a, b, c in zip(p[:-2], p[1:-1], p[2:], strict=True):
+        area2 = abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
+        if area2 > 1e-12 * np.hypot(*(b - a)) * np.hypot(*(c - b)):
+            best = min(best, np.hypot(*(b - a)) * np.hypot(*(c - b)) * np.hypot(*(a - c))
+                       / (2 * area2))
+    return best

@@ -19,7 +19,7 @@ import boustro
 from boustro.cli import main
 from boustro.errors import InvalidSettings
 from boustro.flight import launch_for, rtl_share
-from conftest import rect, region, shared
+from conftest import rect, region, shared, tightest_radius
 
 
 def _case(name: str):
@@ -264,40 +264,6 @@ def test_turnaround_waypoints_and_triggers_at_the_real_leg_ends(tmp_path: Path):
         assert np.dot(xy(start) - xy(run_in), d) == pytest.approx(gap, rel=1e-3)  # in line
 
 
-def _radius(path) -> float:
-    """The oracle: the smallest circle through three consecutive vertices, vertices closer
-    than a tenth of a millimetre taken as one (where pieces meet, arithmetic leaves such
-    pairs, and the file rounds to 1e-9)."""
-    p = np.asarray(path, float)
-    p = p[np.r_[True, np.hypot(*np.diff(p, axis=0).T) > 1e-4]]
-    best = np.inf
-    for a, b, c in zip(p[:-2], p[1:-1], p[2:], strict=True):
-        area2 = abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
-        if area2 > 1e-12 * np.hypot(*(b - a)) * np.hypot(*(c - b)):
-            best = min(best, np.hypot(*(b - a)) * np.hypot(*(c - b)) * np.hypot(*(a - c))
-                       / (2 * area2))
-    return best
-
-
-def test_dubins_turns_worked_by_hand():
-    import math
-
-    from boustro.turns import dubins_paths
-
-    # Straight ahead 100 m: the shortest word is the straight line.
-    length, pts = dubins_paths((0, 0), 0.0, (100, 0), 0.0, 25)[0]
-    assert length == pytest.approx(100)
-    # Reverse onto a line two radii to the left: a half circle, pi r.
-    length, pts = dubins_paths((0, 0), 0.0, (0, 50), math.pi, 25)[0]
-    assert length == pytest.approx(math.pi * 25)
-    assert pts[-1] == pytest.approx([0, 50])
-    assert _radius(pts) == pytest.approx(25)
-    # Lines 10 m apart (under two radii): still no turn tighter than the radius.
-    for _, pts in dubins_paths((0, 0), 0.0, (0, 10), math.pi, 25):
-        assert _radius(pts) >= 25 * (1 - 1e-9)
-        assert pts[0] == pytest.approx([0, 0]) and pts[-1] == pytest.approx([0, 10])
-
-
 def test_fixed_wing_path_on_d_5holes_turns_no_tighter_than_25_m(tmp_path: Path, capsys):
     out = tmp_path / "p.geojson"
     assert main(["plan", str(shared("cases", "d_5holes.local.geojson")), "-o", str(out),
@@ -308,7 +274,7 @@ def test_fixed_wing_path_on_d_5holes_turns_no_tighter_than_25_m(tmp_path: Path, 
     paths = [f["geometry"]["coordinates"] for f in doc["features"]
              if f["properties"]["kind"] == "path"]
     # (to a centimetre: vertices where pieces meet carry sub-millimetre arithmetic)
-    assert paths and min(_radius(p) for p in paths) >= 25 - 0.01
+    assert paths and min(tightest_radius(p) for p in paths) >= 25 - 0.01
     _, outline, zones = _case("d_5holes")
     flown = MultiLineString([LineString(p) for p in paths])
     for z in zones:
@@ -329,7 +295,7 @@ def test_fixed_wing_from_home_leaves_and_comes_back_once(tmp_path: Path):
     assert path[-1] == pytest.approx([0, 0], abs=1e-6)
     kinds = [f["properties"]["kind"] for f in doc["features"]]
     assert kinds.count("home_transit") == 2
-    assert _radius(path) >= 25 - 0.01
+    assert tightest_radius(path) >= 25 - 0.01
     assert doc["properties"]["coverage"] >= 0.99
 
 

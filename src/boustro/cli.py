@@ -19,7 +19,7 @@ from .errors import BoustroError, InputError, InvalidSettings
 from .flight import ENTRIES, Launch, launch_for
 from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
 from .mission import MissionSettings
-from .planner import north_of
+from .planner import check_turnaround, north_of
 from .region import prepare_region
 from .report import summary_table, survey_report
 from .types import Plan, Settings
@@ -334,10 +334,7 @@ def _launch(args: argparse.Namespace, rings, region, frame, settings) -> Launch 
 def _turnaround(args: argparse.Namespace) -> float:
     if args.turnaround is None:
         return 30.0 if args.vehicle == "fixed-wing" else 10.0
-    if not (math.isfinite(args.turnaround) and args.turnaround >= 0):
-        raise InvalidSettings("turnaround", f"must be a number of metres >= 0, got "
-                              f"{args.turnaround!r}")
-    return args.turnaround
+    return check_turnaround(args.turnaround)
 
 
 def _needs_place(outputs: list[Path], fmt: str | None) -> bool:
@@ -348,7 +345,7 @@ def _needs_place(outputs: list[Path], fmt: str | None) -> bool:
 def _run_plan(args: argparse.Namespace) -> int:
     settings, mission, info = survey_settings(args)
     outputs = _check_outputs(args, mission)
-    _turnaround(args)
+    turnaround = _turnaround(args)
     rings = read_rings(args.input)
     region, frame = prepare_region(rings, args.crs, _origin(args.origin))
     launch = _launch(args, rings, region, frame, settings)
@@ -372,7 +369,7 @@ def _run_plan(args: argparse.Namespace) -> int:
 
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
                           progress=progress, launch=launch, entry=args.entry,
-                          turnaround=_turnaround(args),
+                          turnaround=turnaround,
                           turn_radius=vehicle.radius if args.vehicle == "fixed-wing" else None)
     if show:
         print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)

@@ -127,9 +127,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
         start = np.asarray(launch.home, float)
     ends = (None if start is None else frame.to_sweep(start[None, :])[0],
             None if launch is None else frame.to_sweep(np.array([launch.home]))[0])
-    if not (math.isfinite(turnaround) and turnaround >= 0):
-        raise InvalidSettings("turnaround", f"must be a number of metres >= 0, got "
-                              f"{turnaround!r}")
+    check_turnaround(turnaround)
     # Turnarounds stay over the field (its boundary, clear of every zone's margin): the
     # airspace a launch point opens is for getting there, not for turning. A fixed-wing
     # turns in its airspace (see :func:`_fixed_wing_airspace`).
@@ -166,6 +164,14 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
                 warnings=tuple(_warnings(region, report, flown.paths, check) + warnings),
                 flight=flown.flight, info=info, launch=launch, rtl_unsafe=unsafe,
                 airspace=airspace)
+
+
+def check_turnaround(turnaround: float) -> float:
+    """``turnaround`` (metres past each leg's end), refused unless a finite number >= 0."""
+    if not (math.isfinite(turnaround) and turnaround >= 0):
+        raise InvalidSettings("turnaround", f"must be a number of metres >= 0, got "
+                              f"{turnaround!r}")
+    return turnaround
 
 
 def _refuse_huge(free: MultiPolygon, settings: Settings) -> None:

@@ -71,6 +71,26 @@ def test_long_field_with_sheds_digitised():
     assert noisy.length <= 1.03 * clean.length
 
 
+def _circle(n: int, noise: float) -> boustro.Region:
+    """bench/scaling.py's field: radius 1 km, ``n`` vertices, radial noise of ``noise``
+    (a fraction of the radius: 0.002 is sigma 2 m), seed 0."""
+    rng = np.random.default_rng(0)
+    ang = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    r = 1000 * (1 + noise * rng.standard_normal(n))
+    return boustro.region_from_polygon(np.column_stack([r * np.cos(ang), r * np.sin(ang)]))
+
+
+def test_dense_noisy_circle_flies_the_smooth_circles_legs():
+    # 10,000 vertices 0.6 m apart with 2 m of noise: a saw blade, where every tooth used to
+    # cut rows (261 legs against 100). The teeth are trimmed, the notches bevelled.
+    s = boustro.Settings(20, margin=5, angle=0)
+    smooth = boustro.plan(_circle(10_000, 0.0), s)
+    noisy = boustro.plan(_circle(10_000, 0.002), s)
+    assert len(noisy.legs) <= 1.05 * len(smooth.legs)
+    assert noisy.check.coverage >= 0.99
+    assert noisy.check.min_boundary_clearance >= 5 - 1e-3
+
+
 @pytest.mark.parametrize("angle", [0, 37, 90, 123])
 def test_real_field_plans_like_its_simplified_trace(angle):
     """ee_field_130 (a real digitised field, 3 holes) against the same field simplified to

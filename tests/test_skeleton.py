@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from shapely.geometry import Polygon, box
 
 from boustro.skeleton import (
+    TRIM_DEPTH,
     keeps_distance,
     offset,
     outward,
@@ -186,6 +187,56 @@ def test_random_offsets_are_valid_safe_and_between_mitre_and_round(poly, ds):
         if prev is not None:  # offsets shrink monotonically
             assert off.difference(prev.buffer(1e-6, join_style="mitre")).area < 1e-6
         prev = off
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(regions(), st.floats(0.5, 20))
+def test_culled_split_candidates_give_the_same_offset(poly, d):
+    """Culling (an R-tree of the lines each reflex vertex can reach by ``d``) changes how
+    the split candidates are found, not the wavefront: same offset as trying every line."""
+    culled = straight_skeleton(poly, until=d, cull=True)
+    full = straight_skeleton(poly, until=d, cull=False)
+    a, b = wavefront_area(culled, d), wavefront_area(full, d)
+    assert a.symmetric_difference(b).area <= 1e-7 * max(poly.area, 1.0)
+
+
+def needle_notch(depth: float = 60.0) -> Polygon:
+    """A 100 m square with a notch 2 m wide at the top edge, ``depth`` deep: its tip turns
+    the boundary by 180 - 2 atan(1 / depth) degrees (178 at 60 m)."""
+    return Polygon([(0, 0), (100, 0), (100, 100), (51, 100), (50, 100 - depth), (49, 100),
+                    (0, 100)])
+
+
+def test_a_needle_notch_is_bevelled_not_mitred():
+    # Unbevelled, the tip's mitre would reach d / sin(atan(1 / 60)) = 300 m at d = 5: the
+    # tip runs into the bottom edge and the offset falls in two. Bevelled, it is one piece
+    # within 8.2 % of d of the round offset.
+    poly, d = needle_notch(), 5.0
+    bevelled = offset(poly, d, bevel=True)
+    rnd = poly.buffer(-d, quad_segs=32)
+    assert keeps_distance(bevelled, poly, d)
+    assert rnd.difference(bevelled.buffer(0.082 * d + 1e-6, join_style="mitre")).area < 1e-6
+    assert len(bevelled.geoms) == 1
+    assert len(offset(poly, d, bevel=False).geoms) == 2
+
+
+def test_a_right_angle_notch_keeps_its_mitre_when_bevelled():
+    # An L-shape's inner corner (25, 25) (a 90 degree turn, long edges) stays sharp: the
+    # offset's corner is at (25 - 5, 25 - 5) exactly, as without bevels.
+    L = Polygon([(0, 0), (50, 0), (50, 25), (25, 25), (25, 50), (0, 50)])
+    off = offset(L, 5.0, bevel=True)
+    assert (20.0, 20.0) in [tuple(map(float, c)) for c in off.geoms[0].exterior.coords]
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(regions(), st.floats(0.5, 20))
+def test_bevelled_offsets_keep_the_distance_and_hold_the_mitre_offset(poly, d):
+    off = offset(poly, d, bevel=True)
+    assert off.is_valid and keeps_distance(off, poly, d)
+    # Bevels only add to the mitre offset; trimmed teeth may take a band of TRIM_DEPTH * d.
+    mitre = poly.buffer(-d, join_style="mitre", mitre_limit=1e4)
+    lost = mitre.difference(off.buffer(TRIM_DEPTH * d + 1e-6, join_style="mitre"))
+    assert lost.area <= 1e-6 * max(poly.area, 1.0)
 
 
 def test_agrees_with_cgal_on_random_regions():

@@ -19,7 +19,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, MultiLineString, MultiPolygon
 
-from .geometry import CHECK_TOL
+from .geometry import CHECK_TOL, linework_distance
 from .geometry import coverage as measure_coverage
 from .types import CheckReport, Leg, Piece, Region, Settings
 
@@ -109,7 +109,7 @@ def _sweep(region: Region, settings: Settings, free: MultiPolygon, sweep_lines: 
     failures = []
     sweep = MultiLineString(sweep_lines)
     edge = region.outline.boundary
-    min_boundary = float(shapely.distance(edge, sweep))
+    min_boundary = linework_distance(edge, sweep)
     if min_boundary < settings.inner_margin - CHECK_TOL:
         x, y = _near(sweep, edge)
         failures.append(f"a leg or connection comes {min_boundary:.3f} m from the boundary "

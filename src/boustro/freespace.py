@@ -8,15 +8,16 @@ pieces of free space may fly when no path inside the free space joins them.
 Offsets are straight-skeleton offsets (:mod:`boustro.skeleton`): sharp corners kept, never
 self-intersecting, and larger than a mitred buffer where the wavefront changes topology
 (area a mitre would fail to survey). Reflex corners with an edge shorter than the margin
-(the wiggles of a digitised boundary) are bevelled toward the round offset, so the noise of
-the input is damped in the free space instead of carried into it as wedges. When every margin
+(the wiggles of a digitised boundary), or sharper than 120 degrees, are bevelled toward the
+round offset, and teeth narrower than the margin can see are trimmed first
+(:mod:`boustro.trim`), so the noise of the input is damped in the free space instead of
+carried into it as wedges. When every margin
 is the same the whole region is offset at once from one skeleton; otherwise the boundary and
 each zone are offset on their own and combined with booleans.
 """
 
 from __future__ import annotations
 
-import shapely
 from shapely.geometry import MultiPolygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import unary_union
@@ -28,29 +29,18 @@ from .types import Region, Settings
 _MITRE_LIMIT = 1e4
 
 
-#: Up to this many vertices, detail finer than the margin is bevelled (see
-#: :func:`boustro.skeleton.offset`). Bevels add wavefront vertices, and the skeleton's split
-#: scheduling costs (vertices x reflex vertices): on the 10,000-vertex noisy circle of
-#: ``bench/scaling.py`` they took the offset from 2.7 s to 14 s, at 30,000 from 24 s to 179 s.
-BEVEL_MAX_VERTICES = 5_000
-
-
-def _bevel(area: BaseGeometry) -> bool:
-    return len(shapely.get_coordinates(area)) <= BEVEL_MAX_VERTICES
-
-
 def inward(area: BaseGeometry, d: float) -> BaseGeometry:
     """Every boundary of ``area`` moved ``d`` metres into it (straight skeleton)."""
     if d <= 0:
         return area
-    return skeleton.offset(area, d, bevel=_bevel(area))
+    return skeleton.offset(area, d, bevel=True)
 
 
 def outward(area: BaseGeometry, d: float) -> BaseGeometry:
     """Every boundary of ``area`` moved ``d`` metres out of it (straight skeleton)."""
     if d <= 0:
         return area
-    return skeleton.outward(area, d, bevel=_bevel(area))
+    return skeleton.outward(area, d, bevel=True)
 
 
 def dilated_zones(region: Region, settings: Settings, zones=None) -> BaseGeometry:

@@ -124,6 +124,39 @@ def rotation(theta: float) -> np.ndarray:
     return np.array([[c, -s], [s, c]])
 
 
+def segments_of(geom: BaseGeometry) -> np.ndarray:
+    """The straight segments of a geometry's linework (a polygon's rings, a line's pieces) as
+    an array of two-point LineStrings (a Point where a segment has no length)."""
+    parts = [np.asarray(g.coords) for g in shapely.get_parts(
+        shapely.boundary(geom) if shapely.get_dimensions(geom) == 2 else geom)
+        for g in ([g] if g.geom_type in ("LineString", "LinearRing")
+                  else shapely.get_parts(g))]
+    pairs = [np.stack([c[:-1], c[1:]], axis=1) for c in parts if len(c) >= 2]
+    if not pairs:
+        return np.empty(0, dtype=object)
+    seg = np.concatenate(pairs)
+    out = shapely.linestrings(seg)
+    flat = np.all(seg[:, 0] == seg[:, 1], axis=1)  # a zero-length segment is its point
+    out[flat] = shapely.points(seg[flat, 0])
+    return out
+
+
+def linework_distance(a: BaseGeometry, b: BaseGeometry) -> float:
+    """The least distance between two geometries' linework (for polygons, their boundaries):
+    the same number as ``shapely.distance`` of the two, in O((n + m) log n) through an R-tree
+    of the larger side's segments, where GEOS compares every pair of segments."""
+    sa, sb = segments_of(a), segments_of(b)
+    if not len(sa) or not len(sb):
+        return math.inf
+    if len(sa) < len(sb):
+        sa, sb = sb, sa
+    _, dist = shapely.STRtree(sa).query_nearest(sb, return_distance=True, all_matches=False)
+    if len(dist) < len(sb):  # an envelope the tree cannot measure (denormal coordinates)
+        return float(shapely.distance(shapely.geometrycollections(list(sa)),
+                                      shapely.geometrycollections(list(sb))))
+    return float(np.min(dist))
+
+
 def polygons_of(geom: BaseGeometry) -> list[Polygon]:
     """The non-empty polygons of a Polygon, MultiPolygon or GeometryCollection."""
     if geom.is_empty:

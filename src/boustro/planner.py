@@ -49,7 +49,9 @@ class Spaces:
 
     @cached_property
     def transit(self) -> MultiPolygon:
-        return transit_space(self.region, self.settings)
+        # The free space is offset from one skeleton, the transit space zone by zone: their
+        # edges may differ by a rounding, so the free space is added to be sure it is inside.
+        return as_multipolygon(transit_space(self.region, self.settings).union(self.free))
 
     @cached_property
     def dilated(self):
@@ -63,7 +65,8 @@ class Spaces:
         # Keyed by identity, with the airspace held so that its id cannot be reused.
         hit = cache.get(id(airspace))
         if hit is None:
-            space = airspace.difference(self.dilated) if self.region.zones else airspace
+            space = (airspace.difference(self.dilated).union(self.free) if self.region.zones
+                     else airspace)
             hit = cache[id(airspace)] = (airspace, as_multipolygon(space))
         return hit[1]
 

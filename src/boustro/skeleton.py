@@ -43,9 +43,14 @@ from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
-from .geometry import as_ring, drop_degenerate, polygons_of
+from .geometry import as_ring, drop_degenerate, linework_distance, polygons_of
+from .trim import trim_teeth, width
 
 _EDGE, _SPLIT = 0, 1
+
+#: With bevels on, teeth are trimmed (:mod:`boustro.trim`) where the cut moves the offset in
+#: by at most this fraction of the distance: the teeth of a digitised edge, a few metres wide.
+TRIM_DEPTH = 0.05
 
 
 class _V:
@@ -152,6 +157,12 @@ class Skeleton:
 #: that split their turn into pieces no larger, tangent to the round offset's arc.
 _BEVEL_TURN = math.radians(45.0)
 
+#: Largest turn (radians) a reflex vertex with long edges keeps as a mitre when bevels are on:
+#: its wedge reaches ``d / cos(turn / 2)``, 2 d at 120 degrees; a sharper notch's wedge (14 d
+#: at 172 degrees, as digitising makes them) would cut the offset far beyond what the corner
+#: explains. Right-angle corners, the common case, stay clear of the threshold.
+_MITRE_TURN = math.radians(120.0)
+
 
 class _Scheduler:
     """Event scheduling of the wavefront: when each edge collapses and where each reflex
@@ -198,9 +209,16 @@ class _Scheduler:
 
     def _schedule_initial_splits(self, vs: list[_V], siblings: dict[int, list[int]],
                                  keep: int = 24, chunk: int = 256) -> None:
-        """The first split candidates of the input's reflex vertices, in blocks (one numpy
-        pass per block instead of one per vertex); only the ``keep`` earliest per vertex are
-        sorted, the rest is computed if a vertex runs out of them."""
+        """The first split candidates of the input's reflex vertices. With a finite horizon
+        only the lines near each vertex's path are tried (:meth:`_near_lines`); otherwise
+        every line, in blocks (one numpy pass per block instead of one per vertex), the
+        ``keep`` earliest per vertex sorted and the rest computed if a vertex runs out."""
+        if not vs:
+            return
+        near = self._near_lines(vs)
+        if near is not None:
+            self._schedule_from_pairs(vs, siblings, *near)
+            return
         n = len(self.normals)
         for s in range(0, len(vs), chunk):
             block = vs[s : s + chunk]
@@ -221,6 +239,74 @@ class _Scheduler:
                 partial = set(order.tolist()) if finite_count[i] > len(order) else None
                 self.candidates[v.id] = (0.0, dt[i, order], order, 0, partial)
                 self._push_next(v)
+
+    def _near_lines(self, vs: list[_V]) -> tuple[np.ndarray, np.ndarray] | None:
+        """Pairs (index in ``vs``, line) such that the vertex's path up to the horizon comes
+        within the horizon of the line's input segment stretched at both ends, or ``None``
+        without a horizon, when asked not to cull, or when the stretch is as large as the
+        region (sharp unbevelled notches).
+
+        A hit at time ``t`` is a point of the line's wavefront edge: ``t`` from the line, and
+        along it within the input segment stretched at each end by the tangential speed of the
+        reflex vertex there (``tan(turn / 2)``; a convex end shrinks the edge). Edge events
+        never make a reflex turn sharper than the sharpest of the input (a collapsing edge has
+        a convex end), so the input's largest tangential speed bounds every stretch: with
+        bevels on, 1.73 (``tan(60)``, the sharpest unbevelled notch). A hit missed all the same
+        leaves the wavefront crossing itself or gone, which :func:`offset` catches, and it
+        then builds the skeleton again without culling."""
+        if not (self.cull and math.isfinite(self.until)):
+            return None
+        tangential = max(abs(float(v.w @ np.array([self.normals[v.line_out][1],
+                                                   -self.normals[v.line_out][0]])))
+                         for v in vs)
+        stretch = self.until * tangential
+        lo, hi = self.box
+        if stretch + self.until >= 0.25 * float(max(hi - lo)):
+            return None
+        a, b = np.array(self.seg_a), np.array(self.seg_b)
+        u = b - a
+        length = np.hypot(u[:, 0], u[:, 1])
+        u = np.divide(u, length[:, None], out=np.zeros_like(u), where=length[:, None] > 0)
+        # A bevel line's segment is a point: stretched along the line's direction too.
+        u[length == 0] = np.column_stack([self.N[length == 0, 1], -self.N[length == 0, 0]])
+        p = np.array([v.p0 for v in vs])
+        paths = shapely.linestrings(np.stack([p, p + self.until * np.array([v.w for v in vs])],
+                                             axis=1))
+        tree = shapely.STRtree(shapely.linestrings(np.stack([a - stretch * u, b + stretch * u],
+                                                            axis=1)))
+        return tree.query(paths, predicate="dwithin", distance=self.until + 10 * self.tol)
+
+    def _schedule_from_pairs(self, vs: list[_V], siblings: dict[int, list[int]],
+                             rows: np.ndarray, lines: np.ndarray) -> None:
+        """Candidates from (vertex, line) pairs: every hit within the horizon, earliest
+        first, so each vertex's list is complete."""
+        p = np.array([v.p0 for v in vs])[rows]
+        w = np.array([v.w for v in vs])[rows]
+        nrm = self.N[lines]
+        d0 = np.einsum("ij,ij->i", p, nrm) - self.C[lines]
+        rate = np.einsum("ij,ij->i", w, nrm) - 1.0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dt = np.where((rate < -1e-12) & (d0 >= -self.tol), d0 / -rate, np.inf)
+        with np.errstate(invalid="ignore"):  # inf * 0: never hit, dropped below
+            hit = p + dt[:, None] * w
+        lo, hi = self.box
+        dt[~np.all((hit >= lo - self.tol) & (hit <= hi + self.tol), axis=1)] = np.inf
+        own_in = np.array([v.line_in for v in vs])[rows]
+        own_out = np.array([v.line_out for v in vs])[rows]
+        dt[(lines == own_in) | (lines == own_out)] = np.inf
+        keep = np.isfinite(dt) & (dt <= self.until + self.tol)
+        rows, lines, dt = rows[keep], lines[keep], dt[keep]
+        order = np.lexsort((lines, dt, rows))
+        rows, lines, dt = rows[order], lines[order], dt[order]
+        starts = np.searchsorted(rows, np.arange(len(vs) + 1))
+        for r, v in enumerate(vs):
+            a, b = starts[r], starts[r + 1]
+            mine, times = lines[a:b], dt[a:b]
+            if v.id in siblings:  # a bevelled vertex starts on its siblings' lines
+                ok = ~np.isin(mine, siblings[v.id])
+                mine, times = mine[ok], times[ok]
+            self.candidates[v.id] = (0.0, times, mine, 0, None)
+            self._push_next(v)
 
     def _schedule_split(self, v: _V, t_now: float, skip: set | None = None) -> None:
         """Queue the first of ``v``'s candidate hits: every line it will cross (inside the
@@ -402,7 +488,12 @@ class _Topology:
 
 
 class _Wavefront(_Scheduler, _Topology):
-    def __init__(self, rings: list[np.ndarray], scale: float, bevel: float = 0.0) -> None:
+    def __init__(self, rings: list[np.ndarray], scale: float, bevel: float = 0.0,
+                 until: float = math.inf, cull: bool = True) -> None:
+        self.until = until
+        self.cull = cull
+        self.seg_a: list[np.ndarray] = []  # per line, its input segment (a point for a bevel)
+        self.seg_b: list[np.ndarray] = []
         self.eps = 1e-9 * scale
         self.tol = 1e-7 * scale
         self.normals: list[np.ndarray] = []
@@ -427,7 +518,7 @@ class _Wavefront(_Scheduler, _Topology):
             for i in range(n):
                 a, b = ring[i], ring[(i + 1) % n]
                 u = (b - a) / math.hypot(*(b - a))
-                lines.append(self._line(np.array([-u[1], u[0]]), a))
+                lines.append(self._line(np.array([-u[1], u[0]]), a, b))
             lengths = np.hypot(*(np.roll(ring, -1, axis=0) - ring).T)
             vs: list[_V] = []
             for i in range(n):
@@ -448,7 +539,10 @@ class _Wavefront(_Scheduler, _Topology):
             self._schedule_edge(v, 0.0)
         self._schedule_initial_splits([v for v in self.verts if self._reflex(v)], siblings)
 
-    def _line(self, normal: np.ndarray, through: np.ndarray) -> int:
+    def _line(self, normal: np.ndarray, through: np.ndarray,
+              to: np.ndarray | None = None) -> int:
+        self.seg_a.append(through)
+        self.seg_b.append(through if to is None else to)
         self.normals.append(normal)
         self.offsets.append(float(normal @ through))
         return len(self.normals) - 1
@@ -461,9 +555,11 @@ class _Wavefront(_Scheduler, _Topology):
         tangent to the round offset's arc there."""
         n1, n2 = self.normals[li], self.normals[lo]
         cross = n1[0] * n2[1] - n1[1] * n2[0]
-        if shorter >= bevel or cross >= -1e-12:  # not short, or not reflex
+        if bevel <= 0 or cross >= -1e-12:  # no bevels, or not reflex
             return []
         turn = math.atan2(-cross, float(n1 @ n2))  # the normal turns clockwise
+        if shorter >= bevel and turn <= _MITRE_TURN:
+            return []
         k = math.ceil(turn / _BEVEL_TURN)
         out = []
         for j in range(1, k):
@@ -586,13 +682,18 @@ def _rings_of(geom: BaseGeometry, eps: float) -> list[np.ndarray]:
 
 
 def straight_skeleton(area: BaseGeometry, until: float = math.inf,
-                      bevel: float = 0.0) -> Skeleton:
+                      bevel: float = 0.0, cull: bool = True) -> Skeleton:
     """The straight skeleton of a polygon (or several) with holes; with ``until`` the wavefront
     is propagated only that far. ``bevel`` > 0 bevels the reflex vertices with an edge shorter
-    than that (see :func:`offset`)."""
+    than that (see :func:`offset`). ``cull``: with a finite ``until``, a reflex vertex's first
+    split candidates are only the lines it can reach by then (an R-tree query instead of
+    every line; see ``_Wavefront._near_lines``)."""
     x0, y0, x1, y1 = area.bounds if not area.is_empty else (0, 0, 1, 1)
     scale = max(x1 - x0, y1 - y0, 1e-9)
-    wf = _Wavefront(_rings_of(area, 1e-12 * scale), scale, bevel)
+    rings = _rings_of(area, 1e-12 * scale)
+    if bevel > 0 and math.isfinite(until):
+        rings = trim_teeth(rings, width(until, TRIM_DEPTH * until))
+    wf = _Wavefront(rings, scale, bevel, until, cull)
     wf.run(until)
     return wf.result()
 
@@ -636,7 +737,7 @@ def keeps_distance(result: BaseGeometry, area: BaseGeometry, d: float) -> bool:
     tol = 1e-9 * max(x1 - x0, y1 - y0, 1.0)
     if not area.buffer(tol).covers(result):
         return False
-    return float(shapely.distance(result.boundary, area.boundary)) >= d - tol - 1e-9 * d
+    return linework_distance(result, area) >= d - tol - 1e-9 * d
 
 
 #: Largest shortfall of the distance (fraction of ``d``) that :func:`offset` repairs by
@@ -652,7 +753,7 @@ def _repaired(result: BaseGeometry, area: BaseGeometry, d: float) -> MultiPolygo
     offset's own boundary at least ``e`` from it), so twice the shortfall is safe."""
     if result.is_empty or not result.is_valid:
         return None
-    short = d - float(shapely.distance(result.boundary, area.boundary))
+    short = d - linework_distance(result, area)
     if short > _REPAIR * d:
         return None
     fixed = MultiPolygon(polygons_of(result.buffer(-2 * max(short, 0.0) - 1e-9 * d,
@@ -679,17 +780,31 @@ def offset(area: BaseGeometry, d: float, skeleton: Skeleton | None = None,
     """
     if d <= 0:
         return MultiPolygon(polygons_of(area))
-    sk = skeleton if skeleton is not None else straight_skeleton(area, until=d,
-                                                                 bevel=d if bevel else 0.0)
-    result = wavefront_area(sk, d) if sk.ok else MultiPolygon()
-    if sk.ok and keeps_distance(result, area, d):
-        return result
-    if sk.ok:
-        result = _repaired(result, area, d)
-        if result is not None:
-            return result
+    if skeleton is not None:
+        found = _checked(skeleton, area, d)
+    else:
+        for cull in (True, False):
+            found = _checked(straight_skeleton(area, until=d, bevel=d if bevel else 0.0,
+                                               cull=cull), area, d)
+            if found is not None:
+                break
+    if found is not None:
+        return found
     mitre = area.buffer(-d, join_style="mitre", mitre_limit=1e4)
     return MultiPolygon(polygons_of(mitre))
+
+
+def _checked(sk: Skeleton, area: BaseGeometry, d: float) -> MultiPolygon | None:
+    """The skeleton's offset at ``d`` if it keeps the distance, repaired if it falls short by
+    a rounding error, else ``None``."""
+    if not sk.ok:
+        return None
+    result = wavefront_area(sk, d)
+    if result.is_empty and not area.buffer(-d, join_style="mitre", mitre_limit=1e4).is_empty:
+        return None  # a lost event: the mitre offset, a subset, is not empty
+    if keeps_distance(result, area, d):
+        return result
+    return _repaired(result, area, d)
 
 
 def outward(ring_area: BaseGeometry, d: float, bevel: bool = False) -> MultiPolygon:

@@ -86,17 +86,20 @@ def test_report_numbers(tmp_path: Path):
     rep = tmp_path / "report.json"
     assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "-o",
                  str(tmp_path / "p.geojson"), "--camera", "dji-phantom-4-pro", "--altitude", "60",
-                 "--report", str(rep), "--endurance", "2", "-q"]) == 0
+                 "--report", str(rep), "--endurance", "5", "-q"]) == 0
     r = json.loads(rep.read_text())
     assert r["region_area_m2"] == pytest.approx(14050, rel=1e-3)
     # Each rounded to 0.1 m2.
     assert r["covered_area_m2"] + r["uncovered_area_m2"] == pytest.approx(r["free_area_m2"],
                                                                           abs=0.15)
     assert r["photos"] >= r["legs"]
-    # Worked by hand from the estimate: batteries = ceil(time / (2 min * 60 s)).
+    # One battery per sortie, each sortie within 5 min less the 20 % reserve (240 s), so at
+    # least ceil(total / 240) of them; and the photos of the sorties add up.
     import math
 
-    assert r["batteries"] == math.ceil(r["estimated_time_s"] / 120)
+    assert r["batteries"] == len(r["sorties"]) >= math.ceil(r["estimated_time_s"] / 240)
+    assert all(s["time_s"] <= 240 for s in r["sorties"]) and len(r["sorties"]) >= 2
+    assert sum(s["photos"] for s in r["sorties"]) == r["photos"]
 
 
 def _chromium() -> str | None:

@@ -18,10 +18,11 @@ from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset,
 from .errors import BoustroError, InputError, InvalidSettings
 from .flight import ENTRIES, Launch, launch_for
 from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
-from .mission import MissionSettings
+from .mission import MissionSettings, mission_items
 from .planner import check_turnaround, north_of
 from .region import prepare_region
 from .report import summary_table, survey_report
+from .sorties import AUTOPILOT_ITEMS, Battery, Budget, split_sorties
 from .types import Plan, Settings
 from .wind import Vehicle, Wind, choose_angle, explain, pieces_time
 
@@ -111,8 +112,7 @@ def _parser() -> argparse.ArgumentParser:
     pl.add_argument("--report", metavar="FILE", default=None,
                     help="write the survey report (areas, clearances, time, photos, "
                          "batteries) as JSON")
-    pl.add_argument("--endurance", type=float, default=None, metavar="MIN",
-                    help="flight time one battery gives, minutes (for the battery count)")
+    _sortie_options(pl)
     sub.add_parser("cameras", help="list the camera presets")
     sh = sub.add_parser("show", help="draw a plan written earlier (.geojson) as .png/.svg/.html")
     sh.add_argument("plan", metavar="PLAN", help="a plan GeoJSON written by 'boustro plan'")
@@ -180,6 +180,65 @@ def _flight_options(pl: argparse.ArgumentParser) -> None:
     fl.add_argument("--entry", default="auto", metavar="auto|N|NE|E|SE|S|SW|W|NW",
                     help="where the survey starts: auto (least total length, from and back to "
                          "home), or the side of the field to start from")
+
+def _sortie_options(pl: argparse.ArgumentParser) -> None:
+    """Battery-sized sorties and mission-item budgets."""
+    so = pl.add_argument_group("sorties and mission size")
+    so.add_argument("--endurance", type=float, default=None, metavar="MIN",
+                    help="flight time one battery gives, minutes: the survey is cut into "
+                         "sorties that each fit it (multirotor), from home and back")
+    so.add_argument("--reserve", type=float, default=0.2, metavar="FRACTION",
+                    help="share of each battery kept in reserve (default 0.2)")
+    so.add_argument("--climb-rate", type=float, default=2.5, metavar="M/S",
+                    help="take-off climb rate to the mission altitude (default 2.5, "
+                         "ArduPilot's WPNAV_SPEED_UP)")
+    so.add_argument("--descent-rate", type=float, default=1.5, metavar="M/S",
+                    help="descent rate to land (default 1.5, ArduPilot's WPNAV_SPEED_DN)")
+    so.add_argument("--sortie-overlap", type=int, default=0, metavar="N",
+                    help="fly the last N legs of a sortie again at the start of the next")
+    so.add_argument("--autopilot", choices=tuple(AUTOPILOT_ITEMS), default="generic",
+                    help="mission items each file may hold: px4 500, ardupilot 718, "
+                         "ardupilot-sd 4000, dji 65535, generic no limit (default)")
+    so.add_argument("--max-items", type=int, default=None, metavar="N",
+                    help="mission items per file, overriding --autopilot")
+
+
+def _sortie_settings(args: argparse.Namespace) -> tuple[Battery | None, int | None]:
+    """The battery (with --endurance) and the item budget, validated before planning."""
+    battery = None
+    if args.endurance is not None:
+        battery = Battery(args.endurance, args.reserve, args.climb_rate, args.descent_rate)
+    else:
+        Battery(1.0, args.reserve, args.climb_rate, args.descent_rate)  # validate them all
+    if args.sortie_overlap < 0:
+        raise InvalidSettings("overlap", f"must be a whole number of legs >= 0, got "
+                              f"{args.sortie_overlap}")
+    budget = args.max_items if args.max_items is not None else AUTOPILOT_ITEMS[args.autopilot]
+    Budget(budget)
+    return battery, budget
+
+
+def _sorties(args: argparse.Namespace, result: Plan, mission: MissionSettings | None,
+             battery: Battery | None, budget: int | None, wind: Wind, vehicle: Vehicle,
+             north: float) -> Plan:
+    """The plan cut into sorties when a battery or an item budget asks for it."""
+    def count(p: Plan) -> list[int]:
+        return [len(items) for items in mission_items(p, mission)] if mission else []
+
+    over = budget is not None and mission is not None and max(count(result)) > budget
+    if battery is None and not over:
+        return result
+    if vehicle.kind == "fixed-wing":
+        raise InvalidSettings("endurance", "sorties are planned for multirotors only; a "
+                              "fixed-wing's sorties would need their turns onto the transits "
+                              "planned too")
+    per_leg = 4 if mission is not None and mission.trigger_distance else 2
+    return split_sorties(result, wind, vehicle, battery=battery,
+                         budget=Budget(budget if mission else None, per_leg,
+                                       count if mission else None),
+                         altitude=mission.altitude if mission else 50.0,
+                         overlap=args.sortie_overlap, north=north)
+
 
 def _run_show(args: argparse.Namespace) -> int:
     import json
@@ -345,6 +404,7 @@ def _needs_place(outputs: list[Path], fmt: str | None) -> bool:
 def _run_plan(args: argparse.Namespace) -> int:
     settings, mission, info = survey_settings(args)
     outputs = _check_outputs(args, mission)
+    battery, budget = _sortie_settings(args)
     turnaround = _turnaround(args)
     rings = read_rings(args.input)
     region, frame = prepare_region(rings, args.crs, _origin(args.origin))
@@ -374,16 +434,18 @@ def _run_plan(args: argparse.Namespace) -> int:
     if show:
         print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     ft = choice.time
-    transit_s = (("home_transit_s", round(pieces_time(choice.plan, "home_transit", wind,
-                                                     vehicle, north), 1)),) \
-        if choice.plan.launch is not None else ()
     result = replace(choice.plan, info=(
-        *choice.plan.info, *transit_s, ("estimated_time_s", round(ft.total, 1)),
+        *choice.plan.info, ("estimated_time_s", round(ft.total, 1)),
         ("flight_time", ft.as_dict()),
         ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),
         ("vehicle", {"kind": vehicle.kind, "airspeed_m_s": vehicle.airspeed}),
         ("angle_mode", args.angle), *info.items()))
-    report = survey_report(result, ft.total, mission.trigger_distance if mission else None,
+    result = _sorties(args, result, mission, battery, budget, wind, vehicle, north)
+    if result.launch is not None:
+        result = replace(result, info=(*result.info, ("home_transit_s", round(pieces_time(
+            result, "home_transit", wind, vehicle, north), 1))))
+    total = float(dict(result.info)["estimated_time_s"])
+    report = survey_report(result, total, mission.trigger_distance if mission else None,
                            args.endurance)
     written: list[Path] = []
     for out in outputs:
@@ -409,9 +471,18 @@ def _print_result(args: argparse.Namespace, result: Plan, report: dict, written:
     print(summary_table(result.summary()))
     if "photos" in report:
         print(f"  {'photos':<23s}  {report['photos']}")
-    if "batteries" in report:
+    sorties = report.get("sorties")
+    if sorties:
+        print(f"  {'sorties':<23s}  {len(sorties)}, one mission file each (time, distance, "
+              "legs, items, battery use):")
+        for s in sorties:
+            use = f", {100 * s['battery_use']:.0f} %" if "battery_use" in s else ""
+            items = f", {s['items']} items" if "items" in s else ""
+            print(f"  {'':<23s}  {s['sortie']}: {s['time_s'] / 60:.1f} min, "
+                  f"{s['distance_m'] / 1000:.2f} km, {s['legs']} legs{items}{use}")
+    elif "batteries" in report:
         print(f"  {'batteries':<23s}  {report['batteries']} ({args.endurance:g} min each)")
-    if len(result.parts) > 1:
+    if len(result.parts) > 1 and not sorties:
         print(f"  the survey is {len(result.parts)} separate flights: one mission file each")
     if explanation:
         print(explanation)
@@ -425,7 +496,8 @@ def _print_result(args: argparse.Namespace, result: Plan, report: dict, written:
 
 
 #: Library parameters whose command-line flag is not ``--`` + the name with dashes.
-FLAGS = {"kind": "--vehicle", "trigger_distance": "--front-overlap", "crs": "--crs"}
+FLAGS = {"kind": "--vehicle", "trigger_distance": "--front-overlap", "crs": "--crs",
+         "overlap": "--sortie-overlap"}
 
 
 def _flag(option: str, parser: argparse.ArgumentParser) -> str:

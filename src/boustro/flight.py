@@ -133,6 +133,15 @@ def rtl_share(parts: tuple[np.ndarray, ...], home: tuple[float, float],
     return min(1.0, unsafe_len / total), stretches
 
 
+def rtl_warnings(share: float) -> list[str]:
+    """The warning a straight-RTL share (:func:`rtl_share`) above zero calls for."""
+    if share <= 0:
+        return []
+    return [f"from {100 * share:.1f} % of the path a straight return to launch (RTL, "
+            "failsafe) would cross a zone's margin: set the autopilot's RTL to follow the "
+            "mission (or use rally points), see the rtl_unsafe layer"]
+
+
 def _resample(path: np.ndarray, step: float) -> np.ndarray:
     out = [path[:1]]
     for a, b in itertools.pairwise(path):

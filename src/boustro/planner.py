@@ -16,7 +16,7 @@ from shapely.geometry import MultiPolygon, Point, box
 from .check import check_plan
 from .decompose import decompose, interval_at, lattice, rows_of, snap_heights
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
-from .flight import Launch, entry_target, no_route_home, rtl_share
+from .flight import Launch, entry_target, no_route_home, rtl_share, rtl_warnings
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
@@ -345,12 +345,7 @@ def _launch_info(spaces: Spaces, launch: Launch | None, flown: _Flown):
     share, stretches = rtl_share(flown.paths, launch.home, spaces.dilated)
     info = (("launch_point", "given"), ("home_transit_m", round(transit, 2)),
             ("straight_rtl_unsafe_share", round(share, 4)), ("finish", launch.finish))
-    warnings = []
-    if share > 0:
-        warnings.append(f"from {100 * share:.1f} % of the path a straight return to launch "
-                        "(RTL, failsafe) would cross a zone's margin: set the autopilot's RTL "
-                        "to follow the mission (or use rally points), see the rtl_unsafe layer")
-    return info, warnings, tuple(stretches)
+    return info, rtl_warnings(share), tuple(stretches)
 
 
 def _warnings(region: Region, report: CheckReport, paths, check: bool) -> list[str]:

@@ -26,6 +26,9 @@ from .geometry import as_multipolygon, polygons_of
 #: Cell fills: blues, greens and violets, none near the margin's orange or the zones' red.
 CELL_COLOURS = ("#8dd3c7", "#bebada", "#80b1d3", "#b3de69", "#bc80bd", "#ccebc5", "#9ecae1",
                 "#c7e9c0", "#dadaeb", "#a6cee3", "#b2df8a", "#cab2d6")
+#: Separate flights (sorties), one colour each, drawn wide under the path.
+FLIGHT_COLOURS = ("#e6194b", "#3cb44b", "#ffe119", "#4363d8", "#f58231", "#911eb4",
+                  "#46f0f0", "#f032e6", "#bcf60c", "#fabebe")
 
 
 @dataclass(frozen=True, eq=False)
@@ -255,6 +258,10 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
             ax.add_patch(patch(g, facecolor="#d9534f", edgecolor="#8b1e1b", lw=1.0, alpha=0.85,
                                zorder=4))
     lw = 0.5 if many else 1.1
+    if len(layers.parts) > 1:  # separate flights (sorties): each its own colour underneath
+        for i, part in enumerate(layers.parts):
+            ax.plot(part[:, 0], part[:, 1], color=FLIGHT_COLOURS[i % len(FLIGHT_COLOURS)],
+                    lw=5 * lw, alpha=0.35, zorder=4.6, solid_capstyle="round")
     for leg in layers.legs:
         ax.plot(leg[:, 0], leg[:, 1], color="#1f5fbf", lw=lw, zorder=5, solid_capstyle="butt")
     for c in layers.connections:

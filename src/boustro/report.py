@@ -120,4 +120,12 @@ def survey_report(result: Plan, total_time_s: float, trigger_distance: float | N
     if endurance_min is not None:
         rep["endurance_min"] = endurance_min
         rep["batteries"] = max(1, math.ceil(total_time_s / (endurance_min * 60)))
+    sorties = dict(result.info).get("sorties")
+    if sorties:
+        rep["sorties"] = [dict(s) for s in sorties]  # type: ignore[union-attr]
+        rep["batteries"] = len(sorties)  # type: ignore[arg-type]
+        if trigger_distance:
+            for s in rep["sorties"]:  # type: ignore[union-attr]
+                s["photos"] = int(sum(int(leg.length // trigger_distance) + 1
+                                      for leg in result.legs if leg.part == s["sortie"] - 1))
     return rep

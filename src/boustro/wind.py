@@ -163,6 +163,47 @@ def _multirotor_corners(pts: np.ndarray, wind: np.ndarray, veh: Vehicle) -> floa
     return float(np.sum((vin - vc) ** 2 / (2 * a * vin) + (vout - vc) ** 2 / (2 * a * vout)))
 
 
+def path_time(pts: np.ndarray, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> float:
+    """Seconds to fly the polyline ``pts`` (planning grid, metres) as one piece: straight at
+    the wind triangle's ground speed, and a multirotor's corners (see the module
+    docstring)."""
+    w = wind.vector(north)
+    t = _straight_time(pts, w, vehicle.airspeed, "flight")
+    return t + (_multirotor_corners(pts, w, vehicle) if vehicle.kind == "multirotor" else 0.0)
+
+
+def corner_times(pts: np.ndarray, wind: Wind, vehicle: Vehicle,
+                 north: float = 0.0) -> np.ndarray:
+    """Per vertex of ``pts``, the seconds a multirotor's corner there costs (0 at the ends,
+    and at vertices closer than a micrometre to the next)."""
+    out = np.zeros(len(pts))
+    d = np.hypot(*np.diff(pts, axis=0).T)
+    keep = np.flatnonzero(d > 1e-9)
+    if len(keep) < 2 or vehicle.kind != "multirotor":
+        return out
+    u = np.diff(pts, axis=0)[keep] / d[keep, None]
+    vg = ground_speed(u, wind.vector(north), vehicle.airspeed)
+    theta = np.arccos(np.clip(np.sum(u[:-1] * u[1:], axis=1), -1, 1))
+    vin, vout = vg[:-1], vg[1:]
+    vc = np.minimum(vin, vout) * (1 + np.cos(theta)) / 2
+    a = vehicle.acceleration
+    out[keep[1:]] = (vin - vc) ** 2 / (2 * a * vin) + (vout - vc) ** 2 / (2 * a * vout)
+    return out
+
+
+def segment_times(pts: np.ndarray, wind: Wind, vehicle: Vehicle,
+                  north: float = 0.0) -> np.ndarray:
+    """Seconds along each segment of ``pts`` at the wind triangle's ground speed."""
+    d = np.diff(pts, axis=0)
+    length = np.hypot(*d.T)
+    out = np.zeros(len(length))
+    keep = length > 1e-9
+    if keep.any():
+        vg = ground_speed(d[keep] / length[keep, None], wind.vector(north), vehicle.airspeed)
+        out[keep] = length[keep] / np.where(np.isfinite(vg), vg, np.nan)
+    return out
+
+
 def u_turn_length(spacing: float, radius: float) -> float:
     """Length (m) of a fixed-wing's turn onto a parallel leg ``spacing`` away, turning at
     ``radius``: two quarter circles and a straight, or an omega turn when too close."""

@@ -189,18 +189,24 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
     ``transition``/``transit``, ``home_transit``, ``home`` (the launch point), ``rtl_unsafe``
     (where a straight return to launch crosses a zone's margin), ``cell``, ``free_space``,
     ``boundary`` and ``exclusion``; the summary sits under the collection's ``properties``.
+    When the survey is cut into sorties, each flight part is one and its features carry
+    ``sortie`` (from 1) too.
     """
     feats: list[dict] = []
+    # With sorties (battery-sized flights) every flight part is one: it says so as well.
+    sortie = (lambda k: {"sortie": k + 1}) if any(
+        k == "sorties" for k, _ in plan.info) else (lambda k: {})
     for i, part in enumerate(plan.parts):
-        feats.append(_feature(_linestring(frame, part), kind="path", part=i + 1))
+        feats.append(_feature(_linestring(frame, part), kind="path", part=i + 1, **sortie(i)))
     for leg in plan.legs:
         feats.append(_feature(
             _linestring(frame, np.array([leg.start, leg.end])),
             kind="leg", cell=leg.cell, index=leg.index, part=leg.part + 1,
-            length_m=round(leg.length, 3)))
+            length_m=round(leg.length, 3), **sortie(leg.part)))
     for piece in plan.pieces:
         feats.append(_feature(_linestring(frame, piece.coords), kind=piece.kind,
-                              part=piece.part + 1, length_m=round(piece.length, 3)))
+                              part=piece.part + 1, length_m=round(piece.length, 3),
+                              **sortie(piece.part)))
     for cell in plan.cells:
         if cell.polygon.is_empty:
             continue

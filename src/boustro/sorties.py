@@ -1,0 +1,407 @@
+"""Sorties: the survey cut into flights that each fit one battery and one mission upload.
+
+Each sortie takes off at home, climbs, flies a safe transit to where it resumes, a run of
+legs (split at leg ends, never mid-leg; the connections and turnarounds between them as
+planned), a safe transit home, and descends to land (or returns to launch from above home).
+Its time is the flight-time model's (:mod:`boustro.wind`: ground speed from the wind triangle,
+a multirotor's corners) plus climb and descent at the given rates, and it must fit
+``endurance * (1 - reserve)``. Its mission items (counted by the caller's writer) must fit the
+autopilot's budget.
+
+Split points are chosen by dynamic programming over the leg ends along the planned order:
+fewest sorties first, then the least total time, exactly for that order (a greedy cut, which
+fills each battery in turn, is :func:`greedy_cuts` for comparison). The times the program uses
+are sums over the path's segments and corners, with each end's turn onto a transit counted as
+a full stop; every sortie is then measured whole, and if one exceeds its battery or its budget
+the limit is lowered by the excess and the cut made again.
+
+Geometry in local metres (the planning frame); times in seconds; transits are shortest paths
+in the airspace less every zone grown by its margin, and the whole result is checked again
+(:func:`boustro.check.check_plan`) before it is returned.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .check import check_plan
+from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
+from .flight import Launch, launch_for, no_route_home, rtl_share, rtl_warnings
+from .freespace import dilated_zones
+from .geometry import as_multipolygon, polyline_length, unrepeated
+from .paths import Router
+from .types import Leg, Piece, PieceKind, Plan
+from .wind import Vehicle, Wind, corner_times, path_time, segment_times
+
+#: Mission items per file each autopilot stores (``--autopilot``): PX4's dataman default,
+#: ArduPilot on Pixhawk-class flash and with SD-card storage, DJI WPML's waypoint limit.
+AUTOPILOT_ITEMS: dict[str, int | None] = {"px4": 500, "ardupilot": 718, "ardupilot-sd": 4000,
+                                          "dji": 65535, "generic": None}
+#: Lowering the limits and cutting again stops after this many rounds.
+_ROUNDS = 6
+
+
+@dataclass(frozen=True)
+class Battery:
+    """``endurance`` (minutes of flight one battery gives), the ``reserve`` kept (a fraction),
+    and the vertical rates (m/s) at which take-off climbs and landing descends to and from the
+    mission altitude. The defaults are ArduPilot's WPNAV_SPEED_UP and WPNAV_SPEED_DN (2.5 and
+    1.5 m/s)."""
+
+    endurance: float
+    reserve: float = 0.2
+    climb_rate: float = 2.5
+    descent_rate: float = 1.5
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.endurance) and self.endurance > 0):
+            raise InvalidSettings("endurance", f"must be a positive number of minutes, got "
+                                  f"{self.endurance!r}")
+        if not (math.isfinite(self.reserve) and 0 <= self.reserve < 1):
+            raise InvalidSettings("reserve", f"must be a fraction from 0 to below 1, got "
+                                  f"{self.reserve!r}")
+        for name, v in (("climb_rate", self.climb_rate), ("descent_rate", self.descent_rate)):
+            if not (math.isfinite(v) and v > 0):
+                raise InvalidSettings(name, f"must be a positive number of m/s, got {v!r}")
+
+    @property
+    def usable_s(self) -> float:
+        return self.endurance * 60.0 * (1.0 - self.reserve)
+
+
+@dataclass(frozen=True)
+class Budget:
+    """The mission-item limit per file (``None``: none), the items a leg costs in the count
+    the cut uses (waypoints at its ends, and the camera on and off), and ``count``, the exact
+    count of a plan's items per flight part (the mission writer's)."""
+
+    max_items: int | None = None
+    per_leg: int = 2
+    count: Callable[[Plan], list[int]] | None = None
+
+    def __post_init__(self) -> None:
+        if self.max_items is not None and self.max_items < 8:
+            raise InvalidSettings("max_items", f"must be at least 8 (take-off, speed, a leg "
+                                  f"and landing), got {self.max_items!r}")
+
+
+@dataclass(frozen=True)
+class Sortie:
+    """One flight of the survey: legs ``first`` to ``last`` (indices into the plan's legs
+    before the cut), its time (s) and distance (m), and its mission items."""
+
+    first: int
+    last: int
+    time_s: float
+    distance_m: float
+    items: int | None
+
+    def as_dict(self, usable_s: float | None, number: int) -> dict[str, object]:
+        out: dict[str, object] = {"sortie": number, "legs": self.last - self.first + 1,
+                                  "first_leg": self.first, "last_leg": self.last,
+                                  "time_s": round(self.time_s, 1),
+                                  "distance_m": round(self.distance_m, 1)}
+        if self.items is not None:
+            out["items"] = self.items
+        if usable_s:
+            out["battery_use"] = round(self.time_s / usable_s, 4)
+        return out
+
+
+@dataclass(frozen=True, eq=False)
+class _Flight:
+    """The survey as units (a leg with its turnarounds) and the gaps between them, on one
+    polyline per original flight part, with the times the cut sums."""
+
+    units: list[list[tuple[str, int]]]  # per leg: its flight items (turnaround, leg, ...)
+    gaps: list[list[tuple[str, int]]]  # between unit k and k + 1 (empty at a part's end)
+    span: np.ndarray  # per unit: first and last vertex in ``path``
+    path: np.ndarray  # every unit and gap, joined
+    seg: np.ndarray  # prefix sums of segment times along ``path``
+    corner: np.ndarray  # prefix sums of corner times at its vertices
+    part: np.ndarray  # original flight part of each unit
+    items: np.ndarray  # prefix sums of the items of units and gaps (gap k after unit k)
+
+
+def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery | None,
+                  budget: Budget = Budget(), altitude: float = 50.0, overlap: int = 0,
+                  north: float = 0.0) -> Plan:
+    """``plan`` cut into sorties from its launch point (or, without one, from the start of
+    its first leg, which the plan's warnings then say), each fitting ``battery`` and
+    ``budget``; ``overlap`` legs at the end of a sortie are flown again at the start of the
+    next. The result's flight parts are the sorties, its info carries the ``sorties`` table.
+
+    Raises :class:`~boustro.errors.InfeasiblePlan` when a single leg with its transits does
+    not fit one battery, and :class:`~boustro.errors.SafetyCheckFailed` when the check of the
+    result fails."""
+    if overlap < 0:
+        raise InvalidSettings("overlap", f"must be a whole number of legs >= 0, got {overlap}")
+    launch, warnings = _launch(plan)
+    dilated = dilated_zones(plan.region, plan.settings)
+    space = as_multipolygon(launch.airspace.difference(dilated).union(plan.free_space)
+                            if plan.region.zones else launch.airspace)
+    fl = _flight(plan, wind, vehicle, north, budget.per_leg)
+    transits = _Transits(Router(space), np.asarray(launch.home, float), fl, wind, vehicle, north)
+    vertical = altitude / battery.climb_rate + altitude / battery.descent_rate if battery else 0.0
+    usable = battery.usable_s if battery else math.inf
+    limit, items_limit = usable, budget.max_items
+    for _ in range(_ROUNDS):
+        cuts = best_cuts(fl, transits, vertical, limit, items_limit, overlap, vehicle)
+        out = _assemble(plan, fl, cuts, transits, launch)
+        times = [path_time(p, wind, vehicle, north) + vertical for p in out.parts]
+        counts = budget.count(out) if budget.count else [None] * len(times)
+        over_t = max(t - usable for t in times)
+        over_i = max((c - budget.max_items for c in counts if c is not None),
+                     default=0) if budget.max_items else 0
+        if over_t <= 1e-6 and over_i <= 0:
+            break
+        limit -= max(over_t, 0.0) + (1.0 if over_t > 1e-6 else 0.0)
+        if items_limit is not None and over_i > 0:
+            items_limit -= over_i
+    else:
+        raise InfeasiblePlan("could not cut the survey into sorties that fit: the flight-time "
+                             "model and the cut disagree (report this)")
+    report = check_plan(plan.region, plan.settings, plan.free_space, out.legs, out.pieces,
+                        out.parts, launch.airspace, any(k == "turnaround_m" for k, _ in plan.info))
+    if not report.ok:
+        raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
+    sorties = [Sortie(a, b, t, polyline_length(p), c) for (a, b), t, p, c in
+               zip(cuts, times, out.parts, counts, strict=True)]
+    share, stretches = rtl_share(out.parts, launch.home, dilated)
+    stale = ("estimated_time_s", "flight_time", "home_transit_m", "home_transit_s",
+             "straight_rtl_unsafe_share", "launch_point")
+    transit = sum(p.length for p in out.pieces if p.kind == PieceKind.HOME_TRANSIT)
+    info = tuple((k, v) for k, v in plan.info if k not in stale)
+    info += (("sorties", [s.as_dict(usable if battery else None, k + 1)
+                          for k, s in enumerate(sorties)]),
+             ("estimated_time_s", round(sum(times), 1)), ("launch_point", "given"),
+             ("home_transit_m", round(transit, 2)),
+             ("straight_rtl_unsafe_share", round(share, 4)), ("finish", launch.finish))
+    kept = tuple(w for w in plan.warnings
+                 if "separate flights" not in w and "straight return to launch" not in w)
+    return replace(out, check=report, info=info, launch=launch, rtl_unsafe=tuple(stretches),
+                   warnings=kept + tuple(warnings) + tuple(rtl_warnings(share)),
+                   airspace=launch.airspace if plan.airspace is None else plan.airspace)
+
+
+def _launch(plan: Plan) -> tuple[Launch, list[str]]:
+    if plan.launch is not None:
+        return plan.launch, []  # type: ignore[return-value]
+    first = plan.legs[0].start
+    launch = launch_for(plan.region, plan.settings, first)
+    return launch, [f"no launch point given: each sortie takes off and lands at the start of "
+                    f"the first leg ({first[0]:.1f}, {first[1]:.1f}); give --home"]
+
+
+def _flight(plan: Plan, wind: Wind, vehicle: Vehicle, north: float, per_leg: int) -> _Flight:
+    """The plan's flight as units and gaps, its home transits left out."""
+    units: list[list[tuple[str, int]]] = []
+    gaps: list[list[tuple[str, int]]] = []
+    pending: list[tuple[str, int]] = []  # turnarounds into the next leg
+    for what, i in plan.flight:
+        kind = plan.pieces[i].kind if what == "piece" else "leg"
+        if kind == PieceKind.HOME_TRANSIT:
+            continue
+        if what == "leg":
+            units.append([*pending, (what, i)])
+            gaps.append([])
+            pending = []
+        elif kind == PieceKind.TURNAROUND and units and not gaps[-1] and not _leads_in(
+                plan, what, i):
+            units[-1].append((what, i))
+        elif kind == PieceKind.TURNAROUND:
+            pending.append((what, i))
+        else:
+            gaps[-1].append((what, i))
+    chunks, span, items = [], [], [0]
+    n = 0
+    for k, unit in enumerate(units):
+        coords = _coords(plan, unit)
+        span.append((n, n + len(coords) - 1))
+        chunks.append(coords)
+        n += len(coords)
+        items.append(items[-1] + per_leg + sum(max(len(plan.pieces[i].coords) - 1, 0)
+                                               for w, i in unit if w == "piece"))
+        gap = _coords(plan, gaps[k]) if gaps[k] else np.zeros((0, 2))
+        chunks.append(gap)
+        n += len(gap)
+        items.append(items[-1] + max(len(gap) - 2, 0))
+    path = np.vstack(chunks)
+    seg = np.concatenate([[0.0], np.cumsum(np.nan_to_num(segment_times(path, wind, vehicle,
+                                                                        north), nan=1e9))])
+    corner = np.concatenate([[0.0], np.cumsum(corner_times(path, wind, vehicle, north))])
+    part = np.array([plan.legs[u[[w for w, _ in u].index("leg")][1]].part for u in units])
+    return _Flight(units, gaps, np.array(span), path, seg, corner, part, np.array(items))
+
+
+def _leads_in(plan: Plan, what: str, i: int) -> bool:
+    """Whether the turnaround piece ``i`` leads into the leg after it (it ends at a leg's
+    start) rather than out of the one before."""
+    end = plan.pieces[i].coords[-1]
+    k = plan.flight.index((what, i))
+    nxt = plan.flight[k + 1] if k + 1 < len(plan.flight) else None
+    return nxt is not None and nxt[0] == "leg" and math.dist(end, plan.legs[nxt[1]].start) < 1e-6
+
+
+def _coords(plan: Plan, items: list[tuple[str, int]]) -> np.ndarray:
+    pts = [np.array([plan.legs[i].start, plan.legs[i].end]) if w == "leg"
+           else plan.pieces[i].coords for w, i in items]
+    return unrepeated(np.vstack(pts), 1e-9)
+
+
+class _Transits:
+    """Home transits to and from every unit, computed when first asked for."""
+
+    def __init__(self, router: Router, home: np.ndarray, fl: _Flight, wind: Wind,
+                 vehicle: Vehicle, north: float) -> None:
+        self.router, self.home, self.fl = router, home, fl
+        self.wind, self.vehicle, self.north = wind, vehicle, north
+        self._paths: dict[tuple[int, int], np.ndarray] = {}
+        self._times: dict[tuple[int, int], float] = {}
+
+    def path(self, unit: int, out: bool) -> np.ndarray:
+        """Home to the unit's first point (``out``), or its last point home."""
+        key = (unit, int(out))
+        if key not in self._paths:
+            p = self.fl.path[self.fl.span[unit][0 if out else 1]]
+            a, b = (self.home, p) if out else (p, self.home)
+            found = self.router.path(a, b)
+            if found is None:
+                raise no_route_home("from the launch point to the survey" if out else
+                                    "back to the launch point", a, b)
+            self._paths[key] = found
+        return self._paths[key]
+
+    def time(self, unit: int, out: bool) -> float:
+        key = (unit, int(out))
+        if key not in self._times:
+            self._times[key] = path_time(self.path(unit, out), self.wind, self.vehicle,
+                                         self.north)
+        return self._times[key]
+
+
+def _survey_time(fl: _Flight, i: int, e: int, vehicle: Vehicle) -> float:
+    """Seconds from unit ``i``'s first point to unit ``e``'s last, the turns onto the
+    transits at both ends counted as full stops (``v / a`` each)."""
+    a, b = fl.span[i][0], fl.span[e][1]
+    t = fl.seg[b] - fl.seg[a] + fl.corner[b] - fl.corner[a + 1]
+    return float(t + (2 * vehicle.airspeed / vehicle.acceleration
+                      if vehicle.kind == "multirotor" else 0.0))
+
+
+def _items(fl: _Flight, i: int, e: int, transits: _Transits) -> int:
+    """Items of a sortie over units ``i`` to ``e``: take-off, speed, landing (and the
+    waypoint over home), the transits' vertices, the units and the gaps between them."""
+    inner = fl.items[2 * e + 1] - fl.items[2 * i]
+    return int(4 + inner + len(transits.path(i, True)) + len(transits.path(e, False)) - 2)
+
+
+def best_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,
+              max_items: int | None, overlap: int, vehicle: Vehicle) -> list[tuple[int, int]]:
+    """The sorties (first and last unit of each) that cover every unit in order with the
+    fewest sorties and then the least total time, each within ``limit`` seconds and
+    ``max_items``; the start of each sortie after the first repeats ``overlap`` units of the
+    one before (not across flight parts)."""
+    n = len(fl.units)
+    best: list[tuple[int, float, int] | None] = [None] * n  # (sorties, time, previous end)
+    for e in range(n):
+        for prev in range(e - 1, -2, -1):
+            if prev >= 0 and best[prev] is None:
+                continue
+            start = _start(fl, prev, overlap)
+            if fl.part[start] != fl.part[e]:
+                break
+            core = _survey_time(fl, start, e, vehicle) + vertical
+            if core > limit:
+                break  # more units only take longer
+            t = core + transits.time(start, True) + transits.time(e, False)
+            if t > limit or (max_items is not None and _items(fl, start, e, transits) >
+                             max_items):
+                continue
+            count, total = (0, 0.0) if prev < 0 else best[prev][:2]  # type: ignore[index]
+            cand = (count + 1, total + t, prev)
+            if best[e] is None or cand[:2] < best[e][:2]:  # type: ignore[index]
+                best[e] = cand
+        if best[e] is None and _alone_too_long(fl, transits, vertical, limit, e, vehicle):
+            need = (_survey_time(fl, e, e, vehicle) + vertical + transits.time(e, True)
+                    + transits.time(e, False))
+            raise InfeasiblePlan(f"leg {e} with its transits needs {need / 60:.1f} min, more "
+                                 f"than one battery gives ({limit / 60:.1f} min usable): "
+                                 "raise --endurance or lower --reserve")
+    if best[n - 1] is None:
+        why = ["the mission-item budget (raise --max-items)"] if max_items else []
+        if overlap:
+            why.append(f"the battery once each sortie flies {overlap} legs of the one before "
+                       "again (lower --sortie-overlap)")
+        raise InfeasiblePlan("no cut of the survey into sorties fits " + (
+            " or ".join(why) if why else "the battery"))
+    cuts, e = [], n - 1
+    while e >= 0:
+        prev = best[e][2]  # type: ignore[index]
+        cuts.append((_start(fl, prev, overlap), e))
+        e = prev
+    return cuts[::-1]
+
+
+def _start(fl: _Flight, prev: int, overlap: int) -> int:
+    """The first unit of the sortie after the one ending at ``prev``: ``overlap`` units
+    back, but not into another flight part."""
+    first = prev + 1
+    while first > max(prev + 1 - overlap, 0) and fl.part[first - 1] == fl.part[prev + 1]:
+        first -= 1
+    return first if prev >= 0 else 0
+
+
+def _alone_too_long(fl, transits, vertical, limit, e, vehicle) -> bool:
+    return (_survey_time(fl, e, e, vehicle) + vertical + transits.time(e, True)
+            + transits.time(e, False)) > limit
+
+
+def greedy_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,
+                vehicle: Vehicle) -> list[tuple[int, int]]:
+    """The baseline: fill each battery in turn along the planned order."""
+    cuts, start = [], 0
+    for e in range(len(fl.units)):
+        if e > start and (fl.part[e] != fl.part[start] or _survey_time(
+                fl, start, e, vehicle) + vertical + transits.time(start, True)
+                + transits.time(e, False) > limit):
+            cuts.append((start, e - 1))
+            start = e
+    cuts.append((start, len(fl.units) - 1))
+    return cuts
+
+
+def _assemble(plan: Plan, fl: _Flight, cuts: list[tuple[int, int]], transits: _Transits,
+              launch: Launch) -> Plan:
+    """The plan flown as ``cuts``: one flight part per sortie, home transits at both ends."""
+    legs: list[Leg] = []
+    pieces: list[Piece] = []
+    flight: list[tuple[str, int]] = []
+    parts: list[np.ndarray] = []
+    for s, (a, b) in enumerate(cuts):
+        chunks: list[np.ndarray] = []
+
+        def add_piece(kind: str, coords: np.ndarray, s: int = s,
+                      chunks: list[np.ndarray] = chunks) -> None:
+            flight.append(("piece", len(pieces)))
+            pieces.append(Piece(kind, coords, s))
+            chunks.append(coords)
+
+        add_piece(PieceKind.HOME_TRANSIT, transits.path(a, True))
+        for k in range(a, b + 1):
+            for what, i in fl.units[k] + (fl.gaps[k] if k < b else []):
+                if what == "piece":
+                    add_piece(plan.pieces[i].kind, plan.pieces[i].coords)
+                    continue
+                leg = plan.legs[i]
+                flight.append(("leg", len(legs)))
+                legs.append(Leg(leg.start, leg.end, leg.cell, len(legs), s))
+                chunks.append(np.array([leg.start, leg.end]))
+        add_piece(PieceKind.HOME_TRANSIT, transits.path(b, False))
+        parts.append(unrepeated(np.vstack(chunks), 1e-9))
+    return replace(plan, legs=tuple(legs), pieces=tuple(pieces), flight=tuple(flight),
+                   parts=tuple(parts), launch=launch)

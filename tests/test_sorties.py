@@ -1,0 +1,192 @@
+"""Sorties: the survey cut into battery-sized flights and mission-item budgets.
+
+Hand-worked cuts on a rectangle (times by hand), a field with zones that needs exactly three
+batteries, written and read back by json and MAVSDK, an item budget that forces a cut, and
+the invariants: every sortie starts and ends at home, keeps every margin (shapely on the
+flown polyline), and together they fly the single plan's legs.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from shapely.geometry import LineString
+
+import boustro
+from boustro.cli import main
+from boustro.errors import InfeasiblePlan, InvalidSettings
+from boustro.flight import launch_for
+from boustro.sorties import Battery, Budget, split_sorties
+from boustro.wind import Vehicle, Wind
+from conftest import shared
+from test_flight import _case, _flown
+
+CALM = Wind(0, 0)
+#: 10 m/s and (nearly) no time lost in corners: the times below are lengths / 10.
+FAST = Vehicle(10.0, acceleration=1e6)
+
+
+def _rectangle(home=(0.0, 5.0)) -> boustro.Plan:
+    """100 m x 40 m, spacing 10, no margin, legs east-west: four legs of 100 m at y = 5, 15,
+    25, 35, flown from home at (0, 5): east, west, east, west."""
+    reg = boustro.region_from_polygon([(0, 0), (100, 0), (100, 40), (0, 40)])
+    s = boustro.Settings(10, margin=0, angle=90)
+    return boustro.plan(reg, s, launch=launch_for(reg, s, home))
+
+
+def _battery(usable_s: float, vertical: float = 10.0) -> Battery:
+    """A battery whose usable time is ``usable_s`` (20 % reserve); climb and descent to
+    10 m at 10 m/s take 1 s each."""
+    return Battery(usable_s / 60 / 0.8, 0.2, vertical, vertical)
+
+
+def test_rectangle_worked_by_hand():
+    p = _rectangle()
+    assert [(round(leg.start[1]), round(leg.end[1])) for leg in p.legs] == [
+        (5, 5), (15, 15), (25, 25), (35, 35)]
+    # Legs 10 s each, connections 1 s, climb + descent 2 s. Home to the leg starts: 0, 10.05,
+    # 2, 10.44 s; leg ends home: 10, 1, 10.2, 3 s. With 40 s usable, one sortie (2 + 43 + 3 =
+    # 48 s) is too long; cutting after leg 2 gives 2 + 21 + 1 = 24 s and 2 + 2 + 21 + 3 = 28
+    # s (52 s); after leg 1, the second would need 2 + 10.05 + 32 + 3 = 47.05 s; after leg 3,
+    # the first 2 + 32 + 10.2 = 44.2 s.
+    q = split_sorties(p, CALM, FAST, battery=_battery(40), altitude=10)
+    table = dict(q.info)["sorties"]
+    assert [(s["first_leg"], s["last_leg"]) for s in table] == [(0, 1), (2, 3)]
+    assert [s["time_s"] for s in table] == pytest.approx([24.0, 28.0], abs=0.01)
+    assert [s["distance_m"] for s in table] == pytest.approx([220.0, 260.0], abs=0.01)
+    assert dict(q.info)["estimated_time_s"] == pytest.approx(52.0, abs=0.01)
+
+
+def test_every_sortie_starts_and_ends_at_home_and_flies_whole_legs():
+    p = _rectangle()
+    q = split_sorties(p, CALM, FAST, battery=_battery(30), altitude=10)
+    assert len(q.parts) == len(dict(q.info)["sorties"]) >= 2
+    for path in q.parts:
+        assert path[0].tolist() == [0, 5] and path[-1].tolist() == [0, 5]
+    # Split at leg ends: the same legs, in the same order, none cut.
+    assert [(leg.start, leg.end) for leg in q.legs] == [(leg.start, leg.end) for leg in p.legs]
+    assert all(t["time_s"] <= 30 + 1e-6 for t in dict(q.info)["sorties"])
+
+
+def test_a_large_battery_flies_one_sortie():
+    q = split_sorties(_rectangle(), CALM, FAST, battery=_battery(600), altitude=10)
+    assert len(q.parts) == 1
+
+
+def test_overlap_flies_the_last_legs_again():
+    p = _rectangle()
+    # 45 s: all four legs need 48 s; legs 0-2 take 44.2 s and, with leg 2 again, 2-3 take 28.
+    q = split_sorties(p, CALM, FAST, battery=_battery(45), altitude=10, overlap=1)
+    table = dict(q.info)["sorties"]
+    assert [(t["first_leg"], t["last_leg"]) for t in table] == [(0, 2), (2, 3)]
+    for before, after in itertools.pairwise(table):
+        assert after["first_leg"] == before["last_leg"]  # one leg again
+    assert {leg.start for leg in q.legs} == {leg.start for leg in p.legs}
+
+
+def test_a_leg_longer_than_a_battery_is_named():
+    with pytest.raises(InfeasiblePlan, match=r"leg 0 with its transits needs .* min"):
+        split_sorties(_rectangle(), CALM, FAST, battery=_battery(15), altitude=10)
+
+
+def test_an_item_budget_cuts_without_a_battery():
+    # Each leg costs 2 items here; a sortie is take-off, speed, landing and the waypoints of
+    # its transits, legs and connections: 10 items at most cuts the four legs in two or more.
+    p = _rectangle()
+
+    def count(plan: boustro.Plan) -> list[int]:
+        from boustro.mission import MissionSettings, mission_items
+
+        return [len(x) for x in mission_items(plan, MissionSettings(altitude=10))]
+
+    whole = count(p)[0]
+    q = split_sorties(p, CALM, FAST, battery=None, budget=Budget(10, 2, count), altitude=10)
+    assert whole == 12  # take-off, speed, 4 x 2 leg ends, the waypoint over home, land
+    assert len(q.parts) >= 2 and max(count(q)) <= 10
+
+
+def test_without_a_home_the_first_leg_start_is_home_and_said():
+    reg = boustro.region_from_polygon([(0, 0), (100, 0), (100, 40), (0, 40)])
+    p = boustro.plan(reg, boustro.Settings(10, margin=0, angle=90))
+    q = split_sorties(p, CALM, FAST, battery=_battery(40), altitude=10)
+    start = p.legs[0].start
+    assert all(np.allclose(path[0], start) and np.allclose(path[-1], start) for path in q.parts)
+    assert any("no launch point given" in w for w in q.warnings)
+
+
+@pytest.mark.parametrize(("bad", "option"), [
+    (dict(endurance=0), "endurance"), (dict(endurance=8, reserve=1.0), "reserve"),
+    (dict(endurance=8, climb_rate=0), "climb_rate")])
+def test_battery_settings_are_checked_by_name(bad, option):
+    with pytest.raises(InvalidSettings, match=option):
+        Battery(**bad)
+
+
+def test_three_batteries_three_plan_files_each_safe_and_within_px4(tmp_path: Path,
+                                                                  mavsdk_system):
+    """The L with two zones at 4 m spacing (5 m/s) needs 3 batteries of 8 min with 20 %
+    reserve: three .plan files, each under PX4's 500 items, from home and back, every margin
+    kept, and each fitting 6.4 min by the model."""
+    from mavsdk.plugins.mission_raw.mission_raw import MissionRaw
+
+    crs, _outline, zones = _case("a_L_2holes")
+    out, rep = tmp_path / "m.plan", tmp_path / "r.json"
+    assert main(["plan", str(shared("cases", "a_L_2holes.local.geojson")), "-o", str(out),
+                 "--report", str(rep), "--spacing", "4", "--altitude", "50",
+                 "--endurance", "8", "--reserve", "0.2", "--autopilot", "px4", "--home=-30,60",
+                 "-q"]) == 0
+    files = sorted(tmp_path.glob("m-*.plan"))
+    assert [f.name for f in files] == ["m-1.plan", "m-2.plan", "m-3.plan"]
+    report = json.loads(rep.read_text())
+    assert [s["time_s"] <= 6.4 * 60 for s in report["sorties"]] == [True] * 3
+    for f in files:
+        items = json.loads(f.read_text())["mission"]["items"]
+        assert len(items) < 500
+        flown, inclusion, _ = _flown(f, crs)
+        assert flown.coords[0] == pytest.approx((-30, 60), abs=0.01)
+        for z in zones:
+            assert flown.distance(z) >= 5 - 1e-3
+        assert inclusion[0].buffer(1e-3).covers(flown)
+        data = MissionRaw(mavsdk_system).import_qgroundcontrol_mission(str(f))
+        cmds = [m.command for m in data.mission_items]
+        assert cmds[0] == 22 and cmds[-1] == 21  # take off ... land
+        first, last = data.mission_items[0], data.mission_items[-1]
+        assert (first.x, first.y) == (last.x, last.y)
+    assert len(report["sorties"]) == 3
+
+
+def test_sorties_fly_the_single_plans_legs(tmp_path: Path):
+    geo = tmp_path / "m.geojson"
+    single = tmp_path / "s.geojson"
+    args = [str(shared("cases", "a_L_2holes.local.geojson")), "--spacing", "4", "--home=-30,60",
+            "-q"]
+    assert main(["plan", *args, "-o", str(single)]) == 0
+    assert main(["plan", *args, "-o", str(geo), "--endurance", "8"]) == 0
+
+    def legs(path: Path) -> list[tuple]:
+        doc = json.loads(path.read_text())
+        return sorted(tuple(np.round(np.ravel(f["geometry"]["coordinates"]), 6))
+                      for f in doc["features"] if f["properties"]["kind"] == "leg")
+
+    assert legs(geo) == legs(single)
+    doc = json.loads(geo.read_text())
+    sorties = {f["properties"]["sortie"] for f in doc["features"]
+               if f["properties"]["kind"] in ("leg", "path", "home_transit")}
+    assert sorties == {1, 2, 3}
+    paths = [LineString(f["geometry"]["coordinates"]) for f in doc["features"]
+             if f["properties"]["kind"] == "path"]
+    assert all(p.coords[0] == pytest.approx(p.coords[-1]) for p in paths)
+
+
+@pytest.mark.parametrize("bad", [["--reserve", "1"], ["--sortie-overlap", "-1"],
+                                 ["--max-items", "3"], ["--climb-rate", "0"]])
+def test_bad_sortie_options_exit_2_and_write_nothing(tmp_path: Path, bad, capsys):
+    out = tmp_path / "m.geojson"
+    code = main(["plan", str(shared("cases", "a_L_2holes.local.geojson")), "-o", str(out),
+                 "--spacing", "10", "--endurance", "8", *bad])
+    assert code == 2 and not out.exists()
+    assert bad[0] in capsys.readouterr().err

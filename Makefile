@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench fuzz clean leaflet bench-skeleton bench-wind bench-scaling bench-peers \
-	bench-noise
+	bench-noise bench-sorties
 
 LEAFLET := src/boustro/data/leaflet
 
@@ -49,6 +49,9 @@ fuzz: $(STAMP)
 
 bench-skeleton: $(STAMP)
 	$(BIN)/python bench/skeleton.py
+
+bench-sorties: $(STAMP)
+	$(BIN)/python bench/sorties.py
 
 bench-wind: $(STAMP)
 	$(BIN)/python bench/wind.py

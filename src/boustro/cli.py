@@ -101,6 +101,10 @@ def _parser() -> argparse.ArgumentParser:
                          "declares one, else lon/lat), lonlat, local (already metres), or "
                          "any EPSG code / PROJ string")
     _flight_options(pl)
+    pl.add_argument("--layer", default=None, metavar="NAME",
+                    help="the layer of a GIS file to plan (default: its first)")
+    pl.add_argument("--where", default=None, metavar="SQL",
+                    help="the features of a GIS layer to plan, e.g. \"name = 'north'\"")
     pl.add_argument("--origin", default=None, metavar="LON,LAT",
                     help="with --crs local: the lon/lat of the local (0, 0), so that mission "
                          "files can say where to fly")
@@ -406,7 +410,7 @@ def _run_plan(args: argparse.Namespace) -> int:
     outputs = _check_outputs(args, mission)
     battery, budget = _sortie_settings(args)
     turnaround = _turnaround(args)
-    rings = read_rings(args.input)
+    rings = read_rings(args.input, args.layer, args.where, args.crs)
     region, frame = prepare_region(rings, args.crs, _origin(args.origin))
     launch = _launch(args, rings, region, frame, settings)
     if _needs_place(outputs, args.format) and not frame.placed:

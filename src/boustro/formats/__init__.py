@@ -104,19 +104,28 @@ def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = 
     return paths
 
 
-def read_rings(path: str | Path) -> Rings:
+def read_rings(path: str | Path, layer: str | None = None, where: str | None = None,
+               crs: str | None = None) -> Rings:
     """Read the rings of a region file, chosen by extension (.geojson/.json, .wkt, .kml,
-    .kmz, .txt)."""
+    .kmz, .txt; with the ``gis`` extra, GIS files through GDAL: .shp, .gpkg, .gml, .fgb,
+    ...). ``layer`` and ``where`` pick a GIS file's layer and features; ``crs`` is what the
+    caller will assume for a GIS layer that declares none."""
+    from .gdal import GDAL_EXTENSIONS, read_gdal
+
     p = Path(path)
     if not p.exists():
         raise InputError(f"{p}: no such file")
+    if p.suffix.lower() in GDAL_EXTENSIONS or (p.is_dir() and p.suffix.lower() == ".gdb"):
+        return read_gdal(p, layer, where, crs)
+    if layer is not None or where is not None:
+        raise InputError(f"{p}: --layer and --where are for GIS files (.shp, .gpkg, ...)")
     if p.is_dir():
         raise InputError(f"{p}: is a folder, not a region file")
     kind = READERS.get(p.suffix.lower())
     if kind is None:
         raise InputError(
-            f"{p}: unknown input extension {p.suffix!r} (use .geojson, .json, .wkt, .kml, .kmz "
-            "or .txt)"
+            f"{p}: unknown input extension {p.suffix!r} (use .geojson, .json, .wkt, .kml, "
+            ".kmz, .txt, or with boustro[gis] .shp, .gpkg, .gml, .fgb, .geojsonl)"
         )
     if kind in ("kml", "kmz"):
         from .kml import parse_kml, read_kmz

@@ -1,0 +1,102 @@
+"""Sorties benchmark: how many batteries the cut uses against the lower bound, and what the
+sorties cost in time against the single flight.
+
+For each shared case (spacing 5 m, margin 5 m, 8 min batteries) and a 1 km2 site with four
+zones (spacing 20 m, 20 min batteries), multirotor at 10 m/s in calm air, 50 m altitude,
+climb 2.5 and descent 1.5 m/s, 20 % reserve, home 30 m outside a corner of the field:
+
+- ``single``: the one flight from home and back (with one climb and descent), minutes;
+- ``bound``: ceil(single / usable endurance), the fewest batteries any cut could use;
+- ``dp`` and ``greedy``: sorties used by the dynamic program (fewest sorties, then least
+  time) and by filling each battery in turn along the same order, and their total time;
+- ``overhead``: the sorties' total time over the single flight's.
+
+Run: ``make bench-sorties``.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import boustro
+from boustro.flight import launch_for
+from boustro.formats import read_rings
+from boustro.paths import Router
+from boustro.region import prepare_region
+from boustro.sorties import (
+    Battery,
+    _assemble,
+    _flight,
+    _launch,
+    _Transits,
+    greedy_cuts,
+    split_sorties,
+)
+from boustro.wind import Vehicle, Wind, path_time
+
+CASES = Path(__file__).resolve().parents[1] / "tests" / "data" / "cases"
+ALTITUDE = 50.0
+
+
+def site() -> tuple[boustro.Region, boustro.Settings]:
+    """1 km x 1 km with four 60 m square zones."""
+    zones = [[(x, y), (x + 60, y), (x + 60, y + 60), (x, y + 60)]
+             for x, y in ((200, 200), (700, 250), (300, 650), (650, 700))]
+    reg = boustro.region_from_polygon([(0, 0), (1000, 0), (1000, 1000), (0, 1000)], zones)
+    return reg, boustro.Settings(20, margin=5)
+
+
+def row(name: str, region: boustro.Region, settings: boustro.Settings,
+        endurance: float) -> str:
+    x0, y0, _, _ = region.outline.bounds
+    launch = launch_for(region, settings, (x0 - 30.0, y0 - 30.0))
+    p = boustro.plan(region, settings, launch=launch)
+    wind, veh = Wind(0, 0), Vehicle(10.0)
+    battery = Battery(endurance)
+    vertical = ALTITUDE / battery.climb_rate + ALTITUDE / battery.descent_rate
+    single = path_time(p.parts[0], wind, veh) + vertical
+    bound = math.ceil(single / battery.usable_s)
+    q = split_sorties(p, wind, veh, battery=battery, altitude=ALTITUDE)
+    dp_time = float(dict(q.info)["estimated_time_s"])
+    dp_n = len(q.parts)
+    fl = _flight(p, wind, veh, 0.0, 2)
+    home = _launch(p)[0]
+    tr = _Transits(Router(_space(p)), np.asarray(home.home, float), fl, wind, veh, 0.0)
+    cuts = greedy_cuts(fl, tr, vertical, battery.usable_s, veh)
+    g = _assemble(p, fl, cuts, tr, home)
+    g_time = sum(path_time(part, wind, veh) + vertical for part in g.parts)
+    g_over = max(path_time(part, wind, veh) + vertical for part in g.parts) - battery.usable_s
+    return (f"| {name} | {endurance:g} | {single / 60:.1f} | {bound} | {dp_n} "
+            f"({dp_time / 60:.1f} min) | {len(cuts)} ({g_time / 60:.1f} min"
+            f"{', over' if g_over > 1e-6 else ''}) | {dp_time / single:.2f}x |")
+
+
+def _space(p: boustro.Plan):
+    from boustro.freespace import dilated_zones
+    from boustro.geometry import as_multipolygon
+
+    air = p.launch.airspace  # type: ignore[union-attr]
+    if not p.region.zones:
+        return air
+    return as_multipolygon(air.difference(dilated_zones(p.region, p.settings))
+                           .union(p.free_space))
+
+
+def main() -> int:
+    print("| case | endurance min | single min | bound | dp sorties (total) | greedy "
+          "(total) | dp overhead |")
+    print("|---|---|---|---|---|---|---|")
+    for name in ("a_L_2holes", "b_convex", "c_comb3", "d_5holes"):
+        region, _ = prepare_region(read_rings(CASES / f"{name}.local.geojson"))
+        print(row(name, region, boustro.Settings(5, margin=5), 8.0), flush=True)
+    reg, s = site()
+    print(row("1 km2 site, 4 zones", reg, s, 20.0), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

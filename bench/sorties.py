@@ -3,7 +3,8 @@ sorties cost in time against the single flight.
 
 For each shared case (spacing 5 m, margin 5 m, 8 min batteries) and a 1 km2 site with four
 zones (spacing 20 m, 20 min batteries), multirotor at 10 m/s in calm air, 50 m altitude,
-climb 2.5 and descent 1.5 m/s, 20 % reserve, home 30 m outside a corner of the field:
+climb 2.5 and descent 1.5 m/s, 20 % reserve, home 30 m outside a corner of the field (and
+for the site, also in its middle):
 
 - ``single``: the one flight from home and back (with one climb and descent), minutes;
 - ``bound``: ceil(single / usable endurance), the fewest batteries any cut could use;
@@ -51,9 +52,9 @@ def site() -> tuple[boustro.Region, boustro.Settings]:
 
 
 def row(name: str, region: boustro.Region, settings: boustro.Settings,
-        endurance: float) -> str:
+        endurance: float, home: tuple[float, float] | None = None) -> str:
     x0, y0, _, _ = region.outline.bounds
-    launch = launch_for(region, settings, (x0 - 30.0, y0 - 30.0))
+    launch = launch_for(region, settings, home or (x0 - 30.0, y0 - 30.0))
     p = boustro.plan(region, settings, launch=launch)
     wind, veh = Wind(0, 0), Vehicle(10.0)
     battery = Battery(endurance)
@@ -94,7 +95,8 @@ def main() -> int:
         region, _ = prepare_region(read_rings(CASES / f"{name}.local.geojson"))
         print(row(name, region, boustro.Settings(5, margin=5), 8.0), flush=True)
     reg, s = site()
-    print(row("1 km2 site, 4 zones", reg, s, 20.0), flush=True)
+    print(row("1 km2 site, home at a corner", reg, s, 20.0), flush=True)
+    print(row("1 km2 site, home in the middle", reg, s, 20.0, (500.0, 500.0)), flush=True)
     return 0
 
 

@@ -14,10 +14,11 @@ import time
 from pathlib import Path
 
 import boustro
+from boustro.angle import choose_angle
 from boustro.formats import read_rings
 from boustro.planner import north_of
 from boustro.region import prepare_region
-from boustro.wind import Vehicle, Wind, choose_angle
+from boustro.wind import Vehicle, Wind
 
 CASES = Path(__file__).resolve().parents[1] / "tests" / "data" / "cases"
 

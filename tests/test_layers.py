@@ -11,7 +11,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "boustro"
 CORE = ["region", "geo", "geometry", "skeleton", "freespace", "frame", "decompose", "sweep",
         "paths", "route", "turns", "wind", "camera", "flight", "check", "planner", "types",
-        "trim", "sorties",
+        "trim", "sorties", "angle",
         "errors"]
 IO = ("formats", "render", "mission", "cli", "report")
 

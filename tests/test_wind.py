@@ -8,12 +8,11 @@ import numpy as np
 import pytest
 
 import boustro
+from boustro.angle import choose_angle, explain
 from boustro.errors import InvalidSettings
 from boustro.wind import (
     Vehicle,
     Wind,
-    choose_angle,
-    explain,
     flight_time,
     ground_speed,
     u_turn_length,
@@ -92,7 +91,7 @@ def test_u_turn_lengths():
 def test_auto_on_a_square_in_strong_wind_flies_across_it():
     sq = region(rect(0, 0, 300, 300))
     wind, veh = Wind(9, 0), Vehicle(15)
-    ch = choose_angle(sq, boustro.Settings(20, margin=5), wind, veh)
+    ch = choose_angle(sq, boustro.Settings(20, margin=5), wind, veh, table=True)
     heading = ch.plan.angle
     assert min(abs(heading - 90), abs(heading - 270)) < 3  # legs east-west, across the wind
     text = explain(ch, wind, veh)
@@ -104,7 +103,7 @@ def test_auto_on_a_square_in_strong_wind_flies_across_it():
 def test_auto_on_a_long_thin_field_in_light_wind_keeps_the_long_legs():
     thin = region(rect(0, 0, 60, 1000))  # long side north-south
     wind, veh = Wind(2, 0), Vehicle(12)  # light wind from the north
-    ch = choose_angle(thin, boustro.Settings(10, margin=5), wind, veh)
+    ch = choose_angle(thin, boustro.Settings(10, margin=5), wind, veh, table=True)
     assert min(ch.plan.angle, 180 - ch.plan.angle) < 3  # legs north-south, along the long side
     rule = next(c for c in ch.rows if c.label == "across wind (method)")
     assert rule.legs > 5 * len(ch.plan.legs)

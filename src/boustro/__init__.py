@@ -7,6 +7,11 @@
 11
 """
 
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING
+
 from .errors import (
     BoustroError,
     InfeasiblePlan,
@@ -15,14 +20,37 @@ from .errors import (
     InvalidSettings,
     SafetyCheckFailed,
 )
-from .planner import plan
-from .region import RawRing, build_region
-from .types import Cell, CheckReport, Leg, Piece, Plan, Region, Ring, Settings, Zone
+
+if TYPE_CHECKING:
+    from .planner import plan
+    from .region import RawRing, build_region
+    from .types import Cell, CheckReport, Leg, Piece, Plan, Region, Ring, Settings, Zone
+
+#: Where each public name lives: imported when first used, so that ``import boustro`` (and
+#: ``boustro --help``) does not load shapely, pyproj and every stage.
+_LAZY = {"plan": "planner", "RawRing": "region", "build_region": "region",
+         **{n: "types" for n in ("Cell", "CheckReport", "Leg", "Piece", "Plan", "Region", "Ring",
+                                 "Settings", "Zone")}}
+
+
+def __getattr__(name: str):
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'boustro' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)
 
 
 def region_from_polygon(outer, holes=()) -> Region:
     """A region from an outer ring and hole rings (local metres, any orientation)."""
     import numpy as np
+
+    from .region import RawRing, build_region
 
     rings = [RawRing(np.asarray(outer, float), "outer ring")]
     rings += [RawRing(np.asarray(h, float), f"hole {i + 1}") for i, h in enumerate(holes)]

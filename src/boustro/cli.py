@@ -14,6 +14,7 @@ import numpy as np
 import shapely
 
 from . import __version__
+from .angle import choose_angle, explain
 from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset, presets
 from .errors import BoustroError, InputError, InvalidSettings
 from .flight import ENTRIES, Launch, launch_for
@@ -24,7 +25,7 @@ from .region import prepare_region
 from .report import summary_table, survey_report
 from .sorties import AUTOPILOT_ITEMS, Battery, Budget, split_sorties
 from .types import Plan, Settings
-from .wind import Vehicle, Wind, choose_angle, explain, pieces_time
+from .wind import Vehicle, Wind, pieces_time
 
 DESCRIPTION = """\
 Plan a back-and-forth (boustrophedon) survey flight over a field or site that may be concave
@@ -434,7 +435,8 @@ def _run_plan(args: argparse.Namespace) -> int:
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
                           progress=progress, launch=launch, entry=args.entry,
                           turnaround=turnaround,
-                          turn_radius=vehicle.radius if args.vehicle == "fixed-wing" else None)
+                          turn_radius=vehicle.radius if args.vehicle == "fixed-wing" else None,
+                          table=args.explain)
     if show:
         print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     ft = choice.time

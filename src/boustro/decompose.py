@@ -101,19 +101,36 @@ class Decomposition:
 
 def row_intervals(space: BaseGeometry, ys: np.ndarray, min_len: float) -> list[np.ndarray]:
     """For each height in ``ys``, the ``(m, 2)`` intervals ``(x_left, x_right)`` of the closed
-    ``space`` on that horizontal line, sorted by ``x``.
+    ``space`` on that horizontal line, sorted by ``x``, those no longer than ``min_len``
+    dropped.
 
     Crossings are counted with the half-open rules ``[y_lo, y_hi)`` and ``(y_lo, y_hi]`` on
     every edge (each gives an even count per line, the parity rule then gives the interior
-    just above and just below the line), and the two sets of intervals are united."""
+    just above and just below the line), and the two sets of intervals are united, all rows at
+    once."""
     edges = _edges(space)
-    order = np.argsort(ys, kind="stable")
-    sorted_ys = np.asarray(ys, float)[order]
-    per_rule = [_crossings(edges, sorted_ys, lower_closed=r) for r in (True, False)]
-    out: list[np.ndarray] = [np.zeros((0, 2))] * len(ys)
-    for k, at in enumerate(order.tolist()):
-        out[at] = _union(np.vstack([rule[k] for rule in per_rule]), min_len)
-    return out
+    ys = np.asarray(ys, float)
+    rows, lo, hi = (np.concatenate(v) for v in zip(
+        *(_crossings(edges, ys, lower_closed=r) for r in (True, False)), strict=True))
+    if not len(rows):
+        return [np.zeros((0, 2)) for _ in ys]
+    # Union within each row in one pass: shift row k by k spans so rows never overlap, then a
+    # running maximum of the right ends finds where a new interval starts.
+    x0, x1 = float(min(lo.min(), 0.0)), float(hi.max())
+    shift = rows * (x1 - x0 + 1.0) - x0
+    a, b = lo + shift, hi + shift
+    order = np.lexsort((a, rows))
+    rows, a, b = rows[order], a[order], b[order]
+    reach = np.maximum.accumulate(b)
+    start = np.r_[True, a[1:] > reach[:-1]]
+    first = np.flatnonzero(start)
+    last = np.r_[first[1:], len(a)] - 1
+    r = rows[first]
+    left, right = a[first] - shift[order][first], reach[last] - shift[order][first]
+    keep = right - left > min_len
+    r, out = r[keep], np.column_stack([left[keep], right[keep]])
+    bounds = np.searchsorted(r, np.arange(len(ys) + 1))
+    return [out[bounds[i]:bounds[i + 1]] for i in range(len(ys))]
 
 
 def _edges(space: BaseGeometry) -> np.ndarray:
@@ -125,37 +142,28 @@ def _edges(space: BaseGeometry) -> np.ndarray:
     return np.vstack(segs) if segs else np.zeros((0, 4))
 
 
-def _crossings(edges: np.ndarray, ys: np.ndarray, lower_closed: bool) -> list[np.ndarray]:
+def _crossings(edges: np.ndarray, ys: np.ndarray,
+               lower_closed: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The intervals of the parity rule on the lines at heights ``ys`` as three arrays: the
+    row of each, and its left and right ends."""
     x0, y0, x1, y1 = edges.T
     lo, hi = np.minimum(y0, y1), np.maximum(y0, y1)
+    order_y = np.argsort(ys, kind="stable")
+    sorted_ys = ys[order_y]
     side = "left" if lower_closed else "right"
-    first = np.searchsorted(ys, lo, side=side)
-    last = np.searchsorted(ys, hi, side=side)
+    first = np.searchsorted(sorted_ys, lo, side=side)
+    last = np.searchsorted(sorted_ys, hi, side=side)
     count = np.where(hi > lo, last - first, 0)
     e = np.repeat(np.arange(len(edges)), count)
     k = np.repeat(first, count) + (np.arange(count.sum()) - np.repeat(np.cumsum(count) - count,
                                                                       count))
-    y = ys[k]
+    y = sorted_ys[k]
     t = (y - y0[e]) / (y1[e] - y0[e])
     x = x0[e] + t * (x1[e] - x0[e])
-    order = np.lexsort((x, k))
-    k, x = k[order], x[order]
-    bounds = np.searchsorted(k, np.arange(len(ys) + 1))
-    return [x[bounds[i]:bounds[i + 1]].reshape(-1, 2) for i in range(len(ys))]
-
-
-def _union(intervals: np.ndarray, min_len: float) -> np.ndarray:
-    if not len(intervals):
-        return intervals.reshape(0, 2)
-    intervals = intervals[np.argsort(intervals[:, 0], kind="stable")]
-    merged = [list(intervals[0])]
-    for a, b in intervals[1:].tolist():
-        if a <= merged[-1][1]:
-            merged[-1][1] = max(merged[-1][1], b)
-        else:
-            merged.append([a, b])
-    out = np.asarray(merged, float)
-    return out[out[:, 1] - out[:, 0] > min_len]
+    row = order_y[k]
+    order = np.lexsort((x, row))
+    row, x = row[order], x[order]
+    return row[0::2], x[0::2], x[1::2]
 
 
 def band(space: BaseGeometry, y0: float, y1: float) -> BaseGeometry:

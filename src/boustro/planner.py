@@ -6,7 +6,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 import numpy as np
@@ -118,7 +118,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     """
     spaces = spaces if spaces is not None else spaces_for(region, settings)
     free = spaces.free
-    _refuse_huge(free, settings)
+    refuse_huge(free, settings)
     grid_angle = float(settings.angle) + north if settings.angle is not None else float(
         fewest_legs_angle(free))
     # No modulo on the grid angle: a true 0 with north at -0.002 must stay -0.002, not become
@@ -169,6 +169,17 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
                 airspace=airspace)
 
 
+def checked(p: Plan, turnaround: float = 0.0) -> Plan:
+    """A plan made with ``check=False`` (multirotor) checked as :func:`plan` would have: the
+    same self-check and coverage warning, without planning it again."""
+    report = check_plan(p.region, p.settings, p.free_space, p.legs, p.pieces, p.parts,
+                        p.airspace, turnaround > 0)
+    if not report.ok:
+        raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
+    extra = [w for w in _warnings(p.region, report, p.parts, True) if w not in p.warnings]
+    return replace(p, check=report, warnings=(*p.warnings, *extra))
+
+
 def check_turnaround(turnaround: float) -> float:
     """``turnaround`` (metres past each leg's end), refused unless a finite number >= 0."""
     if not (math.isfinite(turnaround) and turnaround >= 0):
@@ -177,7 +188,9 @@ def check_turnaround(turnaround: float) -> float:
     return turnaround
 
 
-def _refuse_huge(free: MultiPolygon, settings: Settings) -> None:
+def refuse_huge(free: MultiPolygon, settings: Settings) -> None:
+    """Refuse a survey whose legs would exceed ``MAX_SURVEY_LENGTH`` (metres read as degrees,
+    a spacing in the wrong unit) before any work is spent on it."""
     # Free area / spacing is a lower bound of the legs' length: refuse before an hour of work.
     bound = free.area / settings.spacing
     if bound > MAX_SURVEY_LENGTH:

@@ -1,0 +1,220 @@
+"""The sweep angle that flies the survey fastest: a cheap estimate for every candidate, full
+plans for the few best.
+
+Every candidate angle is first scored from the lattice alone (:func:`estimate`): the rows
+at the camera's spacing across the free space give the legs (their number and length), each
+leg flown both ways at the wind triangle's ground speed, a connection of one spacing between
+consecutive legs and its turns (a multirotor's two right-angle corners, a fixed-wing's U-turn),
+as :mod:`boustro.wind` models them. Only the few best by that score are planned in full
+(routed, transitions and home transits included) and compared by their flight time; the
+search then refines around the best planned angle the same way. ``exhaustive=True`` plans
+every candidate instead (the reference the fast search is tested against).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .decompose import lattice, row_intervals
+from .errors import InvalidSettings
+from .frame import SweepFrame, fewest_legs_angle
+from .planner import SNAP, checked, plan, refuse_huge, spaces_for
+from .wind import FlightTime, Vehicle, Wind, flight_time, pace, u_turn_length
+
+#: Candidates planned in full after scoring: the best few of the coarse grid, then of each
+#: refinement round.
+FULL_COARSE, FULL_FINE = 3, 1
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One sweep angle tried: the legs' heading (deg), estimated time (s), length (m), legs,
+    turns."""
+
+    label: str
+    angle: float
+    time: float
+    length: float
+    legs: int
+    turns: int
+
+
+@dataclass(frozen=True, eq=False)
+class AngleChoice:
+    """The plan at the chosen angle (checked), the candidates compared (with ``table``), and
+    how many angles were planned in full and scored."""
+
+    plan: object
+    time: FlightTime
+    rows: tuple[Candidate, ...]
+    evaluated: int
+    scored: int = 0
+
+
+def perpendicular_to_wind(wind: Wind) -> float:
+    """The method's rule: legs across the wind (heading 90 degrees off the wind's)."""
+    return (wind.from_deg + 90.0) % 180.0
+
+
+def estimate(free_s, spacing: float, frame: SweepFrame, wind: Wind, vehicle: Vehicle,
+             north: float = 0.0) -> float:
+    """Seconds the survey of ``free_s`` (the free space in ``frame``'s sweep frame) would take
+    by its lattice alone: every row interval a leg, flown both ways at the wind triangle's
+    ground speed; between overlapping intervals of consecutive rows a connection from end to
+    end (either side, on average) with the two corners it makes, as :mod:`boustro.wind` costs
+    them (a fixed-wing's U-turn instead). Transitions between cells and home transits are
+    left out (the full plans of the best candidates count them)."""
+    ys = lattice(free_s, spacing, SNAP * spacing)
+    rows = row_intervals(free_s, ys, 0.0)
+    widths = np.concatenate([r[:, 1] - r[:, 0] for r in rows]) if rows else np.zeros(0)
+    if not len(widths):
+        return math.inf
+    along = frame.from_sweep(np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]]))
+    sec = pace(wind, vehicle, north)(along)
+    t = float(widths.sum()) * float(sec[0] + sec[1]) / 2
+    shifts = _end_shifts(rows)
+    if vehicle.kind == "fixed-wing":
+        return t + len(shifts) * u_turn_length(spacing, vehicle.radius) / vehicle.airspeed
+    v = 4.0 / float(sec.sum())  # the mean ground speed
+    length = np.hypot(shifts, spacing)
+    cos = shifts / length  # of the turn from a leg onto its connection
+    corners = v * (1 + cos**2) / (2 * vehicle.acceleration)
+    return t + float(np.sum(length / v + corners))
+
+
+def _end_shifts(rows: list[np.ndarray]) -> np.ndarray:
+    """For each pair of overlapping intervals in consecutive rows, how far their ends move
+    along the row (the mean of both sides): the leg changes a zig-zag makes."""
+    out = []
+    for a, b in itertools.pairwise(rows):
+        if not len(a) or not len(b):
+            continue
+        over = (a[:, None, 0] < b[None, :, 1]) & (b[None, :, 0] < a[:, None, 1])
+        i, j = np.nonzero(over)
+        out.append((np.abs(a[i, 0] - b[j, 0]) + np.abs(a[i, 1] - b[j, 1])) / 2)
+    return np.concatenate(out) if out else np.zeros(0)
+
+
+def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float = 0.0,
+                 mode: str = "auto", coarse: float = 10.0, progress=None, launch=None,
+                 entry: str = "auto", turnaround: float = 0.0,
+                 turn_radius: float | None = None, table: bool = False,
+                 exhaustive: bool = False) -> AngleChoice:
+    """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time over 0-180
+    degrees, coarse to fine: see the module docstring), ``"wind"`` (legs across the wind) or a
+    number of degrees. ``table``: also plan the method's rule, legs along the wind, the
+    fewest-legs angle and 0 degrees, for :func:`explain`. ``progress(done, total)`` is called
+    after each candidate planned. ``launch``, ``entry`` and ``turnaround`` go to every plan
+    (:func:`boustro.planner.plan`), so the home transits and turnarounds count in the time."""
+    spaces = spaces_for(region, settings)
+    refuse_huge(spaces.free, settings)  # before any lattice is laid over it
+    quick = pace(wind, vehicle, north) if wind.speed > 0 else None
+    cache: dict[float, tuple[object, float]] = {}
+    scores: dict[float, float] = {}
+    expected = 8 if mode == "auto" and not exhaustive else int(180 / coarse) + 16
+
+    def evaluate(angle: float, checked: bool = False):
+        a = round(angle % 180.0, 6)
+        if a in cache and not checked:
+            return cache[a]
+        p = plan(region, replace(settings, angle=a), north=north, spaces=spaces, check=checked,
+                 launch=launch, entry=entry, turnaround=turnaround, turn_radius=turn_radius,
+                 pace=quick)
+        t = flight_time(p, wind, vehicle, north).total
+        if progress is not None:
+            progress(len(cache) + 1, expected)
+        if not checked:
+            cache[a] = (p, t)
+        return p, t
+
+    def score(angle: float) -> float:
+        a = round(angle % 180.0, 6)
+        if a not in scores:
+            frame = SweepFrame(a + north)
+            scores[a] = estimate(frame.geom_to_sweep(spaces.free), settings.spacing, frame,
+                                 wind, vehicle, north)
+        return scores[a]
+
+    fewest = (fewest_legs_angle(spaces.free) - north) % 180.0
+    if mode == "auto":
+        grid = [*np.arange(0.0, 180.0, coarse).tolist(), fewest, perpendicular_to_wind(wind),
+                wind.from_deg % 180.0]
+        chosen = _search(grid, coarse, evaluate, score, exhaustive, always=[fewest])
+    elif mode == "wind":
+        chosen = perpendicular_to_wind(wind)
+    else:
+        try:
+            chosen = float(mode) % 180.0
+        except ValueError:
+            raise InvalidSettings("angle", f"must be auto, wind or degrees, got {mode!r}") \
+                from None
+    if turn_radius is None and round(chosen % 180.0, 6) in cache:
+        final = checked(cache[round(chosen % 180.0, 6)][0], turnaround)
+    else:  # a fixed-wing's turns are flown only in a checked plan
+        final, _ = evaluate(chosen, checked=True)
+    ft = flight_time(final, wind, vehicle, north)
+    rows = [("chosen", chosen)]
+    if table:
+        rows += [("across wind (method)", perpendicular_to_wind(wind)),
+                 ("along wind", wind.from_deg % 180.0), ("fewest legs", fewest),
+                 ("0 degrees", 0.0)]
+    out = []
+    for label, a in rows:
+        p, t = (final, ft.total) if label == "chosen" else evaluate(a)
+        out.append(Candidate(label, float(a) % 180.0, t, p.length, len(p.legs), p.turns))
+    return AngleChoice(final, ft, tuple(out), len(cache), len(scores))
+
+
+def _search(grid: list[float], coarse: float, evaluate, score, exhaustive: bool,
+            always: list[float]) -> float:
+    """Coarse to fine: the grid, then steps of a quarter and a twentieth of ``coarse`` around
+    the best. Exhaustive: every angle planned in full; else every angle scored and only the
+    best few planned, with ``always`` (the fewest-legs angle, often the quickest, which the
+    lattice estimate ranks poorly where zones cut many rows); the best planned angle stays
+    a candidate of the next round."""
+    def key(a: float) -> float:
+        return round(float(a) % 180.0, 6)
+
+    def planned_best(angles: list[float], k: int, extra: list[float] = ()) -> float:
+        if exhaustive:
+            return min((key(a) for a in angles), key=lambda a: evaluate(a)[1])
+        ranked = sorted({key(a) for a in angles}, key=score)
+        return min([*ranked[:k], *(key(a) for a in extra)], key=lambda a: evaluate(a)[1])
+
+    best = planned_best(grid, FULL_COARSE, always)
+    for step in (coarse / 4, coarse / 20):
+        around = [best + j * step for j in (-2, -1, 1, 2)]
+        cand = planned_best(around, FULL_FINE)
+        if evaluate(cand)[1] < evaluate(best)[1]:
+            best = cand
+    return best
+
+
+def explain(choice: AngleChoice, wind: Wind, vehicle: Vehicle) -> str:
+    """The comparison table as text, with one line on why the chosen angle wins (the choice
+    must have been made with ``table=True``)."""
+    lines = [f"wind {wind.speed:g} m/s from {wind.from_deg:g} deg; {vehicle.kind} at "
+             f"{vehicle.airspeed:g} m/s airspeed",
+             f"  {'angle':<22s} {'heading':>8s} {'time':>9s} {'length':>9s} {'legs':>5s} "
+             f"{'turns':>6s}"]
+    for c in choice.rows:
+        lines.append(f"  {c.label:<22s} {c.angle:7.1f}° {c.time / 60:7.1f} min {c.length:7.0f} m "
+                     f"{c.legs:5d} {c.turns:6d}")
+    chosen = choice.rows[0]
+    if len(choice.rows) < 2:
+        return "\n".join(lines)
+    rule = choice.rows[1]
+    if abs(chosen.time - rule.time) <= 1e-6 * max(rule.time, 1):
+        why = "it is the method's rule: legs across the wind"
+    elif chosen.turns < rule.turns and chosen.time < rule.time:
+        why = (f"{rule.turns - chosen.turns} fewer turns outweigh flying with and against "
+               f"the wind: {100 * (1 - chosen.time / rule.time):.1f} % faster than across it")
+    else:
+        why = (f"{100 * (1 - chosen.time / rule.time):.1f} % faster than the method's rule "
+               "(time of legs, turns and transitions in this wind)")
+    lines.append(f"  chosen because {why}")
+    return "\n".join(lines)

@@ -8,6 +8,8 @@ STAMP := $(VENV)/.installed
 	bench-noise bench-sorties
 
 LEAFLET := src/boustro/data/leaflet
+# Leaflet-Geoman (MIT), the drawing and editing plugin of the interactive planner.
+GEOMAN := src/boustro/data/geoman
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -25,6 +27,12 @@ leaflet:
 	  cp $$tmp/package/dist/leaflet.js $$tmp/package/dist/leaflet.css \
 	     $$tmp/package/LICENSE $(LEAFLET)/ ; rm -rf $$tmp; \
 	fi; [ -f $(LEAFLET)/leaflet.js ] || echo "note: Leaflet not fetched; map pages use the SVG viewer"
+	@if [ ! -f $(GEOMAN)/leaflet-geoman.js ] && command -v npm >/dev/null 2>&1; then \
+	  tmp=$$(mktemp -d) && (cd $$tmp && npm pack @geoman-io/leaflet-geoman-free@2.20.2 --silent \
+	  >/dev/null 2>&1 && tar xzf geoman-io-leaflet-geoman-free-2.20.2.tgz) && mkdir -p $(GEOMAN) && \
+	  cp $$tmp/package/dist/leaflet-geoman.js $$tmp/package/dist/leaflet-geoman.css \
+	     $$tmp/package/LICENSE $(GEOMAN)/ ; rm -rf $$tmp; \
+	fi; [ -f $(GEOMAN)/leaflet-geoman.js ] || echo "note: Leaflet-Geoman not fetched; 'boustro serve' cannot draw"
 
 demo: $(STAMP)
 	mkdir -p out

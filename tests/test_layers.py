@@ -13,7 +13,7 @@ CORE = ["region", "geo", "geometry", "skeleton", "freespace", "frame", "decompos
         "paths", "route", "turns", "wind", "camera", "flight", "check", "planner", "types",
         "trim", "sorties", "angle",
         "errors"]
-IO = ("formats", "render", "mission", "cli", "report")
+IO = ("formats", "render", "mission", "cli", "report", "server", "web")
 
 
 def imported(module: str) -> set[str]:

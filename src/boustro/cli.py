@@ -7,7 +7,7 @@ import argparse
 import math
 import sys
 from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -72,11 +72,11 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
 
 
-def _parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="boustro", description=DESCRIPTION,
-                formatter_class=argparse.RawDescriptionHelpFormatter)
+def _parser(parser_class: type[argparse.ArgumentParser] = _Parser) -> argparse.ArgumentParser:
+    p = parser_class(prog="boustro", description=DESCRIPTION,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"boustro {__version__}")
-    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=parser_class)
     pl = sub.add_parser("plan", help="plan a survey of a region", description=DESCRIPTION,
                         epilog=PLAN_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     pl.add_argument("input", metavar="INPUT", help="region file (.geojson, .json, .wkt, .txt)")
@@ -119,6 +119,12 @@ def _parser() -> argparse.ArgumentParser:
                          "batteries) as JSON")
     _sortie_options(pl)
     sub.add_parser("cameras", help="list the camera presets")
+    sv = sub.add_parser("serve", help="the interactive planner: draw, plan live, download "
+                        "(needs boustro[web])")
+    sv.add_argument("--port", type=int, default=8765)
+    sv.add_argument("--host", default="127.0.0.1",
+                    help="address to listen on (default 127.0.0.1: this machine only)")
+    sv.add_argument("--open", action="store_true", help="open the page in a browser")
     sh = sub.add_parser("show", help="draw a plan written earlier (.geojson) as .png/.svg/.html")
     sh.add_argument("plan", metavar="PLAN", help="a plan GeoJSON written by 'boustro plan'")
     sh.add_argument("-o", "--output", metavar="OUT", action="append", required=True)
@@ -406,12 +412,26 @@ def _needs_place(outputs: list[Path], fmt: str | None) -> bool:
     return any(format_of(o, fmt) in (*MISSION_FORMATS, "kml", "kmz") for o in outputs)
 
 
-def _run_plan(args: argparse.Namespace) -> int:
+@dataclass(frozen=True, eq=False)
+class Planned:
+    """A plan made from the command's options, with what writing it needs."""
+
+    result: Plan
+    frame: object
+    mission: MissionSettings | None
+    north: float
+    report: dict
+    explanation: str | None
+
+
+def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
+                 progress=None) -> Planned:
+    """Plan ``rings`` (read from the input) as the options say; ``outputs`` (their formats)
+    decide whether the input must be placed on Earth. Shared by the command and the web
+    app, so both plan, check and refuse alike."""
     settings, mission, info = survey_settings(args)
-    outputs = _check_outputs(args, mission)
     battery, budget = _sortie_settings(args)
     turnaround = _turnaround(args)
-    rings = read_rings(args.input, args.layer, args.where, args.crs)
     region, frame = prepare_region(rings, args.crs, _origin(args.origin))
     launch = _launch(args, rings, region, frame, settings)
     if _needs_place(outputs, args.format) and not frame.placed:
@@ -423,22 +443,11 @@ def _run_plan(args: argparse.Namespace) -> int:
     vehicle = Vehicle(args.airspeed if args.airspeed is not None else args.speed, args.vehicle,
                       turn_radius=args.turn_radius)
     mode = args.angle if args.angle in ("auto", "wind") else str(settings.angle)
-    show = sys.stderr.isatty() and not args.quiet
-
-    def progress(done: int, total: int) -> None:
-        if show:
-            width = 30
-            k = min(width, width * done // max(total, 1))
-            print(f"\r  planning angles [{'#' * k}{'.' * (width - k)}] {done}", end="",
-                  file=sys.stderr, flush=True)
-
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
                           progress=progress, launch=launch, entry=args.entry,
                           turnaround=turnaround,
                           turn_radius=vehicle.radius if args.vehicle == "fixed-wing" else None,
                           table=args.explain)
-    if show:
-        print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     ft = choice.time
     result = replace(choice.plan, info=(
         *choice.plan.info, ("estimated_time_s", round(ft.total, 1)),
@@ -453,19 +462,39 @@ def _run_plan(args: argparse.Namespace) -> int:
     total = float(dict(result.info)["estimated_time_s"])
     report = survey_report(result, total, mission.trigger_distance if mission else None,
                            args.endurance)
+    return Planned(result, frame, mission, north, report,
+                   explain(choice, wind, vehicle) if args.explain else None)
+
+
+def _run_plan(args: argparse.Namespace) -> int:
+    _, mission, _ = survey_settings(args)
+    outputs = _check_outputs(args, mission)
+    _sortie_settings(args)
+    rings = read_rings(args.input, args.layer, args.where, args.crs)
+    show = sys.stderr.isatty() and not args.quiet
+
+    def progress(done: int, total: int) -> None:
+        if show:
+            width = 30
+            k = min(width, width * done // max(total, 1))
+            print(f"\r  planning angles [{'#' * k}{'.' * (width - k)}] {done}", end="",
+                  file=sys.stderr, flush=True)
+
+    done = plan_request(args, rings, outputs, progress)
+    if show:
+        print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     written: list[Path] = []
     for out in outputs:
-        written += write_output(out, result, frame, mission, args.format, north,
-                                args.background)
+        written += write_output(out, done.result, done.frame, done.mission, args.format,
+                                done.north, args.background)
     if args.report:
         import json
 
-        atomic_write(args.report, lambda tmp: tmp.write_text(json.dumps(report, indent=1),
+        atomic_write(args.report, lambda tmp: tmp.write_text(json.dumps(done.report, indent=1),
                                                              encoding="utf-8"))
         written.append(Path(args.report))
     if not args.quiet:
-        _print_result(args, result, report, written, explain(choice, wind, vehicle)
-                      if args.explain else None)
+        _print_result(args, done.result, done.report, written, done.explanation)
     return 0
 
 
@@ -501,6 +530,13 @@ def _print_result(args: argparse.Namespace, result: Plan, report: dict, written:
               "(run 'make leaflet' in a checkout, or see the README)", file=sys.stderr)
 
 
+def error_message(e: BoustroError, parser: argparse.ArgumentParser) -> str:
+    """The one-line message of an error, a library parameter named by its flag."""
+    if isinstance(e, InvalidSettings):
+        return f"{_flag(e.option, parser)}: {e.problem}"
+    return str(e)
+
+
 #: Library parameters whose command-line flag is not ``--`` + the name with dashes.
 FLAGS = {"kind": "--vehicle", "trigger_distance": "--front-overlap", "crs": "--crs",
          "overlap": "--sortie-overlap"}
@@ -534,14 +570,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.command == "show":
             return _run_show(args)
+        if args.command == "serve":
+            from .server import serve
+
+            return serve(args.host, args.port, args.open)
         return _run_plan(args)
     except BoustroError as e:
         if getattr(args, "debug", False):
             raise
-        message = str(e)
-        if isinstance(e, InvalidSettings):
-            message = f"{_flag(e.option, parser)}: {e.problem}"
-        print(f"boustro: error: {message}", file=sys.stderr)
+        print(f"boustro: error: {error_message(e, parser)}", file=sys.stderr)
         return e.exit_code
     except KeyboardInterrupt:
         print("boustro: interrupted", file=sys.stderr)

@@ -27,6 +27,9 @@ def _lonlat(frame: GeoFrame, pts: np.ndarray) -> list[tuple[float, float]]:
 
 def plan_kml(plan: Plan, frame: GeoFrame) -> simplekml.Kml:
     """The plan's layers as a simplekml document (boundary, zones, free space, path, legs)."""
+    # simplekml numbers its elements from a process-wide counter: from 0 for every document,
+    # so the same plan gives the same file in a long-running server as from the command.
+    simplekml.Kml.resetidcounter()
     doc = simplekml.Kml(name="boustro survey plan")
     s = plan.summary()
     doc.document.description = (f"{s['legs']} legs, {s['path_length_m']:.0f} m, coverage "

@@ -16,7 +16,7 @@ import shapely
 from . import __version__
 from .angle import choose_angle, explain
 from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset, presets
-from .errors import BoustroError, InputError, InvalidSettings
+from .errors import BoustroError, InputError, InvalidSettings, SafetyCheckFailed
 from .flight import ENTRIES, Launch, launch_for
 from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
 from .mission import MissionSettings, mission_items
@@ -24,6 +24,7 @@ from .planner import check_turnaround, north_of
 from .region import prepare_region
 from .report import summary_table, survey_report
 from .sorties import AUTOPILOT_ITEMS, Battery, Budget, split_sorties
+from .terrain import Following, check_profile, follow
 from .types import Plan, Settings
 from .wind import Vehicle, Wind, pieces_time
 
@@ -118,6 +119,7 @@ def _parser(parser_class: type[argparse.ArgumentParser] = _Parser) -> argparse.A
                     help="write the survey report (areas, clearances, time, photos, "
                          "batteries) as JSON")
     _sortie_options(pl)
+    _terrain_options(pl)
     sub.add_parser("cameras", help="list the camera presets")
     sv = sub.add_parser("serve", help="the interactive planner: draw, plan live, download "
                         "(needs boustro[web])")
@@ -191,6 +193,25 @@ def _flight_options(pl: argparse.ArgumentParser) -> None:
     fl.add_argument("--entry", default="auto", metavar="auto|N|NE|E|SE|S|SW|W|NW",
                     help="where the survey starts: auto (least total length, from and back to "
                          "home), or the side of the field to start from")
+
+def _terrain_options(pl: argparse.ArgumentParser) -> None:
+    """Terrain following from a DEM."""
+    te = pl.add_argument_group("terrain")
+    te.add_argument("--dem", metavar="FILE", default=None,
+                    help="elevation model (GeoTIFF or any raster rasterio reads, any CRS): "
+                         "--altitude becomes the height above the ground, kept along every "
+                         "segment; missions get AMSL altitudes")
+    te.add_argument("--terrain-tolerance", type=float, default=None, metavar="M",
+                    help="how far the flown line may drift from --altitude above the ground "
+                         "(default 10 %% of the altitude)")
+    te.add_argument("--min-clearance", type=float, default=None, metavar="M",
+                    help="never closer to the ground than this (default half the altitude)")
+    te.add_argument("--max-climb-rate", type=float, default=3.0, metavar="M/S",
+                    help="steepest climb or descent at the survey speed before a warning "
+                         "(default 3)")
+    te.add_argument("--terrain-profile", metavar="FILE", default=None,
+                    help="write the terrain profile along the path (.png or .svg)")
+
 
 def _sortie_options(pl: argparse.ArgumentParser) -> None:
     """Battery-sized sorties and mission-item budgets."""
@@ -459,6 +480,7 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
     if result.launch is not None:
         result = replace(result, info=(*result.info, ("home_transit_s", round(pieces_time(
             result, "home_transit", wind, vehicle, north), 1))))
+    result = _terrain(args, result, frame, mission)
     total = float(dict(result.info)["estimated_time_s"])
     report = survey_report(result, total, mission.trigger_distance if mission else None,
                            args.endurance)
@@ -466,10 +488,69 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
                    explain(choice, wind, vehicle) if args.explain else None)
 
 
+def _following(args: argparse.Namespace, mission: MissionSettings | None) -> Following | None:
+    """The terrain following --dem asks for, checked before anything is planned."""
+    if args.dem is None:
+        for flag in ("terrain_tolerance", "min_clearance", "terrain_profile"):
+            if getattr(args, flag) is not None:
+                raise InvalidSettings(flag, "needs --dem")
+        return None
+    if mission is None:
+        raise InvalidSettings("dem", "terrain following needs --altitude (or a camera with "
+                              "--gsd): the height above the ground to keep")
+    if not Path(args.dem).is_file():
+        raise InputError(f"{args.dem}: no such file (--dem)")
+    return Following(mission.altitude, args.terrain_tolerance, args.min_clearance,
+                     args.max_climb_rate, mission.speed)
+
+
+def _terrain(args: argparse.Namespace, result: Plan, frame, mission) -> Plan:
+    """The plan with its terrain-following profile (with --dem), checked for clearance."""
+    how = _following(args, mission)
+    if how is None:
+        if mission is None:
+            return result
+        return replace(result, info=(*result.info, ("terrain", "flat ground assumed: "
+                                                    "altitudes relative to the launch point "
+                                                    "(--dem follows the terrain)")))
+    from .formats.dem import read_dem
+
+    profile = follow(result.parts, read_dem(args.dem, frame), how)
+    failures = check_profile(profile)
+    if failures:
+        raise SafetyCheckFailed("safety check failed: " + "; ".join(failures))
+    agl = profile.agl()
+    added = sum(int((~v).sum()) for v in profile.vertices)
+    info = {"dem": str(args.dem), "agl_min_m": round(float(agl.min()), 2),
+            "agl_max_m": round(float(agl.max()), 2), "tolerance_m": round(how.band, 3),
+            "min_clearance_m": how.clearance, "waypoints_added": added,
+            "steepest_climb_m_s": round(profile.steepest, 2)}
+    gsd = dict(result.info).get("gsd_cm_px")
+    if gsd is not None:
+        scale = float(gsd) / how.altitude
+        info["gsd_cm_px_range"] = [round(scale * float(agl.min()), 3),
+                                   round(scale * float(agl.max()), 3)]
+    warnings = list(result.warnings)
+    if profile.steepest > how.max_climb:
+        warnings.append(f"terrain following climbs or descends at up to {profile.steepest:.1f} "
+                        f"m/s at {how.speed:g} m/s (more than --max-climb-rate "
+                        f"{how.max_climb:g}): fly slower there, or raise the tolerance")
+    return replace(result, terrain=profile, info=(*result.info, ("terrain", info)),
+                   warnings=tuple(warnings))
+
+
 def _run_plan(args: argparse.Namespace) -> int:
     _, mission, _ = survey_settings(args)
     outputs = _check_outputs(args, mission)
     _sortie_settings(args)
+    if _following(args, mission) is not None:
+        if any(format_of(o, args.format) == "dji-wpml" for o in outputs):
+            raise InvalidSettings("dem", "DJI WPML output with terrain following is not "
+                                  "supported yet (its height modes need the geoid); write "
+                                  ".plan or .waypoints")
+        if args.terrain_profile and Path(args.terrain_profile).suffix.lower() not in (
+                ".png", ".svg"):
+            raise InputError(f"{args.terrain_profile}: a terrain profile is .png or .svg")
     rings = read_rings(args.input, args.layer, args.where, args.crs)
     show = sys.stderr.isatty() and not args.quiet
 
@@ -487,6 +568,11 @@ def _run_plan(args: argparse.Namespace) -> int:
     for out in outputs:
         written += write_output(out, done.result, done.frame, done.mission, args.format,
                                 done.north, args.background)
+    if args.terrain_profile:
+        from .render import write_profile
+
+        write_profile(done.result.terrain, args.terrain_profile)
+        written.append(Path(args.terrain_profile))
     if args.report:
         import json
 

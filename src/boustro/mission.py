@@ -18,8 +18,9 @@ from .errors import InvalidSettings
 from .types import Plan
 
 TAKEOFF, WAYPOINT, RTL, LAND, SPEED, TRIGGER = 22, 16, 20, 21, 178, 206
-#: MAVLink frames: 3 = global, altitude relative to home; 2 = mission (no position).
-FRAME_RELATIVE, FRAME_MISSION = 3, 2
+#: MAVLink frames: 3 = global, altitude relative to home; 0 = global, altitude AMSL (terrain
+#: following from a DEM); 2 = mission (no position).
+FRAME_RELATIVE, FRAME_GLOBAL, FRAME_MISSION = 3, 0, 2
 
 
 @dataclass(frozen=True)
@@ -60,16 +61,19 @@ class Item:
     altitude: float | None = None
     leg: int | None = None
     kind: str = "waypoint"
+    #: With terrain following: the height above the ground the altitude (AMSL) was computed
+    #: for (QGroundControl's "calculated above terrain" items carry both).
+    agl: float | None = None
 
 
 def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
     """The items of each flight part, in order."""
     parts: list[list[Item]] = []
     alt = ms.altitude
+    heights = _Heights(plan.terrain, alt)
 
     def wp(x: float, y: float, leg: int | None = None, kind: str = "waypoint") -> Item:
-        return Item(WAYPOINT, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), float(x), float(y), alt, leg,
-                    kind)
+        return heights.item(WAYPOINT, float(x), float(y), leg, kind)
 
     current: list[Item] | None = None
     part_of_leg = {i: leg.part for i, leg in enumerate(plan.legs)}
@@ -84,16 +88,18 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
             current = []
             parts.append(current)
             start = plan.legs[i].start if what == "leg" else tuple(plan.pieces[i].coords[0])
-            current.append(Item(TAKEOFF, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), float(start[0]),
-                                float(start[1]), alt, kind="takeoff"))
+            current.append(heights.item(TAKEOFF, float(start[0]), float(start[1]),
+                                        kind="takeoff"))
             current.append(Item(SPEED, FRAME_MISSION, (1.0, ms.speed, -1.0, 0.0), kind="speed"))
         assert current is not None
         if what == "leg":
             leg = plan.legs[i]
+            heights.between(current, *leg.start)
             current.append(wp(*leg.start, leg=i, kind="leg_start"))
             if ms.trigger_distance:
                 current.append(Item(TRIGGER, FRAME_MISSION, (ms.trigger_distance, 0.0, 1.0, 0.0),
                                     leg=i, kind="trigger_on"))
+            heights.between(current, *leg.end)
             current.append(wp(*leg.end, leg=i, kind="leg_end"))
             if ms.trigger_distance:
                 current.append(Item(TRIGGER, FRAME_MISSION, (0.0, 0.0, 0.0, 0.0), leg=i,
@@ -106,6 +112,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
             coords = plan.pieces[i].coords[1:-1] if before_leg else plan.pieces[i].coords[1:]
             for x, y in coords.tolist():
                 if not _at(current, x, y):
+                    heights.between(current, x, y)
                     current.append(wp(x, y, kind=plan.pieces[i].kind))
     if current is not None:
         current.extend(_finish(plan, alt, current))
@@ -126,9 +133,45 @@ def _finish(plan: Plan, alt: float, items: list[Item]) -> list[Item]:
     if launch is None:
         return [Item(RTL, FRAME_MISSION, kind="rtl")]
     x, y = (float(v) for v in launch.home)  # type: ignore[attr-defined]
-    over = [] if _at(items, x, y) else [Item(WAYPOINT, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x,
-                                               y, alt, kind="home_transit")]
+    heights = _Heights(plan.terrain, alt)
+    over: list[Item] = []
+    if not _at(items, x, y):
+        heights.between(items, x, y)
+        over = [heights.item(WAYPOINT, x, y, kind="home_transit")]
     if launch.finish == "land":  # type: ignore[attr-defined]
         return [*over, Item(LAND, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, 0.0,
                             kind="land")]
     return [*over, Item(RTL, FRAME_MISSION, kind="rtl")]
+
+
+class _Heights:
+    """Altitudes of positioned items: ``altitude`` above the launch point (frame 3), or with a
+    terrain profile the profile's AMSL altitude at each vertex (frame 0), with the points the
+    profile inserted between two vertices as waypoints of their own."""
+
+    def __init__(self, profile, altitude: float) -> None:
+        self.altitude = altitude
+        self.alt, self.inserts = profile.lookup() if profile is not None else ({}, {})
+        self.terrain = profile is not None
+
+    def item(self, command: int, x: float, y: float, leg: int | None = None,
+             kind: str = "waypoint") -> Item:
+        if not self.terrain:
+            return Item(command, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, self.altitude, leg,
+                        kind)
+        z = self.alt[(round(x, 6), round(y, 6))]
+        return Item(command, FRAME_GLOBAL, (0.0, 0.0, 0.0, 0.0), x, y, z, leg, kind,
+                    self.altitude)
+
+    def between(self, items: list[Item], x: float, y: float) -> None:
+        """Append the points inserted between the last positioned item and ``(x, y)``."""
+        if not self.terrain:
+            return
+        last = next((it for it in reversed(items) if it.x is not None), None)
+        if last is None:
+            return
+        key = ((round(last.x, 6), round(last.y, 6)), (round(x, 6), round(y, 6)))
+        for px, py, pz in self.inserts.get(key, ()):
+            items.append(Item(WAYPOINT, FRAME_GLOBAL, (0.0, 0.0, 0.0, 0.0), px, py, pz,
+                              kind="terrain", agl=self.altitude))
+

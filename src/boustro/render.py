@@ -93,8 +93,9 @@ def load_background(path: str | Path, crs: str | None, max_pixels: int = 2000) -
         raise InputError(f"{path}: cannot be read as an image ({e})") from None
     lo, hi = np.nanmin(out), np.nanmax(out)
     rgb = ((out - lo) / max(hi - lo, 1e-12) * 255).clip(0, 255).astype(np.uint8)
-    x0, y1 = transform * (0, 0)
-    x1, y0 = transform * (w, h)
+    a, b, c, d, e, f = transform[:6]  # the affine's coefficients, corner to corner
+    x0, y1 = c, f
+    x1, y0 = a * w + b * h + c, d * w + e * h + f
     return Background(np.moveaxis(rgb, 0, -1), (x0, x1, y0, y1))
 
 
@@ -642,3 +643,36 @@ def write_picture(layers: Layers, path: str | Path, to_lonlat=None,
 
 __all__ = ["Background", "Layers", "draw", "html_page", "layers_from_geojson", "layers_of",
            "leaflet_page", "load_background", "write_picture"]
+
+
+def write_profile(profile, path: str | Path) -> None:
+    """The terrain profile along the path (a :class:`boustro.terrain.Profile`): the ground,
+    the flown altitude, the band of the tolerance around the altitude asked for, and samples
+    below the minimum clearance in red; one panel per flight, distances in metres."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    how = profile.following
+    n = len(profile.samples)
+    fig, axes = plt.subplots(n, 1, figsize=(10, 2.6 * n + 0.6), squeeze=False)
+    for k, (ax, s) in enumerate(zip(axes[:, 0], profile.samples, strict=True)):
+        d, ground, flown = s[:, 0], s[:, 1], s[:, 2]
+        ax.fill_between(d, ground.min() - 5, ground, color="#b5a58b", label="ground")
+        ax.fill_between(d, ground + how.altitude - how.band, ground + how.altitude + how.band,
+                        color="#9ecae1", alpha=0.5, label=f"{how.altitude:g} m ± {how.band:g} m")
+        ax.plot(d, ground + how.clearance, color="#c0392b", lw=0.8, ls="--",
+                label=f"minimum clearance {how.clearance:g} m")
+        ax.plot(d, flown, color="#1f5fbf", lw=1.2, label="flown (AMSL)")
+        low = flown - ground < how.clearance - 1e-6
+        if low.any():
+            ax.plot(d[low], flown[low], "o", color="#c0392b", ms=3, label="below the minimum")
+        ax.set_ylabel("m AMSL")
+        ax.set_title(f"flight {k + 1}: above ground {float((flown - ground).min()):.1f}-"
+                     f"{float((flown - ground).max()):.1f} m", fontsize=9)
+        ax.legend(fontsize=7, loc="upper right")
+    axes[-1, 0].set_xlabel("distance along the path (m)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100, format=Path(path).suffix.lower().lstrip("."))
+    plt.close(fig)

@@ -72,6 +72,16 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
             lambda v: f"from {100 * float(v):.1f} % of the path")
     elif "launch_point" in s:
         rows.append(("launch point", "not given (take-off at the first leg)"))
+    terrain = s.get("terrain")
+    if isinstance(terrain, dict):
+        rows.append(("terrain", f"{terrain['dem']}: {terrain['agl_min_m']:.1f}-"
+                                f"{terrain['agl_max_m']:.1f} m above the ground, "
+                                f"{terrain['waypoints_added']} waypoints added"))
+        if "gsd_cm_px_range" in terrain:
+            lo, hi = terrain["gsd_cm_px_range"]
+            rows.append(("ground sampling range", f"{lo:.2f}-{hi:.2f} cm/px"))
+    elif isinstance(terrain, str):
+        rows.append(("terrain", terrain))
     add("sweep angle", "angle_deg", lambda a: f"{float(a):.1f}° (legs' heading from north)")
     add("line spacing", "spacing_m", lambda d: f"{float(d):g} m")
     add("camera", "camera", str)

@@ -210,6 +210,9 @@ class Plan:
     #: Where the aircraft may fly when that is more than the field (a launch point, or a
     #: fixed-wing's room to turn): the missions' inclusion fence. ``None``: the field.
     airspace: object = None
+    #: The terrain-following profile (:class:`boustro.terrain.Profile`) with a DEM, else
+    #: ``None`` (altitudes relative to the launch point, flat ground assumed).
+    terrain: object = None
 
     @property
     def length(self) -> float:

@@ -3,7 +3,12 @@
 boundary, or with a launch point the airspace that holds it) as an inclusion polygon and every
 exclusion zone as an exclusion polygon, rally points.
 
-Altitudes are relative to the launch point (``AltitudeMode`` 1, frame 3).
+Altitudes are relative to the launch point (``AltitudeMode`` 1, frame 3), or with a DEM in
+QGroundControl's "calculated above terrain" form (``AltitudeMode`` 3, frame 0): ``Altitude``
+the height above the ground asked for, ``AMSLAltAboveTerrain`` and ``params[6]`` the AMSL
+altitude sent to the vehicle, as QGroundControl saves them (its AltMode enum: 0 mixed,
+1 relative, 2 absolute, 3 calculated above terrain, 4 terrain frame; SimpleMissionItem::save
+and the test plan ardupilot-copter-alt-calc-above-terrain.plan, mavlink/qgroundcontrol).
 """
 
 from __future__ import annotations
@@ -15,7 +20,7 @@ import numpy as np
 
 from ..flight import airspace_polygons
 from ..geo import GeoFrame
-from ..mission import FRAME_RELATIVE, Item, MissionSettings
+from ..mission import FRAME_GLOBAL, FRAME_RELATIVE, Item, MissionSettings
 from ..types import Plan
 from ._common import atomic_write
 
@@ -36,8 +41,22 @@ def _item(frame: GeoFrame, it: Item, jump: int) -> dict:
             "autoContinue": True, "command": it.command, "doJumpId": jump, "frame": it.frame,
             "params": [*it.params[:3], None, lat, lon, it.altitude], "type": "SimpleItem",
         }
+    if it.frame == FRAME_GLOBAL and it.agl is not None:
+        lat, lon = _latlon(frame, it.x, it.y)  # type: ignore[arg-type]
+        return {
+            "AMSLAltAboveTerrain": it.altitude, "Altitude": it.agl, "AltitudeMode": 3,
+            "autoContinue": True, "command": it.command, "doJumpId": jump, "frame": it.frame,
+            "params": [*it.params[:3], None, lat, lon, it.altitude], "type": "SimpleItem",
+        }
     return {"autoContinue": True, "command": it.command, "doJumpId": jump, "frame": it.frame,
             "params": [*it.params, 0, 0, 0], "type": "SimpleItem"}
+
+
+def home_altitude(items: list[Item]) -> float:
+    """Home's ground altitude AMSL with terrain following (the take-off item's altitude less
+    its height above the ground), else 0 (altitudes relative to home)."""
+    first = next(it for it in items if it.x is not None)
+    return round(first.altitude - first.agl, 3) if first.agl is not None else 0.0
 
 
 def _fence(frame: GeoFrame, ring: np.ndarray, inclusion: bool) -> dict:
@@ -60,10 +79,10 @@ def plan_document(plan: Plan, items: list[Item], frame: GeoFrame, ms: MissionSet
         "mission": {
             "cruiseSpeed": ms.speed,
             "firmwareType": FIRMWARE[firmware],
-            "globalPlanAltitudeMode": 1,
+            "globalPlanAltitudeMode": 3 if home.agl is not None else 1,
             "hoverSpeed": ms.hover_speed,
             "items": [_item(frame, it, k + 1) for k, it in enumerate(items)],
-            "plannedHomePosition": [hlat, hlon, 0],
+            "plannedHomePosition": [hlat, hlon, home_altitude(items)],
             "vehicleType": VEHICLE[ms.vehicle],
             "version": 2,
         },

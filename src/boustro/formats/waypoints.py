@@ -1,5 +1,8 @@
 """QGC WPL 110 ``.waypoints`` (Mission Planner, ArduPilot, QGC): TAB-separated, 12 columns
-``index current frame command p1 p2 p3 p4 lat lon alt autocontinue``; row 0 is home."""
+``index current frame command p1 p2 p3 p4 lat lon alt autocontinue``; row 0 is home.
+
+Altitudes are relative to home (frame 3), or with a DEM global AMSL ones (frame 0), home's row
+then carrying its ground altitude from the DEM."""
 
 from __future__ import annotations
 
@@ -21,8 +24,9 @@ def waypoints_text(items: list[Item], frame: GeoFrame) -> str:
         return float(lat), float(lon)
 
     hlat, hlon = ll(home)
+    ground = home.altitude - home.agl if home.agl is not None else 0.0  # AMSL with a DEM
     rows.append("\t".join(["0", "1", "0", "16", "0", "0", "0", "0", f"{hlat:.8f}", f"{hlon:.8f}",
-                           "0.000000", "1"]))
+                           f"{ground:.6f}", "1"]))
     for k, it in enumerate(items, start=1):
         lat, lon, alt = (*ll(it), it.altitude or 0.0) if it.x is not None else (0.0, 0.0, 0.0)
         p = [f"{v:.6f}" for v in it.params]

@@ -94,6 +94,28 @@ def test_a_hill_is_followed_within_the_band_and_fewer_waypoints_with_more_tolera
     assert counts[0] >= counts[1] >= counts[2] > 2
 
 
+def test_a_fractal_surface_is_followed_within_the_band():
+    # Fractional Brownian terrain: octaves of random sine waves, amplitude halving as the
+    # wavelength halves (from 400 m down to 3 m), 60 m of relief, fixed seed.
+    rng = np.random.default_rng(3)
+    waves = [(400 / 2**k, 30 / 2**k, rng.uniform(0, 2 * np.pi, 2), rng.normal(size=2))
+             for k in range(8)]
+
+    def surface(p):
+        p = np.asarray(p)
+        z = np.full(len(p), 200.0)
+        for length, amp, phase, d in waves:
+            u = p @ (d / np.linalg.norm(d))
+            z += amp * np.sin(2 * np.pi * u / length + phase[0])
+        return z
+
+    path = (np.array([[0.0, 0.0], [300.0, 0.0], [300.0, 10.0], [0.0, 10.0], [0.0, 200.0]]),)
+    prof = follow(path, Terrain(surface, 1.0), Following(50.0, 4.0))
+    agl = prof.agl()
+    assert agl.min() >= 46 - 1e-9 and agl.max() <= 54 + 1e-9
+    assert len(prof.parts[0]) > len(path[0])
+
+
 def test_following_settings_are_checked_by_name():
     with pytest.raises(InvalidSettings, match="min_clearance"):
         Following(50.0, min_clearance=60.0)
@@ -205,7 +227,9 @@ def test_bad_dems_exit_2_with_one_line(tmp_path: Path, case, capsys):
 def test_without_a_dem_flat_ground_is_stated(tmp_path: Path):
     code, out = _plan(tmp_path, out="m.geojson")
     assert code == 0
-    assert "flat ground assumed" in json.loads(out.read_text())["properties"]["terrain"]
+    props = json.loads(out.read_text())["properties"]
+    assert "flat ground assumed" in props["terrain"]
+    assert not [w for w in props["warnings"] if "terrain" in w or "ground" in w]
 
 
 def test_dji_output_with_a_dem_is_refused_before_writing(tmp_path: Path, capsys):

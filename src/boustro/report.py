@@ -130,6 +130,9 @@ def survey_report(result: Plan, total_time_s: float, trigger_distance: float | N
     if endurance_min is not None:
         rep["endurance_min"] = endurance_min
         rep["batteries"] = max(1, math.ceil(total_time_s / (endurance_min * 60)))
+    terrain = dict(result.info).get("terrain")
+    if terrain is not None:
+        rep["terrain"] = terrain
     sorties = dict(result.info).get("sorties")
     if sorties:
         rep["sorties"] = [dict(s) for s in sorties]  # type: ignore[union-attr]

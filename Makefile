@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench fuzz clean leaflet bench-skeleton bench-wind bench-scaling bench-peers \
-	bench-noise bench-sorties
+	bench-noise bench-sorties bench-batch
 
 LEAFLET := src/boustro/data/leaflet
 # Leaflet-Geoman (MIT), the drawing and editing plugin of the interactive planner.
@@ -57,6 +57,9 @@ fuzz: $(STAMP)
 
 bench-skeleton: $(STAMP)
 	$(BIN)/python bench/skeleton.py
+
+bench-batch: $(STAMP)
+	$(BIN)/python bench/batch.py
 
 bench-sorties: $(STAMP)
 	$(BIN)/python bench/sorties.py

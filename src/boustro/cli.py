@@ -121,6 +121,25 @@ def _parser(parser_class: type[argparse.ArgumentParser] = _Parser) -> argparse.A
     _sortie_options(pl)
     _terrain_options(pl)
     sub.add_parser("cameras", help="list the camera presets")
+    ba = sub.add_parser("batch", help="plan every feature of a file (any option of 'plan' "
+                        "applies to each field)")
+    ba.add_argument("input", metavar="INPUT", help="GeoJSON FeatureCollection or GIS file")
+    ba.add_argument("-o", "--output", metavar="OUTDIR", required=True,
+                    help="folder for each field's files and summary.csv")
+    ba.add_argument("--formats", default="geojson", metavar="LIST",
+                    help="per field, comma-separated: geojson, plan, waypoints, kml, csv, "
+                         "dji, png, svg, html (default geojson)")
+    ba.add_argument("--id-field", default=None, metavar="NAME",
+                    help="attribute that names each field (default: its index)")
+    ba.add_argument("--layer", default=None, metavar="NAME")
+    ba.add_argument("--where", default=None, metavar="SQL")
+    ba.add_argument("--workers", type=int, default=None, metavar="N",
+                    help="processes (default: every core)")
+    ba.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="run on a Dask cluster, e.g. tcp://host:8786 (needs boustro[dask])")
+    ba.add_argument("--resume", action="store_true",
+                    help="keep the fields an earlier summary.csv says are planned")
+    ba.add_argument("-q", "--quiet", action="store_true")
     sv = sub.add_parser("serve", help="the interactive planner: draw, plan live, download "
                         "(needs boustro[web])")
     sv.add_argument("--port", type=int, default=8765)
@@ -616,6 +635,19 @@ def _print_result(args: argparse.Namespace, result: Plan, report: dict, written:
               "(run 'make leaflet' in a checkout, or see the README)", file=sys.stderr)
 
 
+def _run_batch(parser: argparse.ArgumentParser, argv: list[str]) -> int:
+    """``batch``: its own options; the rest are ``plan``'s, checked once before any work."""
+    args, rest = parser.parse_known_args(argv)
+    parser.parse_args(["plan", "field.geojson", "-o", "field.geojson", *rest])
+    try:
+        from .batch import batch
+
+        return batch(args, rest)
+    except BoustroError as e:
+        print(f"boustro: error: {error_message(e, parser)}", file=sys.stderr)
+        return e.exit_code
+
+
 def error_message(e: BoustroError, parser: argparse.ArgumentParser) -> str:
     """The one-line message of an error, a library parameter named by its flag."""
     if isinstance(e, InvalidSettings):
@@ -647,6 +679,9 @@ def _all_actions(parser: argparse.ArgumentParser):
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["batch"]:
+        return _run_batch(parser, argv)
     args = parser.parse_args(argv)
     if args.command is None:
         parser.print_help()

@@ -24,13 +24,24 @@ from .geojson import parse_geojson
 #: Extensions read through GDAL (GeoJSON, KML and WKT keep boustro's own readers).
 GDAL_EXTENSIONS = (".shp", ".gpkg", ".gml", ".fgb", ".geojsonl", ".geojsons", ".sqlite",
                    ".gdb", ".tab", ".mif")
-_ATTRIBUTES = ("name", "kind", "margin")
 
 
 def read_gdal(path: str | Path, layer: str | None = None, where: str | None = None,
               crs: str | None = None) -> Rings:
     """The rings of one layer of a GIS file (``layer``: its name, default the first), of the
     features ``where`` (an SQL condition on the attributes) selects."""
+    features, layer_crs = layer_features(path, layer, where, crs)
+    doc: dict = {"type": "FeatureCollection", "features": features}
+    if layer_crs is not None:
+        doc["crs_proj4"] = layer_crs
+    return parse_geojson(json.dumps(doc), str(path))
+
+
+def layer_features(path: str | Path, layer: str | None = None, where: str | None = None,
+                   crs: str | None = None) -> tuple[list[dict], str | None]:
+    """The features of a layer as GeoJSON feature dicts in the layer's CRS (their ``name``,
+    ``kind`` and ``margin`` attributes, and every other attribute, as properties), and that
+    CRS (``None`` for lon/lat)."""
     try:
         import pyogrio
         import pyogrio.raw
@@ -56,16 +67,13 @@ def read_gdal(path: str | Path, layer: str | None = None, where: str | None = No
     fields = [str(f) for f in meta["fields"]]
     features = []
     for k, wkb in enumerate(geoms):
-        props = {a: _plain(values[fields.index(a)][k]) for a in _ATTRIBUTES if a in fields}
+        props = {a: _plain(values[i][k]) for i, a in enumerate(fields)}
         props = {a: v for a, v in props.items() if v is not None}
         geom = None if wkb is None else mapping(shapely.from_wkb(wkb))
         features.append({"type": "Feature", "properties": props, "geometry": geom})
     if not features:
         raise InputError(f"{p}: no features" + (f" where {where}" if where else ""))
-    doc: dict = {"type": "FeatureCollection", "features": features}
-    if layer_crs is not None and not _lonlat(layer_crs):
-        doc["crs_proj4"] = layer_crs
-    return parse_geojson(json.dumps(doc), str(p))
+    return features, (None if layer_crs is None or _lonlat(layer_crs) else layer_crs)
 
 
 def _plain(v):

@@ -1,0 +1,230 @@
+"""``boustro batch``: plan every feature of a file, each field on its own, in a process pool
+or on a Dask cluster, with one summary table.
+
+Each feature is a field (its holes are its zones, as in ``plan``), named by ``--id-field`` or
+by its index. A task carries the feature as GeoJSON text in the input's CRS and the command's
+options, so it is the same work on a local process pool and on a ``dask.distributed`` cluster
+(through the client's ``concurrent.futures`` executor). Results stream back as they finish;
+nothing but the current row is kept per field, so memory stays flat. One bad field never stops
+the batch: its message goes in the summary. ``--resume`` keeps the rows of fields already
+planned (from an earlier ``summary.csv``) and plans only the others.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import re
+import sys
+from collections.abc import Iterator
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+from .errors import BoustroError, InputError
+
+COLUMNS = ("id", "status", "error", "area_m2", "path_length_m", "estimated_time_s",
+           "coverage", "sorties")
+#: Output formats a batch may write per field, by name, with their extensions.
+EXTENSIONS = {"geojson": ".geojson", "plan": ".plan", "waypoints": ".waypoints", "kml": ".kml",
+              "csv": ".csv", "png": ".png", "svg": ".svg", "html": ".html",
+              "dji": ".dji.kmz"}
+
+
+def features(path: Path, id_field: str | None, layer: str | None = None,
+             where: str | None = None) -> tuple[list[tuple[str, str]], str | None]:
+    """The fields of a file as ``(id, GeoJSON text of a one-feature collection)`` and the
+    file's CRS (``None`` for lon/lat): GIS files through GDAL, GeoJSON directly."""
+    from .formats.gdal import GDAL_EXTENSIONS
+
+    if path.suffix.lower() in GDAL_EXTENSIONS:
+        from .formats.gdal import layer_features
+
+        feats, crs = layer_features(path, layer, where)
+    elif path.suffix.lower() in (".geojson", ".json"):
+        try:
+            doc = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise InputError(f"{path}: cannot be read as GeoJSON ({e})") from None
+        feats = doc.get("features") if isinstance(doc, dict) else None
+        if not isinstance(feats, list):
+            raise InputError(f"{path}: a batch reads a FeatureCollection, one field per feature")
+        crs = doc.get("crs_proj4") or ((doc.get("crs") or {}).get("properties") or {}).get("name")
+    else:
+        raise InputError(f"{path}: a batch reads GeoJSON or, with boustro[gis], GIS files")
+    out, seen = [], set()
+    for k, f in enumerate(feats):
+        props = (f or {}).get("properties") or {}
+        fid = str(props.get(id_field, "")) if id_field else str(k)
+        if id_field and id_field not in props:
+            raise InputError(f"{path}: feature {k} has no {id_field!r} (--id-field)")
+        if fid in seen:
+            raise InputError(f"{path}: feature {k}: the id {fid!r} is not unique (--id-field)")
+        seen.add(fid)
+        doc = {"type": "FeatureCollection", "features": [f]}
+        if crs:
+            doc["crs_proj4"] = crs
+        out.append((fid, json.dumps(doc)))
+    return out, crs
+
+
+def safe_name(fid: str) -> str:
+    """A field id as a file name."""
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", fid).strip("._") or "field"
+
+
+def plan_one(task: tuple[str, int, str, list[str], str, list[str]]) -> dict:
+    """Plan one field (in a worker): its row of the summary."""
+    fid, index, text, argv, outdir, formats = task
+    from . import cli
+    from .formats import write_output
+    from .formats.geojson import parse_geojson
+
+    row: dict = {"id": fid, "status": "error", "error": ""}
+    parser = cli._parser()
+    try:
+        name = safe_name(fid)
+        outs = [Path(outdir) / f"{name}{EXTENSIONS[f]}" for f in formats]
+        args = parser.parse_args(["plan", f"{name}.geojson", "-o", str(outs[0]), *argv])
+        done = cli.plan_request(args, parse_geojson(text, f"field {fid}"), outs)
+        for out in outs:
+            write_output(out, done.result, done.frame, done.mission, None, done.north)
+    except BoustroError as e:
+        # The field was read on its own: its messages say "feature 0"; the file's index is k.
+        row["error"] = cli.error_message(e, parser).replace("feature 0", f"feature {index}", 1)
+        return row
+    except SystemExit:
+        row["error"] = "bad options"
+        return row
+    s = done.result.summary()
+    row.update(status="planned", area_m2=s["region_area_m2"], path_length_m=s["path_length_m"],
+               estimated_time_s=s.get("estimated_time_s"), coverage=s["coverage"],
+               sorties=len(s["sorties"]) if "sorties" in s else 1)
+    return row
+
+
+def run(tasks: list, executor: Executor, progress=None) -> Iterator[dict]:
+    """Rows as the tasks finish (any order)."""
+    futures = [executor.submit(plan_one, t) for t in tasks]
+    for k, fut in enumerate(as_completed(futures)):
+        if progress is not None:
+            progress(k + 1, len(futures))
+        yield fut.result()
+
+
+def _done(outdir: Path) -> dict[str, dict]:
+    path = outdir / "summary.csv"
+    if not path.exists():
+        return {}
+    with path.open(newline="", encoding="utf-8") as f:
+        return {r["id"]: r for r in csv.DictReader(f) if r["status"] == "planned"}
+
+
+def batch(args: argparse.Namespace, plan_argv: list[str]) -> int:
+    """The ``batch`` command: plan, write per-field files and the summary; exit 0 if any
+    field planned, 1 if none did."""
+    src, outdir = Path(args.input), Path(args.output)
+    if not src.exists():
+        raise InputError(f"{src}: no such file")
+    formats = [f.strip() for f in args.formats.split(",") if f.strip()]
+    unknown = [f for f in formats if f not in EXTENSIONS]
+    if unknown or not formats:
+        raise InputError(f"--formats: unknown {', '.join(unknown) or '(none)'} (use "
+                         f"{', '.join(EXTENSIONS)})")
+    outdir.mkdir(parents=True, exist_ok=True)
+    fields, crs = features(src, args.id_field, args.layer, args.where)
+    kept = _done(outdir) if args.resume else {}
+    tasks = [(fid, k, text, plan_argv, str(outdir), formats)
+             for k, (fid, text) in enumerate(fields) if fid not in kept]
+    show = sys.stderr.isatty() and not args.quiet
+
+    def progress(done: int, total: int) -> None:
+        if show:
+            k = 30 * done // max(total, 1)
+            print(f"\r  fields [{'#' * k}{'.' * (30 - k)}] {done}/{total}", end="",
+                  file=sys.stderr, flush=True)
+
+    rows = dict(kept)
+    with _executor(args) as ex:
+        for row in run(tasks, ex, progress):
+            rows[row["id"]] = row
+    if show:
+        print(file=sys.stderr)
+    order = [fid for fid, _ in fields]
+    _write_summary(outdir, [rows[f] for f in order if f in rows])
+    _write_gpkg(outdir, fields, rows, crs)
+    planned = sum(1 for r in rows.values() if r["status"] == "planned")
+    if not args.quiet:
+        print(f"boustro: {planned} of {len(order)} fields planned "
+              f"({len(kept)} kept from an earlier run); summary in {outdir / 'summary.csv'}")
+    return 0 if planned else 1
+
+
+class _executor:
+    """A process pool on all cores (or ``--workers``), or a Dask cluster's executor."""
+
+    def __init__(self, args: argparse.Namespace) -> None:
+        self.args, self.client = args, None
+
+    def __enter__(self) -> Executor:
+        if self.args.scheduler:
+            try:
+                from dask.distributed import Client
+            except ImportError:
+                raise InputError("--scheduler needs dask.distributed: pip install "
+                                 "'boustro[dask]'") from None
+            try:
+                self.client = Client(self.args.scheduler, timeout=10)
+            except OSError as e:
+                raise InputError(f"--scheduler: cannot reach {self.args.scheduler} ({e})") \
+                    from None
+            self.pool = self.client.get_executor()
+        else:
+            self.pool = ProcessPoolExecutor(max_workers=self.args.workers or os.cpu_count())
+        return self.pool
+
+    def __exit__(self, *exc) -> None:
+        if self.client is not None:
+            self.client.close()
+        else:
+            self.pool.shutdown()
+
+
+def _write_summary(outdir: Path, rows: list[dict]) -> None:
+    from .formats import atomic_write
+
+    def write(tmp: Path) -> None:
+        with tmp.open("w", newline="", encoding="utf-8") as f:
+            w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
+            w.writeheader()
+            for r in rows:
+                w.writerow({c: r.get(c, "") for c in COLUMNS})
+
+    atomic_write(outdir / "summary.csv", write)
+
+
+def _write_gpkg(outdir: Path, fields: list[tuple[str, str]], rows: dict, crs) -> None:
+    """``summary.gpkg``: the summary with each field's geometry (with the GIS extra)."""
+    try:
+        import numpy as np
+        import pyogrio.raw
+        import shapely
+        from shapely.geometry import shape
+    except ImportError:
+        return
+    geoms, cols = [], {c: [] for c in COLUMNS}
+    for fid, text in fields:
+        if fid not in rows:
+            continue
+        g = json.loads(text)["features"][0].get("geometry")
+        geoms.append(shapely.to_wkb(shape(g)) if g else None)
+        for c in COLUMNS:
+            v = rows[fid].get(c, "")
+            cols[c].append("" if v is None else str(v))
+    target = outdir / "summary.gpkg"
+    target.unlink(missing_ok=True)
+    pyogrio.raw.write(target, np.array(geoms, dtype=object),
+                      [np.array(cols[c], dtype=object) for c in COLUMNS], list(COLUMNS),
+                      layer="summary", driver="GPKG", geometry_type="Unknown",
+                      crs=crs or "EPSG:4326")

@@ -1,0 +1,175 @@
+"""``boustro batch``: 200 generated fields with 5 bad ones through a process pool and through
+a dask.distributed LocalCluster started here (the same summary from both), resume after an
+interrupted batch, and exit codes; the GIS readers on the way (Shapefile in UTM and Web
+Mercator with and without .prj, a GeoPackage with two layers, GML), and the real Dutch parcel
+of tests/data/fields/test1.xml written as a Shapefile in RD New and as GML, planned at its real
+place."""
+
+from __future__ import annotations
+
+import csv
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+from shapely.geometry import Point, Polygon
+
+from boustro.cli import main
+from fieldgen import UTM34, fields, write
+
+pyogrio_raw = pytest.importorskip("pyogrio.raw")
+DATA = Path(__file__).resolve().parent / "data"
+
+
+def _summary(outdir: Path) -> list[dict]:
+    with (outdir / "summary.csv").open(newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_a_batch_with_bad_fields_in_a_pool(tmp_path: Path):
+    src = write(tmp_path / "fields.geojson", 200, bad=5, size=(100.0, 180.0))
+    out = tmp_path / "pool"
+    assert main(["batch", str(src), "-o", str(out), "--id-field", "name", "--workers", "2",
+                 "--formats", "geojson,plan", "--spacing", "20", "--altitude", "50",
+                 "-q"]) == 0
+    rows = _summary(out)
+    assert [r["id"] for r in rows] == [f"f{k:04d}" for k in range(200)]
+    bad = [r for r in rows if r["status"] == "error"]
+    assert [r["id"] for r in bad] == [f"f{k:04d}" for k in range(5)]
+    assert all("crosses itself" in r["error"] for r in bad)
+    assert "feature 3 (f0003)" in bad[3]["error"]  # the index in the file, not in the task
+    assert (out / "f0100.plan").exists() and (out / "f0100.geojson").exists()
+    assert not (out / "f0001.plan").exists()
+    assert all(float(r["path_length_m"]) > 0 for r in rows if r["status"] == "planned")
+    layer = pyogrio_raw.read(out / "summary.gpkg")
+    assert len(layer[2]) == 200
+    pytest.shared_pool_rows = rows  # the dask test compares with these
+
+
+def test_the_same_batch_on_a_dask_cluster_gives_the_same_summary(tmp_path: Path):
+    distributed = pytest.importorskip("dask.distributed")
+    rows = getattr(pytest, "shared_pool_rows", None)
+    src = write(tmp_path / "fields.geojson", 200, bad=5, size=(100.0, 180.0))
+    if rows is None:
+        assert main(["batch", str(src), "-o", str(tmp_path / "pool"), "--id-field", "name",
+                     "--formats", "geojson,plan", "--spacing", "20", "--altitude", "50",
+                     "--workers", "2", "-q"]) == 0
+        rows = _summary(tmp_path / "pool")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        assert main(["batch", str(src), "-o", str(tmp_path / "dask"), "--id-field", "name",
+                     "--formats", "geojson,plan", "--spacing", "20", "--altitude", "50",
+                     "--scheduler", cluster.scheduler_address, "-q"]) == 0
+    assert _summary(tmp_path / "dask") == rows
+
+
+def test_resume_plans_only_what_an_interrupted_batch_left(tmp_path: Path):
+    src = write(tmp_path / "fields.geojson", 12, bad=1)
+    out = tmp_path / "out"
+    args = ["batch", str(src), "-o", str(out), "--id-field", "name", "--spacing", "20",
+            "--workers", "1", "-q"]
+    assert main(args) == 0
+    rows = _summary(out)
+    # Interrupted: only the first 6 rows were written, and field f0003's file is gone too.
+    with (out / "summary.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows[:6])
+    kept = (out / "f0002.geojson").stat().st_mtime_ns
+    assert main([*args, "--resume"]) == 0
+    assert _summary(out) == rows
+    assert (out / "f0002.geojson").stat().st_mtime_ns == kept  # not planned again
+    assert (out / "f0009.geojson").exists()
+
+
+def test_no_field_planned_is_exit_1(tmp_path: Path):
+    src = write(tmp_path / "bad.geojson", 3, bad=3)
+    assert main(["batch", str(src), "-o", str(tmp_path / "out"), "--spacing", "20",
+                 "--workers", "1", "-q"]) == 1
+
+
+def test_bad_plan_options_stop_the_batch_before_any_work(tmp_path: Path, capsys):
+    src = write(tmp_path / "f.geojson", 3)
+    with pytest.raises(SystemExit) as e:
+        main(["batch", str(src), "-o", str(tmp_path / "out"), "--spacing", "ten"])
+    assert e.value.code == 2 and not (tmp_path / "out").exists()
+
+
+# -- GIS files -------------------------------------------------------------------------------
+
+def _write_layer(path: Path, geoms, names, crs, layer=None, driver=None) -> None:
+    pyogrio_raw.write(path, shapely.to_wkb(np.array(geoms, dtype=object)),
+                      [np.array(names, dtype=object)], ["name"], layer=layer, driver=driver,
+                      geometry_type="Polygon", crs=crs)
+
+
+def _utm_field() -> Polygon:
+    return shapely.geometry.shape(fields(1)["features"][0]["geometry"])
+
+
+@pytest.mark.parametrize("crs", ["EPSG:32634", "EPSG:3857"])
+def test_shapefiles_in_utm_and_web_mercator(tmp_path: Path, crs):
+    from pyproj import Transformer
+
+    poly = shapely.transform(_utm_field(), Transformer.from_crs(
+        UTM34, crs, always_xy=True).transform, interleaved=False)
+    shp = tmp_path / "f.shp"
+    _write_layer(shp, [poly], ["a"], crs)
+    out = tmp_path / "p.geojson"
+    assert main(["plan", str(shp), "-o", str(out), "--spacing", "20", "-q"]) == 0
+    area = json.loads(out.read_text())["properties"]["region_area_m2"]
+    # The same field on the ground: Web Mercator's metres are stretched, boustro's are not.
+    assert area == pytest.approx(_utm_field().area, rel=2e-3)
+    shp.with_suffix(".prj").unlink()
+    assert main(["plan", str(shp), "-o", str(out), "--spacing", "20", "-q"]) == 2
+    assert main(["plan", str(shp), "-o", str(out), "--spacing", "20", "--crs", crs,
+                 "-q"]) == 0
+
+
+def test_a_geopackage_with_two_layers(tmp_path: Path):
+    gpkg = tmp_path / "farm.gpkg"
+    _write_layer(gpkg, [_utm_field()], ["north"], "EPSG:32634", layer="parcels")
+    _write_layer(gpkg, [shapely.box(0, 0, 1, 1)], ["x"], "EPSG:32634", layer="other")
+    out = tmp_path / "p.geojson"
+    assert main(["plan", str(gpkg), "--layer", "parcels", "-o", str(out), "--spacing", "20",
+                 "-q"]) == 0
+    assert json.loads(out.read_text())["properties"]["region_area_m2"] == pytest.approx(
+        _utm_field().area, rel=1e-6)
+
+
+def _dutch_parcel() -> Polygon:
+    """The gml:Polygon of tests/data/fields/test1.xml (EPSG:4258, lon,lat pairs)."""
+    root = ET.parse(DATA / "fields" / "test1.xml").getroot()
+    text = root.find(".//Field//{http://www.opengis.net/gml}coordinates").text
+    return Polygon([tuple(map(float, p.split(","))) for p in text.split()])
+
+
+@pytest.mark.parametrize("kind", ["shapefile-rd-new", "gml"])
+def test_the_dutch_parcel_plans_at_its_real_place(tmp_path: Path, kind):
+    from pymavlink import mavwp
+    from pyproj import Transformer
+
+    parcel = _dutch_parcel()
+    if kind == "gml":
+        src = tmp_path / "parcel.gml"
+        _write_layer(src, [parcel], ["parcel"], "EPSG:4258", driver="GML")
+    else:
+        rd = shapely.transform(parcel, Transformer.from_crs("EPSG:4258", "EPSG:28992",
+                                                            always_xy=True).transform,
+                               interleaved=False)
+        src = tmp_path / "parcel.shp"
+        _write_layer(src, [rd], ["parcel"], "EPSG:28992")
+        assert src.with_suffix(".prj").exists()
+    out = tmp_path / "p.waypoints"
+    assert main(["plan", str(src), "-o", str(out), "--spacing", "20", "--altitude", "40",
+                 "-q"]) == 0
+    loader = mavwp.MAVWPLoader()
+    loader.load(str(out))
+    pts = [Point(w.y, w.x) for w in (loader.wp(i) for i in range(1, loader.count()))
+           if w.command == 16]
+    assert len(pts) > 10
+    grown = parcel.buffer(1e-6)  # about 0.1 m
+    assert all(grown.covers(p) for p in pts)

@@ -108,29 +108,38 @@ def row_intervals(space: BaseGeometry, ys: np.ndarray, min_len: float) -> list[n
     every edge (each gives an even count per line, the parity rule then gives the interior
     just above and just below the line), and the two sets of intervals are united, all rows at
     once."""
+    rows, out = _united(space, np.asarray(ys, float), min_len)
+    bounds = np.searchsorted(rows, np.arange(len(ys) + 1))
+    return [out[bounds[i]:bounds[i + 1]] for i in range(len(ys))]
+
+
+def row_widths(space: BaseGeometry, ys: np.ndarray) -> np.ndarray:
+    """The length of ``space`` on each horizontal line at heights ``ys`` (as
+    :func:`row_intervals`, summed per row)."""
+    rows, out = _united(space, np.asarray(ys, float), 0.0)
+    return np.bincount(rows, weights=out[:, 1] - out[:, 0], minlength=len(ys))
+
+
+def _united(space: BaseGeometry, ys: np.ndarray, min_len: float) -> tuple[np.ndarray, np.ndarray]:
+    """The row (index into ``ys``) and ends of every interval, sorted by row and ``x``."""
     edges = _edges(space)
-    ys = np.asarray(ys, float)
     rows, lo, hi = (np.concatenate(v) for v in zip(
         *(_crossings(edges, ys, lower_closed=r) for r in (True, False)), strict=True))
     if not len(rows):
-        return [np.zeros((0, 2)) for _ in ys]
+        return np.zeros(0, int), np.zeros((0, 2))
     # Union within each row in one pass: shift row k by k spans so rows never overlap, then a
     # running maximum of the right ends finds where a new interval starts.
     x0, x1 = float(min(lo.min(), 0.0)), float(hi.max())
     shift = rows * (x1 - x0 + 1.0) - x0
     a, b = lo + shift, hi + shift
     order = np.lexsort((a, rows))
-    rows, a, b = rows[order], a[order], b[order]
+    rows, a, b, shift = rows[order], a[order], b[order], shift[order]
     reach = np.maximum.accumulate(b)
-    start = np.r_[True, a[1:] > reach[:-1]]
-    first = np.flatnonzero(start)
+    first = np.flatnonzero(np.r_[True, a[1:] > reach[:-1]])
     last = np.r_[first[1:], len(a)] - 1
-    r = rows[first]
-    left, right = a[first] - shift[order][first], reach[last] - shift[order][first]
+    left, right = a[first] - shift[first], reach[last] - shift[first]
     keep = right - left > min_len
-    r, out = r[keep], np.column_stack([left[keep], right[keep]])
-    bounds = np.searchsorted(r, np.arange(len(ys) + 1))
-    return [out[bounds[i]:bounds[i + 1]] for i in range(len(ys))]
+    return rows[first][keep], np.column_stack([left[keep], right[keep]])
 
 
 def _edges(space: BaseGeometry) -> np.ndarray:
@@ -650,7 +659,7 @@ def _body(space: BaseGeometry, spacing: float) -> tuple[float, float]:
     ys = np.r_[np.arange(lo, hi, step), hi]  # the exact ends: a flat edge is its own body
     if len(ys) <= 2 * k:
         return lo, hi
-    width = np.array([_length(iv) for iv in row_intervals(space, ys, 0.0)])
+    width = row_widths(space, ys)
     inward_up = np.r_[width[k:], np.full(k, np.inf)]  # half a spacing higher
     inward_down = np.r_[np.full(k, np.inf), width[:-k]]  # half a spacing lower
     body_low = np.flatnonzero(width >= TIP_WIDTH * np.minimum(inward_up, width.max()))

@@ -181,15 +181,17 @@ def check_lonlat(rings: list[tuple[str, np.ndarray]]) -> None:
 
 def lonlat_frame(points: np.ndarray) -> GeoFrame:
     """The planning frame for lon/lat points: a transverse Mercator centred on their bounding
-    box (longitudes unwrapped across the antimeridian)."""
+    box, to a thousandth of a degree (longitudes unwrapped across the antimeridian)."""
     pts = np.asarray(points, float).reshape(-1, 2)
     lon, lat = pts[:, 0], pts[:, 1]
     shift = 0.0
     if np.ptp(lon) > 180.0:  # across the antimeridian: unwrap the western longitudes
         shift = 360.0
         lon = np.where(lon < 0, lon + 360.0, lon)
-    lon0 = 0.5 * (float(lon.min()) + float(lon.max()))
-    lat0 = 0.5 * (float(lat.min()) + float(lat.max()))
+    # The centre to a thousandth of a degree (100 m or less off the box's centre costs a scale
+    # error below 1e-9): a drawing being edited keeps its projection, and its transformers.
+    lon0 = round(0.5 * (float(lon.min()) + float(lon.max())), 3)
+    lat0 = round(0.5 * (float(lat.min()) + float(lat.max())), 3)
     return GeoFrame(LONLAT, _tmerc(lon0, lat0), shift)
 
 

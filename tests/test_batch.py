@@ -173,3 +173,57 @@ def test_the_dutch_parcel_plans_at_its_real_place(tmp_path: Path, kind):
     assert len(pts) > 10
     grown = parcel.buffer(1e-6)  # about 0.1 m
     assert all(grown.covers(p) for p in pts)
+
+
+def test_zones_from_another_file_in_another_crs(tmp_path: Path):
+    # The field in UTM 34N metres; a shed in its middle given in lon/lat, with its own margin.
+    from pyproj import Transformer
+
+    field = shapely.geometry.shape(fields(2)["features"][1]["geometry"])  # one with no shed
+    shp = tmp_path / "field.shp"
+    _write_layer(shp, [field], ["f"], "EPSG:32634")
+    c = field.centroid
+    shed = shapely.box(c.x - 10, c.y - 10, c.x + 10, c.y + 10)
+    ll = shapely.transform(shed, Transformer.from_crs("EPSG:32634", "EPSG:4326",
+                                                      always_xy=True).transform,
+                           interleaved=False)
+    zones = tmp_path / "sheds.geojson"
+    zones.write_text(json.dumps({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"margin": 8},
+         "geometry": shapely.geometry.mapping(ll)}]}))
+    out = tmp_path / "p.geojson"
+    assert main(["plan", str(shp), "--zones", str(zones), "-o", str(out), "--spacing", "10",
+                 "-q"]) == 0
+    props = json.loads(out.read_text())["properties"]
+    assert props["min_zone_clearance_m"] >= 8 - 1e-3  # its own margin, not the default 5
+    assert props["region_area_m2"] == pytest.approx(field.area - shed.area, rel=1e-3)
+
+
+def test_kml_multigeometry_is_two_fields_and_a_zone(tmp_path: Path):
+    kml = tmp_path / "two.kml"
+    ring = "{0},61.500 {1},61.500 {1},61.501 {0},61.501 {0},61.500"
+    kml.write_text(
+        '<kml xmlns="http://www.opengis.net/kml/2.2"><Document><Placemark><MultiGeometry>'
+        f"<Polygon><outerBoundaryIs><LinearRing><coordinates>{ring.format(23.800, 23.802)}"
+        "</coordinates></LinearRing></outerBoundaryIs></Polygon>"
+        f"<Polygon><outerBoundaryIs><LinearRing><coordinates>{ring.format(23.804, 23.806)}"
+        "</coordinates></LinearRing></outerBoundaryIs><innerBoundaryIs><LinearRing>"
+        "<coordinates>23.8045,61.5003 23.8045,61.5006 23.8050,61.5006 23.8050,61.5003 "
+        "23.8045,61.5003</coordinates></LinearRing></innerBoundaryIs></Polygon>"
+        "</MultiGeometry></Placemark></Document></kml>")
+    out = tmp_path / "p.geojson"
+    assert main(["plan", str(kml), "-o", str(out), "--spacing", "10", "-q"]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["properties"]["parts"] == 2
+    assert len([f for f in doc["features"] if f["properties"]["kind"] == "exclusion"]) == 1
+
+
+@pytest.mark.parametrize("ext,driver", [(".fgb", "FlatGeobuf"), (".geojsonl", "GeoJSONSeq")])
+def test_flatgeobuf_and_geojsonseq(tmp_path: Path, ext, driver):
+    src = tmp_path / f"f{ext}"
+    _write_layer(src, [_utm_field()], ["f"], "EPSG:32634", driver=driver)
+    out = tmp_path / "p.geojson"
+    assert main(["plan", str(src), "-o", str(out), "--spacing", "20", "-q"]) == 0
+    # GeoJSONSeq is lon/lat (RFC 8142), which GDAL writes to 6 decimals (about 0.1 m).
+    assert json.loads(out.read_text())["properties"]["region_area_m2"] == pytest.approx(
+        _utm_field().area, rel=1e-6 if driver == "FlatGeobuf" else 2e-3)

@@ -105,6 +105,9 @@ def _parser(parser_class: type[argparse.ArgumentParser] = _Parser) -> argparse.A
     _flight_options(pl)
     pl.add_argument("--layer", default=None, metavar="NAME",
                     help="the layer of a GIS file to plan (default: its first)")
+    pl.add_argument("--zones", default=None, metavar="FILE[:LAYER]",
+                    help="exclusion zones from another file (or a layer of a GIS file), each "
+                         "feature with its own margin if it has a margin attribute")
     pl.add_argument("--where", default=None, metavar="SQL",
                     help="the features of a GIS layer to plan, e.g. \"name = 'north'\"")
     pl.add_argument("--origin", default=None, metavar="LON,LAT",
@@ -472,6 +475,8 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
     settings, mission, info = survey_settings(args)
     battery, budget = _sortie_settings(args)
     turnaround = _turnaround(args)
+    if args.zones:
+        rings = with_zones(rings, args.zones)
     region, frame = prepare_region(rings, args.crs, _origin(args.origin))
     launch = _launch(args, rings, region, frame, settings)
     if _needs_place(outputs, args.format) and not frame.placed:
@@ -505,6 +510,35 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
                            args.endurance)
     return Planned(result, frame, mission, north, report,
                    explain(choice, wind, vehicle) if args.explain else None)
+
+
+def with_zones(rings, spec: str):
+    """``rings`` and every polygon of the file ``spec`` (``FILE`` or ``FILE:LAYER``) as an
+    exclusion zone, brought into the rings' CRS (its holes are islands surveyed again)."""
+    path, _, layer = spec.partition(":") if not Path(spec).exists() else (spec, "", "")
+    zones = read_rings(path, layer or None)
+    same = zones.crs == rings.crs
+    if not same and "local" in (zones.crs, rings.crs):
+        raise InputError(f"{path}: the zones are in local metres and the input is not, or the "
+                         "other way round (--zones)")
+    convert = None
+    if not same:
+        from pyproj import Transformer
+
+        convert = Transformer.from_crs(zones.crs or "EPSG:4326", rings.crs or "EPSG:4326",
+                                       always_xy=True).transform
+    base = 1 + max((r.group for r in rings.rings if r.group is not None), default=0)
+    extra = []
+    for r in zones.rings:
+        c = np.asarray(r.coords, float)[:, :2]
+        if convert is not None:
+            x, y = convert(c[:, 0], c[:, 1])
+            c = np.column_stack([x, y])
+        extra.append(replace(r, coords=c, source=None, label=f"{path}: {r.label}",
+                             kind="exclusion",
+                             group=None if r.group is None else base + r.group))
+    return replace(rings, rings=(*rings.rings, *extra),
+                   warnings=(*rings.warnings, *zones.warnings))
 
 
 def _following(args: argparse.Namespace, mission: MissionSettings | None) -> Following | None:

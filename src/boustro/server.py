@@ -44,7 +44,7 @@ from .formats.geojson import parse_geojson, plan_to_geojson
 MAX_BODY = 2_000_000
 #: Options that name a file on the server's disk: not available through the API.
 FILE_OPTIONS = frozenset({"background", "airspace", "report", "output", "input", "layer",
-                          "where", "dem", "terrain_profile", "debug", "quiet"})
+                          "where", "dem", "terrain_profile", "zones", "debug", "quiet"})
 #: Export formats by name, with the extension the command would give them.
 EXTENSIONS = {"geojson": ".geojson", "qgc-plan": ".plan", "waypoints": ".waypoints",
               "kml": ".kml", "kmz": ".kmz", "csv": ".csv", "dji-wpml": ".dji.kmz",

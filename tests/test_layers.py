@@ -11,9 +11,9 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "boustro"
 CORE = ["region", "geo", "geometry", "skeleton", "freespace", "frame", "decompose", "sweep",
         "paths", "route", "turns", "wind", "camera", "flight", "check", "planner", "types",
-        "trim", "sorties", "angle",
+        "trim", "sorties", "angle", "terrain",
         "errors"]
-IO = ("formats", "render", "mission", "cli", "report", "server", "web")
+IO = ("formats", "render", "mission", "cli", "report", "server", "web", "batch")
 
 
 def imported(module: str) -> set[str]:

@@ -124,6 +124,17 @@ def _parser(parser_class: type[argparse.ArgumentParser] = _Parser) -> argparse.A
     _sortie_options(pl)
     _terrain_options(pl)
     sub.add_parser("cameras", help="list the camera presets")
+    _batch_and_serve(sub)
+    sh = sub.add_parser("show", help="draw a plan written earlier (.geojson) as .png/.svg/.html")
+    sh.add_argument("plan", metavar="PLAN", help="a plan GeoJSON written by 'boustro plan'")
+    sh.add_argument("-o", "--output", metavar="OUT", action="append", required=True)
+    sh.add_argument("--background", metavar="TIF", default=None,
+                    help="georeferenced image (GeoTIFF orthophoto) under the picture")
+    return p
+
+
+def _batch_and_serve(sub) -> None:
+    """The ``batch`` and ``serve`` commands' options."""
     ba = sub.add_parser("batch", help="plan every feature of a file (any option of 'plan' "
                         "applies to each field)")
     ba.add_argument("input", metavar="INPUT", help="GeoJSON FeatureCollection or GIS file")
@@ -149,12 +160,6 @@ def _parser(parser_class: type[argparse.ArgumentParser] = _Parser) -> argparse.A
     sv.add_argument("--host", default="127.0.0.1",
                     help="address to listen on (default 127.0.0.1: this machine only)")
     sv.add_argument("--open", action="store_true", help="open the page in a browser")
-    sh = sub.add_parser("show", help="draw a plan written earlier (.geojson) as .png/.svg/.html")
-    sh.add_argument("plan", metavar="PLAN", help="a plan GeoJSON written by 'boustro plan'")
-    sh.add_argument("-o", "--output", metavar="OUT", action="append", required=True)
-    sh.add_argument("--background", metavar="TIF", default=None,
-                    help="georeferenced image (GeoTIFF orthophoto) under the picture")
-    return p
 
 
 def _camera_options(pl: argparse.ArgumentParser) -> None:

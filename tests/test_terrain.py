@@ -232,7 +232,21 @@ def test_without_a_dem_flat_ground_is_stated(tmp_path: Path):
     assert not [w for w in props["warnings"] if "terrain" in w or "ground" in w]
 
 
-def test_dji_output_with_a_dem_is_refused_before_writing(tmp_path: Path, capsys):
+def test_dji_heights_are_relative_to_the_take_off_points_ground(tmp_path: Path):
+    import zipfile
+    from xml.etree import ElementTree as ET
+
     dem = lonlat_dem(tmp_path / "hill.tif")
     code, out = _plan(tmp_path, "--dem", str(dem), out="m.dji.kmz")
-    assert code == 2 and not out.exists() and "DJI WPML" in capsys.readouterr().err
+    assert code == 0
+    code, wp = _plan(tmp_path, "--dem", str(dem))
+    assert code == 0
+    amsl = [float(line.split("\t")[10]) for line in wp.read_text().splitlines()[2:]
+            if line.split("\t")[3] == "16"]
+    ns = {"w": "http://www.dji.com/wpmz/1.0.2"}
+    with zipfile.ZipFile(out) as z:
+        root = ET.fromstring(z.read("wpmz/waylines.wpml"))
+    assert root.find(".//w:executeHeightMode", ns).text == "relativeToStartPoint"
+    heights = [float(e.text) for e in root.iterfind(".//w:executeHeight", ns)]
+    ground = float(cone(23.7995, 61.4998))  # under home, where it takes off
+    assert heights == pytest.approx([a - ground for a in amsl], abs=0.01)

@@ -601,14 +601,10 @@ def _run_plan(args: argparse.Namespace) -> int:
     _, mission, _ = survey_settings(args)
     outputs = _check_outputs(args, mission)
     _sortie_settings(args)
-    if _following(args, mission) is not None:
-        if any(format_of(o, args.format) == "dji-wpml" for o in outputs):
-            raise InvalidSettings("dem", "DJI WPML output with terrain following is not "
-                                  "supported yet (its height modes need the geoid); write "
-                                  ".plan or .waypoints")
-        if args.terrain_profile and Path(args.terrain_profile).suffix.lower() not in (
-                ".png", ".svg"):
-            raise InputError(f"{args.terrain_profile}: a terrain profile is .png or .svg")
+    profile = args.terrain_profile
+    if (_following(args, mission) is not None and profile
+            and Path(profile).suffix.lower() not in (".png", ".svg")):
+        raise InputError(f"{profile}: a terrain profile is .png or .svg")
     rings = read_rings(args.input, args.layer, args.where, args.crs)
     show = sys.stderr.isatty() and not args.quiet
 

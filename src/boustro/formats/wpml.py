@@ -2,6 +2,12 @@
 enterprise drones (Pilot 2, FlightHub 2): a waypoint route at a height relative to the start
 point, taking photos every trigger distance along each leg.
 
+With a DEM (terrain following), heights stay ``relativeToStartPoint`` and are the AMSL
+altitudes the terrain stage computed less the ground's altitude at the take-off point: the
+aircraft flies the DEM's profile without the geoid (``WGS84`` execute heights are
+ellipsoidal, which a DEM's AMSL heights are not) and without a DSM loaded in DJI Pilot (the
+``aboveGroundLevel`` template mode) or its own sensors (``realTimeFollowSurface``).
+
 Element names follow DJI's WPML reference (namespace ``http://www.dji.com/wpmz/1.0.2``).
 """
 
@@ -95,6 +101,8 @@ def _document(items: list[Item], frame: GeoFrame, ms: MissionSettings, template:
         _sub(folder, _w("waylineId"), 0)
         _sub(folder, _w("autoFlightSpeed"), f"{ms.speed:g}")
     wps = _waypoints(items)
+    first = next(it for it in items if it.x is not None)
+    start = first.altitude - first.agl if first.agl is not None else 0.0  # ground at take-off
     lonlat = frame.to_lonlat(np.array([[it.x, it.y] for it, _ in wps], float).reshape(-1, 2))
     for idx, ((it, shoots), (lon, lat)) in enumerate(zip(wps, lonlat, strict=True)):
         pm = _sub(folder, _k("Placemark"))
@@ -102,13 +110,13 @@ def _document(items: list[Item], frame: GeoFrame, ms: MissionSettings, template:
         _sub(point, _k("coordinates"), f"{lon:.9f},{lat:.9f}")
         _sub(pm, _w("index"), idx)
         if template:
-            _sub(pm, _w("height"), f"{it.altitude:g}")
+            _sub(pm, _w("height"), f"{it.altitude - start:g}")
             _sub(pm, _w("useGlobalHeight"), 0)
             _sub(pm, _w("useGlobalSpeed"), 1)
             _sub(pm, _w("useGlobalHeadingParam"), 1)
             _sub(pm, _w("useGlobalTurnParam"), 1)
         else:
-            _sub(pm, _w("executeHeight"), f"{it.altitude:g}")
+            _sub(pm, _w("executeHeight"), f"{it.altitude - start:g}")
             _sub(pm, _w("waypointSpeed"), f"{ms.speed:g}")
             heading = _sub(pm, _w("waypointHeadingParam"))
             _sub(heading, _w("waypointHeadingMode"), "followWayline")

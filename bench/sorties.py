@@ -7,7 +7,10 @@ climb 2.5 and descent 1.5 m/s, 20 % reserve, home 30 m outside a corner of the f
 for the site, also in its middle):
 
 - ``single``: the one flight from home and back (with one climb and descent), minutes;
-- ``bound``: ceil(single / usable endurance), the fewest batteries any cut could use;
+- ``bound``: ceil(single / usable endurance), the issue's lower bound;
+- ``bound with overhead``: ceil(survey / (usable - overhead)), where every sortie's overhead
+  is at least its climb and descent and a straight flight from home to the nearest leg end and
+  back: also a lower bound, tighter;
 - ``dp`` and ``greedy``: sorties used by the dynamic program (fewest sorties, then least
   time) and by filling each battery in turn along the same order, and their total time;
 - ``overhead``: the sorties' total time over the single flight's.
@@ -61,6 +64,13 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
     vertical = ALTITUDE / battery.climb_rate + ALTITUDE / battery.descent_rate
     single = path_time(p.parts[0], wind, veh) + vertical
     bound = math.ceil(single / battery.usable_s)
+    # Every sortie also climbs, descends, and flies from home to a leg's end and back: at
+    # least the nearest leg end's distance each way (straight, at airspeed).
+    ends = np.array([pt for leg in p.legs for pt in (leg.start, leg.end)])
+    nearest = float(np.min(np.hypot(*(ends - np.asarray(launch.home)).T)))
+    overhead = vertical + 2 * nearest / veh.airspeed
+    survey = single - vertical
+    tight = math.ceil(survey / (battery.usable_s - overhead))
     q = split_sorties(p, wind, veh, battery=battery, altitude=ALTITUDE)
     dp_time = float(dict(q.info)["estimated_time_s"])
     dp_n = len(q.parts)
@@ -71,7 +81,7 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
     g = _assemble(p, fl, cuts, tr, home)
     g_time = sum(path_time(part, wind, veh) + vertical for part in g.parts)
     g_over = max(path_time(part, wind, veh) + vertical for part in g.parts) - battery.usable_s
-    return (f"| {name} | {endurance:g} | {single / 60:.1f} | {bound} | {dp_n} "
+    return (f"| {name} | {endurance:g} | {single / 60:.1f} | {bound} | {tight} | {dp_n} "
             f"({dp_time / 60:.1f} min) | {len(cuts)} ({g_time / 60:.1f} min"
             f"{', over' if g_over > 1e-6 else ''}) | {dp_time / single:.2f}x |")
 
@@ -88,9 +98,9 @@ def _space(p: boustro.Plan):
 
 
 def main() -> int:
-    print("| case | endurance min | single min | bound | dp sorties (total) | greedy "
-          "(total) | dp overhead |")
-    print("|---|---|---|---|---|---|---|")
+    print("| case | endurance min | single min | bound | bound with overhead | dp sorties "
+          "(total) | greedy (total) | dp overhead |")
+    print("|---|---|---|---|---|---|---|---|")
     for name in ("a_L_2holes", "b_convex", "c_comb3", "d_5holes"):
         region, _ = prepare_region(read_rings(CASES / f"{name}.local.geojson"))
         print(row(name, region, boustro.Settings(5, margin=5), 8.0), flush=True)

@@ -4,10 +4,11 @@ or on a Dask cluster, with one summary table.
 Each feature is a field (its holes are its zones, as in ``plan``), named by ``--id-field`` or
 by its index. A task carries the feature as GeoJSON text in the input's CRS and the command's
 options, so it is the same work on a local process pool and on a ``dask.distributed`` cluster
-(through the client's ``concurrent.futures`` executor). Results stream back as they finish;
-nothing but the current row is kept per field, so memory stays flat. One bad field never stops
-the batch: its message goes in the summary. ``--resume`` keeps the rows of fields already
-planned (from an earlier ``summary.csv``) and plans only the others.
+(through the client's ``concurrent.futures`` executor). Results stream back as they finish,
+with at most eight tasks per worker submitted and not yet collected, and only a small row kept
+per field. One bad field never stops the batch: its message goes in the summary.
+``--resume`` keeps the rows of fields already planned (from an earlier ``summary.csv``) and
+plans only the others.
 """
 
 from __future__ import annotations
@@ -104,13 +105,28 @@ def plan_one(task: tuple[str, int, str, list[str], str, list[str]]) -> dict:
     return row
 
 
-def run(tasks: list, executor: Executor, progress=None) -> Iterator[dict]:
-    """Rows as the tasks finish (any order)."""
-    futures = [executor.submit(plan_one, t) for t in tasks]
-    for k, fut in enumerate(as_completed(futures)):
+def run(tasks, executor: Executor, total: int, window: int = 16,
+        progress=None) -> Iterator[dict]:
+    """Rows as the tasks (an iterable) finish, in any order, with at most ``window`` tasks
+    submitted and not yet collected: a batch of any size holds a bounded number of fields in
+    flight (on a Dask cluster too)."""
+    pending = iter(tasks)
+    running = set()
+    done = 0
+    for task in pending:
+        running.add(executor.submit(plan_one, task))
+        if len(running) >= window:
+            break
+    while running:
+        finished = next(as_completed(running))
+        running.discard(finished)
+        nxt = next(pending, None)
+        if nxt is not None:
+            running.add(executor.submit(plan_one, nxt))
+        done += 1
         if progress is not None:
-            progress(k + 1, len(futures))
-        yield fut.result()
+            progress(done, total)
+        yield finished.result()
 
 
 def _done(outdir: Path) -> dict[str, dict]:
@@ -135,8 +151,8 @@ def batch(args: argparse.Namespace, plan_argv: list[str]) -> int:
     outdir.mkdir(parents=True, exist_ok=True)
     fields, crs = features(src, args.id_field, args.layer, args.where)
     kept = _done(outdir) if args.resume else {}
-    tasks = [(fid, k, text, plan_argv, str(outdir), formats)
-             for k, (fid, text) in enumerate(fields) if fid not in kept]
+    todo = [k for k, (fid, _) in enumerate(fields) if fid not in kept]
+    tasks = ((fields[k][0], k, fields[k][1], plan_argv, str(outdir), formats) for k in todo)
     show = sys.stderr.isatty() and not args.quiet
 
     def progress(done: int, total: int) -> None:
@@ -147,7 +163,8 @@ def batch(args: argparse.Namespace, plan_argv: list[str]) -> int:
 
     rows = dict(kept)
     with _executor(args) as ex:
-        for row in run(tasks, ex, progress):
+        for row in run(tasks, ex, len(todo), window=8 * (args.workers or os.cpu_count() or 1),
+                       progress=progress):
             rows[row["id"]] = row
     if show:
         print(file=sys.stderr)

@@ -326,9 +326,7 @@ def best_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,
             cand = (count + 1, total + t, prev)
             if best[e] is None or cand[:2] < best[e][:2]:  # type: ignore[index]
                 best[e] = cand
-        if best[e] is None and _alone_too_long(fl, transits, vertical, limit, e, vehicle):
-            need = (_survey_time(fl, e, e, vehicle) + vertical + transits.time(e, True)
-                    + transits.time(e, False))
+        if best[e] is None and (need := _alone(fl, transits, vertical, e, vehicle)) > limit:
             raise InfeasiblePlan(f"leg {e} with its transits needs {need / 60:.1f} min, more "
                                  f"than one battery gives ({limit / 60:.1f} min usable): "
                                  "raise --endurance or lower --reserve")
@@ -356,9 +354,11 @@ def _start(fl: _Flight, prev: int, overlap: int) -> int:
     return first if prev >= 0 else 0
 
 
-def _alone_too_long(fl, transits, vertical, limit, e, vehicle) -> bool:
+def _alone(fl: _Flight, transits: _Transits, vertical: float, e: int,
+           vehicle: Vehicle) -> float:
+    """Seconds a sortie of unit ``e`` alone takes: climb, out, the leg, back, descent."""
     return (_survey_time(fl, e, e, vehicle) + vertical + transits.time(e, True)
-            + transits.time(e, False)) > limit
+            + transits.time(e, False))
 
 
 def greedy_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,

@@ -41,3 +41,18 @@ def test_fast_search_is_within_half_a_percent_of_the_exhaustive(name, wind):
     full = choose_angle(reg, s, wind, veh, north=north, exhaustive=True)
     assert fast.time.total <= 1.005 * full.time.total
     assert fast.evaluated < full.evaluated
+
+
+def test_candidates_planned_on_two_processes_give_the_same_choice():
+    import threading
+
+    if threading.active_count() > 1:
+        pytest.skip("other threads in this process: the search plans one after another")
+    reg, frame = prepare_region(read_rings(shared("cases", "d_5holes.geojson")))
+    north = north_of(reg, frame)
+    s, veh = boustro.Settings(10, margin=5), Vehicle(15)
+    one = choose_angle(reg, s, Wind(0, 0), veh, north=north, workers=1)
+    two = choose_angle(reg, s, Wind(0, 0), veh, north=north, workers=2)
+    assert two.rows[0].angle == one.rows[0].angle
+    assert two.time.total == pytest.approx(one.time.total)
+    assert two.plan.check.ok

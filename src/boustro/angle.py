@@ -103,13 +103,15 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
                  mode: str = "auto", coarse: float = 10.0, progress=None, launch=None,
                  entry: str = "auto", turnaround: float = 0.0,
                  turn_radius: float | None = None, table: bool = False,
-                 exhaustive: bool = False) -> AngleChoice:
+                 exhaustive: bool = False, workers: int | None = None) -> AngleChoice:
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time over 0-180
     degrees, coarse to fine: see the module docstring), ``"wind"`` (legs across the wind) or a
     number of degrees. ``table``: also plan the method's rule, legs along the wind, the
     fewest-legs angle and 0 degrees, for :func:`explain`. ``progress(done, total)`` is called
     after each candidate planned. ``launch``, ``entry`` and ``turnaround`` go to every plan
-    (:func:`boustro.planner.plan`), so the home transits and turnarounds count in the time."""
+    (:func:`boustro.planner.plan`), so the home transits and turnarounds count in the time.
+    ``workers``: processes for the full plans of each round (default: two on a big free space,
+    see :data:`BIG`, else one; starting a pool costs more than a small region's plans)."""
     spaces = spaces_for(region, settings)
     refuse_huge(spaces.free, settings)  # before any lattice is laid over it
     quick = pace(wind, vehicle, north) if wind.speed > 0 else None
@@ -143,7 +145,19 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
     if mode == "auto":
         grid = [*np.arange(0.0, 180.0, coarse).tolist(), fewest, perpendicular_to_wind(wind),
                 wind.from_deg % 180.0]
-        chosen = _search(grid, coarse, evaluate, score, exhaustive, always=[fewest])
+        context = {"region": region, "settings": settings, "spaces": spaces, "north": north,
+                   "launch": launch, "entry": entry, "turnaround": turnaround,
+                   "turn_radius": turn_radius, "wind": wind, "vehicle": vehicle}
+        with _Pool(context, _workers(workers, spaces.free)) as pool:
+            def prefetch(angles: list[float]) -> None:
+                todo = [a for a in {round(x % 180.0, 6) for x in angles} if a not in cache]
+                for a, p, t in pool.plans(todo):
+                    cache[a] = (p, t)
+                    if progress is not None:
+                        progress(len(cache), expected)
+
+            chosen = _search(grid, coarse, evaluate, score, exhaustive, always=[fewest],
+                             prefetch=prefetch if pool.parallel else None)
     elif mode == "wind":
         chosen = perpendicular_to_wind(wind)
     else:
@@ -170,7 +184,7 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
 
 
 def _search(grid: list[float], coarse: float, evaluate, score, exhaustive: bool,
-            always: list[float]) -> float:
+            always: list[float], prefetch=None) -> float:
     """Coarse to fine: the grid, then steps of a quarter and a twentieth of ``coarse`` around
     the best. Exhaustive: every angle planned in full; else every angle scored and only the
     best few planned, with ``always`` (the fewest-legs angle, often the quickest, which the
@@ -181,9 +195,13 @@ def _search(grid: list[float], coarse: float, evaluate, score, exhaustive: bool,
 
     def planned_best(angles: list[float], k: int, extra: list[float] = ()) -> float:
         if exhaustive:
-            return min((key(a) for a in angles), key=lambda a: evaluate(a)[1])
-        ranked = sorted({key(a) for a in angles}, key=score)
-        return min([*ranked[:k], *(key(a) for a in extra)], key=lambda a: evaluate(a)[1])
+            chosen = [key(a) for a in angles]
+        else:
+            chosen = [*sorted({key(a) for a in angles}, key=score)[:k],
+                      *(key(a) for a in extra)]
+        if prefetch is not None:  # plan them all at once, in parallel
+            prefetch(chosen)
+        return min(chosen, key=lambda a: evaluate(a)[1])
 
     best = planned_best(grid, FULL_COARSE, always)
     for step in (coarse / 4, coarse / 20):
@@ -218,3 +236,71 @@ def explain(choice: AngleChoice, wind: Wind, vehicle: Vehicle) -> str:
                "(time of legs, turns and transitions in this wind)")
     lines.append(f"  chosen because {why}")
     return "\n".join(lines)
+
+
+#: A free space with at least this many vertices plans its candidates on two processes.
+BIG = 2000
+
+
+def _workers(workers: int | None, free) -> int:
+    import os
+
+    if workers is not None:
+        return max(1, workers)
+    import shapely
+
+    return min(2, os.cpu_count() or 1) if shapely.get_num_coordinates(free) >= BIG else 1
+
+
+_CONTEXT: dict = {}
+
+
+def _init(context: dict) -> None:
+    _CONTEXT.clear()
+    _CONTEXT.update(context)
+
+
+def _plan_angle(angle: float):
+    """One candidate planned in full (unchecked), in a worker process."""
+    c = _CONTEXT
+    quick = pace(c["wind"], c["vehicle"], c["north"]) if c["wind"].speed > 0 else None
+    p = plan(c["region"], replace(c["settings"], angle=angle), north=c["north"],
+             spaces=c["spaces"], check=False, launch=c["launch"], entry=c["entry"],
+             turnaround=c["turnaround"], turn_radius=c["turn_radius"], pace=quick)
+    return angle, p, flight_time(p, c["wind"], c["vehicle"], c["north"]).total
+
+
+class _Pool:
+    """Processes for the candidates' full plans, or none (``parallel`` False)."""
+
+    def __init__(self, context: dict, workers: int) -> None:
+        self.context, self.workers, self.pool = context, workers, None
+
+    @property
+    def parallel(self) -> bool:
+        import multiprocessing
+        import threading
+
+        return (self.workers > 1 and threading.active_count() == 1
+                and "fork" in multiprocessing.get_all_start_methods())
+
+    def __enter__(self) -> _Pool:
+        if self.parallel:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor
+
+            # Forked (spawning would re-import the caller's main module, which a script
+            # without a __main__ guard cannot take), and only from a process with no other
+            # thread: forking one with threads (the web app plans in worker threads) can
+            # deadlock the child, so there the candidates are planned one after another.
+            self.pool = ProcessPoolExecutor(self.workers, multiprocessing.get_context("fork"),
+                                            initializer=_init, initargs=(self.context,))
+        return self
+
+    def plans(self, angles: list[float]):
+        return self.pool.map(_plan_angle, angles) if self.pool and angles else iter(())
+
+    def __exit__(self, *exc) -> None:
+        if self.pool is not None:
+            self.pool.shutdown()
+

@@ -114,50 +114,19 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
     see :data:`BIG`, else one; starting a pool costs more than a small region's plans)."""
     spaces = spaces_for(region, settings)
     refuse_huge(spaces.free, settings)  # before any lattice is laid over it
-    quick = pace(wind, vehicle, north) if wind.speed > 0 else None
-    cache: dict[float, tuple[object, float]] = {}
-    scores: dict[float, float] = {}
-    expected = 8 if mode == "auto" and not exhaustive else int(180 / coarse) + 16
-
-    def evaluate(angle: float, checked: bool = False):
-        a = round(angle % 180.0, 6)
-        if a in cache and not checked:
-            return cache[a]
-        p = plan(region, replace(settings, angle=a), north=north, spaces=spaces, check=checked,
-                 launch=launch, entry=entry, turnaround=turnaround, turn_radius=turn_radius,
-                 pace=quick)
-        t = flight_time(p, wind, vehicle, north).total
-        if progress is not None:
-            progress(len(cache) + 1, expected)
-        if not checked:
-            cache[a] = (p, t)
-        return p, t
-
-    def score(angle: float) -> float:
-        a = round(angle % 180.0, 6)
-        if a not in scores:
-            frame = SweepFrame(a + north)
-            scores[a] = estimate(frame.geom_to_sweep(spaces.free), settings.spacing, frame,
-                                 wind, vehicle, north)
-        return scores[a]
-
+    context = {"region": region, "settings": settings, "spaces": spaces, "north": north,
+               "launch": launch, "entry": entry, "turnaround": turnaround,
+               "turn_radius": turn_radius, "wind": wind, "vehicle": vehicle}
+    cands = _Candidates(context, progress,
+                        8 if mode == "auto" and not exhaustive else int(180 / coarse) + 16)
     fewest = (fewest_legs_angle(spaces.free) - north) % 180.0
     if mode == "auto":
         grid = [*np.arange(0.0, 180.0, coarse).tolist(), fewest, perpendicular_to_wind(wind),
                 wind.from_deg % 180.0]
-        context = {"region": region, "settings": settings, "spaces": spaces, "north": north,
-                   "launch": launch, "entry": entry, "turnaround": turnaround,
-                   "turn_radius": turn_radius, "wind": wind, "vehicle": vehicle}
         with _Pool(context, _workers(workers, spaces.free)) as pool:
-            def prefetch(angles: list[float]) -> None:
-                todo = [a for a in {round(x % 180.0, 6) for x in angles} if a not in cache]
-                for a, p, t in pool.plans(todo):
-                    cache[a] = (p, t)
-                    if progress is not None:
-                        progress(len(cache), expected)
-
-            chosen = _search(grid, coarse, evaluate, score, exhaustive, always=[fewest],
-                             prefetch=prefetch if pool.parallel else None)
+            chosen = _search(grid, coarse, cands.evaluate, cands.score, exhaustive,
+                             always=[fewest],
+                             prefetch=cands.prefetcher(pool) if pool.parallel else None)
     elif mode == "wind":
         chosen = perpendicular_to_wind(wind)
     else:
@@ -166,10 +135,11 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
         except ValueError:
             raise InvalidSettings("angle", f"must be auto, wind or degrees, got {mode!r}") \
                 from None
-    if turn_radius is None and round(chosen % 180.0, 6) in cache:
-        final = checked(cache[round(chosen % 180.0, 6)][0], turnaround)
+    key = round(chosen % 180.0, 6)
+    if turn_radius is None and key in cands.cache:
+        final = checked(cands.cache[key][0], turnaround)
     else:  # a fixed-wing's turns are flown only in a checked plan
-        final, _ = evaluate(chosen, checked=True)
+        final, _ = cands.evaluate(chosen, checked=True)
     ft = flight_time(final, wind, vehicle, north)
     rows = [("chosen", chosen)]
     if table:
@@ -178,9 +148,58 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
                  ("0 degrees", 0.0)]
     out = []
     for label, a in rows:
-        p, t = (final, ft.total) if label == "chosen" else evaluate(a)
+        p, t = (final, ft.total) if label == "chosen" else cands.evaluate(a)
         out.append(Candidate(label, float(a) % 180.0, t, p.length, len(p.legs), p.turns))
-    return AngleChoice(final, ft, tuple(out), len(cache), len(scores))
+    return AngleChoice(final, ft, tuple(out), len(cands.cache), len(cands.scores))
+
+
+class _Candidates:
+    """The angles tried: full plans (``cache``: plan and flight time, unchecked) and lattice
+    scores, by angle rounded to a microdegree."""
+
+    def __init__(self, context: dict, progress, expected: int) -> None:
+        self.c, self.progress, self.expected = context, progress, expected
+        self.cache: dict[float, tuple[object, float]] = {}
+        self.scores: dict[float, float] = {}
+        wind, vehicle, north = context["wind"], context["vehicle"], context["north"]
+        self.quick = pace(wind, vehicle, north) if wind.speed > 0 else None
+
+    def _done(self) -> None:
+        if self.progress is not None:
+            self.progress(len(self.cache) + 1, self.expected)
+
+    def evaluate(self, angle: float, checked: bool = False):
+        a = round(angle % 180.0, 6)
+        if a in self.cache and not checked:
+            return self.cache[a]
+        c = self.c
+        p = plan(c["region"], replace(c["settings"], angle=a), north=c["north"],
+                 spaces=c["spaces"], check=checked, launch=c["launch"], entry=c["entry"],
+                 turnaround=c["turnaround"], turn_radius=c["turn_radius"], pace=self.quick)
+        t = flight_time(p, c["wind"], c["vehicle"], c["north"]).total
+        self._done()
+        if not checked:
+            self.cache[a] = (p, t)
+        return p, t
+
+    def score(self, angle: float) -> float:
+        a = round(angle % 180.0, 6)
+        if a not in self.scores:
+            c = self.c
+            frame = SweepFrame(a + c["north"])
+            self.scores[a] = estimate(frame.geom_to_sweep(c["spaces"].free),
+                                      c["settings"].spacing, frame, c["wind"], c["vehicle"],
+                                      c["north"])
+        return self.scores[a]
+
+    def prefetcher(self, pool: _Pool):
+        def prefetch(angles: list[float]) -> None:
+            todo = [a for a in {round(x % 180.0, 6) for x in angles} if a not in self.cache]
+            for a, p, t in pool.plans(todo):
+                self._done()
+                self.cache[a] = (p, t)
+
+        return prefetch
 
 
 def _search(grid: list[float], coarse: float, evaluate, score, exhaustive: bool,

@@ -208,7 +208,7 @@ def test_bad_dems_exit_2_with_one_line(tmp_path: Path, case, capsys):
                            dtype="float32", crs="EPSG:4326",
                            transform=from_origin(23.797, 61.503, 0.00006, 0.0001)) as dst:
             dst.write(np.full((50, 50), 100, "float32"), 1)
-        match = "has no elevation"
+        match = "has no elevation at (23.8"  # named in the input's lon/lat
     elif case == "nodata":
         dem = lonlat_dem(tmp_path / "holey.tif", nodata_box=(200, 300, 150, 250))
         match = "has no elevation"

@@ -19,6 +19,7 @@ from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset,
 from .errors import BoustroError, InputError, InvalidSettings, SafetyCheckFailed
 from .flight import ENTRIES, Launch, launch_for
 from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
+from .geo import LONLAT
 from .mission import MissionSettings, mission_items
 from .planner import check_turnaround, north_of
 from .region import prepare_region
@@ -573,7 +574,11 @@ def _terrain(args: argparse.Namespace, result: Plan, frame, mission) -> Plan:
                                                     "(--dem follows the terrain)")))
     from .formats.dem import read_dem
 
-    profile = follow(result.parts, read_dem(args.dem, frame), how)
+    def where(x: float, y: float) -> str:
+        sx, sy = frame.to_source(np.array([[x, y]]))[0]
+        return f"({sx:.6f}, {sy:.6f})" if frame.source == LONLAT else f"({sx:.1f}, {sy:.1f})"
+
+    profile = follow(result.parts, read_dem(args.dem, frame), how, where)
     failures = check_profile(profile)
     if failures:
         raise SafetyCheckFailed("safety check failed: " + "; ".join(failures))

@@ -109,9 +109,11 @@ def _key(p) -> tuple[float, float]:
     return (round(float(p[0]), 6), round(float(p[1]), 6))
 
 
-def follow(parts: tuple[np.ndarray, ...], terrain: Terrain, how: Following) -> Profile:
+def follow(parts: tuple[np.ndarray, ...], terrain: Terrain, how: Following,
+           where: Callable[[float, float], str] | None = None) -> Profile:
     """The flight ``parts`` (local metres) at ``how.altitude`` above ``terrain``; raises
-    :class:`~boustro.errors.InfeasiblePlan` naming where the DEM has no value."""
+    :class:`~boustro.errors.InfeasiblePlan` naming where the DEM has no value (``where``
+    writes a local point as the caller's user reads it, e.g. in the input's CRS)."""
     out, flags, samples = [], [], []
     steepest = 0.0
     for k, part in enumerate(parts):
@@ -120,9 +122,10 @@ def follow(parts: tuple[np.ndarray, ...], terrain: Terrain, how: Following) -> P
         bad = ~np.isfinite(ground)
         if bad.any():
             x, y = pts[int(np.argmax(bad))]
-            raise InfeasiblePlan(f"{terrain.name} has no elevation at ({x:.1f}, {y:.1f}) on "
-                                 f"flight {k + 1} (outside it, or nodata): it must cover the "
-                                 "field and the home transits")
+            at = where(float(x), float(y)) if where else f"({x:.1f}, {y:.1f})"
+            raise InfeasiblePlan(f"{terrain.name} has no elevation at {at} on flight {k + 1} "
+                                 "(outside it, or nodata): it must cover the field and the "
+                                 "home transits")
         target = ground + how.altitude
         keep = _simplify(dist, target, is_vertex, how.band)
         out.append(np.column_stack([pts[keep], target[keep]]))

@@ -87,14 +87,13 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
 
 
 def _space(p: boustro.Plan):
+    from boustro.flight import home_space
     from boustro.freespace import dilated_zones
-    from boustro.geometry import as_multipolygon
 
     air = p.launch.airspace  # type: ignore[union-attr]
     if not p.region.zones:
         return air
-    return as_multipolygon(air.difference(dilated_zones(p.region, p.settings))
-                           .union(p.free_space))
+    return home_space(air, dilated_zones(p.region, p.settings), p.free_space)
 
 
 def main() -> int:

@@ -19,7 +19,7 @@ from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset,
 from .errors import BoustroError, InputError, InvalidSettings, SafetyCheckFailed
 from .flight import ENTRIES, Launch, launch_for
 from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
-from .geo import LONLAT
+from .geo import LONLAT, transformer
 from .mission import MissionSettings, mission_items
 from .planner import check_turnaround, north_of
 from .region import prepare_region
@@ -529,10 +529,7 @@ def with_zones(rings, spec: str):
                          "other way round (--zones)")
     convert = None
     if not same:
-        from pyproj import Transformer
-
-        convert = Transformer.from_crs(zones.crs or "EPSG:4326", rings.crs or "EPSG:4326",
-                                       always_xy=True).transform
+        convert = transformer(zones.crs or LONLAT, rings.crs or LONLAT).transform
     base = 1 + max((r.group for r in rings.rings if r.group is not None), default=0)
     extra = []
     for r in zones.rings:

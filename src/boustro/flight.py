@@ -86,6 +86,16 @@ def launch_for(region: Region, settings: Settings, home: tuple[float, float],
     return Launch((x, y), as_multipolygon(space), finish, airspace is not None)
 
 
+def home_space(airspace: BaseGeometry, dilated: BaseGeometry,
+               free: BaseGeometry) -> MultiPolygon:
+    """Where home transits (and a fixed-wing's turns) fly: ``airspace`` less the zones grown
+    by their margins (``dilated``), with the free space added (it is offset from one
+    skeleton, the zones one by one: their edges may differ by a rounding)."""
+    if dilated.is_empty:
+        return as_multipolygon(airspace)
+    return as_multipolygon(airspace.difference(dilated).union(free))
+
+
 def entry_target(free: BaseGeometry, entry: str) -> np.ndarray | None:
     """The point of the free space farthest in the compass direction ``entry`` (local metres),
     or ``None`` for ``"auto"``."""

@@ -49,7 +49,7 @@ class GeoFrame:
 
     def _transformers(self) -> tuple[Transformer, Transformer]:
         if self._fwd is None:
-            fwd, inv = _transformer(self.source, self.local), _transformer(self.local,
+            fwd, inv = transformer(self.source, self.local), transformer(self.local,
                                                                            self.source)
             object.__setattr__(self, "_fwd", fwd)
             object.__setattr__(self, "_inv", inv)
@@ -82,7 +82,7 @@ class GeoFrame:
         clockwise from grid north; 0 for a frame without a known CRS (``"local"``)."""
         if self.local == "local":
             return 0.0
-        geo, back = _transformer(self.local, LONLAT), _transformer(LONLAT, self.local)
+        geo, back = transformer(self.local, LONLAT), transformer(LONLAT, self.local)
         lon, lat = geo.transform(x, y)
         dlat = 1e-4 if lat < 89.0 else -1e-4
         x1, y1 = back.transform(lon, lat + dlat)
@@ -121,13 +121,14 @@ class NotPlaced(InvalidSettings):
 
 
 def _to_wgs84(crs: str) -> Transformer:
-    return _transformer(crs, LONLAT)
+    return transformer(crs, LONLAT)
 
 
 @lru_cache(maxsize=64)
-def _transformer(a, b) -> Transformer:
-    """A pyproj transformer, x/y order (imported here: pyproj takes a tenth of a second to
-    import, which a run that needs no projection should not pay)."""
+def transformer(a, b) -> Transformer:
+    """A pyproj transformer from CRS ``a`` to ``b``, x/y order, cached (imported here: pyproj
+    takes a tenth of a second to import, which a run that needs no projection should not
+    pay)."""
     from pyproj import Transformer
 
     return Transformer.from_crs(a, b, always_xy=True)
@@ -234,6 +235,6 @@ def frame_for(rings: list[tuple[str, np.ndarray]], declared: str | None, crs: st
     web_mercator = "pseudo-mercator" in src.name.lower() or src.to_epsg() == 3857
     if units <= {"metre"} and not web_mercator:
         return local_frame(choice)
-    lon, lat = _transformer(src.to_wkt(), LONLAT).transform(pts[:, 0], pts[:, 1])
+    lon, lat = transformer(src.to_wkt(), LONLAT).transform(pts[:, 0], pts[:, 1])
     f = lonlat_frame(np.column_stack([lon, lat]))
     return GeoFrame(choice, f.local, f.lon_shift)

@@ -83,7 +83,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
         part = part_of_leg[i] if what == "leg" else part_of_piece[i]
         if part != part_no:
             if current is not None:
-                current.extend(_finish(plan, alt, current))
+                current.extend(_finish(plan, heights, current))
             part_no = part
             current = []
             parts.append(current)
@@ -115,7 +115,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
                     heights.between(current, x, y)
                     current.append(wp(x, y, kind=plan.pieces[i].kind))
     if current is not None:
-        current.extend(_finish(plan, alt, current))
+        current.extend(_finish(plan, heights, current))
     return parts
 
 
@@ -125,7 +125,7 @@ def _at(items: list[Item], x: float, y: float) -> bool:
     return last is not None and abs(last.x - x) <= 1e-6 and abs(last.y - y) <= 1e-6
 
 
-def _finish(plan: Plan, alt: float, items: list[Item]) -> list[Item]:
+def _finish(plan: Plan, heights: _Heights, items: list[Item]) -> list[Item]:
     """How a flight part ends: without a launch point, a bare return to launch (the autopilot
     flies it straight); with one, the planned transit has brought the aircraft over home,
     where it lands (21) or returns to launch (20) from directly above."""
@@ -133,7 +133,6 @@ def _finish(plan: Plan, alt: float, items: list[Item]) -> list[Item]:
     if launch is None:
         return [Item(RTL, FRAME_MISSION, kind="rtl")]
     x, y = (float(v) for v in launch.home)  # type: ignore[attr-defined]
-    heights = _Heights(plan.terrain, alt)
     over: list[Item] = []
     if not _at(items, x, y):
         heights.between(items, x, y)

@@ -16,7 +16,7 @@ from shapely.geometry import MultiPolygon, Point, box
 from .check import check_plan
 from .decompose import decompose, interval_at, lattice, rows_of, snap_heights
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
-from .flight import Launch, entry_target, no_route_home, rtl_share, rtl_warnings
+from .flight import Launch, entry_target, home_space, no_route_home, rtl_share, rtl_warnings
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
@@ -65,9 +65,9 @@ class Spaces:
         # Keyed by identity, with the airspace held so that its id cannot be reused.
         hit = cache.get(id(airspace))
         if hit is None:
-            space = (airspace.difference(self.dilated).union(self.free) if self.region.zones
-                     else airspace)
-            hit = cache[id(airspace)] = (airspace, as_multipolygon(space))
+            space = home_space(airspace, self.dilated, self.free) if self.region.zones \
+                else as_multipolygon(airspace)
+            hit = cache[id(airspace)] = (airspace, space)
         return hit[1]
 
     def fixed_wing_airspace(self, launch: Launch | None, turnaround: float,
@@ -150,12 +150,10 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     cells = _cells(cell_legs, rt, frame)
     if not flown.legs:
         raise InfeasiblePlan("the free space is too small for a single leg")
-    report = check_plan(region, settings, free, flown.legs, flown.pieces, flown.paths,
-                        airspace, turnaround > 0 or turn_radius is not None) if check else \
+    report = verified(region, settings, free, flown.legs, flown.pieces, flown.paths,
+                      airspace, turnaround > 0 or turn_radius is not None) if check else \
         CheckReport(
         False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
-    if check and not report.ok:
-        raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
     info, warnings, unsafe = _launch_info(spaces, launch, flown)
     if turnaround > 0:
         info += (("turnaround_m", turnaround),)
@@ -172,12 +170,20 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
 def checked(p: Plan, turnaround: float = 0.0) -> Plan:
     """A plan made with ``check=False`` (multirotor) checked as :func:`plan` would have: the
     same self-check and coverage warning, without planning it again."""
-    report = check_plan(p.region, p.settings, p.free_space, p.legs, p.pieces, p.parts,
-                        p.airspace, turnaround > 0)
-    if not report.ok:
-        raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
+    report = verified(p.region, p.settings, p.free_space, p.legs, p.pieces, p.parts,
+                      p.airspace, turnaround > 0)
     extra = [w for w in _warnings(p.region, report, p.parts, True) if w not in p.warnings]
     return replace(p, check=report, warnings=(*p.warnings, *extra))
+
+
+def verified(region: Region, settings: Settings, free, legs, pieces, parts, airspace,
+             past_ends: bool) -> CheckReport:
+    """The self-check's report (:func:`boustro.check.check_plan`); raises
+    :class:`~boustro.errors.SafetyCheckFailed` with its failures if it did not pass."""
+    report = check_plan(region, settings, free, legs, pieces, parts, airspace, past_ends)
+    if not report.ok:
+        raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
+    return report
 
 
 def check_turnaround(turnaround: float) -> float:

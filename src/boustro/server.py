@@ -178,9 +178,9 @@ def drawing_of(rings) -> dict:
         if rings.crs == "local":
             raise ApiError("the file is in local metres with no place on Earth: open a file "
                            "in lon/lat or a declared CRS")
-        from pyproj import Transformer
+        from .geo import LONLAT, transformer
 
-        to_ll = Transformer.from_crs(rings.crs, "EPSG:4326", always_xy=True).transform
+        to_ll = transformer(rings.crs, LONLAT).transform
     else:
         def to_ll(x, y):
             return x, y

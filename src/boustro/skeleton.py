@@ -191,17 +191,23 @@ class _Scheduler:
         """Times from ``t_now`` at which points at ``p`` moving at ``w`` (rows) reach each
         line (columns); ``inf`` where never, where the line is behind, is one of the vertex's
         own (``own``: per row, its two lines), or the hit falls outside the region's box."""
-        d0 = p @ self.N.T - (self.C[None, :] + t_now)
-        rate = w @ self.N.T - 1.0
+        dt = self._times(p @ self.N.T - (self.C[None, :] + t_now), w @ self.N.T - 1.0,
+                         (p[:, :1], p[:, 1:]), (w[:, :1], w[:, 1:]))
+        rows = np.arange(len(p))
+        dt[rows, own[0]] = np.inf
+        dt[rows, own[1]] = np.inf
+        return dt
+
+    def _times(self, d0: np.ndarray, rate: np.ndarray, p: tuple, w: tuple) -> np.ndarray:
+        """Time to reach each line from its signed distance ``d0`` and closing ``rate``
+        (``inf`` where never or behind), also ``inf`` where the hit, ``p + dt w`` (x and y
+        parts, broadcast against ``d0``), falls outside the region's box. One rule for the
+        matrix of every line and for culled (vertex, line) pairs."""
+        lo, hi = self.box
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             dt = np.where(rate < -1e-12, d0 / -rate, np.inf)
             dt[d0 < -self.tol] = np.inf
-            rows = np.arange(len(p))
-            dt[rows, own[0]] = np.inf
-            dt[rows, own[1]] = np.inf
-            lo, hi = self.box
-            hx = p[:, :1] + dt * w[:, :1]
-            hy = p[:, 1:] + dt * w[:, 1:]
+            hx, hy = p[0] + dt * w[0], p[1] + dt * w[1]
             inside = ((hx >= lo[0] - self.tol) & (hx <= hi[0] + self.tol)
                       & (hy >= lo[1] - self.tol) & (hy <= hi[1] + self.tol))
         dt[~inside] = np.inf
@@ -283,14 +289,9 @@ class _Scheduler:
         p = np.array([v.p0 for v in vs])[rows]
         w = np.array([v.w for v in vs])[rows]
         nrm = self.N[lines]
-        d0 = np.einsum("ij,ij->i", p, nrm) - self.C[lines]
-        rate = np.einsum("ij,ij->i", w, nrm) - 1.0
-        with np.errstate(divide="ignore", invalid="ignore"):
-            dt = np.where((rate < -1e-12) & (d0 >= -self.tol), d0 / -rate, np.inf)
-        with np.errstate(invalid="ignore"):  # inf * 0: never hit, dropped below
-            hit = p + dt[:, None] * w
-        lo, hi = self.box
-        dt[~np.all((hit >= lo - self.tol) & (hit <= hi + self.tol), axis=1)] = np.inf
+        dt = self._times(np.einsum("ij,ij->i", p, nrm) - self.C[lines],
+                         np.einsum("ij,ij->i", w, nrm) - 1.0, (p[:, 0], p[:, 1]),
+                         (w[:, 0], w[:, 1]))
         own_in = np.array([v.line_in for v in vs])[rows]
         own_out = np.array([v.line_out for v in vs])[rows]
         dt[(lines == own_in) | (lines == own_out)] = np.inf

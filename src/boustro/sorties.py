@@ -28,12 +28,12 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .check import check_plan
-from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
-from .flight import Launch, launch_for, no_route_home, rtl_share, rtl_warnings
+from .errors import InfeasiblePlan, InvalidSettings
+from .flight import Launch, home_space, launch_for, no_route_home, rtl_share, rtl_warnings
 from .freespace import dilated_zones
-from .geometry import as_multipolygon, polyline_length, unrepeated
+from .geometry import polyline_length, unrepeated
 from .paths import Router
+from .planner import verified
 from .types import Leg, Piece, PieceKind, Plan
 from .wind import Vehicle, Wind, corner_times, path_time, segment_times
 
@@ -142,8 +142,8 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
         raise InvalidSettings("overlap", f"must be a whole number of legs >= 0, got {overlap}")
     launch, warnings = _launch(plan)
     dilated = dilated_zones(plan.region, plan.settings)
-    space = as_multipolygon(launch.airspace.difference(dilated).union(plan.free_space)
-                            if plan.region.zones else launch.airspace)
+    space = (home_space(launch.airspace, dilated, plan.free_space) if plan.region.zones
+             else launch.airspace)
     fl = _flight(plan, wind, vehicle, north, budget.per_leg)
     transits = _Transits(Router(space), np.asarray(launch.home, float), fl, wind, vehicle, north)
     vertical = altitude / battery.climb_rate + altitude / battery.descent_rate if battery else 0.0
@@ -165,10 +165,8 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
     else:
         raise InfeasiblePlan("could not cut the survey into sorties that fit: the flight-time "
                              "model and the cut disagree (report this)")
-    report = check_plan(plan.region, plan.settings, plan.free_space, out.legs, out.pieces,
-                        out.parts, launch.airspace, any(k == "turnaround_m" for k, _ in plan.info))
-    if not report.ok:
-        raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
+    report = verified(plan.region, plan.settings, plan.free_space, out.legs, out.pieces,
+                      out.parts, launch.airspace, any(k == "turnaround_m" for k, _ in plan.info))
     sorties = [Sortie(a, b, t, polyline_length(p), c) for (a, b), t, p, c in
                zip(cuts, times, out.parts, counts, strict=True)]
     share, stretches = rtl_share(out.parts, launch.home, dilated)

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from ..geo import LONLAT, transformer
 from ..terrain import Terrain
 
 
@@ -26,8 +27,6 @@ def read_dem(path: str | Path, frame) -> Terrain:
     except ImportError:
         raise InputError(f"{path}: reading a DEM needs rasterio: pip install "
                          "'boustro[background]'") from None
-    from pyproj import Transformer
-
     p = Path(path)
     if not p.is_file():
         raise InputError(f"{p}: no such file (--dem)")
@@ -43,7 +42,7 @@ def read_dem(path: str | Path, frame) -> Terrain:
             lat = min(abs(src.bounds.bottom), abs(src.bounds.top))
     except rasterio.errors.RasterioError as e:
         raise InputError(f"{p}: cannot be read as a raster ({e}) (--dem)") from None
-    to_dem = Transformer.from_crs("EPSG:4326", crs, always_xy=True)
+    to_dem = transformer(LONLAT, crs)
 
     def ground(pts: np.ndarray) -> np.ndarray:
         ll = frame.to_lonlat(np.asarray(pts, float)[:, :2])

@@ -14,6 +14,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from .errors import InvalidSettings
 from .types import Plan
 
@@ -158,7 +160,11 @@ class _Heights:
         if not self.terrain:
             return Item(command, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, self.altitude, leg,
                         kind)
-        z = self.alt[(round(x, 6), round(y, 6))]
+        z = self.alt.get((round(x, 6), round(y, 6)))
+        if z is None:  # a vertex the joined path merged with a neighbour within a nanometre
+            keys = np.array(list(self.alt))
+            k = int(np.argmin(np.hypot(keys[:, 0] - x, keys[:, 1] - y)))
+            z = self.alt[tuple(keys[k])]
         return Item(command, FRAME_GLOBAL, (0.0, 0.0, 0.0, 0.0), x, y, z, leg, kind,
                     self.altitude)
 

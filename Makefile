@@ -41,6 +41,9 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/ruff check src tests bench
+	@# Bytecode written once, so the command-line tests' subprocesses and the batch's workers
+	@# do not each compile the package (PYTHONDONTWRITEBYTECODE may be set).
+	$(BIN)/python -m compileall -q src
 	$(BIN)/python -m pytest -n 2 tests
 
 lint: $(STAMP)

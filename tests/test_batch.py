@@ -29,12 +29,16 @@ def _summary(outdir: Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
-def test_a_batch_with_bad_fields_in_a_pool(tmp_path: Path):
+#: The batch's plan options: a fixed angle, so each field is one plan (the angle search is
+#: test_angle's); what is tested here is the batch around the plans.
+PLAN = ["--id-field", "name", "--formats", "geojson,plan", "--spacing", "20", "--altitude", "50",
+        "--angle", "0", "-q"]
+
+
+def test_a_batch_with_bad_fields_in_a_pool_and_on_a_dask_cluster(tmp_path: Path):
     src = write(tmp_path / "fields.geojson", 200, bad=5, size=(100.0, 180.0))
     out = tmp_path / "pool"
-    assert main(["batch", str(src), "-o", str(out), "--id-field", "name", "--workers", "2",
-                 "--formats", "geojson,plan", "--spacing", "20", "--altitude", "50",
-                 "-q"]) == 0
+    assert main(["batch", str(src), "-o", str(out), "--workers", "2", *PLAN]) == 0
     rows = _summary(out)
     assert [r["id"] for r in rows] == [f"f{k:04d}" for k in range(200)]
     bad = [r for r in rows if r["status"] == "error"]
@@ -46,23 +50,11 @@ def test_a_batch_with_bad_fields_in_a_pool(tmp_path: Path):
     assert all(float(r["path_length_m"]) > 0 for r in rows if r["status"] == "planned")
     layer = pyogrio_raw.read(out / "summary.gpkg")
     assert len(layer[2]) == 200
-    pytest.shared_pool_rows = rows  # the dask test compares with these
-
-
-def test_the_same_batch_on_a_dask_cluster_gives_the_same_summary(tmp_path: Path):
     distributed = pytest.importorskip("dask.distributed")
-    rows = getattr(pytest, "shared_pool_rows", None)
-    src = write(tmp_path / "fields.geojson", 200, bad=5, size=(100.0, 180.0))
-    if rows is None:
-        assert main(["batch", str(src), "-o", str(tmp_path / "pool"), "--id-field", "name",
-                     "--formats", "geojson,plan", "--spacing", "20", "--altitude", "50",
-                     "--workers", "2", "-q"]) == 0
-        rows = _summary(tmp_path / "pool")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster:
-        assert main(["batch", str(src), "-o", str(tmp_path / "dask"), "--id-field", "name",
-                     "--formats", "geojson,plan", "--spacing", "20", "--altitude", "50",
-                     "--scheduler", cluster.scheduler_address, "-q"]) == 0
+        assert main(["batch", str(src), "-o", str(tmp_path / "dask"),
+                     "--scheduler", cluster.scheduler_address, *PLAN]) == 0
     assert _summary(tmp_path / "dask") == rows
 
 
@@ -70,7 +62,7 @@ def test_resume_plans_only_what_an_interrupted_batch_left(tmp_path: Path):
     src = write(tmp_path / "fields.geojson", 12, bad=1)
     out = tmp_path / "out"
     args = ["batch", str(src), "-o", str(out), "--id-field", "name", "--spacing", "20",
-            "--workers", "1", "-q"]
+            "--angle", "0", "--workers", "1", "-q"]
     assert main(args) == 0
     rows = _summary(out)
     # Interrupted: only the first 6 rows were written, and field f0003's file is gone too.

@@ -59,16 +59,25 @@ def test_noisy_plan_is_as_good_as_the_clean_one(clean_plans, name, sigma):
     _safe(noisy)
 
 
-@pytest.mark.xfail(strict=True, reason="the clean plan flies a row exactly along a shed's "
-                   "margin edge; the digitised edge cuts that row in two: 19 legs for 18, and "
-                   "the extra cell's transitions add 3.5 % (see the closing note of #12)")
-def test_long_field_with_sheds_digitised():
+@pytest.mark.parametrize("sigma", [
+    0.5, 2.0,
+    pytest.param(1.0, marks=pytest.mark.xfail(strict=True, reason=(
+        "a dip of the digitised shed's margin reaches 2.5 m below the row that the clean "
+        "plan flies along the margin edge, deeper than a bridge steps (a quarter spacing, "
+        "2 m): 19 legs for 18, and 3.5 % longer (see the closing note of #12)"))),
+])
+def test_long_field_with_sheds_digitised(sigma):
+    """The clean plan flies a row exactly along the first shed's margin edge; digitised, the
+    edge dips across that row and the leg steps off it past the dips (a bridge)."""
     outer, holes, spacing = SHAPES["long_field_sheds"]
     s = boustro.Settings(spacing, margin=5, angle=90)
     clean = boustro.plan(boustro.region_from_polygon(outer, holes), s)
-    noisy = boustro.plan(digitise(outer, holes, sigma=0.5, seed=7), s)
-    assert len(noisy.legs) <= 1.05 * len(clean.legs)
-    assert noisy.length <= 1.03 * clean.length
+    noisy = boustro.plan(digitise(outer, holes, sigma=sigma, seed=7), s)
+    length, legs = (1.03, 1.05) if sigma <= 1 else (1.05, 1.10)
+    assert len(noisy.legs) <= legs * len(clean.legs)
+    assert noisy.length <= length * clean.length
+    assert noisy.check.coverage >= 0.99
+    _safe(noisy)
 
 
 def _circle(n: int, noise: float) -> boustro.Region:
@@ -120,3 +129,27 @@ def test_random_noisy_fields_are_safe_and_close_to_clean(w, h, sigma, zx, zy, se
     _safe(noisy)
     assert noisy.check.ok and noisy.check.coverage >= 0.985
     assert len(noisy.legs) <= 1.1 * len(clean.legs) + 1
+
+
+def test_a_bridged_leg_is_flown_as_one_pass_with_the_camera_on():
+    """The digitised long field's row along the first shed's margin is one leg that steps off
+    its line (a bridge): its points are on the flown path, every one inside the free space,
+    and the mission flies them between the leg's start and end with the camera on."""
+    from boustro.mission import MissionSettings, mission_items
+
+    outer, holes, spacing = SHAPES["long_field_sheds"]
+    p = boustro.plan(digitise(outer, holes, sigma=0.5, seed=7),
+                     boustro.Settings(spacing, margin=5, angle=90))
+    bridged = [leg for leg in p.legs if leg.via]
+    assert bridged
+    leg = bridged[0]
+    assert abs(leg.start[1] - leg.end[1]) < 1e-6  # both ends on the row
+    # No step deeper than a quarter spacing off the row.
+    assert max(abs(y - leg.start[1]) for _, y in leg.via) <= spacing / 4 + 1e-9
+    assert p.free_space.buffer(1e-3).covers(leg.line)
+    assert leg.length > abs(leg.end[0] - leg.start[0])
+    (items,) = mission_items(p, MissionSettings(trigger_distance=10.0))
+    kinds = [(it.kind, it.leg) for it in items if it.leg == leg.index]
+    assert [k for k, _ in kinds] == (["leg_start", "trigger_on"] + ["leg_via"] * len(leg.via)
+                                     + ["leg_end", "trigger_off"])
+    _safe(p)

@@ -190,6 +190,30 @@ def test_random_offsets_are_valid_safe_and_between_mitre_and_round(poly, ds):
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.tuples(st.floats(-50, 50), st.floats(-50, 50)), min_size=3, max_size=12),
+       st.floats(0.2, 15), st.booleans())
+def test_convex_zones_grow_as_the_framed_wavefront_does(points, d, bevel):
+    """A convex zone's outward offset, read off its bisectors with no event queue, is the
+    framed skeleton's (the general path; bevelled, as the planner grows zones: unbevelled, a
+    needle's mitre reaches past the frame), and lies between GEOS's round and mitre growth."""
+    from boustro.skeleton import _convex_outward, _framed_outward
+
+    # Edges of a micrometre or less dropped: GEOS bevels such a corner, the skeleton does not.
+    hull = shapely.MultiPoint(points).convex_hull.simplify(1e-6)
+    if not isinstance(hull, Polygon) or hull.area < 1.0:
+        return
+    fast = _convex_outward(hull, d, bevel)
+    if fast is None:  # a corner that is bevelled: the general path only
+        assert bevel
+        return
+    assert fast.is_valid
+    tol = 1e-7 * max(fast.area, 1.0)
+    if bevel:
+        assert fast.symmetric_difference(_framed_outward(hull, d, bevel)).area <= tol
+    assert hull.buffer(d, quad_segs=32).difference(fast).area <= tol
+    assert fast.difference(hull.buffer(d, join_style="mitre", mitre_limit=1e4)).area <= tol
+
+
 @given(regions(), st.floats(0.5, 20))
 def test_culled_split_candidates_give_the_same_offset(poly, d):
     """Culling (an R-tree of the lines each reflex vertex can reach by ``d``) changes how

@@ -24,7 +24,7 @@ are metres.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 from itertools import pairwise
 
@@ -97,6 +97,8 @@ class Decomposition:
     raw: tuple[SweepCell, ...]
     cells: tuple[SweepCell, ...]
     strips: tuple[Strip, ...]
+    #: As :attr:`RowGraph.bridges`.
+    bridges: dict = field(default_factory=dict)
 
 
 def row_intervals(space: BaseGeometry, ys: np.ndarray, min_len: float) -> list[np.ndarray]:
@@ -208,19 +210,27 @@ class RowGraph:
     strips: tuple[Strip, ...]
     moved: dict
     gone: frozenset
+    #: Legs that step off their row past a wiggle (see :func:`_bridged`): ``(y, x_left,
+    #: x_right)`` -> the ``(m, 2)`` points flown between the two ends, left to right.
+    bridges: dict = field(default_factory=dict)
 
 
-def rows_of(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float) -> RowGraph:
+def rows_of(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
+            bridge: bool = True) -> RowGraph:
     """The :class:`RowGraph` of ``space`` (sweep frame) on rows near ``ys`` (sorted): rows
-    settled off wiggles, their intervals, the strips, moved cap rows and left-out splinters."""
+    settled off wiggles (and bridged past them, with ``bridge``), their intervals, the
+    strips, moved cap rows and left-out splinters."""
     space = as_multipolygon(space)
-    ys, intervals = _settle(space, np.asarray(ys, float), spacing)
+    if bridge:
+        ys, intervals, bridges = settled_or_bridged(space, np.asarray(ys, float), spacing)
+    else:
+        (ys, intervals), bridges = _settle(space, np.asarray(ys, float), spacing), {}
     row_of = np.concatenate([np.full(len(iv), k) for k, iv in enumerate(intervals)]).astype(int)
     ivs = np.vstack(intervals) if row_of.size else np.zeros((0, 2))
     splinters = np.concatenate([_splinters(iv, spacing) for iv in intervals]) if len(ivs) else []
     strips, moved, gone = _caps(_link(_strips(space, ys), ys, row_of, ivs), ys, row_of, spacing)
     gone |= _lone_splinters(strips, np.flatnonzero(splinters))
-    return RowGraph(ys, row_of, ivs, tuple(strips), moved, frozenset(gone))
+    return RowGraph(ys, row_of, ivs, tuple(strips), moved, frozenset(gone), bridges)
 
 
 def decompose(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
@@ -241,7 +251,7 @@ def decompose(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
     chains = _chains(strips, g.row_of, g.intervals, g.ys, spacing, rows_in, set(g.gone))
     cells = _merge([c for c, _, _ in chains], _adjacency(chains, strips))
     raw = tuple(c for c, _, _ in chains)
-    return Decomposition(raw, tuple(cells), tuple(strips))
+    return Decomposition(raw, tuple(cells), tuple(strips), g.bridges)
 
 
 #: How far (fraction of the spacing) a row may move off the lattice to fly in fewer pieces.
@@ -280,6 +290,110 @@ def _settle(space: BaseGeometry, ys: np.ndarray,
     return rows, out
 
 
+#: How far (fraction of the spacing) a leg may step off its row to pass a wiggle that cuts the
+#: row, rather than end there: a digitised margin edge that grazes the row dips across it.
+BRIDGE = 1 / 4
+#: Candidate steps, in fractions of ``BRIDGE``: the smallest that clears the wiggle is taken.
+_BRIDGE_STEPS = np.arange(1, 9) / 8
+#: How many intervals farther along a row a bridge may reach (over the splinters between).
+_BRIDGE_REACH = 3
+
+
+def _bridged(space: BaseGeometry, ys: np.ndarray, intervals: list[np.ndarray],
+             spacing: float) -> tuple[list[np.ndarray], dict]:
+    """Consecutive intervals of a row joined into one leg where the gap between them is a
+    wiggle the leg can pass within ``BRIDGE`` spacings of its row (see :func:`_bypass`), and
+    the bridges' points (keyed by the joined row, as :attr:`RowGraph.bridges`).
+
+    A digitised margin edge that runs along a row (as a zone's flat margin edge does on the
+    clean shape) dips across it here and there; each dip would end the leg, and its two pieces
+    would fall in different cells, with their own connections. Stepping off the row by up to a
+    quarter spacing costs under a quarter of a swath of coverage, on the side of the dip, where
+    the margin is."""
+    grown = space.buffer(1e-6 * spacing, join_style="mitre")
+    shapely.prepare(grown)
+    out, bridges = [], {}
+    for y, iv in zip(ys.tolist(), intervals, strict=True):
+        if len(iv) < 2:
+            out.append(iv)
+            continue
+        joined: list[list] = [[*iv[0].tolist(), []]]
+        i = 1
+        while i < len(iv):
+            a1, b1, via = joined[-1]
+            done = False
+            for j in range(min(i + _BRIDGE_REACH, len(iv)) - 1, i - 1, -1):
+                a2, b2 = iv[j].tolist()
+                after = via[-1][0] if via else a1
+                pts = _bypass(space, grown, y, after, b1, a2, b2, spacing)
+                if pts is not None:
+                    joined[-1] = [a1, b2, via + pts]
+                    i, done = j + 1, True
+                    break
+            if not done:
+                joined.append([*iv[i].tolist(), []])
+                i += 1
+        out.append(np.array([[a, b] for a, b, _ in joined], float).reshape(-1, 2))
+        for a, b, via in joined:
+            if via:
+                bridges[(float(y), float(a), float(b))] = np.array(via, float)
+    return out, bridges
+
+
+def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: float,
+            a2: float, b2: float, spacing: float) -> list[tuple[float, float]] | None:
+    """The four points of a step off the row at ``y`` from the interval ending at ``b1`` to
+    the one starting at ``a2`` (it may start no farther left than ``a1``), or ``None``.
+
+    The leg leaves its row at ``x0``, slopes (1 in 3, else 1 in 1) to a height ``y'`` within
+    ``BRIDGE`` spacings, flies level past the gap and slopes back to the row at ``x3``. The
+    smallest step (then the gentler slope) is taken whose polyline lies in the free space
+    (``grown`` by a micrometre) and whose swath leaves uncovered at most a spacing squared of
+    the free space the row's own swath covered between ``x0`` and ``x3``."""
+    cands = []
+    for step in (BRIDGE * spacing * _BRIDGE_STEPS).tolist():
+        for run in (3 * step, step):
+            x0, x3 = max(a1, b1 - 2 * run), min(b2, a2 + 2 * run)
+            if x0 + run > b1 or x3 - run < a2:
+                continue  # no room on the row for the slope
+            for sign in (-1.0, 1.0):
+                yy = y + sign * step
+                cands.append([(x0, y), (x0 + run, yy), (x3 - run, yy), (x3, y)])
+    if not cands:
+        return None
+    ok = np.flatnonzero(shapely.covers(grown, shapely.linestrings(np.asarray(cands, float))))
+    half = spacing / 2
+    for i in ok.tolist():
+        pts = cands[i]
+        x0, x3 = pts[0][0], pts[3][0]
+        own = band(space, y - half, y + half).intersection(box(x0, y - half, x3, y + half))
+        swath = shapely.buffer(shapely.linestrings(pts), half, cap_style="flat")
+        if own.difference(swath).area <= spacing * spacing:
+            return pts
+    return None
+
+
+def settled_or_bridged(space: BaseGeometry, ys: np.ndarray,
+                        spacing: float) -> tuple[np.ndarray, list[np.ndarray], dict]:
+    """Each row settled off its wiggles (:func:`_settle`) and then bridged past those left
+    (:func:`_bridged`), unless bridging it where it was flies it in as few legs: a bridge
+    steps off the row only where a wiggle cuts it, a settled row moves along its whole length
+    (an edge row moved away from a digitised edge leaves that edge's bumps to legs of their
+    own)."""
+    rows, out = _settle(space, ys, spacing)
+    moved = np.flatnonzero(rows != ys)
+    if len(moved):
+        here, _ = _bridged(space, ys[moved], row_intervals(space, ys[moved], MIN_LEG * spacing),
+                           spacing)
+        there, _ = _bridged(space, rows[moved], [out[k] for k in moved.tolist()], spacing)
+        for k, a, b in zip(moved.tolist(), here, there, strict=True):
+            if len(a) <= len(b):
+                rows[k] = ys[k]
+                out[k] = row_intervals(space, ys[k:k + 1], MIN_LEG * spacing)[0]
+    out, bridges = _bridged(space, rows, out, spacing)
+    return rows, out, bridges
+
+
 def _length(iv: np.ndarray) -> float:
     return float((iv[:, 1] - iv[:, 0]).sum()) if len(iv) else 0.0
 
@@ -300,12 +414,12 @@ SPLINTER = 0.25
 
 def _splinters(iv: np.ndarray, spacing: float) -> np.ndarray:
     """Which of a row's intervals are splinters, on a row of several: one shorter than
-    ``SPLINTER`` spacings within a spacing of another (where a row grazes the tip of a
-    wiggle; a short interval on its own, across a narrow spur of the field, stays a leg), or
-    one shorter than a spacing that
-    lies within a spacing of a longer one on the same row, cut off it by a spike of the
-    boundary. Flown, it would be a leg of its own with two turns; left out, the neighbouring
-    legs' swaths cover most of it (the coverage pass adds a leg if they do not)."""
+    ``SPLINTER`` spacings (where a row grazes the tip of a wiggle; across a narrow spur of the
+    field it is chained to the next row's, see :func:`_lone_splinters`, and stays a leg), or
+    one shorter than a spacing that lies within a spacing of a longer one on the same row, cut
+    off it by a spike of the boundary. Flown, it would be a leg of its own with two turns;
+    left out, the neighbouring legs' swaths cover most of it (the coverage pass adds a leg if
+    they do not)."""
     length = iv[:, 1] - iv[:, 0]
     if len(iv) < 2:
         return np.zeros(len(iv), bool)
@@ -315,8 +429,7 @@ def _splinters(iv: np.ndarray, spacing: float) -> np.ndarray:
     long_after = np.r_[length[1:] >= spacing, False]
     splinter = (length < spacing) & (((gap_before <= spacing) & long_before)
                                          | ((gap_after <= spacing) & long_after))
-    near = (gap_before <= spacing) | (gap_after <= spacing)
-    return splinter | ((length < SPLINTER * spacing) & near)
+    return splinter | (length < SPLINTER * spacing)
 
 
 def _lone_splinters(strips: list[Strip], candidates: np.ndarray) -> set[int]:

@@ -101,6 +101,9 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
             if ms.trigger_distance:
                 current.append(Item(TRIGGER, FRAME_MISSION, (ms.trigger_distance, 0.0, 1.0, 0.0),
                                     leg=i, kind="trigger_on"))
+            for x, y in leg.via:  # a step off the line past a wiggle, camera on
+                heights.between(current, x, y)
+                current.append(wp(x, y, leg=i, kind="leg_via"))
             heights.between(current, *leg.end)
             current.append(wp(*leg.end, leg=i, kind="leg_end"))
             if ms.trigger_distance:

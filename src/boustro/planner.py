@@ -34,7 +34,10 @@ SNAP = 1e-3
 #: Rounds of gap-closing legs, and the least gap (in spacing^2) worth one.
 GAP_ROUNDS = 3
 GAP_AREA = 0.05
-COVERAGE_GOAL = 0.992
+#: Coverage below which gaps get legs: 99 % of the free space, and a twentieth of a percent
+#: for the sampled measure's error on large plans (small ones are measured exactly). Higher,
+#: a digitised edge's bumps (the noise, not the field) would each get a leg.
+COVERAGE_GOAL = 0.9905
 
 
 @dataclass(frozen=True, eq=False)
@@ -225,19 +228,29 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
         transit = spaces.transit
         return Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
 
-    extra: dict[int, list[np.ndarray]] = {}
+    def rounds(graph):
+        extra: dict[int, list[np.ndarray]] = {}
+        for _ in range(GAP_ROUNDS + 1):
+            dec = decompose(free_s, ys, d, extra, graph)
+            cell_legs = connect(list(dec.cells), free_router, turn, run, dec.bridges)
+            rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
+                       pace=pace)
+            more = _gap_legs(rt, dec, free_s, d, extra)
+            if not more:
+                break
+            for s_i, rows in more.items():
+                extra.setdefault(s_i, []).extend(rows)
+        return cell_legs, rt, len(dec.raw)
+
     graph = rows_of(free_s, ys, d)  # the same rows and strips in every round
-    for _ in range(GAP_ROUNDS + 1):
-        dec = decompose(free_s, ys, d, extra, graph)
-        cell_legs = connect(list(dec.cells), free_router, turn, run)
-        rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
-                   pace=pace)
-        more = _gap_legs(rt, dec, free_s, d, extra)
-        if not more:
-            break
-        for s_i, rows in more.items():
-            extra.setdefault(s_i, []).extend(rows)
-    return cell_legs, rt, len(dec.raw)
+    best = rounds(graph)
+    if graph.bridges:
+        # A bridge saves a leg, but the cells it joins may fly worse than the pieces did (a
+        # row along a zone's margin edge, stepped under it): the quicker of the two is flown.
+        plain = rounds(rows_of(free_s, ys, d, bridge=False))
+        if plain[1].cost < best[1].cost - 1e-9:
+            best = plain
+    return best
 
 
 @dataclass(frozen=True, eq=False)
@@ -283,15 +296,18 @@ def _assemble(rt, frame: SweepFrame, home) -> _Flown:
         part = len(parts) - 1
         leg_pts = to_local(np.array([[a, b] for a, b in z.legs]).reshape(-1, 2)).reshape(-1, 2, 2)
         runs = z.turnarounds or [(None, None)] * len(leg_pts)
-        for i, ((a, b), (run_in, run_out)) in enumerate(zip(leg_pts, runs, strict=True)):
+        vias = z.vias or [np.zeros((0, 2))] * len(leg_pts)
+        for i, ((a, b), (run_in, run_out), via) in enumerate(zip(leg_pts, runs, vias,
+                                                                  strict=True)):
             if i:
                 add(PieceKind.CONNECTION, to_local(z.connections[i - 1]))
             if run_in is not None:
                 add(PieceKind.TURNAROUND, to_local(run_in))
             flight.append(("leg", len(legs)))
+            via = to_local(via) if len(via) else via
             legs.append(Leg((float(a[0]), float(a[1])), (float(b[0]), float(b[1])), visit[ci],
-                            len(legs), part))
-            parts[-1].append(np.array([a, b]))
+                            len(legs), part, tuple(map(tuple, via.tolist()))))
+            parts[-1].append(np.vstack([a, via, b]))
             if run_out is not None:
                 add(PieceKind.TURNAROUND, to_local(run_out))
     if home is not None and rt.zigzags:
@@ -332,7 +348,7 @@ def _flyable(flown: _Flown, radius: float, space) -> _Flown:
     parts: dict[int, list[np.ndarray]] = {}
     for what, i in flight:
         item = legs_out[i] if what == "leg" else pieces[i]
-        coords = np.array([item.start, item.end]) if what == "leg" else item.coords
+        coords = item.points if what == "leg" else item.coords
         parts.setdefault(item.part, []).append(coords)
     paths = tuple(_join(parts[k]) for k in sorted(parts))
     return _Flown(tuple(legs_out), tuple(pieces), paths, tuple(flight))

@@ -108,7 +108,7 @@ def layers_of(plan, north: float = 0.0, crs: str | None = None) -> Layers:
         zones=tuple(z.polygon for z in plan.region.zones),
         free=plan.free_space,
         cells=tuple((c.index, c.polygon) for c in plan.cells if not c.polygon.is_empty),
-        legs=tuple(np.array([leg.start, leg.end]) for leg in plan.legs),
+        legs=tuple(leg.points for leg in plan.legs),
         connections=tuple(p.coords for p in plan.pieces
                           if p.kind in ("connection", "turnaround")),
         transitions=tuple(p.coords for p in plan.pieces if p.kind == "transition"),

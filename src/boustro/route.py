@@ -40,6 +40,8 @@ class Route:
     cells: tuple[int, ...]
     zigzags: tuple[Zigzag, ...]
     hops: tuple[Hop, ...]
+    #: The zig-zags' and hops' length, or time with a ``pace`` (no home transits).
+    cost: float = 0.0
 
 
 def _cost(d: np.ndarray, pace=None) -> np.ndarray:
@@ -139,7 +141,7 @@ def _routed(seq: list[int], chosen: list[int], options, free: Router, transit,
     total = sum(_zigzag_cost(z, pace) for z in zigzags) + sum(
         math.inf if h.coords is None else float(_cost(np.diff(h.coords, axis=0), pace).sum())
         for h in hops)
-    return total, Route(tuple(seq), zigzags, hops)
+    return total, Route(tuple(seq), zigzags, hops, total)
 
 
 def _nearest_first(order: list[int], options: dict[int, list[Zigzag]],

@@ -814,9 +814,47 @@ def outward(ring_area: BaseGeometry, d: float, bevel: bool = False) -> MultiPoly
     (``bevel`` as in :func:`offset`)."""
     if d <= 0:
         return MultiPolygon(polygons_of(ring_area))
+    convex = _convex_outward(ring_area, d, bevel)
+    return convex if convex is not None else _framed_outward(ring_area, d, bevel)
+
+
+def _framed_outward(ring_area: BaseGeometry, d: float, bevel: bool) -> MultiPolygon:
+    """:func:`outward` of any polygon: the interior offset of a frame with it as a hole."""
     x0, y0, x1, y1 = ring_area.bounds
     pad = 4 * d + max(x1 - x0, y1 - y0)
     frame = shapely.box(x0 - pad, y0 - pad, x1 + pad, y1 + pad)
     grown = offset(frame.difference(ring_area), d, bevel=bevel)
     inner = frame.buffer(-d, join_style="mitre").difference(grown)
     return MultiPolygon(polygons_of(inner))
+
+
+def _convex_outward(area: BaseGeometry, d: float, bevel: bool) -> MultiPolygon | None:
+    """The outward offset of a convex polygon without holes whose every corner keeps its mitre
+    (see :meth:`_Wavefront._bevels`), else ``None``.
+
+    Outside a convex polygon the wavefront has no events (every edge only lengthens), so its
+    skeleton offset is each vertex moved along its bisector to where the two edges' lines,
+    each moved ``d`` outward, meet: ``v + d (n1 + n2) / (1 + n1 . n2)`` for the outward unit
+    normals ``n1``, ``n2`` of its edges. Zones are mostly buildings and plots: this skips the
+    frame, the event queue and the check for each of them."""
+    if not isinstance(area, Polygon) or area.interiors or area.is_empty:
+        return None
+    x0, y0, x1, y1 = area.bounds
+    ring, _ = drop_degenerate(as_ring(orient(area, 1.0).exterior.coords),
+                              1e-12 * max(x1 - x0, y1 - y0, 1e-9))
+    if len(ring) < 3:
+        return None
+    edge = np.roll(ring, -1, axis=0) - ring
+    length = np.hypot(*edge.T)
+    normal = np.column_stack([edge[:, 1], -edge[:, 0]]) / length[:, None]  # right of a CCW edge
+    n_in, n_out = np.roll(normal, 1, axis=0), normal  # the edges before and after each vertex
+    cross = n_in[:, 0] * n_out[:, 1] - n_in[:, 1] * n_out[:, 0]
+    dot = np.einsum("ij,ij->i", n_in, n_out)
+    if np.any(cross <= 0):
+        return None  # a reflex (or straight) vertex: not convex
+    turn = np.arctan2(cross, dot)
+    shorter = np.minimum(length, np.roll(length, 1))
+    if bevel and (np.any(shorter < d) or np.any(turn > _MITRE_TURN)):
+        return None
+    grown = ring + d * (n_in + n_out) / (1.0 + dot)[:, None]
+    return MultiPolygon([Polygon(grown)])

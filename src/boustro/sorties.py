@@ -246,7 +246,7 @@ def _leads_in(plan: Plan, what: str, i: int) -> bool:
 
 
 def _coords(plan: Plan, items: list[tuple[str, int]]) -> np.ndarray:
-    pts = [np.array([plan.legs[i].start, plan.legs[i].end]) if w == "leg"
+    pts = [plan.legs[i].points if w == "leg"
            else plan.pieces[i].coords for w, i in items]
     return unrepeated(np.vstack(pts), 1e-9)
 
@@ -397,8 +397,8 @@ def _assemble(plan: Plan, fl: _Flight, cuts: list[tuple[int, int]], transits: _T
                     continue
                 leg = plan.legs[i]
                 flight.append(("leg", len(legs)))
-                legs.append(Leg(leg.start, leg.end, leg.cell, len(legs), s))
-                chunks.append(np.array([leg.start, leg.end]))
+                legs.append(replace(leg, index=len(legs), part=s))
+                chunks.append(leg.points)
         add_piece(PieceKind.HOME_TRANSIT, transits.path(b, False))
         parts.append(unrepeated(np.vstack(chunks), 1e-9))
     return replace(plan, legs=tuple(legs), pieces=tuple(pieces), flight=tuple(flight),

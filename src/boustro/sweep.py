@@ -37,6 +37,9 @@ class CellLegs:
     #: ``(k, 2)``: where each row's flight begins and ends in x, past the leg's ends by the
     #: turnaround (``None``: at the leg's ends).
     ends: np.ndarray | None = None
+    #: Per row, the ``(m, 2)`` points a leg flies between its ends, left to right, where it
+    #: steps off its row past a wiggle (see :func:`boustro.decompose._bridged`); else none.
+    vias: tuple[np.ndarray, ...] = ()
 
 
 @dataclass(frozen=True, eq=False)
@@ -50,6 +53,8 @@ class Zigzag:
     #: Per leg, the straight run in before it and out after it, camera off (``(2, 2)``
     #: arrays, ``None`` where there is none).
     turnarounds: tuple[tuple[np.ndarray | None, np.ndarray | None], ...] = ()
+    #: Per leg, the ``(m, 2)`` points flown between its ends, in flight order.
+    vias: tuple[np.ndarray, ...] = ()
 
     @property
     def entry(self) -> np.ndarray:
@@ -107,14 +112,16 @@ def _run_from(piece, x0: float, sign: float) -> float:
 
 
 def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
-            turnaround: float = 0.0) -> list[CellLegs]:
+            turnaround: float = 0.0, bridges: dict | None = None) -> list[CellLegs]:
     """Legs and both ends' connections for every cell, inside the free space that ``free``
     routes in: the chord where it lies in it, else the shortest path inside the strip that
     links the two legs, else (the ends touch that strip only along a leg, as at a zone's flat
     margin edge) the shortest path in the whole free space.
 
     With a ``turnaround`` (metres) each leg is carried on past its ends inside ``turn``'s
-    domain (see :func:`turnaround_ends`), and the connections join those points inside it."""
+    domain (see :func:`turnaround_ends`), and the connections join those points inside it.
+    ``bridges``: the decomposition's legs that step off their row (see
+    :attr:`boustro.decompose.Decomposition.bridges`)."""
     ends = (turnaround_ends(cells, turn, turnaround) if turn is not None and turnaround > 0
             else [c.rows[:, 1:3] for c in cells])
     domain = free if turn is None or turnaround <= 0 else turn
@@ -150,11 +157,13 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
                                  "the sweep frame")
         conns[(ci, i, side)] = straighten(path, grown)
     out = []
+    none = np.zeros((0, 2))
     for ci, c in enumerate(cells):
         n = len(c.rows) - 1
+        vias = tuple((bridges or {}).get(tuple(r), none) for r in c.rows.tolist())
         out.append(CellLegs(c, c.rows, tuple(conns[(ci, i, 0)] for i in range(n)),
                             tuple(conns[(ci, i, 1)] for i in range(n)),
-                            ends[ci] if domain is not free else None))
+                            ends[ci] if domain is not free else None, vias))
     return out
 
 
@@ -167,7 +176,7 @@ def zigzag(cl: CellLegs, from_bottom: bool, from_left: bool) -> Zigzag | None:
         return None
     order = range(n) if from_bottom else range(n - 1, -1, -1)
     pts: list[np.ndarray] = []
-    legs, conns, turns = [], [], []
+    legs, conns, turns, vias = [], [], [], []
     left = from_left
     prev = None
     for i in order:
@@ -183,10 +192,14 @@ def zigzag(cl: CellLegs, from_bottom: bool, from_left: bool) -> Zigzag | None:
             pts.extend(c[1:-1])
         run_in = np.array([ea, a]) if ea != a else None
         run_out = np.array([b, eb]) if eb != b else None
-        pts += [np.array(p) for p in (ea, a, b, eb)]
+        via = cl.vias[i] if cl.vias else np.zeros((0, 2))
+        via = via if left else via[::-1]
+        pts += [np.array(ea), np.array(a), *via, np.array(b), np.array(eb)]
         legs.append((a, b))
         turns.append((run_in, run_out))
+        vias.append(via)
         left = not left
         prev = i
-    return Zigzag(unrepeated(np.asarray(pts)), tuple(legs), tuple(conns), tuple(turns))
+    return Zigzag(unrepeated(np.asarray(pts)), tuple(legs), tuple(conns), tuple(turns),
+                  tuple(vias))
 

@@ -191,7 +191,7 @@ def _reverse(run: dict) -> None:
     """Fly a run the other way."""
     run["a"], run["b"] = run["b"], run["a"]
     run["h"] = (run["h"] + math.pi) % (2 * math.pi)
-    run["leg"] = replace(run["leg"], start=run["leg"].end, end=run["leg"].start)
+    run["leg"] = run["leg"].reversed()
 
 
 def _turn_all(runs: list[dict], r: float, space, detour) -> None:

@@ -7,7 +7,7 @@ except where a field says otherwise.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from functools import cached_property
 
@@ -117,14 +117,28 @@ class Leg:
     cell: int
     index: int
     part: int = 0
+    #: Points flown between ``start`` and ``end`` where the leg steps off its line past a
+    #: wiggle of a digitised edge (by at most a quarter spacing); empty for a straight leg.
+    via: tuple[tuple[float, float], ...] = ()
+
+    @property
+    def points(self) -> np.ndarray:
+        """The leg as flown, ``(k, 2)`` from ``start`` to ``end``."""
+        return np.array([self.start, *self.via, self.end], float)
 
     @property
     def length(self) -> float:
-        return math.dist(self.start, self.end)
+        if not self.via:
+            return math.dist(self.start, self.end)
+        return polyline_length(self.points)
 
     @property
     def line(self) -> LineString:
-        return LineString([self.start, self.end])
+        return LineString(self.points)
+
+    def reversed(self) -> Leg:
+        """The same leg flown the other way."""
+        return replace(self, start=self.end, end=self.start, via=self.via[::-1])
 
 
 @dataclass(frozen=True, eq=False)

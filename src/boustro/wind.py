@@ -244,7 +244,7 @@ def flight_time(plan, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> Fligh
     for what, i in plan.flight:
         if what == "leg":
             leg = plan.legs[i]
-            pts = np.array([leg.start, leg.end])
+            pts = leg.points
             t = _straight_time(pts, w, v, "leg")
             t_legs += t
             parts[leg.part] += t

@@ -200,7 +200,7 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
         feats.append(_feature(_linestring(frame, part), kind="path", part=i + 1, **sortie(i)))
     for leg in plan.legs:
         feats.append(_feature(
-            _linestring(frame, np.array([leg.start, leg.end])),
+            _linestring(frame, leg.points),
             kind="leg", cell=leg.cell, index=leg.index, part=leg.part + 1,
             length_m=round(leg.length, 3), **sortie(leg.part)))
     for piece in plan.pieces:

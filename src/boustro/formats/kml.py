@@ -60,7 +60,7 @@ def plan_kml(plan: Plan, frame: GeoFrame) -> simplekml.Kml:
         ls.style.linestyle.width = 2
     for leg in plan.legs:
         ls = layers["Legs"].newlinestring(name=f"leg {leg.index}",
-                                          coords=_lonlat(frame, np.array([leg.start, leg.end])))
+                                          coords=_lonlat(frame, leg.points))
         ls.style.linestyle.color = simplekml.Color.cyan
     return doc
 

@@ -177,14 +177,19 @@ def _crossings(edges: np.ndarray, ys: np.ndarray,
     return row[0::2], x[0::2], x[1::2]
 
 
-def band(space: BaseGeometry, y0: float, y1: float) -> BaseGeometry:
-    """The part of ``space`` between heights ``y0`` and ``y1`` (GEOS's fast rectangle clip;
-    its general intersection where the clip meets a degenerate ring)."""
-    x0, _, x1, _ = space.bounds
+def band(space: BaseGeometry, y0: float, y1: float, x0: float | None = None,
+         x1: float | None = None) -> BaseGeometry:
+    """The part of ``space`` between heights ``y0`` and ``y1`` (and ``x0`` and ``x1`` when
+    given) (GEOS's fast rectangle clip; its general intersection where the clip meets a
+    degenerate ring)."""
+    if x0 is None or x1 is None:
+        x0, _, x1, _ = space.bounds
+        x0, x1 = x0 - 1.0, x1 + 1.0
+        return band(space, y0, y1, x0, x1)
     try:
-        return shapely.clip_by_rect(space, x0 - 1.0, y0, x1 + 1.0, y1)
+        return shapely.clip_by_rect(space, x0, y0, x1, y1)
     except shapely.errors.GEOSException:
-        return shapely.intersection(space, box(x0 - 1.0, y0, x1 + 1.0, y1))
+        return shapely.intersection(space, box(x0, y0, x1, y1))
 
 
 def _strips(space: BaseGeometry, ys: np.ndarray) -> list[tuple[int, Polygon]]:
@@ -299,45 +304,37 @@ _BRIDGE_STEPS = np.arange(1, 9) / 8
 _BRIDGE_REACH = 3
 
 
-def _bridged(space: BaseGeometry, ys: np.ndarray, intervals: list[np.ndarray],
-             spacing: float) -> tuple[list[np.ndarray], dict]:
-    """Consecutive intervals of a row joined into one leg where the gap between them is a
-    wiggle the leg can pass within ``BRIDGE`` spacings of its row (see :func:`_bypass`), and
-    the bridges' points (keyed by the joined row, as :attr:`RowGraph.bridges`).
+def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
+             spacing: float) -> tuple[np.ndarray, dict]:
+    """The row at ``y`` with consecutive intervals joined into one leg where the gap between
+    them is a wiggle the leg can pass within ``BRIDGE`` spacings of its row (see
+    :func:`_bypass`; ``grown``: ``space`` grown by a micrometre, prepared), and the bridges'
+    points (keyed by the joined row, as :attr:`RowGraph.bridges`).
 
     A digitised margin edge that runs along a row (as a zone's flat margin edge does on the
     clean shape) dips across it here and there; each dip would end the leg, and its two pieces
-    would fall in different cells, with their own connections. Stepping off the row by up to a
-    quarter spacing costs under a quarter of a swath of coverage, on the side of the dip, where
-    the margin is."""
-    grown = space.buffer(1e-6 * spacing, join_style="mitre")
-    shapely.prepare(grown)
-    out, bridges = [], {}
-    for y, iv in zip(ys.tolist(), intervals, strict=True):
-        if len(iv) < 2:
-            out.append(iv)
-            continue
-        joined: list[list] = [[*iv[0].tolist(), []]]
-        i = 1
-        while i < len(iv):
-            a1, b1, via = joined[-1]
-            done = False
-            for j in range(min(i + _BRIDGE_REACH, len(iv)) - 1, i - 1, -1):
-                a2, b2 = iv[j].tolist()
-                after = via[-1][0] if via else a1
-                pts = _bypass(space, grown, y, after, b1, a2, b2, spacing)
-                if pts is not None:
-                    joined[-1] = [a1, b2, via + pts]
-                    i, done = j + 1, True
-                    break
-            if not done:
-                joined.append([*iv[i].tolist(), []])
-                i += 1
-        out.append(np.array([[a, b] for a, b, _ in joined], float).reshape(-1, 2))
-        for a, b, via in joined:
-            if via:
-                bridges[(float(y), float(a), float(b))] = np.array(via, float)
-    return out, bridges
+    would fall in different cells, with their own connections. Stepping off the row costs at
+    most a spacing squared of coverage per bridge, on the side of the dip, where the margin
+    is."""
+    if len(iv) < 2:
+        return iv, {}
+    joined: list[list] = [[*iv[0].tolist(), []]]
+    i = 1
+    while i < len(iv):
+        a1, b1, via = joined[-1]
+        for j in range(min(i + _BRIDGE_REACH, len(iv)) - 1, i - 1, -1):
+            a2, b2 = iv[j].tolist()
+            pts = _bypass(space, grown, y, via[-1][0] if via else a1, b1, a2, b2, spacing)
+            if pts is not None:
+                joined[-1] = [a1, b2, via + pts]
+                i = j + 1
+                break
+        else:
+            joined.append([*iv[i].tolist(), []])
+            i += 1
+    bridges = {(float(y), float(a), float(b)): np.array(via, float)
+               for a, b, via in joined if via}
+    return np.array([[a, b] for a, b, _ in joined], float).reshape(-1, 2), bridges
 
 
 def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: float,
@@ -366,7 +363,7 @@ def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: f
     for i in ok.tolist():
         pts = cands[i]
         x0, x3 = pts[0][0], pts[3][0]
-        own = band(space, y - half, y + half).intersection(box(x0, y - half, x3, y + half))
+        own = band(space, y - half, y + half, x0, x3)
         swath = shapely.buffer(shapely.linestrings(pts), half, cap_style="flat")
         if own.difference(swath).area <= spacing * spacing:
             return pts
@@ -374,23 +371,27 @@ def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: f
 
 
 def settled_or_bridged(space: BaseGeometry, ys: np.ndarray,
-                        spacing: float) -> tuple[np.ndarray, list[np.ndarray], dict]:
+                       spacing: float) -> tuple[np.ndarray, list[np.ndarray], dict]:
     """Each row settled off its wiggles (:func:`_settle`) and then bridged past those left
     (:func:`_bridged`), unless bridging it where it was flies it in as few legs: a bridge
     steps off the row only where a wiggle cuts it, a settled row moves along its whole length
     (an edge row moved away from a digitised edge leaves that edge's bumps to legs of their
     own)."""
-    rows, out = _settle(space, ys, spacing)
-    moved = np.flatnonzero(rows != ys)
-    if len(moved):
-        here, _ = _bridged(space, ys[moved], row_intervals(space, ys[moved], MIN_LEG * spacing),
-                           spacing)
-        there, _ = _bridged(space, rows[moved], [out[k] for k in moved.tolist()], spacing)
-        for k, a, b in zip(moved.tolist(), here, there, strict=True):
-            if len(a) <= len(b):
-                rows[k] = ys[k]
-                out[k] = row_intervals(space, ys[k:k + 1], MIN_LEG * spacing)[0]
-    out, bridges = _bridged(space, rows, out, spacing)
+    grown = space.buffer(1e-6 * spacing, join_style="mitre")
+    shapely.prepare(grown)
+    rows, settled = _settle(space, ys, spacing)
+    moved = rows != ys
+    lattice_iv = row_intervals(space, ys[moved], MIN_LEG * spacing) if moved.any() else []
+    unmoved = iter(lattice_iv)
+    out, bridges = [], {}
+    for k, iv in enumerate(settled):
+        best = _bridged(space, grown, float(rows[k]), iv, spacing)
+        if moved[k]:
+            here = _bridged(space, grown, float(ys[k]), next(unmoved), spacing)
+            if len(here[0]) <= len(best[0]):
+                rows[k], best = ys[k], here
+        out.append(best[0])
+        bridges.update(best[1])
     return rows, out, bridges
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -34,3 +35,28 @@ def test_no_path_between_pieces_that_do_not_touch():
     apart = MultiPolygon([box(0, 0, 10, 10), box(20, 0, 30, 10)])
     assert Router(apart).path(np.array([5.0, 5.0]), np.array([25.0, 5.0])) is None
     assert path_length(None) == math.inf
+
+
+def test_a_digitised_block_is_passed_on_its_smoothed_corners():
+    """The block's walls digitised (a vertex every 0.5 m, 0.3 m of noise): hundreds of reflex
+    vertices. The search runs over those of a copy smoothed by SMOOTH, with visibility against
+    the domain itself, then over the domain's own vertices near that path: the path lies in
+    the domain and is within SMOOTH of the shortest over every vertex (0.16 m here)."""
+    from boustro.paths import SMOOTH
+
+    rng = np.random.default_rng(3)
+    t = np.linspace(0, 1, 161)[:-1]
+    corners = np.array([(40, 20), (60, 20), (60, 80), (40, 80), (40, 20)], float)
+    ring = np.vstack([a + np.outer(t, b - a) for a, b in itertools.pairwise(corners)])
+    normal = ring - ring.mean(axis=0)
+    ring = ring + 0.3 * rng.standard_normal((len(ring), 1)) * (
+        normal / np.hypot(*normal.T)[:, None])
+    domain = MultiPolygon([box(0, 0, 100, 100).difference(shapely.Polygon(ring))])
+    router = Router(domain)
+    assert router._coarse is not None and len(router._coarse.nodes) < len(router.nodes) / 2
+    a, b = np.array([10.0, 50.0]), np.array([90.0, 50.0])
+    path = router.path(a, b)
+    assert domain.buffer(1e-6).covers(shapely.linestrings(path))
+    router._coarse = None  # every reflex vertex: the exact shortest path
+    exact = router.path(a, b)
+    assert path_length(exact) <= path_length(path) <= path_length(exact) + SMOOTH

@@ -18,28 +18,36 @@ import shapely
 from shapely.geometry import MultiPolygon, Point
 from shapely.geometry.polygon import orient
 
-from .geometry import as_ring, polyline_length, turn_cross
+from .geometry import as_ring, polygons_of, polyline_length, turn_cross
 
 #: Grow the routing domain by this much (metres) so paths along its walls count as inside.
 SLACK = 1e-5
 #: Above this many candidate vertices a search first tries the ones nearest the straight line.
 CROWD = 200
+#: A domain with more reflex vertices than ``CROWD`` (a digitised wall's wiggles) is searched
+#: first over the reflex vertices of a smoothed copy: eroded by this much (metres),
+#: simplified within half of it. Those vertices lie inside the domain and visibility is
+#: still decided against the domain itself, so a path found that way lies in it; then it is
+#: tightened over the domain's own reflex vertices within twice this of it.
+SMOOTH = 1.0
 
 
 class Router:
     """Shortest paths inside one polygonal domain (a MultiPolygon in metres)."""
 
-    def __init__(self, space: MultiPolygon) -> None:
+    def __init__(self, space: MultiPolygon, _grown=None, _nodes=None) -> None:
         self.space = space
-        self.grown = space.buffer(SLACK, join_style="mitre")
-        shapely.prepare(self.grown)
-        nodes = []
-        for poly in space.geoms:
-            poly = orient(poly, 1.0)
-            for ring in [poly.exterior, *poly.interiors]:
-                r = as_ring(ring.coords)
-                nodes.append(r[turn_cross(r) < 0])
-        self.nodes = np.vstack(nodes) if nodes else np.zeros((0, 2))
+        if _grown is None:
+            _grown = space.buffer(SLACK, join_style="mitre")
+            shapely.prepare(_grown)
+        self.grown = _grown
+        self.nodes = _reflex(space) if _nodes is None else _nodes
+        self._coarse: Router | None = None
+        if _nodes is None and len(self.nodes) > CROWD:
+            smooth = shapely.simplify(space.buffer(-SMOOTH, join_style="mitre"), SMOOTH / 2)
+            coarse = _reflex(MultiPolygon(polygons_of(smooth)))
+            if 0 < len(coarse) < len(self.nodes) / 2:
+                self._coarse = Router(space, self.grown, coarse)
         self._pairs: dict[tuple[int, int], bool] = {}
         x0, y0, x1, y1 = space.bounds if not space.is_empty else (0, 0, 1, 1)
         self._reach = 0.02 * max(x1 - x0, y1 - y0)
@@ -96,6 +104,10 @@ class Router:
         b = np.asarray(b, float)
         if self.visible(a, b[None, :])[0]:
             return np.array([a, b])
+        if self._coarse is not None:
+            found = self._coarse.path(a, b)
+            if found is not None:
+                return self._tightened(a, b, found)
         if self.component(a) != self.component(b) or not len(self.nodes):
             return None
         da = np.hypot(*(self.nodes - a).T)
@@ -121,6 +133,18 @@ class Router:
             if len(inside) == len(self.nodes):
                 return found
             limit *= 2.0
+
+    def _tightened(self, a: np.ndarray, b: np.ndarray, rough: np.ndarray) -> np.ndarray:
+        """``rough`` (a path over the smoothed copy's vertices) or, if shorter, the shortest
+        path over the domain's own reflex vertices within ``2 * SMOOTH`` of it."""
+        near = np.flatnonzero(shapely.dwithin(shapely.linestrings(rough),
+                                              shapely.points(self.nodes), 2 * SMOOTH))
+        if not len(near):
+            return rough
+        da = np.hypot(*(self.nodes - a).T)
+        db = np.hypot(*(self.nodes - b).T)
+        found = self._search(a, b, near, da, db)
+        return found if found is not None and path_length(found) < path_length(rough) else rough
 
     def _search(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray):
         pts = np.vstack([self.nodes[idx], a, b])
@@ -179,6 +203,17 @@ class Router:
             chain.append(nodes[u])
             u = parent[u]
         return np.vstack([a[None, :], np.array(chain[::-1]), b[None, :]])
+
+
+def _reflex(space: MultiPolygon) -> np.ndarray:
+    """The reflex vertices of every ring of ``space``, ``(k, 2)``."""
+    nodes = []
+    for poly in space.geoms:
+        poly = orient(poly, 1.0)
+        for ring in [poly.exterior, *poly.interiors]:
+            r = as_ring(ring.coords)
+            nodes.append(r[turn_cross(r) < 0])
+    return np.vstack(nodes) if nodes else np.zeros((0, 2))
 
 
 def path_length(p: np.ndarray | None) -> float:

@@ -59,13 +59,7 @@ def test_noisy_plan_is_as_good_as_the_clean_one(clean_plans, name, sigma):
     _safe(noisy)
 
 
-@pytest.mark.parametrize("sigma", [
-    0.5, 2.0,
-    pytest.param(1.0, marks=pytest.mark.xfail(strict=True, reason=(
-        "a dip of the digitised shed's margin reaches 2.5 m below the row that the clean "
-        "plan flies along the margin edge, deeper than a bridge steps (a quarter spacing, "
-        "2 m): 19 legs for 18, and 3.5 % longer (see the closing note of #12)"))),
-])
+@pytest.mark.parametrize("sigma", [0.5, 1.0, 2.0])
 def test_long_field_with_sheds_digitised(sigma):
     """The clean plan flies a row exactly along the first shed's margin edge; digitised, the
     edge dips across that row and the leg steps off it past the dips (a bridge)."""
@@ -144,8 +138,8 @@ def test_a_bridged_leg_is_flown_as_one_pass_with_the_camera_on():
     assert bridged
     leg = bridged[0]
     assert abs(leg.start[1] - leg.end[1]) < 1e-6  # both ends on the row
-    # No step deeper than a quarter spacing off the row.
-    assert max(abs(y - leg.start[1]) for _, y in leg.via) <= spacing / 4 + 1e-9
+    # No step deeper than BRIDGE spacings off the row.
+    assert max(abs(y - leg.start[1]) for _, y in leg.via) <= 3 / 8 * spacing + 1e-9
     assert p.free_space.buffer(1e-3).covers(leg.line)
     assert leg.length > abs(leg.end[0] - leg.start[0])
     (items,) = mission_items(p, MissionSettings(trigger_distance=10.0))
@@ -153,3 +147,25 @@ def test_a_bridged_leg_is_flown_as_one_pass_with_the_camera_on():
     assert [k for k, _ in kinds] == (["leg_start", "trigger_on"] + ["leg_via"] * len(leg.via)
                                      + ["leg_end", "trigger_off"])
     _safe(p)
+
+
+def test_a_bridge_under_a_real_margin_is_flown_only_if_quicker():
+    """On the clean long field at 90 degrees the row at y = 17 is 2 m inside the second shed's
+    margin (y 15-45): a bridge of 3/8 spacing steps under it, and the cells it joins fly
+    longer than the two legs did. The planner plans shallower bridges and none as well and
+    flies the clean field as it was: 10 rows, 18 legs (1 + 2 + 2 + 3 + 3 + 2 + 2 + 1 + 1 + 1,
+    one more per shed a row crosses), no leg off its row."""
+    from boustro.decompose import rows_of
+    from boustro.frame import SweepFrame
+    from boustro.planner import spaces_for
+
+    outer, holes, spacing = SHAPES["long_field_sheds"]
+    region = boustro.region_from_polygon(outer, holes)
+    s = boustro.Settings(spacing, margin=5, angle=90)
+    free = SweepFrame(90.0).geom_to_sweep(spaces_for(region, s).free)
+    ys = np.arange(9.0, 82.0, 8.0)
+    bridges = rows_of(free, ys, spacing).bridges
+    assert any(y == 17 for y, _, _ in bridges)  # the bridge under the shed is there to be had
+    p = boustro.plan(region, s)
+    assert len(p.legs) == 18
+    assert not any(leg.via for leg in p.legs)

@@ -219,15 +219,24 @@ class RowGraph:
     #: x_right)`` -> the ``(m, 2)`` points flown between the two ends, left to right.
     bridges: dict = field(default_factory=dict)
 
+    @property
+    def deepest(self) -> float:
+        """How far (metres) the farthest bridge steps off its row (0 without bridges)."""
+        return max((float(np.abs(v[:, 1] - k[0]).max()) for k, v in self.bridges.items()),
+                   default=0.0)
+
 
 def rows_of(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
-            bridge: bool = True) -> RowGraph:
+            bridge: float | None = None) -> RowGraph:
     """The :class:`RowGraph` of ``space`` (sweep frame) on rows near ``ys`` (sorted): rows
-    settled off wiggles (and bridged past them, with ``bridge``), their intervals, the
-    strips, moved cap rows and left-out splinters."""
+    settled off wiggles and bridged past them (by up to ``bridge`` spacings, default
+    ``BRIDGE``; 0: no bridges), their intervals, the strips, moved cap rows and left-out
+    splinters."""
     space = as_multipolygon(space)
-    if bridge:
-        ys, intervals, bridges = settled_or_bridged(space, np.asarray(ys, float), spacing)
+    bridge = BRIDGE if bridge is None else bridge
+    if bridge > 0:
+        ys, intervals, bridges = settled_or_bridged(space, np.asarray(ys, float), spacing,
+                                                    bridge)
     else:
         (ys, intervals), bridges = _settle(space, np.asarray(ys, float), spacing), {}
     row_of = np.concatenate([np.full(len(iv), k) for k, iv in enumerate(intervals)]).astype(int)
@@ -297,17 +306,20 @@ def _settle(space: BaseGeometry, ys: np.ndarray,
 
 #: How far (fraction of the spacing) a leg may step off its row to pass a wiggle that cuts the
 #: row, rather than end there: a digitised margin edge that grazes the row dips across it.
-BRIDGE = 1 / 4
-#: Candidate steps, in fractions of ``BRIDGE``: the smallest that clears the wiggle is taken.
+BRIDGE = 3 / 8
+#: Shallower limits the planner also tries when a plan's bridges step farther (see
+#: :func:`boustro.planner.plan`), down to none.
+SHALLOWER = (1 / 4, 0.0)
+#: Candidate steps, in fractions of the limit: the smallest that clears the wiggle is taken.
 _BRIDGE_STEPS = np.arange(1, 9) / 8
 #: How many intervals farther along a row a bridge may reach (over the splinters between).
 _BRIDGE_REACH = 3
 
 
 def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
-             spacing: float) -> tuple[np.ndarray, dict]:
+             spacing: float, bridge: float = BRIDGE) -> tuple[np.ndarray, dict]:
     """The row at ``y`` with consecutive intervals joined into one leg where the gap between
-    them is a wiggle the leg can pass within ``BRIDGE`` spacings of its row (see
+    them is a wiggle the leg can pass within ``bridge`` spacings of its row (see
     :func:`_bypass`; ``grown``: ``space`` grown by a micrometre, prepared), and the bridges'
     points (keyed by the joined row, as :attr:`RowGraph.bridges`).
 
@@ -324,7 +336,8 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
         a1, b1, via = joined[-1]
         for j in range(min(i + _BRIDGE_REACH, len(iv)) - 1, i - 1, -1):
             a2, b2 = iv[j].tolist()
-            pts = _bypass(space, grown, y, via[-1][0] if via else a1, b1, a2, b2, spacing)
+            pts = _bypass(space, grown, y, via[-1][0] if via else a1, b1, a2, b2,
+                          spacing, spacing * bridge)
             if pts is not None:
                 joined[-1] = [a1, b2, via + pts]
                 i = j + 1
@@ -338,17 +351,17 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
 
 
 def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: float,
-            a2: float, b2: float, spacing: float) -> list[tuple[float, float]] | None:
+            a2: float, b2: float, spacing: float, reach: float) -> list[tuple[float, float]] | None:
     """The four points of a step off the row at ``y`` from the interval ending at ``b1`` to
     the one starting at ``a2`` (it may start no farther left than ``a1``), or ``None``.
 
     The leg leaves its row at ``x0``, slopes (1 in 3, else 1 in 1) to a height ``y'`` within
-    ``BRIDGE`` spacings, flies level past the gap and slopes back to the row at ``x3``. The
+    ``reach`` metres, flies level past the gap and slopes back to the row at ``x3``. The
     smallest step (then the gentler slope) is taken whose polyline lies in the free space
     (``grown`` by a micrometre) and whose swath leaves uncovered at most a spacing squared of
     the free space the row's own swath covered between ``x0`` and ``x3``."""
     cands = []
-    for step in (BRIDGE * spacing * _BRIDGE_STEPS).tolist():
+    for step in (reach * _BRIDGE_STEPS).tolist():
         for run in (3 * step, step):
             x0, x3 = max(a1, b1 - 2 * run), min(b2, a2 + 2 * run)
             if x0 + run > b1 or x3 - run < a2:
@@ -370,8 +383,8 @@ def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: f
     return None
 
 
-def settled_or_bridged(space: BaseGeometry, ys: np.ndarray,
-                       spacing: float) -> tuple[np.ndarray, list[np.ndarray], dict]:
+def settled_or_bridged(space: BaseGeometry, ys: np.ndarray, spacing: float,
+                       bridge: float = BRIDGE) -> tuple[np.ndarray, list[np.ndarray], dict]:
     """Each row settled off its wiggles (:func:`_settle`) and then bridged past those left
     (:func:`_bridged`), unless bridging it where it was flies it in as few legs: a bridge
     steps off the row only where a wiggle cuts it, a settled row moves along its whole length
@@ -385,9 +398,9 @@ def settled_or_bridged(space: BaseGeometry, ys: np.ndarray,
     unmoved = iter(lattice_iv)
     out, bridges = [], {}
     for k, iv in enumerate(settled):
-        best = _bridged(space, grown, float(rows[k]), iv, spacing)
+        best = _bridged(space, grown, float(rows[k]), iv, spacing, bridge)
         if moved[k]:
-            here = _bridged(space, grown, float(ys[k]), next(unmoved), spacing)
+            here = _bridged(space, grown, float(ys[k]), next(unmoved), spacing, bridge)
             if len(here[0]) <= len(best[0]):
                 rows[k], best = ys[k], here
         out.append(best[0])

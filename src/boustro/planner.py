@@ -14,7 +14,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Point, box
 
 from .check import check_plan
-from .decompose import decompose, interval_at, lattice, rows_of, snap_heights
+from .decompose import SHALLOWER, decompose, interval_at, lattice, rows_of, snap_heights
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
 from .flight import Launch, entry_target, home_space, no_route_home, rtl_share, rtl_warnings
 from .frame import SweepFrame, fewest_legs_angle
@@ -244,12 +244,18 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
 
     graph = rows_of(free_s, ys, d)  # the same rows and strips in every round
     best = rounds(graph)
-    if graph.bridges:
+    deepest = graph.deepest
+    for limit in SHALLOWER:
         # A bridge saves a leg, but the cells it joins may fly worse than the pieces did (a
-        # row along a zone's margin edge, stepped under it): the quicker of the two is flown.
-        plain = rounds(rows_of(free_s, ys, d, bridge=False))
-        if plain[1].cost < best[1].cost - 1e-9:
-            best = plain
+        # row near a zone's straight margin edge, stepped under it): shallower bridges (where
+        # some step farther) and none are planned too, and the quickest is flown.
+        if deepest <= limit * d + 1e-9:
+            continue
+        graph = rows_of(free_s, ys, d, bridge=limit)
+        other = rounds(graph)
+        deepest = graph.deepest
+        if other[1].cost < best[1].cost - 1e-9:
+            best = other
     return best
 
 

@@ -118,7 +118,7 @@ class Leg:
     index: int
     part: int = 0
     #: Points flown between ``start`` and ``end`` where the leg steps off its line past a
-    #: wiggle of a digitised edge (by at most a quarter spacing); empty for a straight leg.
+    #: wiggle of a digitised edge (by at most 3/8 of the spacing); empty for a straight leg.
     via: tuple[tuple[float, float], ...] = ()
 
     @property

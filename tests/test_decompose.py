@@ -129,6 +129,12 @@ def test_a_dip_across_a_row_is_flown_round_not_cut():
     assert rows == [[4, 0, 100], [12, 0, 100]]
     assert d.bridges[(12.0, 0.0, 100.0)] == pytest.approx(
         np.array([(33.25, 12), (36.625, 10.875), (63.375, 10.875), (66.75, 12)]))
+    # The notch 4 m from the row's start: the step leaves the row at the start itself, which
+    # is the leg's own point, not the bridge's.
+    near = box(0, 0, 100, 16).difference(box(4, 11, 60, 17))
+    d = decompose(near, np.array([4.0, 12.0]), 8.0)
+    assert d.bridges[(12.0, 0.0, 100.0)] == pytest.approx(
+        np.array([(3.375, 10.875), (63.375, 10.875), (66.75, 12)]))
     deep = box(0, 0, 100, 16).difference(box(40, 8.5, 60, 17))
     d = decompose(deep, np.array([4.0, 12.0]), 8.0)
     assert sorted(r.tolist() for c in d.cells for r in c.rows if r[0] == 12) == [

@@ -345,7 +345,10 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
         else:
             joined.append([*iv[i].tolist(), []])
             i += 1
-    bridges = {(float(y), float(a), float(b)): np.array(via, float)
+    # A step may leave the row at the leg's very start (or rejoin it at its end): that point
+    # is the leg's own, not one of its bridge's.
+    bridges = {(float(y), float(a), float(b)): np.array([q for q in via if q not in
+                                                          ((a, y), (b, y))], float)
                for a, b, via in joined if via}
     return np.array([[a, b] for a, b, _ in joined], float).reshape(-1, 2), bridges
 

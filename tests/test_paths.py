@@ -8,9 +8,11 @@ import math
 import numpy as np
 import pytest
 import shapely
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from shapely.geometry import MultiPolygon, box
 
-from boustro.paths import Router, path_length
+from boustro.paths import Router, along_wall, path_length
 
 # A 100 m square with a 20 x 60 m block in the middle (x 40-60, y 20-80).
 SQUARE = MultiPolygon([box(0, 0, 100, 100).difference(box(40, 20, 60, 80))])
@@ -60,3 +62,60 @@ def test_a_digitised_block_is_passed_on_its_smoothed_corners():
     router._coarse = None  # every reflex vertex: the exact shortest path
     exact = router.path(a, b)
     assert path_length(exact) <= path_length(path) <= path_length(exact) + SMOOTH
+
+
+# A 10 x 20 m strip whose right wall (x = 10) has a spike into it at (8, 10).
+SPIKED = shapely.Polygon([(0, 0), (10, 0), (10, 8), (8, 10), (10, 12), (10, 20), (0, 20)])
+
+
+def _grown(area):
+    grown = area.buffer(1e-6)
+    shapely.prepare(grown)
+    return grown
+
+
+def test_the_string_along_a_wall_bends_round_a_spike_into_the_strip():
+    # From corner (10, 0) to corner (10, 20) the string is pulled onto the spike's tip:
+    # two segments of sqrt(2**2 + 10**2) each.
+    path = along_wall(SPIKED, np.array([10.0, 0.0]), np.array([10.0, 20.0]), _grown(SPIKED))
+    assert path.tolist() == [[10, 0], [8, 10], [10, 20]]
+    assert path_length(path) == pytest.approx(2 * math.sqrt(104))
+    # The other way round, the same path reversed.
+    back = along_wall(SPIKED, np.array([10.0, 20.0]), np.array([10.0, 0.0]), _grown(SPIKED))
+    assert back.tolist() == [[10, 20], [8, 10], [10, 0]]
+
+
+def test_the_string_along_a_wall_is_straight_past_a_dent_away_from_the_strip():
+    dented = shapely.Polygon([(0, 0), (10, 0), (10, 8), (12, 10), (10, 12), (10, 20), (0, 20)])
+    path = along_wall(dented, np.array([10.0, 0.0]), np.array([10.0, 20.0]), _grown(dented))
+    assert path.tolist() == [[10, 0], [10, 20]]
+
+
+def test_the_string_starts_on_an_edge_and_refuses_points_off_the_ring():
+    # (10, 4) lies on the wall's first edge: the string from there to the spike's tip and on.
+    path = along_wall(SPIKED, np.array([10.0, 4.0]), np.array([10.0, 20.0]), _grown(SPIKED))
+    assert path.tolist() == [[10, 4], [8, 10], [10, 20]]
+    assert along_wall(SPIKED, np.array([5.0, 5.0]), np.array([10.0, 20.0]),
+                      _grown(SPIKED)) is None
+
+
+def test_a_string_that_would_cross_a_zone_is_refused():
+    # A zone 0.4 m wide on the segment from (10, 0) to the spike's tip (x 9.2 at y 4).
+    zoned = SPIKED.difference(box(9.0, 3.8, 9.4, 4.6))
+    assert along_wall(zoned, np.array([10.0, 0.0]), np.array([10.0, 20.0]), _grown(zoned)) is None
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.floats(6.0, 14.0), min_size=3, max_size=25))
+def test_the_string_along_a_noisy_wall_is_the_shortest_path(xs):
+    # A strip whose right wall runs through (x_k, y_k), y evenly from 0 to 20: the string
+    # between its two right corners is as long as the visibility search's shortest path.
+    ys = np.linspace(0.0, 20.0, len(xs))
+    strip = shapely.Polygon([(0, 0), *zip(xs, ys, strict=True), (0, 20)])
+    a, b = np.array([xs[0], 0.0]), np.array([xs[-1], 20.0])
+    path = along_wall(strip, a, b, _grown(strip))
+    exact = Router(MultiPolygon([strip])).path(a, b)
+    assert path is not None
+    assert path.tolist()[0] == a.tolist() and path.tolist()[-1] == b.tolist()
+    assert strip.buffer(1e-6).covers(shapely.linestrings(path))
+    assert path_length(path) == pytest.approx(path_length(exact), abs=1e-9)

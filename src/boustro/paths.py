@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 import shapely
-from shapely.geometry import MultiPolygon, Point
+from shapely.geometry import MultiPolygon, Point, Polygon
 from shapely.geometry.polygon import orient
 
 from .geometry import as_ring, polygons_of, polyline_length, turn_cross
@@ -49,6 +49,9 @@ class Router:
             if 0 < len(coarse) < len(self.nodes) / 2:
                 self._coarse = Router(space, self.grown, coarse)
         self._pairs: dict[tuple[int, int], bool] = {}
+        # Paths asked for before: the planner routes the same leg ends again in each round
+        # (gap legs, shallower bridges), and a path depends only on its two ends.
+        self._paths: dict[bytes, np.ndarray | None] = {}
         x0, y0, x1, y1 = space.bounds if not space.is_empty else (0, 0, 1, 1)
         self._reach = 0.02 * max(x1 - x0, y1 - y0)
         self._parts = list(space.geoms)
@@ -102,6 +105,13 @@ class Router:
         """
         a = np.asarray(a, float)
         b = np.asarray(b, float)
+        key = a.tobytes() + b.tobytes()
+        if key not in self._paths:
+            self._paths[key] = self._path(a, b)
+        found = self._paths[key]
+        return None if found is None else found.copy()
+
+    def _path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
         if self.visible(a, b[None, :])[0]:
             return np.array([a, b])
         if self._coarse is not None:
@@ -219,3 +229,70 @@ def _reflex(space: MultiPolygon) -> np.ndarray:
 def path_length(p: np.ndarray | None) -> float:
     """Length of a polyline (metres); infinite for ``None`` (no path)."""
     return math.inf if p is None else polyline_length(p)
+
+
+def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarray | None:
+    """The string from ``a`` to ``b`` pulled taut along the shorter of the two chains of
+    ``area``'s outer ring between them (metres, any orientation), or ``None`` when either
+    point lies on that ring (within 1e-9 of its size) or the string leaves ``domain`` (a
+    prepared, slightly grown area holding ``area``).
+
+    The string bends only at the chain's vertices, each turn towards the wall (a Graham scan
+    along the chain, the area's interior on the string's other side), and the result is
+    checked against ``domain``. A path inside a simple polygon that bends only round its
+    reflex vertices is the shortest path there, so where ``area`` has no hole this is the
+    shortest path, in time linear in the chain: the connection between two rows along a
+    digitised wall, without a visibility search over its hundreds of wiggles."""
+    ring = as_ring(orient(area, 1.0).exterior.coords)  # counter-clockwise: interior on the left
+    x0, y0, x1, y1 = area.bounds
+    tol = 1e-9 * max(x1 - x0, y1 - y0, 1.0)
+    for p in (a, b):
+        ring = _through(ring, np.asarray(p, float), tol)
+        if ring is None:
+            return None
+    ia, ib = _vertex_at(ring, a, tol), _vertex_at(ring, b, tol)
+    if ia is None or ib is None or ia == ib:
+        return None
+    n = len(ring)
+    forward = ring[np.arange(ia, ia + (ib - ia) % n + 1) % n]
+    backward = ring[np.arange(ia, ia - (ia - ib) % n - 1, -1) % n]
+    if polyline_length(forward) <= polyline_length(backward):
+        path = _taut(forward, 1.0)
+    else:
+        path = _taut(backward, -1.0)
+    return path if shapely.covers(domain, shapely.linestrings(path)) else None
+
+
+def _through(ring: np.ndarray, p: np.ndarray, tol: float) -> np.ndarray | None:
+    """``ring`` with ``p`` as a vertex: as it is when ``p`` is one, with ``p`` put into the
+    edge it lies on, or ``None`` when it lies on none (all within ``tol``)."""
+    if _vertex_at(ring, p, tol) is not None:
+        return ring
+    q = np.roll(ring, -1, axis=0)
+    e = q - ring
+    s = np.clip(((p - ring) * e).sum(axis=1) / np.maximum((e * e).sum(axis=1), 1e-300), 0, 1)
+    d = np.hypot(*(ring + s[:, None] * e - p).T)
+    k = int(np.argmin(d))
+    return np.insert(ring, k + 1, p, axis=0) if d[k] <= tol else None
+
+
+def _vertex_at(ring: np.ndarray, p: np.ndarray, tol: float) -> int | None:
+    """Index of the vertex of ``ring`` at ``p`` (within ``tol``), else ``None``."""
+    d = np.hypot(*(ring - np.asarray(p, float)).T)
+    k = int(np.argmin(d))
+    return k if d[k] <= tol else None
+
+
+def _taut(chain: np.ndarray, side: float) -> np.ndarray:
+    """The chain pulled taut from its first point to its last: a vertex stays only where the
+    string turns towards the wall there (right, ``side`` = 1, with the interior on the
+    chain's left; left for ``side`` = -1)."""
+    out = [chain[0]]
+    for p in chain[1:]:
+        while len(out) >= 2:
+            (ax, ay), (bx, by) = out[-2], out[-1]
+            if side * ((bx - ax) * (p[1] - by) - (by - ay) * (p[0] - bx)) < 0:
+                break
+            out.pop()
+        out.append(p)
+    return np.array(out)

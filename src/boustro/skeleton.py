@@ -54,24 +54,28 @@ TRIM_DEPTH = 0.05
 
 
 class _V:
-    """A wavefront vertex: position ``p0`` at time ``t0``, velocity ``w``."""
+    """A wavefront vertex: position ``p0`` at time ``t0``, velocity ``w`` (both ``(x, y)``
+    tuples of floats: the event loop does scalar arithmetic on a few of them at a time, where
+    numpy's per-call overhead would be most of the cost)."""
 
     __slots__ = ("alive", "id", "line_in", "line_out", "next", "p0", "prev", "t0", "version", "w")
 
-    def __init__(self, vid: int, p0: np.ndarray, t0: float, line_in: int, line_out: int):
+    def __init__(self, vid: int, p0: tuple[float, float], t0: float, line_in: int,
+                 line_out: int):
         self.id = vid
         self.p0 = p0
         self.t0 = t0
         self.line_in = line_in
         self.line_out = line_out
-        self.w = np.zeros(2)
+        self.w = (0.0, 0.0)
         self.prev: _V = self
         self.next: _V = self
         self.alive = True
         self.version = 0
 
-    def at(self, t: float) -> np.ndarray:
-        return self.p0 + self.w * (t - self.t0)
+    def at(self, t: float) -> tuple[float, float]:
+        dt = t - self.t0
+        return (self.p0[0] + self.w[0] * dt, self.p0[1] + self.w[1] * dt)
 
 
 @dataclass(frozen=True)
@@ -174,11 +178,10 @@ class _Scheduler:
         b = a.next
         if b is a or not a.alive or not b.alive:
             return
-        n = self.normals[a.line_out]
-        u = np.array([n[1], -n[0]])
-        pa, pb = a.at(t_now), b.at(t_now)
-        length = float(u @ (pb - pa))
-        rate = float(u @ (a.w - b.w))
+        nx, ny = self.normals[a.line_out]
+        (ax, ay), (bx, by) = a.at(t_now), b.at(t_now)
+        length = ny * (bx - ax) - nx * (by - ay)  # along u = (ny, -nx), the edge's direction
+        rate = ny * (a.w[0] - b.w[0]) - nx * (a.w[1] - b.w[1])
         if rate <= 1e-15:
             if length <= self.eps and rate > -1e-12:  # a zero-length edge that does not grow
                 heapq.heappush(self.queue, (t_now, _EDGE, a.id, b.id, a.version))
@@ -262,9 +265,8 @@ class _Scheduler:
         then builds the skeleton again without culling."""
         if not (self.cull and math.isfinite(self.until)):
             return None
-        tangential = max(abs(float(v.w @ np.array([self.normals[v.line_out][1],
-                                                   -self.normals[v.line_out][0]])))
-                         for v in vs)
+        tangential = max(abs(v.w[0] * self.normals[v.line_out][1]
+                             - v.w[1] * self.normals[v.line_out][0]) for v in vs)
         stretch = self.until * tangential
         lo, hi = self.box
         if stretch + self.until >= 0.25 * float(max(hi - lo)):
@@ -280,7 +282,12 @@ class _Scheduler:
                                              axis=1))
         tree = shapely.STRtree(shapely.linestrings(np.stack([a - stretch * u, b + stretch * u],
                                                             axis=1)))
-        return tree.query(paths, predicate="dwithin", distance=self.until + 10 * self.tol)
+        # Boxes round each path, grown by the horizon: a superset of the pairs within reach
+        # (a pair too many costs one more hit time in the vectorised pass, which rejects it),
+        # found by envelopes alone, several times faster than an exact distance per pair.
+        reach = self.until + 10 * self.tol
+        x0, y0, x1, y1 = shapely.bounds(paths).T
+        return tree.query(shapely.box(x0 - reach, y0 - reach, x1 + reach, y1 + reach))
 
     def _schedule_from_pairs(self, vs: list[_V], siblings: dict[int, list[int]],
                              rows: np.ndarray, lines: np.ndarray) -> None:
@@ -297,16 +304,18 @@ class _Scheduler:
         dt[(lines == own_in) | (lines == own_out)] = np.inf
         keep = np.isfinite(dt) & (dt <= self.until + self.tol)
         rows, lines, dt = rows[keep], lines[keep], dt[keep]
+        if siblings:  # a bevelled vertex starts on its siblings' lines: never a hit
+            n = len(self.normals)
+            fan = np.array([r * n + line for r, v in enumerate(vs)
+                            for line in siblings.get(v.id, ())], dtype=np.int64)
+            ok = ~np.isin(rows.astype(np.int64) * n + lines, fan)
+            rows, lines, dt = rows[ok], lines[ok], dt[ok]
         order = np.lexsort((lines, dt, rows))
         rows, lines, dt = rows[order], lines[order], dt[order]
         starts = np.searchsorted(rows, np.arange(len(vs) + 1))
         for r, v in enumerate(vs):
             a, b = starts[r], starts[r + 1]
-            mine, times = lines[a:b], dt[a:b]
-            if v.id in siblings:  # a bevelled vertex starts on its siblings' lines
-                ok = ~np.isin(mine, siblings[v.id])
-                mine, times = mine[ok], times[ok]
-            self.candidates[v.id] = (0.0, times, mine, 0, None)
+            self.candidates[v.id] = (0.0, dt[a:b], lines[a:b], 0, None)
             self._push_next(v)
 
     def _schedule_split(self, v: _V, t_now: float, skip: set | None = None) -> None:
@@ -316,8 +325,7 @@ class _Scheduler:
         queues the next candidate, so no hit is skipped because an edge grew later."""
         if not v.alive or not self._reflex(v):
             return
-        p = v.at(t_now)
-        dt = self._hit_times(p[None, :], v.w[None, :], t_now,
+        dt = self._hit_times(np.array([v.at(t_now)]), np.array([v.w]), t_now,
                              (np.array([v.line_in]), np.array([v.line_out])))[0]
         if skip:
             dt[list(skip)] = np.inf
@@ -359,7 +367,7 @@ class _Topology:
 
     def _edge_event(self, a: _V, b: _V, t: float) -> None:
         pa, pb = a.at(t), b.at(t)
-        if math.hypot(*(pa - pb)) > 100 * self.tol + 1e-6 * max(1.0, abs(t)):
+        if math.hypot(pa[0] - pb[0], pa[1] - pb[1]) > 100 * self.tol + 1e-6 * max(1.0, abs(t)):
             self._schedule_edge(a, t)  # not yet: recompute (numerical drift)
             return
         self.events.append(t)
@@ -371,10 +379,25 @@ class _Topology:
             for v in (prev, nxt):
                 self._kill(v, t)
             return
-        c = self._new((pa + pb) / 2, t, a.line_in, b.line_out)
+        c = self._new(self._corner(a.line_in, b.line_out, t, pa, pb), t, a.line_in, b.line_out)
         self._link(prev, c, t)
         self._link(c, nxt, t)
         self._settle(c, t)
+
+    def _corner(self, li: int, lo: int, t: float, pa: tuple[float, float],
+                pb: tuple[float, float]) -> tuple[float, float]:
+        """Where the lines ``li`` and ``lo``, each moved ``t`` inward, cross: the exact birth
+        point of the vertex an edge event makes from ``pa`` and ``pb`` (which meet only to
+        the event's tolerance, and whose midpoint would carry that error on to every later
+        position of the vertex), or their midpoint where the lines are nearly parallel."""
+        (n1x, n1y), (n2x, n2y) = self.normals[li], self.normals[lo]
+        det = n1x * n2y - n1y * n2x
+        mid = ((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2)
+        if abs(det) < 1e-6:
+            return mid
+        c1, c2 = self.offsets[li] + t, self.offsets[lo] + t
+        x, y = (c1 * n2y - c2 * n1y) / det, (n1x * c2 - n2x * c1) / det
+        return (x, y) if math.hypot(x - mid[0], y - mid[1]) <= 100 * self.tol else mid
 
     def _settle(self, c: _V, t: float) -> None:
         """Schedule a new vertex's events, retracting zero-width spikes first."""
@@ -393,8 +416,8 @@ class _Topology:
                 self._kill(v, t)
             return
         # The spike's two sides lie on one line: keep the longer side as the edge prev->nxt.
-        u = np.array([self.normals[c.line_out][1], -self.normals[c.line_out][0]])
-        sp, sn, sc = float(u @ prev.at(t)), float(u @ nxt.at(t)), float(u @ c.at(t))
+        nx, ny = self.normals[c.line_out]
+        sp, sn, sc = (ny * x - nx * y for x, y in (prev.at(t), nxt.at(t), c.at(t)))
         keep_line = c.line_out if abs(sn - sc) >= abs(sp - sc) else c.line_in
         if keep_line == c.line_out:
             prev = self._replace_out(prev, c.line_out, t)
@@ -452,13 +475,13 @@ class _Topology:
         self._kill(u, t)
         self._two_at(x, t, (vp, un, v.line_in, u.line_out), (up, vn, u.line_in, v.line_out))
 
-    def _two_at(self, x: np.ndarray, t: float, first: tuple, second: tuple) -> None:
+    def _two_at(self, x: tuple[float, float], t: float, first: tuple, second: tuple) -> None:
         """After a split or vertex event: a new vertex at ``x`` in each of the two rings, each
         given as (vertex before, vertex after, incoming line, outgoing line); a ring left
         with fewer than three vertices is dropped, the new vertices' events scheduled."""
         made = []
         for before, after, line_in, line_out in (first, second):
-            w = self._new(x.copy(), t, line_in, line_out)
+            w = self._new(x, t, line_in, line_out)
             self._link(before, w, t)
             self._link(w, after, t)
             made.append(w)
@@ -497,7 +520,7 @@ class _Wavefront(_Scheduler, _Topology):
         self.seg_b: list[np.ndarray] = []
         self.eps = 1e-9 * scale
         self.tol = 1e-7 * scale
-        self.normals: list[np.ndarray] = []
+        self.normals: list[tuple[float, float]] = []  # unit, to the interior
         self.offsets: list[float] = []
         self.line_edges: dict[int, set[int]] = {}
         self.verts: list[_V] = []
@@ -518,15 +541,17 @@ class _Wavefront(_Scheduler, _Topology):
             lines = []
             for i in range(n):
                 a, b = ring[i], ring[(i + 1) % n]
-                u = (b - a) / math.hypot(*(b - a))
-                lines.append(self._line(np.array([-u[1], u[0]]), a, b))
+                dx, dy = float(b[0] - a[0]), float(b[1] - a[1])
+                length = math.hypot(dx, dy)
+                lines.append(self._line((-dy / length, dx / length), a, b))
             lengths = np.hypot(*(np.roll(ring, -1, axis=0) - ring).T)
             vs: list[_V] = []
             for i in range(n):
                 chain = [lines[i - 1], *self._bevels(lines[i - 1], lines[i], ring[i],
                                                       min(lengths[i - 1], lengths[i]), bevel),
                          lines[i]]
-                fan = [self._new(ring[i].astype(float), 0.0, li, lo)
+                corner = (float(ring[i][0]), float(ring[i][1]))
+                fan = [self._new(corner, 0.0, li, lo)
                        for li, lo in pairwise(chain)]
                 if len(fan) > 1:
                     for v in fan:
@@ -540,12 +565,12 @@ class _Wavefront(_Scheduler, _Topology):
             self._schedule_edge(v, 0.0)
         self._schedule_initial_splits([v for v in self.verts if self._reflex(v)], siblings)
 
-    def _line(self, normal: np.ndarray, through: np.ndarray,
+    def _line(self, normal: tuple[float, float], through: np.ndarray,
               to: np.ndarray | None = None) -> int:
         self.seg_a.append(through)
         self.seg_b.append(through if to is None else to)
         self.normals.append(normal)
-        self.offsets.append(float(normal @ through))
+        self.offsets.append(normal[0] * float(through[0]) + normal[1] * float(through[1]))
         return len(self.normals) - 1
 
     def _bevels(self, li: int, lo: int, at: np.ndarray, shorter: float,
@@ -558,7 +583,7 @@ class _Wavefront(_Scheduler, _Topology):
         cross = n1[0] * n2[1] - n1[1] * n2[0]
         if bevel <= 0 or cross >= -1e-12:  # no bevels, or not reflex
             return []
-        turn = math.atan2(-cross, float(n1 @ n2))  # the normal turns clockwise
+        turn = math.atan2(-cross, n1[0] * n2[0] + n1[1] * n2[1])  # the normal turns clockwise
         if shorter >= bevel and turn <= _MITRE_TURN:
             return []
         k = math.ceil(turn / _BEVEL_TURN)
@@ -566,11 +591,11 @@ class _Wavefront(_Scheduler, _Topology):
         for j in range(1, k):
             a = -turn * j / k
             c, s_ = math.cos(a), math.sin(a)
-            out.append(self._line(np.array([c * n1[0] - s_ * n1[1], s_ * n1[0] + c * n1[1]]), at))
+            out.append(self._line((c * n1[0] - s_ * n1[1], s_ * n1[0] + c * n1[1]), at))
         return out
 
     # -- bookkeeping -----------------------------------------------------------------------
-    def _new(self, p: np.ndarray, t: float, line_in: int, line_out: int) -> _V:
+    def _new(self, p: tuple[float, float], t: float, line_in: int, line_out: int) -> _V:
         v = _V(len(self.verts), p, t, line_in, line_out)
         v.w = self._velocity(line_in, line_out)
         self.verts.append(v)
@@ -592,25 +617,26 @@ class _Wavefront(_Scheduler, _Topology):
             self.deaths[v.id] = t
             self.line_edges.get(v.line_out, set()).discard(v.id)
 
-    def _velocity(self, li: int, lo: int) -> np.ndarray:
+    def _velocity(self, li: int, lo: int) -> tuple[float, float]:
         n1, n2 = self.normals[li], self.normals[lo]
         det = n1[0] * n2[1] - n1[1] * n2[0]
         if abs(det) < 1e-12:
-            if n1 @ n2 > 0:  # collinear edges: the vertex moves with them
-                return n1.copy()
-            return np.zeros(2)  # antiparallel: handled as a collapse
+            if n1[0] * n2[0] + n1[1] * n2[1] > 0:  # collinear edges: it moves with them
+                return n1
+            return (0.0, 0.0)  # antiparallel: handled as a collapse
         # Solve [n1; n2] w = [1, 1].
-        return np.array([(n2[1] - n1[1]) / det, (n1[0] - n2[0]) / det])
+        return ((n2[1] - n1[1]) / det, (n1[0] - n2[0]) / det)
 
     def _antiparallel(self, v: _V) -> bool:
         n1, n2 = self.normals[v.line_in], self.normals[v.line_out]
-        return abs(n1[0] * n2[1] - n1[1] * n2[0]) < 1e-12 and n1 @ n2 < 0
+        return (abs(n1[0] * n2[1] - n1[1] * n2[0]) < 1e-12
+                and n1[0] * n2[0] + n1[1] * n2[1] < 0)
 
     def _reflex(self, v: _V) -> bool:
+        # The edge directions u = (ny, -nx) turn clockwise at a reflex vertex; their cross
+        # product equals the normals'.
         n1, n2 = self.normals[v.line_in], self.normals[v.line_out]
-        u1 = np.array([n1[1], -n1[0]])
-        u2 = np.array([n2[1], -n2[0]])
-        return u1[0] * u2[1] - u1[1] * u2[0] < -1e-12
+        return n1[0] * n2[1] - n1[1] * n2[0] < -1e-12
 
     def _hit_edge(self, v: _V, line: int, t: float,
                   fresh: bool = False) -> tuple[_V, str] | None:
@@ -618,22 +644,23 @@ class _Wavefront(_Scheduler, _Topology):
         vertex, where: ``"in"`` its interior, ``"a"`` its start, ``"b"`` its end), or
         ``None``. ``fresh``: ``v`` was born at ``t`` at this very point, so touching an edge's
         end there is the event just handled, not a new one."""
-        x = v.at(t)
-        n = self.normals[line]
-        u = np.array([n[1], -n[0]])
+        x, y = v.at(t)
+        nx, ny = self.normals[line]
+        sx = ny * x - nx * y  # along the line's direction u = (ny, -nx)
+        tol = self.tol
         for aid in list(self.line_edges.get(line, ())):
             a = self.verts[aid]
             b = a.next
             if not a.alive or a is v or b is v:
                 continue
-            pa, pb = a.at(t), b.at(t)
-            sa, sb, sx = float(u @ pa), float(u @ pb), float(u @ x)
-            if sb - sa < -self.tol:
+            (ax, ay), (bx, by) = a.at(t), b.at(t)
+            sa, sb = ny * ax - nx * ay, ny * bx - nx * by
+            if sb - sa < -tol:
                 continue
-            if not sa - self.tol <= sx <= sb + self.tol:
+            if not sa - tol <= sx <= sb + tol:
                 continue
-            near_a = math.hypot(*(x - pa)) <= 10 * self.tol
-            near_b = math.hypot(*(x - pb)) <= 10 * self.tol
+            near_a = math.hypot(x - ax, y - ay) <= 10 * tol
+            near_b = math.hypot(x - bx, y - by) <= 10 * tol
             if fresh and (near_a or near_b):
                 continue
             return a, ("a" if near_a else "b" if near_b else "in")

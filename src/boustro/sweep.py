@@ -18,7 +18,7 @@ import shapely
 from .decompose import SweepCell
 from .errors import InfeasiblePlan
 from .geometry import polyline_length, unrepeated
-from .paths import Router
+from .paths import Router, along_wall
 
 #: Path vertices closer than this to the line through their neighbours are dropped (metres),
 #: when the straighter path still lies in the free space.
@@ -115,7 +115,8 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
             turnaround: float = 0.0, bridges: dict | None = None) -> list[CellLegs]:
     """Legs and both ends' connections for every cell, inside the free space that ``free``
     routes in: the chord where it lies in it, else the shortest path inside the strip that
-    links the two legs, else (the ends touch that strip only along a leg, as at a zone's flat
+    links the two legs (the string pulled taut along its wall, :func:`~boustro.paths.along_wall`,
+    else a search), else (the ends touch that strip only along a leg, as at a zone's flat
     margin edge) the shortest path in the whole free space.
 
     With a ``turnaround`` (metres) each leg is carried on past its ends inside ``turn``'s
@@ -145,6 +146,9 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
         path = None
         if domain is free:
             link = cells[ci].links[i]
+            # Both ends are corners of the strip: first the string pulled along its wall.
+            path = along_wall(link, a, b, grown)
+        if path is None and domain is free:
             router = routers.get(id(link))
             if router is None:
                 router = routers[id(link)] = Router(shapely.MultiPolygon([link]))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import heapq
 import itertools
 import math
 
@@ -105,17 +106,38 @@ def test_a_string_that_would_cross_a_zone_is_refused():
     assert along_wall(zoned, np.array([10.0, 0.0]), np.array([10.0, 20.0]), _grown(zoned)) is None
 
 
-@settings(max_examples=40, deadline=None)
+def _visibility_shortest(area, a, b) -> float:
+    """Dijkstra over every vertex of ``area`` and the two ends, an edge wherever the segment
+    lies in the area: the test's own oracle for the shortest path's length."""
+    pts = [tuple(a), tuple(b), *area.exterior.coords[:-1]]
+    grown = area.buffer(1e-6)
+    best = {0: 0.0}
+    heap = [(0.0, 0)]
+    while heap:
+        d, i = heapq.heappop(heap)
+        if i == 1:
+            return d
+        if d > best.get(i, math.inf):
+            continue
+        for j, q in enumerate(pts):
+            if j != i and grown.covers(shapely.LineString([pts[i], q])):
+                dj = d + math.dist(pts[i], q)
+                if dj < best.get(j, math.inf):
+                    best[j] = dj
+                    heapq.heappush(heap, (dj, j))
+    return math.inf
+
+
+@settings(max_examples=60, deadline=None)
 @given(st.lists(st.floats(6.0, 14.0), min_size=3, max_size=25))
 def test_the_string_along_a_noisy_wall_is_the_shortest_path(xs):
     # A strip whose right wall runs through (x_k, y_k), y evenly from 0 to 20: the string
-    # between its two right corners is as long as the visibility search's shortest path.
+    # between its two right corners is as long as the shortest path over the visibility graph.
     ys = np.linspace(0.0, 20.0, len(xs))
     strip = shapely.Polygon([(0, 0), *zip(xs, ys, strict=True), (0, 20)])
     a, b = np.array([xs[0], 0.0]), np.array([xs[-1], 20.0])
     path = along_wall(strip, a, b, _grown(strip))
-    exact = Router(MultiPolygon([strip])).path(a, b)
     assert path is not None
     assert path.tolist()[0] == a.tolist() and path.tolist()[-1] == b.tolist()
     assert strip.buffer(1e-6).covers(shapely.linestrings(path))
-    assert path_length(path) == pytest.approx(path_length(exact), abs=1e-9)
+    assert path_length(path) == pytest.approx(_visibility_shortest(strip, a, b), abs=1e-6)

@@ -114,6 +114,10 @@ class Router:
     def _path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
         if self.visible(a, b[None, :])[0]:
             return np.array([a, b])
+        piece = self._parts[self.component(a)]
+        found = along_wall(piece, a, b, self.grown)
+        if found is not None:
+            return found
         if self._coarse is not None:
             found = self._coarse.path(a, b)
             if found is not None:
@@ -232,17 +236,20 @@ def path_length(p: np.ndarray | None) -> float:
 
 
 def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarray | None:
-    """The string from ``a`` to ``b`` pulled taut along the shorter of the two chains of
-    ``area``'s outer ring between them (metres, any orientation), or ``None`` when either
-    point lies on that ring (within 1e-9 of its size) or the string leaves ``domain`` (a
+    """The shortest path from ``a`` to ``b`` inside ``area``, a polygon without holes
+    (metres, any orientation) with both points on its ring: the string pulled taut along the
+    ring's chains between them (the shorter first). ``None`` when ``area`` has a hole, either
+    point lies off the ring (by over 1e-9 of its size), or the string leaves ``domain`` (a
     prepared, slightly grown area holding ``area``).
 
     The string bends only at the chain's vertices, each turn towards the wall (a Graham scan
     along the chain, the area's interior on the string's other side), and the result is
     checked against ``domain``. A path inside a simple polygon that bends only round its
-    reflex vertices is the shortest path there, so where ``area`` has no hole this is the
-    shortest path, in time linear in the chain: the connection between two rows along a
-    digitised wall, without a visibility search over its hundreds of wiggles."""
+    reflex vertices is the shortest path there (either chain gives it where the scan does
+    not fold over itself), found in time linear in the chain: the connection between two rows
+    along a digitised wall, without a visibility search over its hundreds of wiggles."""
+    if area.interiors:
+        return None
     ring = as_ring(orient(area, 1.0).exterior.coords)  # counter-clockwise: interior on the left
     x0, y0, x1, y1 = area.bounds
     tol = 1e-9 * max(x1 - x0, y1 - y0, 1.0)
@@ -256,11 +263,14 @@ def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarra
     n = len(ring)
     forward = ring[np.arange(ia, ia + (ib - ia) % n + 1) % n]
     backward = ring[np.arange(ia, ia - (ia - ib) % n - 1, -1) % n]
-    if polyline_length(forward) <= polyline_length(backward):
-        path = _taut(forward, 1.0)
-    else:
-        path = _taut(backward, -1.0)
-    return path if shapely.covers(domain, shapely.linestrings(path)) else None
+    tries = [(forward, 1.0), (backward, -1.0)]
+    if polyline_length(backward) < polyline_length(forward):
+        tries.reverse()
+    for chain, side in tries:
+        path = _taut(chain, side)
+        if shapely.covers(domain, shapely.linestrings(path)):
+            return path
+    return None
 
 
 def _through(ring: np.ndarray, p: np.ndarray, tol: float) -> np.ndarray | None:

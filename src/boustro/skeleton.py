@@ -249,9 +249,11 @@ class _Scheduler:
                 self.candidates[v.id] = (0.0, dt[i, order], order, 0, partial)
                 self._push_next(v)
 
-    def _near_lines(self, vs: list[_V]) -> tuple[np.ndarray, np.ndarray] | None:
+    def _near_lines(self, vs: list[_V]) -> tuple[np.ndarray, np.ndarray, tuple] | None:
         """Pairs (index in ``vs``, line) such that the vertex's path up to the horizon comes
-        within the horizon of the line's input segment stretched at both ends, or ``None``
+        within the horizon of the line's input segment stretched at both ends (by envelopes:
+        a superset), and the stretched segments (start, unit direction, length, stretch) that
+        bound where along its line a hit can be; or ``None``
         without a horizon, when asked not to cull, or when the stretch is as large as the
         region (sharp unbevelled notches).
 
@@ -287,11 +289,13 @@ class _Scheduler:
         # found by envelopes alone, several times faster than an exact distance per pair.
         reach = self.until + 10 * self.tol
         x0, y0, x1, y1 = shapely.bounds(paths).T
-        return tree.query(shapely.box(x0 - reach, y0 - reach, x1 + reach, y1 + reach))
+        rows, lines = tree.query(shapely.box(x0 - reach, y0 - reach, x1 + reach, y1 + reach))
+        return rows, lines, (a, u, length, stretch)
 
     def _schedule_from_pairs(self, vs: list[_V], siblings: dict[int, list[int]],
-                             rows: np.ndarray, lines: np.ndarray) -> None:
-        """Candidates from (vertex, line) pairs: every hit within the horizon, earliest
+                             rows: np.ndarray, lines: np.ndarray, segments: tuple) -> None:
+        """Candidates from (vertex, line) pairs: every hit within the horizon that falls on
+        the line's stretched input segment (``segments``, see :meth:`_near_lines`), earliest
         first, so each vertex's list is complete."""
         p = np.array([v.p0 for v in vs])[rows]
         w = np.array([v.w for v in vs])[rows]
@@ -303,6 +307,11 @@ class _Scheduler:
         own_out = np.array([v.line_out for v in vs])[rows]
         dt[(lines == own_in) | (lines == own_out)] = np.inf
         keep = np.isfinite(dt) & (dt <= self.until + self.tol)
+        rows, lines, dt, p, w = rows[keep], lines[keep], dt[keep], p[keep], w[keep]
+        start, u, length, stretch = segments
+        along = np.einsum("ij,ij->i", p + dt[:, None] * w - start[lines], u[lines])
+        slack = stretch + 10 * self.tol
+        keep = (along >= -slack) & (along <= length[lines] + slack)
         rows, lines, dt = rows[keep], lines[keep], dt[keep]
         if siblings:  # a bevelled vertex starts on its siblings' lines: never a hit
             n = len(self.normals)

@@ -330,13 +330,19 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
     is."""
     if len(iv) < 2:
         return iv, {}
+    # Every bypass of this row lies in its band: the grown space clipped to it decides them
+    # as the whole would, at the cost of the zones along the row rather than of all of them.
+    pad = spacing * (bridge + 0.01)
+    local = shapely.clip_by_rect(grown, float(iv[0, 0]) - pad, y - pad, float(iv[-1, 1]) + pad,
+                                 y + pad)
+    shapely.prepare(local)
     joined: list[list] = [[*iv[0].tolist(), []]]
     i = 1
     while i < len(iv):
         a1, b1, via = joined[-1]
         for j in range(min(i + _BRIDGE_REACH, len(iv)) - 1, i - 1, -1):
             a2, b2 = iv[j].tolist()
-            pts = _bypass(space, grown, y, via[-1][0] if via else a1, b1, a2, b2,
+            pts = _bypass(space, local, y, via[-1][0] if via else a1, b1, a2, b2,
                           spacing, spacing * bridge)
             if pts is not None:
                 joined[-1] = [a1, b2, via + pts]

@@ -144,11 +144,14 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
             conns[(ci, i, side)] = np.array([a, b])
             continue
         path = None
-        if domain is free:
-            link = cells[ci].links[i]
+        link = cells[ci].links[i] if domain is free else None
+        if link is not None:
             # Both ends are corners of the strip: first the string pulled along its wall.
             path = along_wall(link, a, b, grown)
-        if path is None and domain is free:
+        # A leg may end past its strip (a cap row's leg is longer than the strip below it):
+        # then no path in the strip joins the two ends.
+        if path is None and link is not None and shapely.dwithin(
+                link, shapely.points([a, b]), 1e-6).all():
             router = routers.get(id(link))
             if router is None:
                 router = routers[id(link)] = Router(shapely.MultiPolygon([link]))

@@ -336,11 +336,21 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
     local = shapely.clip_by_rect(grown, float(iv[0, 0]) - pad, y - pad, float(iv[-1, 1]) + pad,
                                  y + pad)
     shapely.prepare(local)
+    # The row is outside the space all across a gap, so a bypass at a height within reach
+    # crosses the gap's middle there: where the vertical through it meets no free space
+    # within reach (a zone, not a wiggle), no bypass of that gap is tried.
+    mid = (iv[:-1, 1] + iv[1:, 0]) / 2
+    reach = spacing * bridge
+    passable = np.concatenate([[True], shapely.intersects(local, shapely.linestrings(
+        np.stack([np.column_stack([mid, np.full_like(mid, y - reach)]),
+                  np.column_stack([mid, np.full_like(mid, y + reach)])], axis=1)))])
     joined: list[list] = [[*iv[0].tolist(), []]]
     i = 1
     while i < len(iv):
         a1, b1, via = joined[-1]
         for j in range(min(i + _BRIDGE_REACH, len(iv)) - 1, i - 1, -1):
+            if not passable[i : j + 1].all():
+                continue
             a2, b2 = iv[j].tolist()
             pts = _bypass(space, local, y, via[-1][0] if via else a1, b1, a2, b2,
                           spacing, spacing * bridge)
@@ -743,16 +753,22 @@ def _merge(cells: list[SweepCell], adj: dict[tuple[int, int], Polygon]) -> list[
     return merged
 
 
-def interval_at(piece: Polygon, y: float, near: BaseGeometry, spacing: float) -> np.ndarray | None:
-    """The row ``(y, x_left, x_right)`` of ``piece`` at height ``y`` that covers most of
-    ``near`` within half a spacing, or ``None``."""
-    iv = row_intervals(piece, np.array([y]), MIN_LEG * spacing)[0]
-    if not len(iv):
-        return None
+def intervals_at(piece: Polygon, ys: list[float], near: BaseGeometry,
+                 spacing: float) -> list[np.ndarray | None]:
+    """For each height ``y`` in ``ys``, the row ``(y, x_left, x_right)`` of ``piece`` there
+    that covers most of ``near`` within half a spacing, or ``None`` (all heights crossed in
+    one pass over the piece's edges)."""
     half = spacing / 2
-    got = [near.intersection(box(a, y - half, b, y + half)).area for a, b in iv.tolist()]
-    a, b = iv[int(np.argmax(got))]
-    return np.array([y, a, b])
+    out: list[np.ndarray | None] = []
+    for y, iv in zip(ys, row_intervals(piece, np.asarray(ys, float), MIN_LEG * spacing),
+                     strict=True):
+        if not len(iv):
+            out.append(None)
+            continue
+        got = [near.intersection(box(a, y - half, b, y + half)).area for a, b in iv.tolist()]
+        a, b = iv[int(np.argmax(got))]
+        out.append(np.array([y, a, b]))
+    return out
 
 
 #: Where the free space is this much narrower than half a spacing farther in, it is the tip

@@ -114,6 +114,8 @@ class Router:
     def _path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
         if self.visible(a, b[None, :])[0]:
             return np.array([a, b])
+        if not self._parts:
+            return None
         piece = self._parts[self.component(a)]
         found = along_wall(piece, a, b, self.grown)
         if found is not None:

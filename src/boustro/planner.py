@@ -14,7 +14,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Point, box
 
 from .check import check_plan
-from .decompose import SHALLOWER, decompose, interval_at, lattice, rows_of, snap_heights
+from .decompose import SHALLOWER, decompose, intervals_at, lattice, rows_of, snap_heights
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
 from .flight import Launch, entry_target, home_space, no_route_home, rtl_share, rtl_warnings
 from .frame import SweepFrame, fewest_legs_angle
@@ -434,12 +434,12 @@ def _gap_legs(rt, dec, free_s, spacing: float,
         taken = [r[0] for r in extra.get(si, []) + more.get(si, [])]
         lo, hi = max(gy0, sy0 + clear), min(gy1, sy1 - clear)
         best, row = -1.0, None
-        for y in np.linspace(lo, hi, 9).tolist() if hi > lo else []:
-            if any(abs(y - t) < clear for t in taken):
-                continue
-            cand = interval_at(polys[si], y, g, spacing)
+        heights = [y for y in (np.linspace(lo, hi, 9).tolist() if hi > lo else [])
+                   if all(abs(y - t) >= clear for t in taken)]
+        for cand in intervals_at(polys[si], heights, g, spacing) if heights else []:
             if cand is None:
                 continue
+            y = float(cand[0])
             got = g.intersection(box(cand[1], y - spacing / 2, cand[2], y + spacing / 2)).area
             if got > best:
                 best, row = got, cand

@@ -259,7 +259,10 @@ def test_bevelled_offsets_keep_the_distance_and_hold_the_mitre_offset(poly, d):
     assert off.is_valid and keeps_distance(off, poly, d)
     # Bevels only add to the mitre offset; trimmed teeth may take a band of TRIM_DEPTH * d.
     mitre = poly.buffer(-d, join_style="mitre", mitre_limit=1e4)
-    lost = mitre.difference(off.buffer(TRIM_DEPTH * d + 1e-6, join_style="mitre"))
+    # GEOS's mitre buffer of a valid polygon can cross itself (seen on a star at d = 13.3):
+    # made valid before the difference.
+    grown = shapely.make_valid(off.buffer(TRIM_DEPTH * d + 1e-6, join_style="mitre"))
+    lost = mitre.difference(grown)
     assert lost.area <= 1e-6 * max(poly.area, 1.0)
 
 

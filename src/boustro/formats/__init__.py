@@ -108,8 +108,9 @@ def read_rings(path: str | Path, layer: str | None = None, where: str | None = N
                crs: str | None = None) -> Rings:
     """Read the rings of a region file, chosen by extension (.geojson/.json, .wkt, .kml,
     .kmz, .txt; with the ``gis`` extra, GIS files through GDAL: .shp, .gpkg, .gml, .fgb,
-    ...). ``layer`` and ``where`` pick a GIS file's layer and features; ``crs`` is what the
-    caller will assume for a GIS layer that declares none."""
+    ..., and GeoJSON and KML through GDAL too, boustro's own readers saying what is wrong
+    where GDAL cannot read them). ``layer`` and ``where`` pick a GIS file's layer and
+    features; ``crs`` is what the caller will assume for a GIS layer that declares none."""
     from .gdal import GDAL_EXTENSIONS, read_gdal
 
     p = Path(path)
@@ -127,9 +128,15 @@ def read_rings(path: str | Path, layer: str | None = None, where: str | None = N
             f"{p}: unknown input extension {p.suffix!r} (use .geojson, .json, .wkt, .kml, "
             ".kmz, .txt, or with boustro[gis] .shp, .gpkg, .gml, .fgb, .geojsonl)"
         )
+    from .gdal import available
+
     if kind in ("kml", "kmz"):
+        from .gdal import read_kml
         from .kml import parse_kml, read_kmz
 
+        found = read_kml(p) if available() else None
+        if found is not None:
+            return found
         try:
             data = p.read_bytes()
         except OSError as e:
@@ -140,9 +147,11 @@ def read_rings(path: str | Path, layer: str | None = None, where: str | None = N
     except (OSError, UnicodeDecodeError) as e:
         raise InputError(f"{p}: cannot be read ({e})") from None
     if kind == "geojson":
+        from .gdal import read_geojson
         from .geojson import parse_geojson
 
-        return parse_geojson(text, str(p))
+        found = read_geojson(p, text) if available() else None
+        return found if found is not None else parse_geojson(text, str(p))
     if kind == "wkt":
         from .wkt import parse_wkt
 

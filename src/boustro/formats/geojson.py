@@ -233,6 +233,8 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
                            "features": feats}
     if frame.source != "EPSG:4326":
         doc["crs_proj4"] = frame.source
+        # The 2008 GeoJSON CRS member as well: GDAL (QGIS, ogr2ogr) reads it and not ours.
+        doc["crs"] = {"type": "name", "properties": {"name": frame.source}}
     return doc
 
 

@@ -88,6 +88,13 @@ def _coords(text: str | None, where: str) -> np.ndarray:
     return np.asarray(pts, float).reshape(-1, 2)
 
 
+def kind_of(title: str, description: str) -> str | None:
+    """``"exclusion"`` for a placemark named or described as an exclusion, no-fly or obstacle
+    zone, else ``None`` (its rings classified by nesting)."""
+    words = {w.strip(".,:;()").lower() for w in f"{title} {description}".split()}
+    return "exclusion" if words & EXCLUSION_KINDS else None
+
+
 def parse_kml(data: bytes, name: str) -> Rings:
     """Polygons of a KML document (any folder depth); a KMZ is unzipped by the caller."""
     try:
@@ -100,8 +107,7 @@ def parse_kml(data: bytes, name: str) -> Rings:
         title = (pm.findtext("k:name", default="", namespaces=NS) or "").strip()
         desc = (pm.findtext("k:description", default="", namespaces=NS) or "").strip().lower()
         label = f"placemark {pi}" + (f" ({title})" if title else "")
-        words = {w.strip(".,:;()").lower() for w in f"{title} {desc}".split()}
-        kind = "exclusion" if words & EXCLUSION_KINDS else None
+        kind = kind_of(title, desc)
         for k, poly in enumerate(pm.iter(f"{{{NS['k']}}}Polygon")):
             where = label if k == 0 else f"{label}, polygon {k}"
             outer = poly.find("k:outerBoundaryIs/k:LinearRing/k:coordinates", NS)

@@ -5,7 +5,7 @@ Prints, per shape and sigma: path length and legs of the noisy plan over the cle
 coverage of the free space and the least zone clearance (both from the self-check), and the
 planning time over the clean plan's (median of 3, same run). Then the noisy circle of
 ``bench/scaling.py`` (0.2 % radial noise) at 1k to 30k vertices against the smooth circle with
-as many vertices.
+as many vertices (median of 3 each).
 
 Run: ``make bench-noise`` (``--quick`` for sigma 0.5 and 2 only, ``--markdown`` for a table).
 """
@@ -67,8 +67,8 @@ def circle(n: int, noise: float, seed: int = 0) -> boustro.Region:
 def circle_table(sizes, rows: list[list[str]]) -> None:
     settings = boustro.Settings(20, margin=5, angle=0)
     for n in sizes:
-        smooth, t_smooth = timed(circle(n, 0.0), settings, runs=1)
-        noisy, t = timed(circle(n, 0.002), settings, runs=1)
+        smooth, t_smooth = timed(circle(n, 0.0), settings)
+        noisy, t = timed(circle(n, 0.002), settings)
         rows.append([f"{n:,}", f"{len(smooth.legs)}", f"{len(noisy.legs)}",
                      f"{len(noisy.legs) / len(smooth.legs):.3f}x", f"{t_smooth:.2f} s",
                      f"{t:.2f} s", f"{100 * noisy.check.coverage:.2f} %"])

@@ -25,29 +25,37 @@ SLACK = 1e-5
 #: Above this many candidate vertices a search first tries the ones nearest the straight line.
 CROWD = 200
 #: A domain with more reflex vertices than ``CROWD`` (a digitised wall's wiggles) is searched
-#: first over the reflex vertices of a smoothed copy: eroded by this much (metres),
-#: simplified within half of it. Those vertices lie inside the domain and visibility is
-#: still decided against the domain itself, so a path found that way lies in it; then it is
-#: tightened over the domain's own reflex vertices within twice this of it.
+#: first over the reflex vertices of a smoothed copy, when that has under 3/4 as many:
+#: eroded by this much (metres), simplified within half of it. The copy lies inside the
+#: domain, so sight between its vertices is decided against the copy (far fewer walls) and
+#: sight from the path's ends against the domain, and a path found that way lies in the
+#: domain; then it is tightened over the domain's own reflex vertices within twice this of it.
 SMOOTH = 1.0
 
 
 class Router:
     """Shortest paths inside one polygonal domain (a MultiPolygon in metres)."""
 
-    def __init__(self, space: MultiPolygon, _grown=None, _nodes=None) -> None:
+    def __init__(self, space: MultiPolygon, _grown=None, _nodes=None, _sight=None) -> None:
         self.space = space
         if _grown is None:
             _grown = space.buffer(SLACK, join_style="mitre")
             shapely.prepare(_grown)
         self.grown = _grown
+        # Where sight between two nodes is decided: the domain, or for the smoothed copy's
+        # router that copy (it lies inside the domain, so what it sees the domain sees, and
+        # it has a fraction of the walls); sight from the path's two ends is the domain's.
+        self._sight = _grown if _sight is None else _sight
         self.nodes = _reflex(space) if _nodes is None else _nodes
         self._coarse: Router | None = None
         if _nodes is None and len(self.nodes) > CROWD:
-            smooth = shapely.simplify(space.buffer(-SMOOTH, join_style="mitre"), SMOOTH / 2)
-            coarse = _reflex(MultiPolygon(polygons_of(smooth)))
-            if 0 < len(coarse) < len(self.nodes) / 2:
-                self._coarse = Router(space, self.grown, coarse)
+            smooth = MultiPolygon(polygons_of(shapely.simplify(
+                space.buffer(-SMOOTH, join_style="mitre"), SMOOTH / 2)))
+            coarse = _reflex(smooth)
+            if 0 < len(coarse) < 0.75 * len(self.nodes):
+                sight = smooth.buffer(SLACK, join_style="mitre")
+                shapely.prepare(sight)
+                self._coarse = Router(space, self.grown, coarse, sight)
         self._pairs: dict[tuple[int, int], bool] = {}
         # Paths asked for before: the planner routes the same leg ends again in each round
         # (gap legs, shallower bridges), and a path depends only on its two ends.
@@ -169,10 +177,16 @@ class Router:
         # visibility exactly, and faster than the whole domain.
         local = shapely.clip_by_rect(self.grown, x0, y0, x1, y1)
         shapely.prepare(local)
-        return self._astar(a, b, idx, da, db, local)
+        sight = local
+        if self._sight is not self.grown:
+            sight = shapely.clip_by_rect(self._sight, x0, y0, x1, y1)
+            shapely.prepare(sight)
+        return self._astar(a, b, idx, da, db, local, sight)
 
     def _astar(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray,
-               domain=None) -> np.ndarray | None:
+               domain=None, sight=None) -> np.ndarray | None:
+        """A* over the nodes ``idx``: sight from ``a`` and to ``b`` decided by ``domain``,
+        between nodes by ``sight`` (``domain`` if not given)."""
         if not len(idx):
             return None
         nodes = self.nodes[idx]
@@ -204,7 +218,7 @@ class Router:
             cand, w = cand[promising], w[promising]
             if not len(cand):
                 continue
-            vis = self._visible_pairs(int(idx[u]), idx[cand], domain)
+            vis = self._visible_pairs(int(idx[u]), idx[cand], domain if sight is None else sight)
             cand, w = cand[vis], w[vis]
             better = w < g[cand]
             for j, wj in zip(cand[better].tolist(), w[better].tolist(), strict=True):

@@ -24,6 +24,8 @@ from .geometry import as_ring, polygons_of, polyline_length, turn_cross
 SLACK = 1e-5
 #: Above this many candidate vertices a search first tries the ones nearest the straight line.
 CROWD = 200
+#: Up to this many reflex vertices, sight between them is cached in a matrix (25 MB at most).
+DENSE = 5000
 #: A domain with more reflex vertices than ``CROWD`` (a digitised wall's wiggles) is searched
 #: first over the reflex vertices of a smoothed copy, when that has under 3/4 as many:
 #: eroded by this much (metres), simplified within half of it. The copy lies inside the
@@ -57,6 +59,7 @@ class Router:
                 shapely.prepare(sight)
                 self._coarse = Router(space, self.grown, coarse, sight)
         self._pairs: dict[tuple[int, int], bool] = {}
+        self._seen: np.ndarray | None = None
         # Paths asked for before: the planner routes the same leg ends again in each round
         # (gap legs, shallower bridges), and a path depends only on its two ends.
         self._paths: dict[bytes, np.ndarray | None] = {}
@@ -83,19 +86,32 @@ class Router:
         return shapely.covers(self.grown if domain is None else domain, lines)
 
     def _visible_pairs(self, u: int, cand: np.ndarray, domain=None) -> np.ndarray:
-        """Visibility from node ``u`` to nodes ``cand``, cached per pair."""
+        """Visibility from node ``u`` to nodes ``cand``, cached per pair: in a matrix (-1
+        not yet known) up to ``DENSE`` nodes, looked up for all of ``cand`` at once, else in
+        a dictionary."""
+        if len(self.nodes) <= DENSE:
+            if self._seen is None:
+                self._seen = np.full((len(self.nodes), len(self.nodes)), -1, np.int8)
+            row = self._seen[u, cand]
+            todo = np.flatnonzero(row < 0)
+            if len(todo):
+                vis = self.visible(self.nodes[u], self.nodes[cand[todo]], domain)
+                row[todo] = vis
+                self._seen[u, cand[todo]] = vis
+                self._seen[cand[todo], u] = vis
+            return row.astype(bool)
         cache = self._pairs
         out = np.empty(len(cand), bool)
-        todo = []
+        todo_k = []
         for k, v in enumerate(cand.tolist()):
             key = (u, v) if u < v else (v, u)
             hit = cache.get(key)
             if hit is None:
-                todo.append(k)
+                todo_k.append(k)
             else:
                 out[k] = hit
-        if todo:
-            idx = np.asarray(todo)
+        if todo_k:
+            idx = np.asarray(todo_k)
             vis = self.visible(self.nodes[u], self.nodes[cand[idx]], domain)
             out[idx] = vis
             for k, ok in zip(idx.tolist(), vis.tolist(), strict=True):

@@ -181,17 +181,22 @@ def metrics(paths: list, outer, holes, t: float) -> dict:
     }
 
 
-def run_boustro(outer, holes, repeat: int) -> tuple[list, float]:
+def run_boustro(outer, holes, repeat: int) -> tuple[list, float, float]:
+    """boustro's paths, its median planning time, and its median time without the self-check
+    (the same plan, ``check=False``: nothing else differs)."""
     import boustro
 
     region = boustro.region_from_polygon(outer, holes)
     s = boustro.Settings(SPACING, margin=MARGIN, angle=ANGLE)
-    times, p = [], None
+    times, bare, p = [], [], None
     for _ in range(repeat):
         t = time.perf_counter()
         p = boustro.plan(region, s)
         times.append(time.perf_counter() - t)
-    return [q.tolist() for q in p.parts], statistics.median(times)
+        t = time.perf_counter()
+        boustro.plan(region, s, check=False)
+        bare.append(time.perf_counter() - t)
+    return [q.tolist() for q in p.parts], statistics.median(times), statistics.median(bare)
 
 
 def where_peers_lead(rows: list) -> str:
@@ -207,19 +212,27 @@ def where_peers_lead(rows: list) -> str:
                 f"inside the margin, {m['outside_boundary_m']:.0f} m outside the boundary, "
                 f"coverage {100 * m['coverage']:.1f} %")
         if m["length_m"] < b["length_m"]:
-            why = "cutting into the margin, the zones or past the boundary" if unsafe > 1 else \
-                "a different angle or fewer gap-closing legs"
+            where = "unsafe: " if unsafe > 1 else ""
             out.append(f"- {rname}: {planner} is shorter ({m['length_m']:.0f} vs "
-                       f"{b['length_m']:.0f} m), by {why} ({cost}).")
+                       f"{b['length_m']:.0f} m; {m['legs']} legs and {m['turns']} turns "
+                       f"against boustro's {b['legs']} and {b['turns']}); {where}{cost}.")
     peers = sorted({p for _, p, m in rows if p != "boustro" and "error" not in m})
     for peer in peers:
         mine = [(r, m) for r, p, m in rows if p == peer and "error" not in m and r in ours]
         faster = [r for r, m in mine if m["time_s"] < ours[r]["time_s"]]
-        out.append(f"- Time: {peer} plans faster on {len(faster)} of {len(mine)} regions (no "
-                   "independent self-check, no transitions searched inside the free space).")
-    out.append(f"- boustro's median planning time is "
-               f"{min(m['time_s'] for m in ours.values()) * 1000:.0f}-"
-               f"{max(m['time_s'] for m in ours.values()) * 1000:.0f} ms on these regions.")
+        still = [r for r in faster if dict(mine)[r]["time_s"] < ours[r]["bare_s"]]
+        ratio = [ours[r]["time_s"] / max(dict(mine)[r]["time_s"], 1e-9) for r in faster]
+        span = f" ({min(ratio):.0f}-{max(ratio):.0f} times as fast)" if ratio else ""
+        out.append(f"- Time: {peer} plans faster on {len(faster)} of {len(mine)} regions"
+                   f"{span}; on {len(still)} of those it is faster than boustro without its "
+                   "self-check too.")
+    total = [m["time_s"] for m in ours.values()]
+    check = [m["time_s"] - m["bare_s"] for m in ours.values()]
+    share = [c / t for c, t in zip(check, total, strict=True) if t > 0]
+    out.append(f"- boustro's median planning time is {min(total) * 1000:.0f}-"
+               f"{max(total) * 1000:.0f} ms on these regions; its self-check (the difference "
+               f"from the same plan unchecked) {min(check) * 1000:.1f}-{max(check) * 1000:.1f} "
+               f"ms of it ({100 * min(share):.0f}-{100 * max(share):.0f} %).")
     return "\n".join(out)
 
 
@@ -270,8 +283,8 @@ def main(argv: list[str] | None = None) -> int:
     drawn: dict[str, list] = {}
     for rname, outer, holes in regions():
         try:
-            paths, t = run_boustro(outer, holes, args.repeat)
-            rows.append((rname, "boustro", metrics(paths, outer, holes, t)))
+            paths, t, bare = run_boustro(outer, holes, args.repeat)
+            rows.append((rname, "boustro", {**metrics(paths, outer, holes, t), "bare_s": bare}))
             drawn.setdefault(rname, []).append(("boustro", paths, outer, holes))
         except Exception as e:
             rows.append((rname, "boustro", {"error": str(e)[:60]}))

@@ -58,8 +58,7 @@ class Router:
                 sight = smooth.buffer(SLACK, join_style="mitre")
                 shapely.prepare(sight)
                 self._coarse = Router(space, self.grown, coarse, sight)
-        self._pairs: dict[tuple[int, int], bool] = {}
-        self._seen: np.ndarray | None = None
+        self._seen = _Sight(self.nodes)
         # Paths asked for before: the planner routes the same leg ends again in each round
         # (gap legs, shallower bridges), and a path depends only on its two ends.
         self._paths: dict[bytes, np.ndarray | None] = {}
@@ -79,45 +78,7 @@ class Router:
     def visible(self, p: np.ndarray, targets: np.ndarray, domain=None) -> np.ndarray:
         """Whether each segment from ``p`` to a target lies in the domain (``domain``: the
         domain clipped to a box holding every segment tested, for speed)."""
-        if not len(targets):
-            return np.zeros(0, bool)
-        src = np.broadcast_to(p, targets.shape)
-        lines = shapely.linestrings(np.stack([src, targets], axis=1))
-        return shapely.covers(self.grown if domain is None else domain, lines)
-
-    def _visible_pairs(self, u: int, cand: np.ndarray, domain=None) -> np.ndarray:
-        """Visibility from node ``u`` to nodes ``cand``, cached per pair: in a matrix (-1
-        not yet known) up to ``DENSE`` nodes, looked up for all of ``cand`` at once, else in
-        a dictionary."""
-        if len(self.nodes) <= DENSE:
-            if self._seen is None:
-                self._seen = np.full((len(self.nodes), len(self.nodes)), -1, np.int8)
-            row = self._seen[u, cand]
-            todo = np.flatnonzero(row < 0)
-            if len(todo):
-                vis = self.visible(self.nodes[u], self.nodes[cand[todo]], domain)
-                row[todo] = vis
-                self._seen[u, cand[todo]] = vis
-                self._seen[cand[todo], u] = vis
-            return row.astype(bool)
-        cache = self._pairs
-        out = np.empty(len(cand), bool)
-        todo_k = []
-        for k, v in enumerate(cand.tolist()):
-            key = (u, v) if u < v else (v, u)
-            hit = cache.get(key)
-            if hit is None:
-                todo_k.append(k)
-            else:
-                out[k] = hit
-        if todo_k:
-            idx = np.asarray(todo_k)
-            vis = self.visible(self.nodes[u], self.nodes[cand[idx]], domain)
-            out[idx] = vis
-            for k, ok in zip(idx.tolist(), vis.tolist(), strict=True):
-                v = int(cand[k])
-                cache[(u, v) if u < v else (v, u)] = ok
-        return out
+        return segments_inside(self.grown if domain is None else domain, p, targets)
 
     def path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
         """Shortest path from ``a`` to ``b`` inside the domain as an ``(k, 2)`` array, or
@@ -234,7 +195,7 @@ class Router:
             cand, w = cand[promising], w[promising]
             if not len(cand):
                 continue
-            vis = self._visible_pairs(int(idx[u]), idx[cand], domain if sight is None else sight)
+            vis = self._seen.between(int(idx[u]), idx[cand], domain if sight is None else sight)
             cand, w = cand[vis], w[vis]
             better = w < g[cand]
             for j, wj in zip(cand[better].tolist(), w[better].tolist(), strict=True):
@@ -249,6 +210,61 @@ class Router:
             chain.append(nodes[u])
             u = parent[u]
         return np.vstack([a[None, :], np.array(chain[::-1]), b[None, :]])
+
+
+def segments_inside(domain, p: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    """Whether each segment from ``p`` to a row of ``targets`` lies in ``domain`` (prepared,
+    grown by :data:`SLACK`)."""
+    if not len(targets):
+        return np.zeros(0, bool)
+    src = np.broadcast_to(p, targets.shape)
+    return shapely.covers(domain, shapely.linestrings(np.stack([src, targets], axis=1)))
+
+
+class _Sight:
+    """Which segments between a router's reflex vertices lie in its domain, each pair tested
+    once: in a matrix (-1 not yet known) up to ``DENSE`` vertices, looked up for all the
+    candidates of an expansion at once, else in a dictionary."""
+
+    def __init__(self, nodes: np.ndarray) -> None:
+        self.nodes = nodes
+        self._matrix: np.ndarray | None = None
+        self._pairs: dict[tuple[int, int], bool] = {}
+
+    def between(self, u: int, cand: np.ndarray, domain) -> np.ndarray:
+        """Sight from vertex ``u`` to each of ``cand`` (``domain`` as :func:`segments_inside`
+        takes it, holding every segment asked about)."""
+        if len(self.nodes) > DENSE:
+            return self._sparse(u, cand, domain)
+        if self._matrix is None:
+            self._matrix = np.full((len(self.nodes), len(self.nodes)), -1, np.int8)
+        row = self._matrix[u, cand]
+        todo = np.flatnonzero(row < 0)
+        if len(todo):
+            vis = segments_inside(domain, self.nodes[u], self.nodes[cand[todo]])
+            row[todo] = vis
+            self._matrix[u, cand[todo]] = vis
+            self._matrix[cand[todo], u] = vis
+        return row.astype(bool)
+
+    def _sparse(self, u: int, cand: np.ndarray, domain) -> np.ndarray:
+        cache = self._pairs
+        out = np.empty(len(cand), bool)
+        todo = []
+        for k, v in enumerate(cand.tolist()):
+            hit = cache.get((u, v) if u < v else (v, u))
+            if hit is None:
+                todo.append(k)
+            else:
+                out[k] = hit
+        if todo:
+            idx = np.asarray(todo)
+            vis = segments_inside(domain, self.nodes[u], self.nodes[cand[idx]])
+            out[idx] = vis
+            for k, ok in zip(idx.tolist(), vis.tolist(), strict=True):
+                v = int(cand[k])
+                cache[(u, v) if u < v else (v, u)] = ok
+        return out
 
 
 def _reflex(space: MultiPolygon) -> np.ndarray:

@@ -228,13 +228,17 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
         transit = spaces.transit
         return Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
 
-    def rounds(graph):
+    def rounds(graph, bound: float = math.inf):
+        """The plan on ``graph``'s rows with gap legs added; ``None`` when its first route
+        already costs more than ``bound`` (gap legs only add legs to fly)."""
         extra: dict[int, list[np.ndarray]] = {}
-        for _ in range(GAP_ROUNDS + 1):
+        for k in range(GAP_ROUNDS + 1):
             dec = decompose(free_s, ys, d, extra, graph)
             cell_legs = connect(list(dec.cells), free_router, turn, run, dec.bridges)
             rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
                        pace=pace)
+            if k == 0 and rt.cost > bound:
+                return None
             more = _gap_legs(rt, dec, free_s, d, extra)
             if not more:
                 break
@@ -242,19 +246,17 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
                 extra.setdefault(s_i, []).extend(rows)
         return cell_legs, rt, len(dec.raw)
 
-    graph = rows_of(free_s, ys, d)  # the same rows and strips in every round
-    best = rounds(graph)
-    deepest = graph.deepest
+    # A bridge saves a leg, but the cells it joins may fly worse than the pieces did (a row
+    # near a zone's straight margin edge, stepped under it): where bridges step farther than
+    # a shallower limit, that limit is planned too, down to none, and the quickest is flown.
+    graphs = [rows_of(free_s, ys, d)]  # the same rows and strips in every round
     for limit in SHALLOWER:
-        # A bridge saves a leg, but the cells it joins may fly worse than the pieces did (a
-        # row near a zone's straight margin edge, stepped under it): shallower bridges (where
-        # some step farther) and none are planned too, and the quickest is flown.
-        if deepest <= limit * d + 1e-9:
-            continue
-        graph = rows_of(free_s, ys, d, bridge=limit)
-        other = rounds(graph)
-        deepest = graph.deepest
-        if other[1].cost < best[1].cost - 1e-9:
+        if graphs[-1].deepest > limit * d + 1e-9:
+            graphs.append(rows_of(free_s, ys, d, bridge=limit))
+    best = None
+    for graph in reversed(graphs):  # fewest bridges first; a deeper one flown on a tie
+        other = rounds(graph, math.inf if best is None else best[1].cost + 1e-9)
+        if other is not None and (best is None or other[1].cost <= best[1].cost + 1e-9):
             best = other
     return best
 

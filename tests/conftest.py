@@ -92,3 +92,20 @@ def tightest_radius(path) -> float:
             best = min(best, np.hypot(*(b - a)) * np.hypot(*(c - b)) * np.hypot(*(a - c))
                        / (2 * area2))
     return best
+
+
+#: Tests started first. The planner on two processes forks, which it does only while this
+#: process has no other threads (MAVSDK's fixture starts some for the session): first, it
+#: runs. Then the slowest (tens of seconds each here: ``pytest --durations``), so that the
+#: two workers of ``make test`` (xdist hands tests out in turn) finish together instead of
+#: one waiting on a long test that began last.
+SLOW_FIRST = ("test_candidates_planned_on_two_processes_give_the_same_choice",
+              "test_a_thousand_zones_plan_safely",
+              "test_a_batch_with_bad_fields_in_a_pool_and_on_a_dask_cluster",
+              "test_random_regions_plan_safely_or_fail_by_name",
+              "test_draw_plan_download_and_drag_in_chromium")
+
+
+def pytest_collection_modifyitems(items: list) -> None:
+    rank = {name: k for k, name in enumerate(SLOW_FIRST)}
+    items.sort(key=lambda item: rank.get(getattr(item, "originalname", item.name), len(rank)))

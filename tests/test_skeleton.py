@@ -208,10 +208,17 @@ def test_convex_zones_grow_as_the_framed_wavefront_does(points, d, bevel):
         return
     assert fast.is_valid
     tol = 1e-7 * max(fast.area, 1.0)
+
+    def within(a, b) -> bool:
+        # b grown by a nanometre per metre of size: GEOS's overlay of two polygons with the
+        # same vertices can come out as nearly all of one (seen: 1,985 m2 for a 2,000 m2 zone).
+        return a.difference(b.buffer(1e-9 * math.sqrt(max(b.area, 1.0)))).area <= tol
+
     if bevel:
-        assert fast.symmetric_difference(_framed_outward(hull, d, bevel)).area <= tol
-    assert hull.buffer(d, quad_segs=32).difference(fast).area <= tol
-    assert fast.difference(hull.buffer(d, join_style="mitre", mitre_limit=1e4)).area <= tol
+        framed = _framed_outward(hull, d, bevel)
+        assert within(fast, framed) and within(framed, fast)
+    assert within(hull.buffer(d, quad_segs=32), fast)
+    assert within(fast, hull.buffer(d, join_style="mitre", mitre_limit=1e4))
 
 
 @given(regions(), st.floats(0.5, 20))

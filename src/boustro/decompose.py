@@ -336,6 +336,8 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
     local = shapely.clip_by_rect(grown, float(iv[0, 0]) - pad, y - pad, float(iv[-1, 1]) + pad,
                                  y + pad)
     shapely.prepare(local)
+    # And the swaths a bypass is measured by lie in the band of half a spacing round the row.
+    swath_band = band(space, y - spacing / 2, y + spacing / 2)
     # The row is outside the space all across a gap, so a bypass at a height within reach
     # crosses the gap's middle there: where the vertical through it meets no free space
     # within reach (a zone, not a wiggle), no bypass of that gap is tried.
@@ -352,7 +354,7 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
             if not passable[i : j + 1].all():
                 continue
             a2, b2 = iv[j].tolist()
-            pts = _bypass(space, local, y, via[-1][0] if via else a1, b1, a2, b2,
+            pts = _bypass(swath_band, local, y, via[-1][0] if via else a1, b1, a2, b2,
                           spacing, spacing * bridge)
             if pts is not None:
                 joined[-1] = [a1, b2, via + pts]
@@ -378,7 +380,8 @@ def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: f
     ``reach`` metres, flies level past the gap and slopes back to the row at ``x3``. The
     smallest step (then the gentler slope) is taken whose polyline lies in the free space
     (``grown`` by a micrometre) and whose swath leaves uncovered at most a spacing squared of
-    the free space the row's own swath covered between ``x0`` and ``x3``."""
+    the free space (``space``, or its band of half a spacing round the row) the row's own
+    swath covered between ``x0`` and ``x3``."""
     cands = []
     for step in (reach * _BRIDGE_STEPS).tolist():
         for run in (3 * step, step):

@@ -333,11 +333,11 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
     # Every bypass of this row lies in its band: the grown space clipped to it decides them
     # as the whole would, at the cost of the zones along the row rather than of all of them.
     pad = spacing * (bridge + 0.01)
-    local = shapely.clip_by_rect(grown, float(iv[0, 0]) - pad, y - pad, float(iv[-1, 1]) + pad,
-                                 y + pad)
+    x0, x1 = float(iv[0, 0]) - pad, float(iv[-1, 1]) + pad
+    local = band(grown, y - pad, y + pad, x0, x1)
     shapely.prepare(local)
     # And the swaths a bypass is measured by lie in the band of half a spacing round the row.
-    swath_band = band(space, y - spacing / 2, y + spacing / 2)
+    swath_band = band(space, y - spacing / 2, y + spacing / 2, x0, x1)
     # The row is outside the space all across a gap, so a bypass at a height within reach
     # crosses the gap's middle there: where the vertical through it meets no free space
     # within reach (a zone, not a wiggle), no bypass of that gap is tried.

@@ -47,7 +47,7 @@ class Router:
         # Where sight between two nodes is decided: the domain, or for the smoothed copy's
         # router that copy (it lies inside the domain, so what it sees the domain sees, and
         # it has a fraction of the walls); sight from the path's two ends is the domain's.
-        self._sight = _grown if _sight is None else _sight
+        self._sight_space = _grown if _sight is None else _sight
         self.nodes = _reflex(space) if _nodes is None else _nodes
         self._coarse: Router | None = None
         if _nodes is None and len(self.nodes) > CROWD:
@@ -101,15 +101,22 @@ class Router:
             return np.array([a, b])
         if not self._parts:
             return None
-        piece = self._parts[self.component(a)]
-        found = along_wall(piece, a, b, self.grown)
+        piece = self.component(a)
+        if piece != self.component(b):
+            return None
+        found = along_wall(self._parts[piece], a, b, self.grown)
         if found is not None:
             return found
         if self._coarse is not None:
-            found = self._coarse.path(a, b)
+            found = self._coarse._searched(a, b)
             if found is not None:
                 return self._tightened(a, b, found)
-        if self.component(a) != self.component(b) or not len(self.nodes):
+        return self._searched(a, b)
+
+    def _searched(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
+        """The search of :meth:`path` over this router's nodes, for two ends in one piece
+        that do not see each other."""
+        if not len(self.nodes):
             return None
         da = np.hypot(*(self.nodes - a).T)
         db = np.hypot(*(self.nodes - b).T)
@@ -155,8 +162,8 @@ class Router:
         local = shapely.clip_by_rect(self.grown, x0, y0, x1, y1)
         shapely.prepare(local)
         sight = local
-        if self._sight is not self.grown:
-            sight = shapely.clip_by_rect(self._sight, x0, y0, x1, y1)
+        if self._sight_space is not self.grown:
+            sight = shapely.clip_by_rect(self._sight_space, x0, y0, x1, y1)
             shapely.prepare(sight)
         return self._astar(a, b, idx, da, db, local, sight)
 

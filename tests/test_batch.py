@@ -1,4 +1,4 @@
-"""``boustro batch``: 200 generated fields with 5 bad ones through a process pool and through
+"""``boustro batch``: 40 generated fields with 5 bad ones through a process pool and through
 a dask.distributed LocalCluster started here (the same summary from both), resume after an
 interrupted batch, and exit codes; the GIS readers on the way (Shapefile in UTM and Web
 Mercator with and without .prj, a GeoPackage with two layers, GML), and the real Dutch parcel
@@ -36,20 +36,22 @@ PLAN = ["--id-field", "name", "--formats", "geojson,plan", "--spacing", "20", "-
 
 
 def test_a_batch_with_bad_fields_in_a_pool_and_on_a_dask_cluster(tmp_path: Path):
-    src = write(tmp_path / "fields.geojson", 200, bad=5, size=(100.0, 180.0))
+    # 40 fields: more than the 16 tasks two workers hold at once, so results come back while
+    # others wait to be submitted (the thousand-field run is bench-batch's).
+    src = write(tmp_path / "fields.geojson", 40, bad=5, size=(100.0, 180.0))
     out = tmp_path / "pool"
     assert main(["batch", str(src), "-o", str(out), "--workers", "2", *PLAN]) == 0
     rows = _summary(out)
-    assert [r["id"] for r in rows] == [f"f{k:04d}" for k in range(200)]
+    assert [r["id"] for r in rows] == [f"f{k:04d}" for k in range(40)]
     bad = [r for r in rows if r["status"] == "error"]
     assert [r["id"] for r in bad] == [f"f{k:04d}" for k in range(5)]
     assert all("crosses itself" in r["error"] for r in bad)
     assert "feature 3 (f0003)" in bad[3]["error"]  # the index in the file, not in the task
-    assert (out / "f0100.plan").exists() and (out / "f0100.geojson").exists()
+    assert (out / "f0030.plan").exists() and (out / "f0030.geojson").exists()
     assert not (out / "f0001.plan").exists()
     assert all(float(r["path_length_m"]) > 0 for r in rows if r["status"] == "planned")
     layer = pyogrio_raw.read(out / "summary.gpkg")
-    assert len(layer[2]) == 200
+    assert len(layer[2]) == 40
     distributed = pytest.importorskip("dask.distributed")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster:

@@ -241,7 +241,7 @@ def rows_of(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
         (ys, intervals), bridges = _settle(space, np.asarray(ys, float), spacing), {}
     row_of = np.concatenate([np.full(len(iv), k) for k, iv in enumerate(intervals)]).astype(int)
     ivs = np.vstack(intervals) if row_of.size else np.zeros((0, 2))
-    splinters = np.concatenate([_splinters(iv, spacing) for iv in intervals]) if len(ivs) else []
+    splinters = _splinters(ivs, row_of, spacing)
     strips, moved, gone = _caps(_link(_strips(space, ys), ys, row_of, ivs), ys, row_of, spacing)
     gone |= _lone_splinters(strips, np.flatnonzero(splinters))
     return RowGraph(ys, row_of, ivs, tuple(strips), moved, frozenset(gone), bridges)
@@ -330,6 +330,16 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
     is."""
     if len(iv) < 2:
         return iv, {}
+    # The row is outside the space all across a gap, so a bypass at a height within reach
+    # crosses the gap's middle there: where the vertical through it meets no free space
+    # within reach (a zone, not a wiggle), no bypass of that gap is tried.
+    mid = (iv[:-1, 1] + iv[1:, 0]) / 2
+    reach = spacing * bridge
+    passable = np.concatenate([[True], shapely.intersects(grown, shapely.linestrings(
+        np.stack([np.column_stack([mid, np.full_like(mid, y - reach)]),
+                  np.column_stack([mid, np.full_like(mid, y + reach)])], axis=1)))])
+    if not passable[1:].any():
+        return iv, {}
     # Every bypass of this row lies in its band: the grown space clipped to it decides them
     # as the whole would, at the cost of the zones along the row rather than of all of them.
     pad = spacing * (bridge + 0.01)
@@ -338,14 +348,6 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
     shapely.prepare(local)
     # And the swaths a bypass is measured by lie in the band of half a spacing round the row.
     swath_band = band(space, y - spacing / 2, y + spacing / 2, x0, x1)
-    # The row is outside the space all across a gap, so a bypass at a height within reach
-    # crosses the gap's middle there: where the vertical through it meets no free space
-    # within reach (a zone, not a wiggle), no bypass of that gap is tried.
-    mid = (iv[:-1, 1] + iv[1:, 0]) / 2
-    reach = spacing * bridge
-    passable = np.concatenate([[True], shapely.intersects(local, shapely.linestrings(
-        np.stack([np.column_stack([mid, np.full_like(mid, y - reach)]),
-                  np.column_stack([mid, np.full_like(mid, y + reach)])], axis=1)))])
     joined: list[list] = [[*iv[0].tolist(), []]]
     i = 1
     while i < len(iv):
@@ -448,24 +450,26 @@ def _overlap(a: np.ndarray, b: np.ndarray) -> float:
 SPLINTER = 0.25
 
 
-def _splinters(iv: np.ndarray, spacing: float) -> np.ndarray:
-    """Which of a row's intervals are splinters, on a row of several: one shorter than
-    ``SPLINTER`` spacings (where a row grazes the tip of a wiggle; across a narrow spur of the
-    field it is chained to the next row's, see :func:`_lone_splinters`, and stays a leg), or
-    one shorter than a spacing that lies within a spacing of a longer one on the same row, cut
-    off it by a spike of the boundary. Flown, it would be a leg of its own with two turns;
-    left out, the neighbouring legs' swaths cover most of it (the coverage pass adds a leg if
-    they do not)."""
+def _splinters(iv: np.ndarray, row_of: np.ndarray, spacing: float) -> np.ndarray:
+    """Which intervals (``iv``, row by row, ``row_of`` their rows) are splinters, on a row of
+    several: one shorter than ``SPLINTER`` spacings (where a row grazes the tip of a wiggle;
+    across a narrow spur of the field it is chained to the next row's, see
+    :func:`_lone_splinters`, and stays a leg), or one shorter than a spacing that lies within
+    a spacing of a longer one on the same row, cut off it by a spike of the boundary. Flown,
+    it would be a leg of its own with two turns; left out, the neighbouring legs' swaths cover
+    most of it (the coverage pass adds a leg if they do not)."""
+    if not len(iv):
+        return np.zeros(0, bool)
     length = iv[:, 1] - iv[:, 0]
-    if len(iv) < 2:
-        return np.zeros(len(iv), bool)
-    gap_before = np.r_[np.inf, iv[1:, 0] - iv[:-1, 1]]
-    gap_after = np.r_[iv[1:, 0] - iv[:-1, 1], np.inf]
-    long_before = np.r_[False, length[:-1] >= spacing]
-    long_after = np.r_[length[1:] >= spacing, False]
+    same = row_of[1:] == row_of[:-1]  # interval k + 1 on the row of interval k
+    gap = np.where(same, iv[1:, 0] - iv[:-1, 1], np.inf)
+    gap_before, gap_after = np.r_[np.inf, gap], np.r_[gap, np.inf]
+    long_before = np.r_[False, same & (length[:-1] >= spacing)]
+    long_after = np.r_[same & (length[1:] >= spacing), False]
     splinter = (length < spacing) & (((gap_before <= spacing) & long_before)
-                                         | ((gap_after <= spacing) & long_after))
-    return splinter | (length < SPLINTER * spacing)
+                                     | ((gap_after <= spacing) & long_after))
+    several = np.r_[False, same] | np.r_[same, False]
+    return several & (splinter | (length < SPLINTER * spacing))
 
 
 def _lone_splinters(strips: list[Strip], candidates: np.ndarray) -> set[int]:

@@ -141,8 +141,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     if turn_radius is not None:
         airspace = spaces.fixed_wing_airspace(launch, turnaround, turn_radius)
         turn = spaces.clear(airspace)
-    else:
-        turn = spaces.transit
+    else:  # the transit space is made only for legs carried on past their ends
+        turn = spaces.transit if turnaround > 0 else None
     sweep_pace = None if pace is None else (lambda u: pace(frame.from_sweep(u)))
     cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround),
                                        sweep_pace)
@@ -236,7 +236,7 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
             dec = decompose(free_s, ys, d, extra, graph)
             cell_legs = connect(list(dec.cells), free_router, turn, run, dec.bridges)
             rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
-                       pace=pace)
+                       pace=pace, bound=bound if k == 0 else math.inf)
             if k == 0 and rt.cost > bound:
                 return None
             more = _gap_legs(rt, dec, free_s, d, extra)

@@ -103,13 +103,17 @@ FEW_CELLS = 16
 def route(cell_legs: list[CellLegs], free: Router,
           transit: Callable[[], Router | None] | None = None,
           start: np.ndarray | None = None, end: np.ndarray | None = None,
-          pace=None) -> Route:
+          pace=None, bound: float = math.inf) -> Route:
     """Choose each cell's entry corner (first or last leg, left or right end) so the hops
     between cells, from ``start`` and back to ``end`` when given, are shortest (see
     :func:`_corners`), then find each hop as a shortest path. Cells are flown in the order
     given or in reverse, whichever is shorter on straight distances; with few cells the
     nearest-first order competes too, on routed lengths. With ``pace`` (seconds per metre by
-    direction, in the sweep frame) "shorter" means quicker in the wind."""
+    direction, in the sweep frame) "shorter" means quicker in the wind.
+
+    A route whose cost (legs and hops, without ``start`` and ``end``) cannot come under
+    ``bound`` by straight hops, in any order it would try, is not routed: it comes back
+    empty with an infinite cost."""
     order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
     if not order:
         return Route((), (), ())
@@ -120,11 +124,14 @@ def route(cell_legs: list[CellLegs], free: Router,
         total, chosen = _corners([options[i] for i in seq], start, end, pace)
         if best is None or total < best[0] - 1e-9:
             best = (total, seq, chosen)
+    nearest = _nearest_first(order, options, start) if 2 < len(order) <= FEW_CELLS else None
+    if bound < math.inf and min(_corners([options[i] for i in seq], None, None, pace)[0]
+                                for seq in (order, order[::-1], nearest or order)) > bound:
+        return Route((), (), (), math.inf)
     router: dict[str, Router | None] = {}
     found = _routed(best[1], best[2], options, free, transit, router, pace)
-    if 2 < len(order) <= FEW_CELLS:
-        seq = _nearest_first(order, options, start)
-        other = _routed(seq, _corners([options[i] for i in seq], start, end, pace)[1],
+    if nearest is not None:
+        other = _routed(nearest, _corners([options[i] for i in nearest], start, end, pace)[1],
                         options, free, transit, router, pace)
         if other[0] < found[0] - 1e-9:
             found = other

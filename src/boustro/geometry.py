@@ -231,10 +231,9 @@ def coverage(
     segs = segs[np.hypot(*(segs[:, 1] - segs[:, 0]).T) > 0]
     if len(segs) <= EXACT_COVERAGE_SEGMENTS:
         try:
-            cover = swath(lines, half_width)
-            inter = shapely.intersection(area, cover)
-            gaps = shapely.difference(area, cover)
-            return float(inter.area), polygons_of(gaps)
+            # One overlay: what is not in the gaps is covered.
+            gaps = shapely.difference(area, swath(lines, half_width))
+            return max(float(area.area) - float(gaps.area), 0.0), polygons_of(gaps)
         except shapely.errors.GEOSException:
             pass
     return _sampled_coverage(area, segs, half_width, step)

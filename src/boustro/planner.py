@@ -22,7 +22,7 @@ from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
 from .geometry import NOISE, as_multipolygon, coverage, unrepeated
 from .paths import Router
-from .route import route
+from .route import cost_bound, route
 from .sweep import connect
 from .turns import fly_turns
 from .types import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
@@ -234,6 +234,10 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
         extra: dict[int, list[np.ndarray]] = {}
         for k in range(GAP_ROUNDS + 1):
             dec = decompose(free_s, ys, d, extra, graph)
+            if k == 0 and bound < math.inf and cost_bound(connect(
+                    list(dec.cells), free_router, turn, run, dec.bridges, straight=True),
+                    ends[0], pace) > bound:
+                return None  # its chords alone cost more than the plan to beat
             cell_legs = connect(list(dec.cells), free_router, turn, run, dec.bridges)
             rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
                        pace=pace, bound=bound if k == 0 else math.inf)

@@ -114,19 +114,16 @@ def route(cell_legs: list[CellLegs], free: Router,
     A route whose cost (legs and hops, without ``start`` and ``end``) cannot come under
     ``bound`` by straight hops, in any order it would try, is not routed: it comes back
     empty with an infinite cost."""
-    order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
+    order, options = _options(cell_legs)
     if not order:
         return Route((), (), ())
-    options = {i: [z for z in (zigzag(cell_legs[i], fb, fl) for fb in (True, False)
-                               for fl in (True, False)) if z is not None] for i in order}
     best = None
     for seq in [order, order[::-1]] if start is not None or end is not None else [order]:
         total, chosen = _corners([options[i] for i in seq], start, end, pace)
         if best is None or total < best[0] - 1e-9:
             best = (total, seq, chosen)
     nearest = _nearest_first(order, options, start) if 2 < len(order) <= FEW_CELLS else None
-    if bound < math.inf and min(_corners([options[i] for i in seq], None, None, pace)[0]
-                                for seq in (order, order[::-1], nearest or order)) > bound:
+    if bound < math.inf and _least(order, options, nearest, pace) > bound:
         return Route((), (), (), math.inf)
     router: dict[str, Router | None] = {}
     found = _routed(best[1], best[2], options, free, transit, router, pace)
@@ -136,6 +133,30 @@ def route(cell_legs: list[CellLegs], free: Router,
         if other[0] < found[0] - 1e-9:
             found = other
     return found[1]
+
+
+def cost_bound(cell_legs: list[CellLegs], start: np.ndarray | None = None,
+               pace=None) -> float:
+    """A lower bound of :func:`route`'s cost for ``cell_legs``: its legs and connections, and
+    straight hops, in the best order it would try (metres, or seconds with ``pace``)."""
+    order, options = _options(cell_legs)
+    if not order:
+        return 0.0
+    nearest = _nearest_first(order, options, start) if 2 < len(order) <= FEW_CELLS else None
+    return _least(order, options, nearest, pace)
+
+
+def _options(cell_legs: list[CellLegs]) -> tuple[list[int], dict[int, list[Zigzag]]]:
+    """The cells with legs, and each one's four zig-zags (from either end leg, either side)."""
+    order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
+    return order, {i: [z for z in (zigzag(cell_legs[i], fb, fl) for fb in (True, False)
+                                   for fl in (True, False)) if z is not None] for i in order}
+
+
+def _least(order: list[int], options, nearest: list[int] | None, pace) -> float:
+    """The least cost, hops straight, of the orders :func:`route` tries."""
+    return min(_corners([options[i] for i in seq], None, None, pace)[0]
+               for seq in (order, order[::-1], nearest or order))
 
 
 def _routed(seq: list[int], chosen: list[int], options, free: Router, transit,

@@ -112,7 +112,8 @@ def _run_from(piece, x0: float, sign: float) -> float:
 
 
 def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
-            turnaround: float = 0.0, bridges: dict | None = None) -> list[CellLegs]:
+            turnaround: float = 0.0, bridges: dict | None = None,
+            straight: bool = False) -> list[CellLegs]:
     """Legs and both ends' connections for every cell, inside the free space that ``free``
     routes in: the chord where it lies in it, else the shortest path inside the strip that
     links the two legs (the string pulled taut along its wall, :func:`~boustro.paths.along_wall`,
@@ -122,7 +123,9 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
     With a ``turnaround`` (metres) each leg is carried on past its ends inside ``turn``'s
     domain (see :func:`turnaround_ends`), and the connections join those points inside it.
     ``bridges``: the decomposition's legs that step off their row (see
-    :attr:`boustro.decompose.Decomposition.bridges`)."""
+    :attr:`boustro.decompose.Decomposition.bridges`). ``straight``: every connection the
+    chord, inside or not (no shorter path joins the two ends: a lower bound of the cells'
+    cost, to compare a plan with another before finding its connections)."""
     ends = (turnaround_ends(cells, turn, turnaround) if turn is not None and turnaround > 0
             else [c.rows[:, 1:3] for c in cells])
     domain = free if turn is None or turnaround <= 0 else turn
@@ -134,8 +137,8 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
             for side in (0, 1):
                 chords.append(((e[i, side], r[i, 0]), (e[i + 1, side], r[i + 1, 0])))
                 where.append((ci, i, side))
-    ok = (shapely.covers(grown, shapely.linestrings(np.asarray(chords, float)))
-          if chords else np.zeros(0, bool))
+    ok = (np.ones(len(chords), bool) if straight or not chords else
+          shapely.covers(grown, shapely.linestrings(np.asarray(chords, float))))
     conns: dict[tuple[int, int, int], np.ndarray] = {}
     routers: dict[int, Router] = {}
     for (ci, i, side), chord, fine in zip(where, chords, ok.tolist(), strict=True):

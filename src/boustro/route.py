@@ -64,12 +64,15 @@ def _zigzag_cost(z: Zigzag, pace=None) -> float:
 
 
 def _corners(options: list[list[Zigzag]], start: np.ndarray | None,
-             end: np.ndarray | None, pace=None) -> tuple[float, list[int]]:
+             end: np.ndarray | None, pace=None,
+             own: list[np.ndarray] | None = None) -> tuple[float, list[int]]:
     """Each cell's option (entry corner) by dynamic programming over the order given, with
     hops measured straight (exact where the segment lies in the free space, a lower bound
     elsewhere), from ``start`` and back to ``end`` when given; in metres, or in seconds with
-    ``pace`` (see :func:`_cost`). Returns the least total and the options chosen."""
-    own = [np.array([_zigzag_cost(z, pace) for z in zs]) for zs in options]
+    ``pace`` (see :func:`_cost`); ``own``: each option's cost, if known. Returns the least
+    total and the options chosen."""
+    if own is None:
+        own = [np.array([_zigzag_cost(z, pace) for z in zs]) for zs in options]
 
     def gap(a: np.ndarray, zs: list[Zigzag], into: bool) -> np.ndarray:
         pts = np.array([z.entry if into else z.exit for z in zs])
@@ -117,18 +120,21 @@ def route(cell_legs: list[CellLegs], free: Router,
     order, options = _options(cell_legs)
     if not order:
         return Route((), (), ())
+    costs = _option_costs(options, pace)
     best = None
     for seq in [order, order[::-1]] if start is not None or end is not None else [order]:
-        total, chosen = _corners([options[i] for i in seq], start, end, pace)
+        total, chosen = _corners([options[i] for i in seq], start, end, pace,
+                                 [costs[i] for i in seq])
         if best is None or total < best[0] - 1e-9:
             best = (total, seq, chosen)
     nearest = _nearest_first(order, options, start) if 2 < len(order) <= FEW_CELLS else None
-    if bound < math.inf and _least(order, options, nearest, pace) > bound:
+    if bound < math.inf and _least(order, options, costs, nearest, pace) > bound:
         return Route((), (), (), math.inf)
     router: dict[str, Router | None] = {}
     found = _routed(best[1], best[2], options, free, transit, router, pace)
     if nearest is not None:
-        other = _routed(nearest, _corners([options[i] for i in nearest], start, end, pace)[1],
+        other = _routed(nearest, _corners([options[i] for i in nearest], start, end, pace,
+                                          [costs[i] for i in nearest])[1],
                         options, free, transit, router, pace)
         if other[0] < found[0] - 1e-9:
             found = other
@@ -143,7 +149,7 @@ def cost_bound(cell_legs: list[CellLegs], start: np.ndarray | None = None,
     if not order:
         return 0.0
     nearest = _nearest_first(order, options, start) if 2 < len(order) <= FEW_CELLS else None
-    return _least(order, options, nearest, pace)
+    return _least(order, options, _option_costs(options, pace), nearest, pace)
 
 
 def _options(cell_legs: list[CellLegs]) -> tuple[list[int], dict[int, list[Zigzag]]]:
@@ -153,9 +159,13 @@ def _options(cell_legs: list[CellLegs]) -> tuple[list[int], dict[int, list[Zigza
                                    for fl in (True, False)) if z is not None] for i in order}
 
 
-def _least(order: list[int], options, nearest: list[int] | None, pace) -> float:
+def _option_costs(options: dict[int, list[Zigzag]], pace) -> dict[int, np.ndarray]:
+    return {i: np.array([_zigzag_cost(z, pace) for z in zs]) for i, zs in options.items()}
+
+
+def _least(order: list[int], options, costs, nearest: list[int] | None, pace) -> float:
     """The least cost, hops straight, of the orders :func:`route` tries."""
-    return min(_corners([options[i] for i in seq], None, None, pace)[0]
+    return min(_corners([options[i] for i in seq], None, None, pace, [costs[i] for i in seq])[0]
                for seq in (order, order[::-1], nearest or order))
 
 

@@ -185,31 +185,32 @@ def zigzag(cl: CellLegs, from_bottom: bool, from_left: bool) -> Zigzag | None:
     if not n:
         return None
     order = range(n) if from_bottom else range(n - 1, -1, -1)
-    pts: list[np.ndarray] = []
+    rows = cl.rows.tolist()
+    ends = rows if cl.ends is None else [(y, *e) for (y, _, _), e in
+                                         zip(rows, cl.ends.tolist(), strict=True)]
+    none = np.zeros((0, 2))
+    pts: list = []  # (x, y) pairs: one array at the end, not one per point
     legs, conns, turns, vias = [], [], [], []
     left = from_left
     prev = None
     for i in order:
-        y, xl, xr = cl.rows[i].tolist()
-        el, er = (xl, xr) if cl.ends is None else cl.ends[i].tolist()
+        y, xl, xr = rows[i]
+        _, el, er = ends[i]
         a, b = ((xl, y), (xr, y)) if left else ((xr, y), (xl, y))
         ea, eb = ((el, y), (er, y)) if left else ((er, y), (el, y))
         if prev is not None:
-            lo = min(prev, i)
-            c = (cl.left if left else cl.right)[lo]
+            c = (cl.left if left else cl.right)[min(prev, i)]
             c = c if i > prev else c[::-1]
             conns.append(c)
-            pts.extend(c[1:-1])
-        run_in = np.array([ea, a]) if ea != a else None
-        run_out = np.array([b, eb]) if eb != b else None
-        via = cl.vias[i] if cl.vias else np.zeros((0, 2))
+            pts.extend(c[1:-1].tolist())
+        via = cl.vias[i] if cl.vias else none
         via = via if left else via[::-1]
-        pts += [np.array(ea), np.array(a), *via, np.array(b), np.array(eb)]
+        pts += [ea, a, *via.tolist(), b, eb]
         legs.append((a, b))
-        turns.append((run_in, run_out))
+        turns.append((np.array([ea, a]) if ea != a else None,
+                      np.array([b, eb]) if eb != b else None))
         vias.append(via)
         left = not left
         prev = i
-    return Zigzag(unrepeated(np.asarray(pts)), tuple(legs), tuple(conns), tuple(turns),
+    return Zigzag(unrepeated(np.array(pts, float)), tuple(legs), tuple(conns), tuple(turns),
                   tuple(vias))
-

@@ -9,7 +9,7 @@ import shapely
 from shapely.geometry import LineString, Polygon, box
 
 import boustro
-from boustro.decompose import decompose, lattice, row_intervals
+from boustro.decompose import _splinters, decompose, lattice, row_intervals
 from conftest import rect, region
 
 L_SHAPE = [(0, 0), (20, 0), (20, 10), (10, 10), (10, 30), (0, 30)]
@@ -149,6 +149,18 @@ def test_a_splinter_beside_a_long_interval_is_not_a_leg():
     d = decompose(space, np.array([5.0, 15.0]), 10.0)
     rows = sorted(r.tolist() for c in d.cells for r in c.rows)
     assert rows == [[5, 0, 98.5], [15, 0, 96]]
+
+
+def test_splinters_are_judged_row_by_row():
+    # Spacing 10. Row 0: [0, 50] and [55, 60] (5 m, 5 m from a long piece: a splinter).
+    # Row 1: [62, 64] alone on its row (no splinter: a row's only piece is its leg), though it
+    # lies 2 m from row 0's last piece. Row 2: [0, 1] (under a quarter spacing: a splinter)
+    # and [30, 31] (also), far apart, and [40, 48] (8 m, 9 m from [30, 31], which is short:
+    # not a splinter).
+    iv = np.array([[0, 50], [55, 60], [62, 64], [0, 1], [30, 31], [40, 48]], float)
+    row_of = np.array([0, 0, 1, 2, 2, 2])
+    assert _splinters(iv, row_of, 10.0).tolist() == [False, True, False, True, True, False]
+    assert _splinters(np.zeros((0, 2)), np.zeros(0, int), 10.0).tolist() == []
 
 
 def test_lattice_centres_the_rows_and_counts_a_hair_as_nothing():

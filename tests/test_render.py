@@ -75,7 +75,7 @@ def test_svg_page_is_self_contained_with_layers_and_summary(case_layers):
 def test_show_redraws_a_plan_written_earlier(tmp_path: Path):
     out = tmp_path / "plan.geojson"
     assert main(["plan", str(shared("cases", "d_5holes.geojson")), "-o", str(out),
-                 "--spacing", "10", "-q"]) == 0
+                 "--spacing", "10", "--angle", "0", "-q"]) == 0
     layers = layers_from_geojson(json.loads(out.read_text()))
     assert len(layers.zones) == 5 and len(layers.legs) > 10
     assert main(["show", str(out), "-o", str(tmp_path / "again.png")]) == 0

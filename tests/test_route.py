@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from shapely.geometry import MultiPolygon, Polygon, box
 
-from boustro.route import _corners, _cost
-from boustro.sweep import Zigzag
+from boustro.decompose import SweepCell
+from boustro.paths import Router
+from boustro.route import _corners, _cost, cost_bound, route
+from boustro.sweep import Zigzag, connect
 
 
 def _z(*pts) -> Zigzag:
@@ -48,3 +51,36 @@ def test_start_and_end_count_in_the_choice():
     start = np.array([150.0, 0.0])
     assert _corners([[east, west]], start, None, slow_east) == (pytest.approx(15.0), [1])
     assert _corners([[east, west]], start, None) == (pytest.approx(150.0), [1])
+
+
+def _cells(space: Polygon, *cells) -> list:
+    """``connect`` of cells given as rows ``(y, x_left, x_right)``, in ``space``."""
+    sweep = [SweepCell(np.asarray(rows, float), tuple(space for _ in range(len(rows) - 1)))
+             for rows in cells]
+    return connect(sweep, Router(MultiPolygon([space])))
+
+
+def test_bound_is_the_route_where_every_hop_is_straight():
+    # Two cells of one leg each in a 100 x 20 box: legs (0..40, 10) and (60..100, 10). By
+    # hand the best is both legs flown east with the 20 m hop between them straight: 100 m.
+    space = box(0, 0, 100, 20)
+    legs = _cells(space, [[10, 0, 40]], [[10, 60, 100]])
+    rt = route(legs, Router(MultiPolygon([space])))
+    assert rt.cost == pytest.approx(100.0)
+    assert cost_bound(legs) == pytest.approx(100.0)
+    # A route that cannot beat 99 m is not routed at all.
+    assert route(legs, Router(MultiPolygon([space])), bound=99.0).cost == np.inf
+    assert route(legs, Router(MultiPolygon([space])), bound=100.5).cost == pytest.approx(100.0)
+
+
+def test_bound_is_below_the_route_round_a_wall():
+    # A wall 2 m thick from x = 49 to 51, up to y = 15, between the legs at y = 5: the hop
+    # from (40, 5) to (60, 5) goes over the wall's top corners (49, 15) and (51, 15),
+    # 2 sqrt(9^2 + 10^2) + 2 m, where the bound takes the straight 20 m. Bound: 100 m.
+    space = Polygon([(0, 0), (49, 0), (49, 15), (51, 15), (51, 0), (100, 0), (100, 20),
+                     (0, 20)])
+    legs = _cells(space, [[5, 0, 40]], [[5, 60, 100]])
+    rt = route(legs, Router(MultiPolygon([space])))
+    hop = 2 * np.hypot(9, 10) + 2  # round the wall's two top corners, (49, 15) and (51, 15)
+    assert rt.cost == pytest.approx(80 + hop)
+    assert cost_bound(legs) == pytest.approx(100.0) and cost_bound(legs) < rt.cost

@@ -52,14 +52,16 @@ def test_plan_is_the_commands_geojson(client, tmp_path: Path):
 @pytest.mark.parametrize("fmt,ext", [("plan", ".plan"), ("waypoints", ".waypoints"),
                                      ("csv", ".csv"), ("kml", ".kml")])
 def test_exports_are_byte_identical_to_the_commands_files(client, tmp_path: Path, fmt, ext):
+    # At a fixed angle: that the API and the command choose the same one by default is
+    # test_plan_is_the_commands_geojson's; here it is the files.
     region = json.loads(shared("cases", "a_L_2holes.geojson").read_text())
-    settings = {"spacing": 10, "altitude": 50, "home": [23.7995, 61.4998]}
+    settings = {"spacing": 10, "altitude": 50, "home": [23.7995, 61.4998], "angle": 0}
     r = client.post(f"/api/export?format={fmt}", json={"region": region, "settings": settings})
     assert r.status_code == 200, r.text
     out = tmp_path / f"cli{ext}"
     assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "-o", str(out),
                  "--spacing", "10", "--altitude", "50", "--home", "23.7995,61.4998",
-                 "-q"]) == 0
+                 "--angle", "0", "-q"]) == 0
     assert r.content == out.read_bytes()
 
 

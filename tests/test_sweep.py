@@ -77,6 +77,17 @@ def test_a_connection_bends_round_a_dent_of_the_wall():
     assert np.round(top.connections[0], 9).tolist() == [[0, 15], [0, 5]]
 
 
+def test_straight_connections_are_the_chords_even_across_a_dent():
+    # The same dent: asked for a lower bound, the right connection is the chord (100, 5) to
+    # (100, 15), 10 m, which leaves the free space; the path round the tip is 2 sqrt(50) m.
+    ring = [(0, 0), (100, 0), (100, 8), (95, 10), (100, 12), (100, 20), (0, 20)]
+    space = Polygon(ring)
+    (cl,) = connect([_cell(space, [[5, 0, 100], [15, 0, 100]])], Router(MultiPolygon([space])),
+                    straight=True)
+    assert cl.right[0].tolist() == [[100, 5], [100, 15]]
+    assert not space.covers(LineString(cl.right[0]))
+
+
 def test_straighten_drops_what_moves_the_path_by_under_a_centimetre():
     domain = box(-1, -1, 101, 1)
     path = np.array([[0, 0], [50, 0.004], [100, 0]])

@@ -44,7 +44,9 @@ test: $(STAMP)
 	@# Bytecode written once, so the command-line tests' subprocesses and the batch's workers
 	@# do not each compile the package (PYTHONDONTWRITEBYTECODE may be set).
 	$(BIN)/python -m compileall -q src
-	$(BIN)/python -m pytest -n 2 tests
+	@# Work stealing: a worker that runs out takes tests queued for the other, so the two
+	@# finish together (measured: 68 s against 82 s with xdist's default split).
+	$(BIN)/python -m pytest -n 2 --dist worksteal tests
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests bench

@@ -160,7 +160,19 @@ def _options(cell_legs: list[CellLegs]) -> tuple[list[int], dict[int, list[Zigza
 
 
 def _option_costs(options: dict[int, list[Zigzag]], pace) -> dict[int, np.ndarray]:
-    return {i: np.array([_zigzag_cost(z, pace) for z in zs]) for i, zs in options.items()}
+    """Each option's cost (:func:`_zigzag_cost`); in the wind, every segment of every option
+    through one call of ``pace``."""
+    if pace is None:
+        return {i: np.array([_zigzag_cost(z) for z in zs]) for i, zs in options.items()}
+    steps = [np.diff(z.points, axis=0) for zs in options.values() for z in zs]
+    cost = _cost(np.vstack(steps), pace) if steps else np.zeros(0)
+    ends = np.cumsum([len(d) for d in steps], dtype=int)
+    each = [float(cost[e - len(d):e].sum()) for d, e in zip(steps, ends.tolist(), strict=True)]
+    out, k = {}, 0
+    for i, zs in options.items():
+        out[i] = np.array(each[k:k + len(zs)])
+        k += len(zs)
+    return out
 
 
 def _least(order: list[int], options, costs, nearest: list[int] | None, pace) -> float:

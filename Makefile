@@ -60,6 +60,8 @@ clean:
 fuzz: $(STAMP)
 	$(BIN)/python bench/fuzz.py --examples 10000
 
+# One target per benchmark script, alike on purpose (a deliberate mirror: `make bench-NAME`
+# runs bench/NAME.py, and the README names each).
 bench-skeleton: $(STAMP)
 	$(BIN)/python bench/skeleton.py
 

@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench fuzz clean leaflet bench-skeleton bench-wind bench-scaling bench-peers \
-	bench-noise bench-sorties bench-batch
+	bench-noise bench-sorties bench-batch bench-speed
 
 LEAFLET := src/boustro/data/leaflet
 # Leaflet-Geoman (MIT), the drawing and editing plugin of the interactive planner.
@@ -79,6 +79,9 @@ bench-scaling: $(STAMP)
 
 bench-peers: $(STAMP)
 	$(BIN)/python bench/peers.py
+
+bench-speed: $(STAMP)
+	$(BIN)/python bench/speed.py
 
 bench-noise: $(STAMP)
 	$(BIN)/python bench/noise.py --markdown

@@ -4,7 +4,8 @@ sorties cost in time against the single flight.
 For each shared case (spacing 5 m, margin 5 m, 8 min batteries) and a 1 km2 site with four
 zones (spacing 20 m, 20 min batteries), multirotor at 10 m/s in calm air, 50 m altitude,
 climb 2.5 and descent 1.5 m/s, 20 % reserve, home 30 m outside a corner of the field (and
-for the site, also in its middle):
+for the site, also in its middle), planned at the angle the command chooses (the least
+flight time from home and back):
 
 - ``single``: the one flight from home and back (with one climb and descent), minutes;
 - ``bound``: ceil(single / usable endurance), the issue's lower bound;
@@ -27,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 import boustro
+from boustro.angle import choose_angle
 from boustro.flight import launch_for
 from boustro.formats import read_rings
 from boustro.paths import Router
@@ -58,8 +60,9 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
         endurance: float, home: tuple[float, float] | None = None) -> str:
     x0, y0, _, _ = region.outline.bounds
     launch = launch_for(region, settings, home or (x0 - 30.0, y0 - 30.0))
-    p = boustro.plan(region, settings, launch=launch)
     wind, veh = Wind(0, 0), Vehicle(10.0)
+    # At the angle `boustro plan` chooses (the least flight time, home transits included).
+    p = choose_angle(region, settings, wind, veh, launch=launch).plan
     battery = Battery(endurance)
     vertical = ALTITUDE / battery.climb_rate + ALTITUDE / battery.descent_rate
     single = path_time(p.parts[0], wind, veh) + vertical

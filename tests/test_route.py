@@ -8,8 +8,9 @@ from shapely.geometry import MultiPolygon, Polygon, box
 
 from boustro.decompose import SweepCell
 from boustro.paths import Router
-from boustro.route import _corners, _cost, cost_bound, route
+from boustro.route import HopKind, _corners, _cost, cost_bound, route
 from boustro.sweep import Zigzag, connect
+from boustro.types import PieceKind
 
 
 def _z(*pts) -> Zigzag:
@@ -84,3 +85,6 @@ def test_bound_is_below_the_route_round_a_wall():
     hop = 2 * np.hypot(9, 10) + 2  # round the wall's two top corners, (49, 15) and (51, 15)
     assert rt.cost == pytest.approx(80 + hop)
     assert cost_bound(legs) == pytest.approx(100.0) and cost_bound(legs) < rt.cost
+    (h,) = rt.hops  # inside the free space: a transition, written as the piece kind
+    assert h.kind == HopKind.TRANSITION == PieceKind.TRANSITION == "transition"
+    assert np.round(h.coords, 9).tolist() == [[40, 5], [49, 15], [51, 15], [60, 5]]

@@ -21,7 +21,7 @@ from shapely.geometry import LineString, MultiLineString, MultiPolygon
 
 from .geometry import CHECK_TOL, linework_distance
 from .geometry import coverage as measure_coverage
-from .types import CheckReport, Leg, Piece, Region, Settings
+from .types import CheckReport, Leg, Piece, PieceKind, Region, Settings
 
 #: Gaps smaller than this share of spacing^2 are not listed.
 _GAP_MIN = 0.5
@@ -57,8 +57,9 @@ def check_plan(
     min_zone, zone_failures = _zone_clearance(region, settings, path) if lines else (None, [])
     failures += zone_failures
     sweep_lines = [leg.line for leg in legs] + [
-        p.line for p in pieces if p.kind == "connection" and not turnarounds]
-    transitions = [] if turnarounds else [p.line for p in pieces if p.kind == "transition"]
+        p.line for p in pieces if p.kind == PieceKind.CONNECTION and not turnarounds]
+    transitions = [] if turnarounds else [p.line for p in pieces
+                                          if p.kind == PieceKind.TRANSITION]
     min_boundary, sweep_failures = _sweep(region, settings, free, sweep_lines, transitions)
     failures += sweep_failures
     free_area = float(free.area)

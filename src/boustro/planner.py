@@ -22,7 +22,7 @@ from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
 from .geometry import NOISE, as_multipolygon, coverage, unrepeated
 from .paths import Router
-from .route import cost_bound, route
+from .route import HopKind, cost_bound, route
 from .sweep import connect
 from .turns import fly_turns
 from .types import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
@@ -297,13 +297,13 @@ def _assemble(rt, frame: SweepFrame, home) -> _Flown:
     visit = {ci: k for k, ci in enumerate(rt.cells)}
     for k, (ci, z) in enumerate(zip(rt.cells, rt.zigzags, strict=True)):
         hop = rt.hops[k - 1] if k else None
-        if hop is not None and hop.kind == "break":
+        if hop is not None and hop.kind == HopKind.BREAK:
             if home is not None:
                 home_leg(rt.zigzags[k - 1].exit, home[1], "back to the launch point")
             parts.append([])
         elif hop is not None:
-            add(hop.kind, to_local(hop.coords))
-        if home is not None and (k == 0 or hop.kind == "break"):
+            add(PieceKind(hop.kind), to_local(hop.coords))
+        if home is not None and (k == 0 or hop.kind == HopKind.BREAK):
             home_leg(home[1], z.entry, "from the launch point to the survey")
         part = len(parts) - 1
         leg_pts = to_local(np.array([[a, b] for a, b in z.legs]).reshape(-1, 2)).reshape(-1, 2, 2)

@@ -15,20 +15,32 @@ import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
 from .paths import Router
 from .sweep import CellLegs, Zigzag, zigzag
+from .types import PieceKind
+
+
+class HopKind(StrEnum):
+    """How the flight gets from one cell to the next."""
+
+    #: Inside the free space: flown as a piece of kind :attr:`PieceKind.TRANSITION`.
+    TRANSITION = PieceKind.TRANSITION.value
+    #: Inside the boundary, clear of every zone's margin: a :attr:`PieceKind.TRANSIT`.
+    TRANSIT = PieceKind.TRANSIT.value
+    #: No safe way: a new flight part starts.
+    BREAK = "break"
 
 
 @dataclass(frozen=True, eq=False)
 class Hop:
-    """How the flight gets from one cell to the next: ``kind`` is ``"transition"`` (inside the
-    free space), ``"transit"`` (inside the boundary, clear of zones) or ``"break"`` (a new
-    flight part starts)."""
+    """How the flight gets from one cell to the next (``kind``, see :class:`HopKind`) and its
+    path (``None`` for a break)."""
 
-    kind: str
+    kind: HopKind
     coords: np.ndarray | None
 
 
@@ -220,12 +232,12 @@ def _hop(a: np.ndarray, b: np.ndarray, free: Router, transit, made: dict) -> Hop
     """A transition inside the free space, else a transit clear of the zones, else a break."""
     p = free.path(a, b)
     if p is not None:
-        return Hop("transition", p)
+        return Hop(HopKind.TRANSITION, p)
     if transit is not None:
         if "router" not in made:
             made["router"] = transit()
         if made["router"] is not None:
             p = made["router"].path(a, b)
             if p is not None:
-                return Hop("transit", p)
-    return Hop("break", None)
+                return Hop(HopKind.TRANSIT, p)
+    return Hop(HopKind.BREAK, None)

@@ -19,7 +19,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, MultiLineString, MultiPolygon
 
-from .geometry import CHECK_TOL, linework_distance
+from .geometry import CHECK_TOL, lines_of, linework_distance
 from .geometry import coverage as measure_coverage
 from .types import CheckReport, Leg, Piece, PieceKind, Region, Settings
 
@@ -56,10 +56,10 @@ def check_plan(
                             "boundary" if airspace is None else "airspace")
     min_zone, zone_failures = _zone_clearance(region, settings, path) if lines else (None, [])
     failures += zone_failures
-    sweep_lines = [leg.line for leg in legs] + [
-        p.line for p in pieces if p.kind == PieceKind.CONNECTION and not turnarounds]
-    transitions = [] if turnarounds else [p.line for p in pieces
-                                          if p.kind == PieceKind.TRANSITION]
+    sweep_lines = lines_of([leg.points for leg in legs] + [
+        p.coords for p in pieces if p.kind == PieceKind.CONNECTION and not turnarounds])
+    transitions = lines_of([] if turnarounds else [p.coords for p in pieces
+                                                   if p.kind == PieceKind.TRANSITION])
     min_boundary, sweep_failures = _sweep(region, settings, free, sweep_lines, transitions)
     failures += sweep_failures
     free_area = float(free.area)
@@ -101,14 +101,14 @@ def _zone_clearance(region: Region, settings: Settings,
     return min_zone, failures
 
 
-def _sweep(region: Region, settings: Settings, free: MultiPolygon, sweep_lines: list,
-           transitions: list) -> tuple[float | None, list[str]]:
+def _sweep(region: Region, settings: Settings, free: MultiPolygon, sweep_lines: np.ndarray,
+           transitions: np.ndarray) -> tuple[float | None, list[str]]:
     """Legs (and connections) off the boundary margin and in the free space; transitions in
     the free space."""
-    if not sweep_lines:
+    if not len(sweep_lines):
         return None, []
     failures = []
-    sweep = MultiLineString(sweep_lines)
+    sweep = shapely.multilinestrings(sweep_lines)
     edge = region.outline.boundary
     min_boundary = linework_distance(edge, sweep)
     if min_boundary < settings.inner_margin - CHECK_TOL:
@@ -117,14 +117,14 @@ def _sweep(region: Region, settings: Settings, free: MultiPolygon, sweep_lines: 
                         f"(margin {settings.inner_margin:g} m) near ({x:.2f}, {y:.2f})")
     grown_free = free.buffer(CHECK_TOL, join_style="mitre")
     shapely.prepare(grown_free)
-    inside = shapely.covers(grown_free, np.array(sweep_lines, dtype=object))
+    inside = shapely.covers(grown_free, sweep_lines)
     if not inside.all():
         bad = sweep_lines[int(np.argmin(inside))]
         p = bad.difference(grown_free).representative_point()
         failures.append(f"{np.count_nonzero(~inside)} legs or connections leave the free "
                         f"space, e.g. near ({p.x:.2f}, {p.y:.2f})")
-    if transitions:
-        ok = shapely.covers(grown_free, np.array(transitions, dtype=object))
+    if len(transitions):
+        ok = shapely.covers(grown_free, transitions)
         if not ok.all():
             failures.append(f"{np.count_nonzero(~ok)} transitions leave the free space")
     return min_boundary, failures

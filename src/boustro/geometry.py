@@ -127,18 +127,29 @@ def rotation(theta: float) -> np.ndarray:
 def segments_of(geom: BaseGeometry) -> np.ndarray:
     """The straight segments of a geometry's linework (a polygon's rings, a line's pieces) as
     an array of two-point LineStrings (a Point where a segment has no length)."""
-    parts = [np.asarray(g.coords) for g in shapely.get_parts(
-        shapely.boundary(geom) if shapely.get_dimensions(geom) == 2 else geom)
-        for g in ([g] if g.geom_type in ("LineString", "LinearRing")
-                  else shapely.get_parts(g))]
-    pairs = [np.stack([c[:-1], c[1:]], axis=1) for c in parts if len(c) >= 2]
-    if not pairs:
+    parts = shapely.get_parts(shapely.boundary(geom) if shapely.get_dimensions(geom) == 2
+                              else geom)
+    lines = shapely.get_type_id(parts) <= 2  # LineString (1) or LinearRing (2); else nested
+    if not lines.all():
+        parts = np.concatenate([shapely.get_parts(g) if not is_line else [g]
+                                for g, is_line in zip(parts, lines, strict=True)])
+    coords, part = shapely.get_coordinates(parts, return_index=True)
+    same = part[1:] == part[:-1]  # consecutive vertices of one part
+    if not same.any():
         return np.empty(0, dtype=object)
-    seg = np.concatenate(pairs)
+    seg = np.stack([coords[:-1][same], coords[1:][same]], axis=1)
     out = shapely.linestrings(seg)
     flat = np.all(seg[:, 0] == seg[:, 1], axis=1)  # a zero-length segment is its point
     out[flat] = shapely.points(seg[flat, 0])
     return out
+
+
+def lines_of(paths: list[np.ndarray]) -> np.ndarray:
+    """Polylines (``(k, 2)`` arrays, ``k >= 2``) as an array of LineStrings, made in one call."""
+    if not paths:
+        return np.empty(0, dtype=object)
+    sizes = [len(p) for p in paths]
+    return shapely.linestrings(np.vstack(paths), indices=np.repeat(np.arange(len(paths)), sizes))
 
 
 def linework_distance(a: BaseGeometry, b: BaseGeometry) -> float:

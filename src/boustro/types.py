@@ -144,11 +144,13 @@ class Leg:
 @dataclass(frozen=True, eq=False)
 class Cell:
     """A cell of the decomposition: every line along the legs meets it in one interval.
-    ``index`` is its place in the visiting order."""
+    ``index`` is its place in the visiting order (-1: no legs, not visited), ``polygon`` its
+    area in local metres and ``leg_count`` the legs flown in it (the plan's legs are
+    :attr:`Plan.legs`)."""
 
     index: int
     polygon: Polygon
-    legs: int
+    leg_count: int
 
 
 class PieceKind(StrEnum):

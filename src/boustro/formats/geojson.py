@@ -211,7 +211,7 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
         if cell.polygon.is_empty:
             continue
         feats.append(_feature(_polygon(frame, cell.polygon), kind="cell", index=cell.index,
-                              legs=cell.legs))
+                              legs=cell.leg_count))
     for stretch in plan.rtl_unsafe:
         if len(stretch) >= 2:
             feats.append(_feature(_linestring(frame, stretch), kind="rtl_unsafe"))

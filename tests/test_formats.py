@@ -207,7 +207,7 @@ def test_kml_polygons_as_drawn_in_google_earth(tmp_path: Path):
     with zipfile.ZipFile(tmp_path / "field.kmz", "w") as z:
         z.writestr("doc.kml", text)
     region2, _ = prepare_region(read_rings(tmp_path / "field.kmz"))
-    assert region2.area.area == pytest.approx(region.area.area)
+    assert region2.survey_area.area == pytest.approx(region.survey_area.area)
 
 
 def test_failed_write_leaves_no_file(planned, tmp_path: Path, monkeypatch):

@@ -99,7 +99,7 @@ def test_real_field_plans_like_its_simplified_trace(angle):
     """ee_field_130 (a real digitised field, 3 holes) against the same field simplified to
     1 m (Douglas-Peucker): as many legs within 5 %, as long within 3 %."""
     region, _ = prepare_region(read_rings(shared("reference", "fields", "ee_field_130.wkt")))
-    poly = region.area.geoms[0]
+    poly = region.survey_area.geoms[0]
     trace = poly.simplify(1.0)
     simple = boustro.region_from_polygon(np.asarray(trace.exterior.coords)[:-1],
                                          [np.asarray(h.coords)[:-1] for h in trace.interiors])

@@ -33,13 +33,13 @@ def test_nesting_depth_0_to_3_with_mixed_orientation():
     assert all(signed_area(zn.ring.coords) < 0 for zn in region.zones)
     assert signed_area(zone.islands[0].coords) > 0
     # Area worked by hand: 100^2 - (80^2 - 60^2) - 20^2 = 10000 - 2800 - 400.
-    assert region.area.area == pytest.approx(6800.0)
+    assert region.survey_area.area == pytest.approx(6800.0)
 
 
 def test_open_linestring_rings_are_closed():
     b = rect(0, 0, 10, 10)
     region = build_region([raw(b, "open")])  # no closing point
-    assert region.area.area == pytest.approx(100.0)
+    assert region.survey_area.area == pytest.approx(100.0)
 
 
 def test_repeated_and_collinear_vertices_are_dropped():
@@ -51,7 +51,7 @@ def test_repeated_and_collinear_vertices_are_dropped():
 def test_zero_width_spike_is_dropped():
     ring = [(0, 0), (10, 0), (10, 5), (20, 5), (10, 5), (10, 10), (0, 10)]
     region = build_region([raw(ring)])
-    assert region.area.area == pytest.approx(100.0)
+    assert region.survey_area.area == pytest.approx(100.0)
     assert len(region.boundaries[0].coords) == 4
 
 
@@ -94,7 +94,7 @@ def test_rings_touching_at_a_point_are_accepted():
     z = [(0, 5), (3, 4), (3, 6)]  # touches the boundary at (0, 5)
     region = build_region([raw(b, "b"), raw(z, "z")])
     assert len(region.zones) == 1
-    assert region.area.area == pytest.approx(100.0 - 3.0)
+    assert region.survey_area.area == pytest.approx(100.0 - 3.0)
 
 
 def test_overlapping_zones_are_merged_with_a_warning():
@@ -106,7 +106,7 @@ def test_overlapping_zones_are_merged_with_a_warning():
     region = build_region(rings)
     assert len(region.zones) == 1
     assert any("merged" in w for w in region.warnings)
-    assert region.area.area == pytest.approx(10000 - (900 + 900 - 100))
+    assert region.survey_area.area == pytest.approx(10000 - (900 + 900 - 100))
 
 
 def test_zone_outside_every_boundary_is_kept_clear_of_with_a_warning():
@@ -117,7 +117,7 @@ def test_zone_outside_every_boundary_is_kept_clear_of_with_a_warning():
     region = build_region([raw(b, "b", kind="boundary", group=0),
                            raw(z, "far", kind="exclusion", group=1)])
     assert [zz.ring.label for zz in region.zones] == ["far"]
-    assert region.area.area == pytest.approx(100)
+    assert region.survey_area.area == pytest.approx(100)
     assert any("far" in w and "outside" in w for w in region.warnings)
 
 
@@ -126,7 +126,7 @@ def test_zone_crossing_the_boundary_cuts_a_notch():
     z = rect(80, 40, 120, 60)
     region = build_region([raw(b, "b", kind="boundary", group=0),
                            raw(z, "notch", kind="exclusion", group=1)])
-    assert region.area.area == pytest.approx(10000 - 20 * 20)
+    assert region.survey_area.area == pytest.approx(10000 - 20 * 20)
     assert any("notch" in w for w in region.warnings)
 
 

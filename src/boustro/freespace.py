@@ -63,7 +63,7 @@ def free_space(region: Region, settings: Settings) -> MultiPolygon:
     margins = {settings.margin if z.margin is None else z.margin for z in inside}
     if margins <= {settings.inner_margin}:
         # One distance everywhere: boundary inward and zones outward at once, one skeleton.
-        inner = inward(region.area, settings.inner_margin)
+        inner = inward(region.survey_area, settings.inner_margin)
     else:
         inner = inward(region.outline, settings.inner_margin)
         if inside:

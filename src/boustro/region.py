@@ -241,7 +241,7 @@ def build_region(
     warnings: list[str] = []
     zones = _merge_overlapping(_against_boundary(zones, boundaries, eps, warnings), warnings)
     region = Region(tuple(boundaries), tuple(zones), tuple(warnings))
-    if region.area.is_empty or region.area.area <= eps * eps:
+    if region.survey_area.is_empty or region.survey_area.area <= eps * eps:
         raise InvalidRegion("nothing left to survey: the exclusion zones cover every boundary")
     return region
 

@@ -106,7 +106,7 @@ def survey_report(result: Plan, total_time_s: float, trigger_distance: float | N
     ``endurance_min`` (minutes of flight per battery, validated by the caller) adds the
     battery count; ``trigger_distance`` (metres between photos) the photo count."""
     c = result.check
-    region_area = result.region.area.area
+    region_area = result.region.survey_area.area
     rep: dict[str, object] = {
         "region_area_m2": round(region_area, 1),
         "free_area_m2": round(c.free_area, 1),

@@ -59,7 +59,7 @@ class Region:
         return as_multipolygon(unary_union([Polygon(b.coords) for b in self.boundaries]))
 
     @cached_property
-    def area(self) -> MultiPolygon:
+    def survey_area(self) -> MultiPolygon:
         """The area to survey: inside the boundaries and outside every zone."""
         from .geometry import as_multipolygon
 
@@ -260,7 +260,7 @@ class Plan:
             "parts": len(self.parts),
             "coverage": round(c.coverage, 5),
             "free_area_m2": round(c.free_area, 2),
-            "region_area_m2": round(self.region.area.area, 2),
+            "region_area_m2": round(self.region.survey_area.area, 2),
             "min_zone_clearance_m": None
             if c.min_zone_clearance is None
             else round(c.min_zone_clearance, 4),

@@ -94,7 +94,7 @@ def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = 
 
             write_waypoints(target, items, frame)
         elif kind == "csv":
-            from .csv import write_csv
+            from .waypoint_csv import write_csv
 
             write_csv(target, items, frame)
         else:

@@ -8,8 +8,8 @@ from shapely.geometry import LineString
 
 import boustro
 from boustro.check import check_plan
+from boustro.model import Leg, Piece
 from boustro.planner import spaces_for
-from boustro.types import Leg, Piece
 from conftest import rect
 
 FIELD = rect(0, 0, 200, 100)

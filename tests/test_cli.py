@@ -107,7 +107,7 @@ def test_help_speaks_to_a_surveyor():
 
 def test_safety_check_failure_is_exit_code_3_and_writes_nothing(tmp_path: Path, monkeypatch):
     import boustro.planner as planner
-    from boustro.types import CheckReport
+    from boustro.model import CheckReport
 
     def failing(*a, **k):
         return CheckReport(False, ("the path comes 1.000 m from exclusion zone z",), 1.0, 5.0,

@@ -7,10 +7,10 @@ import pytest
 from shapely.geometry import MultiPolygon, Polygon, box
 
 from boustro.decompose import SweepCell
+from boustro.model import PieceKind
 from boustro.paths import Router
 from boustro.route import HopKind, _corners, _cost, cost_bound, route
 from boustro.sweep import Zigzag, connect
-from boustro.types import PieceKind
 
 
 def _z(*pts) -> Zigzag:

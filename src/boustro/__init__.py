@@ -22,14 +22,14 @@ from .errors import (
 )
 
 if TYPE_CHECKING:
+    from .model import Cell, CheckReport, Leg, Piece, Plan, Region, Ring, Settings, Zone
     from .planner import plan
     from .region import RawRing, build_region
-    from .types import Cell, CheckReport, Leg, Piece, Plan, Region, Ring, Settings, Zone
 
 #: Where each public name lives: imported when first used, so that ``import boustro`` (and
 #: ``boustro --help``) does not load shapely, pyproj and every stage.
 _LAZY = {"plan": "planner", "RawRing": "region", "build_region": "region",
-         **{n: "types" for n in ("Cell", "CheckReport", "Leg", "Piece", "Plan", "Region", "Ring",
+         **{n: "model" for n in ("Cell", "CheckReport", "Leg", "Piece", "Plan", "Region", "Ring",
                                  "Settings", "Zone")}}
 
 

@@ -21,7 +21,7 @@ from shapely.geometry import LineString, MultiLineString, MultiPolygon
 
 from .geometry import CHECK_TOL, lines_of, linework_distance
 from .geometry import coverage as measure_coverage
-from .types import CheckReport, Leg, Piece, PieceKind, Region, Settings
+from .model import CheckReport, Leg, Piece, PieceKind, Region, Settings
 
 #: Gaps smaller than this share of spacing^2 are not listed.
 _GAP_MIN = 0.5

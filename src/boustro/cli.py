@@ -21,12 +21,12 @@ from .flight import ENTRIES, Launch, launch_for
 from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
 from .geo import LONLAT, transformer
 from .mission import MissionSettings, mission_items
+from .model import Plan, Settings
 from .planner import check_turnaround, north_of
 from .region import prepare_region
 from .report import summary_table, survey_report
 from .sorties import AUTOPILOT_ITEMS, Battery, Budget, split_sorties
 from .terrain import Following, check_profile, follow
-from .types import Plan, Settings
 from .wind import Vehicle, Wind, pieces_time
 
 DESCRIPTION = """\

@@ -23,7 +23,7 @@ from shapely.geometry.base import BaseGeometry
 
 from .errors import InfeasiblePlan, InvalidSettings
 from .geometry import CHECK_TOL, as_multipolygon, polygons_of, polyline_length
-from .types import Region, Settings
+from .model import Region, Settings
 
 #: Compass directions ``--entry`` takes, as unit vectors (x east, y north).
 ENTRIES = {name: (math.sin(math.radians(b)), math.cos(math.radians(b))) for name, b in (

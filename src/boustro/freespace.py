@@ -24,7 +24,7 @@ from shapely.ops import unary_union
 
 from . import skeleton
 from .geometry import NOISE, as_multipolygon, extent, polygons_of
-from .types import Region, Settings
+from .model import Region, Settings
 
 _MITRE_LIMIT = 1e4
 

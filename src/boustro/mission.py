@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import InvalidSettings
-from .types import Plan
+from .model import Plan
 
 TAKEOFF, WAYPOINT, RTL, LAND, SPEED, TRIGGER = 22, 16, 20, 21, 178, 206
 #: MAVLink frames: 3 = global, altitude relative to home; 0 = global, altitude AMSL (terrain

@@ -21,11 +21,11 @@ from .frame import SweepFrame, fewest_legs_angle
 from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
 from .geometry import NOISE, as_multipolygon, coverage, unrepeated
+from .model import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
 from .paths import Router
 from .route import HopKind, cost_bound, route
 from .sweep import connect
 from .turns import fly_turns
-from .types import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
 
 #: Longest survey planned (metres of legs, bounded below by free area / spacing).
 MAX_SURVEY_LENGTH = 2_000_000.0
@@ -109,7 +109,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     from home and come back to it by safe transits; ``entry`` (``"auto"`` or a compass point,
     ``"NE"``) picks where the survey starts, else the least total length does.
 
-    Returns a :class:`~boustro.types.Plan` whose path keeps out of every zone's margin and
+    Returns a :class:`~boustro.model.Plan` whose path keeps out of every zone's margin and
     inside the boundary margin (the airspace, for home transits), checked independently.
     Raises :class:`~boustro.errors.InfeasiblePlan` when the margins leave no free space or no
     safe way joins home and the survey, and :class:`~boustro.errors.SafetyCheckFailed` if the

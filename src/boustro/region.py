@@ -31,7 +31,7 @@ from .geometry import (
     polygons_of,
     signed_area,
 )
-from .types import Region, Ring, Zone
+from .model import Region, Ring, Zone
 
 BOUNDARY_KINDS = frozenset({"boundary", "survey", "field", "area", "include", "inclusion"})
 EXCLUSION_KINDS = frozenset({"exclusion", "zone", "exclude", "no-fly", "nofly", "obstacle", "hole"})
@@ -223,7 +223,7 @@ def build_region(
     *,
     to_input: PointMap | None = None,
 ) -> Region:
-    """Classify, orient and clean rings into a :class:`~boustro.types.Region`.
+    """Classify, orient and clean rings into a :class:`~boustro.model.Region`.
 
     ``to_input`` maps planning metres back to the input's CRS so that errors speak in the
     user's coordinates. Raises :class:`InvalidRegion` on any ring that cannot be used, or when

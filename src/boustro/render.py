@@ -5,7 +5,7 @@ band, free space, cells (distinct colours, numbered in visiting order), legs, co
 transitions in distinct styles, start and end of each flight part, wind and north arrows, a
 scale bar, a legend and a title with the key numbers.
 
-The drawing works from :class:`Layers`, plain geometry that a :class:`~boustro.types.Plan`
+The drawing works from :class:`Layers`, plain geometry that a :class:`~boustro.model.Plan`
 or a plan GeoJSON written earlier (``boustro show``) both give.
 """
 

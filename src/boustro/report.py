@@ -1,7 +1,7 @@
 """What a pilot reads: the plan's summary in words and units (km or m, %, min), shared by the
 command's summary table and the map page, and the survey report (JSON) behind ``--report``.
 
-Both work from :meth:`boustro.types.Plan.summary`, the JSON-ready dictionary that the GeoJSON
+Both work from :meth:`boustro.model.Plan.summary`, the JSON-ready dictionary that the GeoJSON
 output carries too, so a plan redrawn from its file reads the same as when it was planned.
 """
 
@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from .types import Plan
+from .model import Plan
 
 
 def _length(m: float) -> str:

@@ -19,9 +19,9 @@ from enum import StrEnum
 
 import numpy as np
 
+from .model import PieceKind
 from .paths import Router
 from .sweep import CellLegs, Zigzag, zigzag
-from .types import PieceKind
 
 
 class HopKind(StrEnum):

@@ -32,9 +32,9 @@ from .errors import InfeasiblePlan, InvalidSettings
 from .flight import Launch, home_space, launch_for, no_route_home, rtl_share, rtl_warnings
 from .freespace import dilated_zones
 from .geometry import polyline_length, unrepeated
+from .model import Leg, Piece, PieceKind, Plan
 from .paths import Router
 from .planner import verified
-from .types import Leg, Piece, PieceKind, Plan
 from .wind import Vehicle, Wind, corner_times, path_time, segment_times
 
 #: Mission items per file each autopilot stores (``--autopilot``): PX4's dataman default,

@@ -21,7 +21,7 @@ import shapely
 
 from .errors import InfeasiblePlan
 from .geometry import polyline_length, unrepeated
-from .types import Piece
+from .model import Piece
 
 #: Largest turn at one vertex of a discretised arc (radians).
 STEP = math.radians(10.0)

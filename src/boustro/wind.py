@@ -235,7 +235,7 @@ def pieces_time(plan, kind: str, wind: Wind, vehicle: Vehicle, north: float = 0.
 
 
 def flight_time(plan, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> FlightTime:
-    """Estimated flight time of a :class:`~boustro.types.Plan` (see the module docstring)."""
+    """Estimated flight time of a :class:`~boustro.model.Plan` (see the module docstring)."""
     w = wind.vector(north)
     v = vehicle.airspeed
     t_legs = t_conn = t_trans = t_corner = 0.0

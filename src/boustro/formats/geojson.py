@@ -18,8 +18,8 @@ import numpy as np
 
 from ..errors import InputError, InvalidRegion
 from ..geo import GeoFrame
+from ..model import Plan
 from ..region import RawRing, Rings
-from ..types import Plan
 from ._common import atomic_write
 
 

@@ -14,8 +14,8 @@ import simplekml
 
 from ..errors import InputError, InvalidRegion
 from ..geo import GeoFrame
+from ..model import Plan
 from ..region import EXCLUSION_KINDS, RawRing, Rings
-from ..types import Plan
 from ._common import atomic_write
 
 NS = {"k": "http://www.opengis.net/kml/2.2"}

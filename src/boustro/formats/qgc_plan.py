@@ -21,7 +21,7 @@ import numpy as np
 from ..flight import airspace_polygons
 from ..geo import GeoFrame
 from ..mission import FRAME_GLOBAL, FRAME_RELATIVE, Item, MissionSettings
-from ..types import Plan
+from ..model import Plan
 from ._common import atomic_write
 
 FIRMWARE = {"px4": 12, "ardupilot": 3, "generic": 0}

@@ -304,3 +304,16 @@ def test_agrees_with_cgal_on_random_regions():
         assert mine == pytest.approx(area, rel=1e-6, abs=1e-6)
         checked += 1
     assert checked >= 150
+
+
+def test_an_empty_offset_is_confirmed_by_the_round_then_the_mitre_offset(monkeypatch):
+    import boustro.skeleton as sk
+
+    # A 100 x 100 square at 60 m: the round offset is empty, so an empty skeleton offset is
+    # right; at 10 m the mitre offset is the 80 x 80 square, so an empty one lost an event.
+    square = box(0, 0, 100, 100)
+    assert not sk._lost_event(square, 60.0)
+    assert sk._lost_event(square, 10.0)
+    # Above the vertex limit GEOS is not asked for the mitre offset: the empty result stands.
+    monkeypatch.setattr(sk, "MITRE_CONFIRM_VERTICES", 4)
+    assert not sk._lost_event(square, 10.0)

@@ -831,14 +831,33 @@ def offset(area: BaseGeometry, d: float, skeleton: Skeleton | None = None,
     return MultiPolygon(polygons_of(mitre))
 
 
+#: Up to this many vertices GEOS's mitre buffer confirms an empty offset; above it the round
+#: offset alone does (GEOS ran out of memory here on the mitre offset of a 20,000-vertex
+#: random star, whose unbevelled skeleton offset at 5 m is empty: its mitred notches cut
+#: through). An empty offset flies nothing: wrongly empty costs a refusal, never a margin.
+MITRE_CONFIRM_VERTICES = 5000
+
+
+def _lost_event(area: BaseGeometry, d: float) -> bool:
+    """Whether an empty skeleton offset of ``area`` at ``d`` lost an event: the unlimited-mitre
+    offset, a subset of it, is not empty. The round offset (GEOS's, whose arcs are inscribed
+    polygons: a superset of the exact round offset, itself a superset of both) answers where it
+    is empty; GEOS's mitre offset decides up to :data:`MITRE_CONFIRM_VERTICES` vertices."""
+    if area.buffer(-d).is_empty:
+        return False
+    if shapely.get_num_coordinates(area) > MITRE_CONFIRM_VERTICES:
+        return False
+    return not area.buffer(-d, join_style="mitre", mitre_limit=1e4).is_empty
+
+
 def _checked(sk: Skeleton, area: BaseGeometry, d: float) -> MultiPolygon | None:
     """The skeleton's offset at ``d`` if it keeps the distance, repaired if it falls short by
     a rounding error, else ``None``."""
     if not sk.ok:
         return None
     result = wavefront_area(sk, d)
-    if result.is_empty and not area.buffer(-d, join_style="mitre", mitre_limit=1e4).is_empty:
-        return None  # a lost event: the mitre offset, a subset, is not empty
+    if result.is_empty and _lost_event(area, d):
+        return None
     if keeps_distance(result, area, d):
         return result
     return _repaired(result, area, d)

@@ -117,6 +117,29 @@ def test_home_transit_goes_round_a_zone_outside_the_field(tmp_path: Path):
     assert any(len(t.coords) > 2 for t in transits)  # bent round the shed
 
 
+def test_an_unchecked_candidate_checked_later_says_what_a_checked_plan_says():
+    # The same field and shed: home behind the shed sees part of the path only across the
+    # shed's margin. A candidate planned unchecked leaves the straight-RTL share for
+    # `checked`, which must give the checked plan's share, warning and unsafe stretches.
+    from boustro.planner import checked, spaces_for
+
+    field = rect(0, 0, 200, 100)
+    shed = rect(-20, 40, -10, 60)
+    reg = boustro.build_region([boustro.RawRing(field, "field", kind="boundary", group=0),
+                                boustro.RawRing(shed, "shed", kind="exclusion", group=1)])
+    s = boustro.Settings(10, margin=5, angle=90)
+    launch = launch_for(reg, s, (-40.0, 50.0))
+    spaces = spaces_for(reg, s)
+    full = boustro.plan(reg, s, launch=launch, spaces=spaces)
+    bare = boustro.plan(reg, s, launch=launch, spaces=spaces, check=False)
+    assert dict(bare.info)["straight_rtl_unsafe_share"] is None
+    late = checked(bare, 0.0, spaces)
+    assert 0 < dict(full.info)["straight_rtl_unsafe_share"] < 1
+    assert late.info == full.info and sorted(late.warnings) == sorted(full.warnings)
+    assert [q.tolist() for q in late.rtl_unsafe] == [q.tolist() for q in full.rtl_unsafe]
+    assert checked(bare).info == full.info  # the zones grown again when no spaces are given
+
+
 def test_home_inside_a_zone_is_refused_by_name():
     reg = region(rect(0, 0, 200, 100), rect(50, 40, 70, 60))
     s = boustro.Settings(10, margin=5)

@@ -137,7 +137,7 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
                 from None
     key = round(chosen % 180.0, 6)
     if turn_radius is None and key in cands.cache:
-        final = checked(cands.cache[key][0], turnaround)
+        final = checked(cands.cache[key][0], turnaround, spaces)
     else:  # a fixed-wing's turns are flown only in a checked plan
         final, _ = cands.evaluate(chosen, checked=True)
     ft = flight_time(final, wind, vehicle, north)

@@ -117,7 +117,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
 
     ``spaces`` reuses free and transit spaces computed earlier (:func:`spaces_for`);
     ``check=False`` skips the self-check (for comparing candidate angles only: such a plan
-    says it is unchecked, and no writer accepts it).
+    says it is unchecked, no writer accepts it, and its straight-RTL share is ``None`` until
+    :func:`checked`).
     """
     spaces = spaces if spaces is not None else spaces_for(region, settings)
     free = spaces.free
@@ -157,7 +158,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
                       airspace, turnaround > 0 or turn_radius is not None) if check else \
         CheckReport(
         False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
-    info, warnings, unsafe = _launch_info(spaces, launch, flown)
+    info, warnings, unsafe = _launch_info(spaces, launch, flown, rtl=check)
     if turnaround > 0:
         info += (("turnaround_m", turnaround),)
     if turn_radius is not None and check:
@@ -170,13 +171,22 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
                 airspace=airspace)
 
 
-def checked(p: Plan, turnaround: float = 0.0) -> Plan:
+def checked(p: Plan, turnaround: float = 0.0, spaces: Spaces | None = None) -> Plan:
     """A plan made with ``check=False`` (multirotor) checked as :func:`plan` would have: the
-    same self-check and coverage warning, without planning it again."""
+    same self-check, coverage warning and straight-RTL share (from ``spaces``' zones grown by
+    their margins, else computed), without planning it again."""
     report = verified(p.region, p.settings, p.free_space, p.legs, p.pieces, p.parts,
                       p.airspace, turnaround > 0)
     extra = [w for w in _warnings(p.region, report, p.parts, True) if w not in p.warnings]
-    return replace(p, check=report, warnings=(*p.warnings, *extra))
+    p = replace(p, check=report, warnings=(*p.warnings, *extra))
+    if p.launch is None or dict(p.info).get("straight_rtl_unsafe_share", 0.0) is not None:
+        return p
+    dilated = spaces.dilated if spaces is not None else dilated_zones(p.region, p.settings)
+    share, stretches = rtl_share(p.parts, p.launch.home, dilated)
+    info = tuple((k, round(share, 4) if k == "straight_rtl_unsafe_share" else v)
+                 for k, v in p.info)
+    return replace(p, info=info, warnings=(*p.warnings, *rtl_warnings(share)),
+                   rtl_unsafe=tuple(stretches))
 
 
 def verified(region: Region, settings: Settings, free, legs, pieces, parts, airspace,
@@ -383,16 +393,18 @@ def _home_router(spaces: Spaces, launch: Launch | None, frame: SweepFrame, space
     return Router(as_multipolygon(space)), frame.to_sweep(np.array([launch.home]))[0]
 
 
-def _launch_info(spaces: Spaces, launch: Launch | None, flown: _Flown):
-    """Summary entries of the launch (transit length, straight-RTL share) and its warnings."""
+def _launch_info(spaces: Spaces, launch: Launch | None, flown: _Flown, rtl: bool = True):
+    """Summary entries of the launch (transit length, straight-RTL share) and its warnings;
+    without ``rtl`` (an unchecked candidate) the share is left ``None`` for :func:`checked`."""
     if launch is None:
         return (("launch_point", "not given: take-off at the first leg, return to launch "
                  "straight"),), [], ()
     transit = sum(p.length for p in flown.pieces if p.kind == PieceKind.HOME_TRANSIT)
-    share, stretches = rtl_share(flown.paths, launch.home, spaces.dilated)
+    share, stretches = rtl_share(flown.paths, launch.home, spaces.dilated) if rtl else (None, [])
     info = (("launch_point", "given"), ("home_transit_m", round(transit, 2)),
-            ("straight_rtl_unsafe_share", round(share, 4)), ("finish", launch.finish))
-    return info, rtl_warnings(share), tuple(stretches)
+            ("straight_rtl_unsafe_share", None if share is None else round(share, 4)),
+            ("finish", launch.finish))
+    return info, rtl_warnings(share) if rtl else [], tuple(stretches)
 
 
 def _warnings(region: Region, report: CheckReport, paths, check: bool) -> list[str]:

@@ -11,7 +11,7 @@ from functools import cached_property
 
 import numpy as np
 import shapely
-from shapely.geometry import MultiPolygon, Point, box
+from shapely.geometry import MultiPolygon, Point
 
 from .check import check_plan
 from .decompose import SHALLOWER, decompose, intervals_at, lattice, rows_of, snap_heights
@@ -437,6 +437,7 @@ def _gap_legs(rt, dec, free_s, spacing: float,
     if shortfall <= 0 or not gaps or not dec.strips:
         return {}
     polys = [st.polygon for st in dec.strips]
+    strips = np.array(polys, dtype=object)
     tree = shapely.STRtree(polys)
     more: dict[int, list[np.ndarray]] = {}
     clear = spacing / 10
@@ -446,23 +447,21 @@ def _gap_legs(rt, dec, free_s, spacing: float,
         hits = tree.query(g, predicate="intersects")
         if not len(hits):
             continue
-        si = max(hits.tolist(), key=lambda i: polys[i].intersection(g).area)
+        si = int(hits[np.argmax(shapely.area(shapely.intersection(strips[hits], g)))])
         _, sy0, _, sy1 = polys[si].bounds
         _, gy0, _, gy1 = g.bounds
         taken = [r[0] for r in extra.get(si, []) + more.get(si, [])]
         lo, hi = max(gy0, sy0 + clear), min(gy1, sy1 - clear)
-        best, row = -1.0, None
         heights = [y for y in (np.linspace(lo, hi, 9).tolist() if hi > lo else [])
                    if all(abs(y - t) >= clear for t in taken)]
-        for cand in intervals_at(polys[si], heights, g, spacing) if heights else []:
-            if cand is None:
-                continue
-            y = float(cand[0])
-            got = g.intersection(box(cand[1], y - spacing / 2, cand[2], y + spacing / 2)).area
-            if got > best:
-                best, row = got, cand
-        if row is None:
+        cands = [c for c in (intervals_at(polys[si], heights, g, spacing) if heights else [])
+                 if c is not None]
+        if not cands:
             continue
+        # The row whose swath covers most of the gap (the first of equals).
+        c = np.array([[float(r[0]), float(r[1]), float(r[2])] for r in cands])
+        swaths = shapely.box(c[:, 1], c[:, 0] - spacing / 2, c[:, 2], c[:, 0] + spacing / 2)
+        row = cands[int(np.argmax(shapely.area(shapely.intersection(g, swaths))))]
         more.setdefault(si, []).append(row)
         shortfall -= g.area
     return more

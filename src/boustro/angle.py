@@ -13,7 +13,6 @@ every candidate instead (the reference the fast search is tested against).
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass, replace
 
@@ -88,15 +87,35 @@ def estimate(free_s, spacing: float, frame: SweepFrame, wind: Wind, vehicle: Veh
 
 def _end_shifts(rows: list[np.ndarray]) -> np.ndarray:
     """For each pair of overlapping intervals in consecutive rows, how far their ends move
-    along the row (the mean of both sides): the leg changes a zig-zag makes."""
-    out = []
-    for a, b in itertools.pairwise(rows):
-        if not len(a) or not len(b):
-            continue
-        over = (a[:, None, 0] < b[None, :, 1]) & (b[None, :, 0] < a[:, None, 1])
-        i, j = np.nonzero(over)
-        out.append((np.abs(a[i, 0] - b[j, 0]) + np.abs(a[i, 1] - b[j, 1])) / 2)
-    return np.concatenate(out) if out else np.zeros(0)
+    along the row (the mean of both sides): the leg changes a zig-zag makes. Pairs in order:
+    by row, then by interval of the lower row, then of the upper.
+
+    A row's intervals are sorted and disjoint, so those of the next row that overlap interval
+    ``[a0, a1]`` are one run: from the first that ends after ``a0`` to the last that starts
+    before ``a1``, found for every interval at once by binary search."""
+    if len(rows) < 2:
+        return np.zeros(0)
+    sizes = np.array([len(r) for r in rows])
+    iv = np.vstack(rows) if sizes.sum() else np.zeros((0, 2))
+    first = np.r_[0, np.cumsum(sizes)]  # row k's intervals: first[k] .. first[k + 1]
+    row = np.repeat(np.arange(len(rows)), sizes)
+    lower = np.flatnonzero(row < len(rows) - 1)
+    if not len(lower):
+        return np.zeros(0)
+    # Search row k + 1 alone: offset every row's ends by a span per row so the rows' x ranges
+    # never mix (as decompose._united does), then one searchsorted over all of them.
+    span = float(np.ptp(iv)) + 1.0 if len(iv) else 1.0
+    shift = row * span
+    x0, x1 = iv[:, 0] + shift, iv[:, 1] + shift
+    up = row[lower] + 1
+    a0, a1 = iv[lower, 0] + up * span, iv[lower, 1] + up * span
+    lo = np.maximum(np.searchsorted(x1, a0, side="right"), first[up])
+    hi = np.minimum(np.searchsorted(x0, a1, side="left"), first[up + 1])
+    count = np.maximum(hi - lo, 0)
+    i = np.repeat(lower, count)
+    j = np.repeat(lo, count) + (np.arange(count.sum()) - np.repeat(np.cumsum(count) - count,
+                                                                   count))
+    return (np.abs(iv[i, 0] - iv[j, 0]) + np.abs(iv[i, 1] - iv[j, 1])) / 2
 
 
 def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float = 0.0,

@@ -3,10 +3,11 @@ the fast search against the exhaustive one (every candidate planned) on every sh
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 import boustro
-from boustro.angle import choose_angle, estimate
+from boustro.angle import _end_shifts, choose_angle, estimate
 from boustro.formats import read_rings
 from boustro.frame import SweepFrame
 from boustro.planner import north_of, spaces_for
@@ -27,6 +28,16 @@ def test_estimate_of_a_rectangle_by_hand():
     frame = SweepFrame(90.0)
     t = estimate(frame.geom_to_sweep(free), 10, frame, Wind(0, 0), Vehicle(10, acceleration=2.5))
     assert t == pytest.approx(200 + 27, abs=0.05)
+
+
+def test_end_shifts_of_overlapping_intervals_by_hand():
+    # Row 0 [0, 10] overlaps row 1's [2, 5] (ends move 2 and 5: mean 3.5) and [7, 12] (7 and
+    # 2: 4.5); row 1's [12.5, 14] overlaps nothing; row 2 is empty; row 3's [11, 13] touches
+    # only an empty row. Touching ends ([10, 12] after [0, 10]) are no overlap.
+    rows = [np.array([[0.0, 10.0]]), np.array([[2.0, 5.0], [7.0, 12.0], [12.5, 14.0]]),
+            np.zeros((0, 2)), np.array([[11.0, 13.0]])]
+    assert _end_shifts(rows).tolist() == [3.5, 4.5]
+    assert _end_shifts([np.array([[0.0, 10.0]]), np.array([[10.0, 12.0]])]).tolist() == []
 
 
 @pytest.mark.parametrize("name", CASES)

@@ -765,17 +765,24 @@ def intervals_at(piece: Polygon, ys: list[float], near: BaseGeometry,
     """For each height ``y`` in ``ys``, the row ``(y, x_left, x_right)`` of ``piece`` there
     that covers most of ``near`` within half a spacing, or ``None`` (all heights crossed in
     one pass over the piece's edges)."""
-    half = spacing / 2
     out: list[np.ndarray | None] = []
     for y, iv in zip(ys, row_intervals(piece, np.asarray(ys, float), MIN_LEG * spacing),
                      strict=True):
         if not len(iv):
             out.append(None)
             continue
-        got = [near.intersection(box(a, y - half, b, y + half)).area for a, b in iv.tolist()]
-        a, b = iv[int(np.argmax(got))]
-        out.append(np.array([y, a, b]))
+        rows = np.column_stack([np.full(len(iv), y), iv])
+        out.append(rows[int(np.argmax(swath_cover(near, rows, spacing)))])
     return out
+
+
+def swath_cover(near: BaseGeometry, rows: np.ndarray, spacing: float) -> np.ndarray:
+    """The area of ``near`` within half a spacing of each row ``(y, x_left, x_right)`` (sweep
+    frame, m^2): the part of it that row's swath covers, every row in one call."""
+    rows = np.asarray(rows, float).reshape(-1, 3)
+    half = spacing / 2
+    return shapely.area(shapely.intersection(near, shapely.box(
+        rows[:, 1], rows[:, 0] - half, rows[:, 2], rows[:, 0] + half)))
 
 
 #: Where the free space is this much narrower than half a spacing farther in, it is the tip

@@ -26,8 +26,6 @@ from . import skeleton
 from .geometry import NOISE, as_multipolygon, extent, polygons_of
 from .model import Region, Settings
 
-_MITRE_LIMIT = 1e4
-
 
 def inward(area: BaseGeometry, d: float) -> BaseGeometry:
     """Every boundary of ``area`` moved ``d`` metres into it (straight skeleton)."""
@@ -84,7 +82,7 @@ def transit_space(region: Region, settings: Settings) -> MultiPolygon:
 
 def _clean(geom: BaseGeometry, region: Region) -> MultiPolygon:
     eps = max(1e-7 * extent(region.outline), 1.5 * NOISE)
-    geom = geom.buffer(-eps, join_style="mitre", mitre_limit=_MITRE_LIMIT)
+    geom = skeleton.mitre_offset(geom, eps)
     keep = [p for p in polygons_of(geom) if p.area > (100 * eps) ** 2]
     return as_multipolygon(MultiPolygon(keep)) if keep else MultiPolygon()
 

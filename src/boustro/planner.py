@@ -14,7 +14,15 @@ import shapely
 from shapely.geometry import MultiPolygon, Point
 
 from .check import check_plan
-from .decompose import SHALLOWER, decompose, intervals_at, lattice, rows_of, snap_heights
+from .decompose import (
+    SHALLOWER,
+    decompose,
+    intervals_at,
+    lattice,
+    rows_of,
+    snap_heights,
+    swath_cover,
+)
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
 from .flight import Launch, entry_target, home_space, no_route_home, rtl_share, rtl_warnings
 from .frame import SweepFrame, fewest_legs_angle
@@ -459,9 +467,7 @@ def _gap_legs(rt, dec, free_s, spacing: float,
         if not cands:
             continue
         # The row whose swath covers most of the gap (the first of equals).
-        c = np.array([[float(r[0]), float(r[1]), float(r[2])] for r in cands])
-        swaths = shapely.box(c[:, 1], c[:, 0] - spacing / 2, c[:, 2], c[:, 0] + spacing / 2)
-        row = cands[int(np.argmax(shapely.area(shapely.intersection(g, swaths))))]
+        row = cands[int(np.argmax(swath_cover(g, np.array(cands, float), spacing)))]
         more.setdefault(si, []).append(row)
         shortfall -= g.area
     return more

@@ -827,8 +827,17 @@ def offset(area: BaseGeometry, d: float, skeleton: Skeleton | None = None,
                 break
     if found is not None:
         return found
-    mitre = area.buffer(-d, join_style="mitre", mitre_limit=1e4)
-    return MultiPolygon(polygons_of(mitre))
+    return MultiPolygon(polygons_of(mitre_offset(area, d)))
+
+
+#: GEOS's mitre limit where an offset keeps every corner sharp: in effect none.
+UNLIMITED_MITRE = 1e4
+
+
+def mitre_offset(area: BaseGeometry, d: float) -> BaseGeometry:
+    """GEOS's interior offset of ``area`` by ``d`` (metres) with every corner mitred: a subset
+    of the skeleton offset, so its fallback and the test of an empty one."""
+    return area.buffer(-d, join_style="mitre", mitre_limit=UNLIMITED_MITRE)
 
 
 #: Up to this many vertices GEOS's mitre buffer confirms an empty offset; above it the round
@@ -847,7 +856,7 @@ def _lost_event(area: BaseGeometry, d: float) -> bool:
         return False
     if shapely.get_num_coordinates(area) > MITRE_CONFIRM_VERTICES:
         return False
-    return not area.buffer(-d, join_style="mitre", mitre_limit=1e4).is_empty
+    return not mitre_offset(area, d).is_empty
 
 
 def _checked(sk: Skeleton, area: BaseGeometry, d: float) -> MultiPolygon | None:

@@ -25,8 +25,11 @@ from .planner import SNAP, checked, plan, refuse_huge, spaces_for
 from .wind import FlightTime, Vehicle, Wind, flight_time, pace, u_turn_length
 
 #: Candidates planned in full after scoring: the best few of the coarse grid, then of each
-#: refinement round.
-FULL_COARSE, FULL_FINE = 3, 1
+#: refinement round. Two per round, not one: between angles a degree or two apart the plans'
+#: times differ by more than the estimate can tell (transitions, home transits, corners in the
+#: wind), and with one the search missed the exhaustive one's choice by up to 5.9 % (a_L_2holes
+#: from a launch point in 8 m/s of wind); with two, by at most 0.5 % there.
+FULL_COARSE, FULL_FINE = 3, 2
 
 
 @dataclass(frozen=True)

@@ -227,24 +227,49 @@ class RowGraph:
 
 
 def rows_of(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
-            bridge: float | None = None) -> RowGraph:
+            bridge: float | None = None, *, settled=None,
+            strips: dict | None = None) -> RowGraph:
     """The :class:`RowGraph` of ``space`` (sweep frame) on rows near ``ys`` (sorted): rows
     settled off wiggles and bridged past them (by up to ``bridge`` spacings, default
     ``BRIDGE``; 0: no bridges), their intervals, the strips, moved cap rows and left-out
-    splinters."""
+    splinters. ``settled``: :func:`_settle` of the same space and rows, and ``strips``: the
+    strips of the rows it was asked for before, by their heights (filled in), both shared
+    between the graphs of :func:`row_graphs`."""
     space = as_multipolygon(space)
     bridge = BRIDGE if bridge is None else bridge
+    ys = np.asarray(ys, float)
+    settled = settled if settled is not None else _settle(space, ys, spacing)
     if bridge > 0:
-        ys, intervals, bridges = settled_or_bridged(space, np.asarray(ys, float), spacing,
-                                                    bridge)
+        ys, intervals, bridges = settled_or_bridged(space, ys, spacing, bridge, settled)
     else:
-        (ys, intervals), bridges = _settle(space, np.asarray(ys, float), spacing), {}
+        ys, intervals, bridges = settled[0].copy(), list(settled[1]), {}
     row_of = np.concatenate([np.full(len(iv), k) for k, iv in enumerate(intervals)]).astype(int)
     ivs = np.vstack(intervals) if row_of.size else np.zeros((0, 2))
     splinters = _splinters(ivs, row_of, spacing)
-    strips, moved, gone = _caps(_link(_strips(space, ys), ys, row_of, ivs), ys, row_of, spacing)
-    gone |= _lone_splinters(strips, np.flatnonzero(splinters))
-    return RowGraph(ys, row_of, ivs, tuple(strips), moved, frozenset(gone), bridges)
+    strips = {} if strips is None else strips
+    key = ys.tobytes()
+    if key not in strips:
+        strips[key] = _strips(space, ys)
+    linked, moved, gone = _caps(_link(strips[key], ys, row_of, ivs), ys, row_of, spacing)
+    gone |= _lone_splinters(linked, np.flatnonzero(splinters))
+    return RowGraph(ys, row_of, ivs, tuple(linked), moved, frozenset(gone), bridges)
+
+
+def row_graphs(space: MultiPolygon | Polygon, ys: np.ndarray,
+               spacing: float) -> list[RowGraph]:
+    """:func:`rows_of` bridged up to ``BRIDGE`` spacings and then, while the last graph's
+    bridges step farther than the next of the ``SHALLOWER`` limits, up to that limit (see
+    :func:`boustro.planner.plan`, which flies the quickest). The rows are settled once, and
+    the strips of the same rows made once."""
+    space = as_multipolygon(space)
+    ys = np.asarray(ys, float)
+    settled, strips = _settle(space, ys, spacing), {}
+    graphs = [rows_of(space, ys, spacing, settled=settled, strips=strips)]
+    for limit in SHALLOWER:
+        if graphs[-1].deepest > limit * spacing + 1e-9:
+            graphs.append(rows_of(space, ys, spacing, bridge=limit, settled=settled,
+                                  strips=strips))
+    return graphs
 
 
 def decompose(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
@@ -408,15 +433,17 @@ def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: f
 
 
 def settled_or_bridged(space: BaseGeometry, ys: np.ndarray, spacing: float,
-                       bridge: float = BRIDGE) -> tuple[np.ndarray, list[np.ndarray], dict]:
-    """Each row settled off its wiggles (:func:`_settle`) and then bridged past those left
-    (:func:`_bridged`), unless bridging it where it was flies it in as few legs: a bridge
-    steps off the row only where a wiggle cuts it, a settled row moves along its whole length
-    (an edge row moved away from a digitised edge leaves that edge's bumps to legs of their
-    own)."""
+                       bridge: float = BRIDGE,
+                       settled=None) -> tuple[np.ndarray, list[np.ndarray], dict]:
+    """Each row settled off its wiggles (:func:`_settle`, or ``settled``, its result for
+    these rows) and then bridged past those left (:func:`_bridged`), unless bridging it where
+    it was flies it in as few legs: a bridge steps off the row only where a wiggle cuts it, a
+    settled row moves along its whole length (an edge row moved away from a digitised edge
+    leaves that edge's bumps to legs of their own)."""
     grown = space.buffer(1e-6 * spacing, join_style="mitre")
     shapely.prepare(grown)
-    rows, settled = _settle(space, ys, spacing)
+    rows, settled = settled if settled is not None else _settle(space, ys, spacing)
+    rows = rows.copy()  # bridged where it was, a row goes back: ``settled`` stays as it is
     moved = rows != ys
     lattice_iv = row_intervals(space, ys[moved], MIN_LEG * spacing) if moved.any() else []
     unmoved = iter(lattice_iv)

@@ -15,11 +15,10 @@ from shapely.geometry import MultiPolygon, Point
 
 from .check import check_plan
 from .decompose import (
-    SHALLOWER,
     decompose,
     intervals_at,
     lattice,
-    rows_of,
+    row_graphs,
     snap_heights,
     swath_cover,
 )
@@ -271,10 +270,7 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
     # A bridge saves a leg, but the cells it joins may fly worse than the pieces did (a row
     # near a zone's straight margin edge, stepped under it): where bridges step farther than
     # a shallower limit, that limit is planned too, down to none, and the quickest is flown.
-    graphs = [rows_of(free_s, ys, d)]  # the same rows and strips in every round
-    for limit in SHALLOWER:
-        if graphs[-1].deepest > limit * d + 1e-9:
-            graphs.append(rows_of(free_s, ys, d, bridge=limit))
+    graphs = row_graphs(free_s, ys, d)  # the same rows and strips in every round
     best = None
     for graph in reversed(graphs):  # fewest bridges first; a deeper one flown on a tie
         other = rounds(graph, math.inf if best is None else best[1].cost + 1e-9)

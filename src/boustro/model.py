@@ -144,13 +144,20 @@ class Leg:
 @dataclass(frozen=True, eq=False)
 class Cell:
     """A cell of the decomposition: every line along the legs meets it in one interval.
-    ``index`` is its place in the visiting order (-1: no legs, not visited), ``polygon`` its
-    area in local metres and ``leg_count`` the legs flown in it (the plan's legs are
-    :attr:`Plan.legs`)."""
+    ``index`` is its place in the visiting order (-1: no legs, not visited), ``leg_count`` the
+    legs flown in it (the plan's legs are :attr:`Plan.legs`) and :attr:`polygon` its area in
+    local metres, made when first asked for (the writers and pictures ask; the candidates of
+    an angle search never do) from ``source`` (anything with a ``polygon``: the cell in the
+    sweep frame) by ``to_local`` (the sweep frame's geometry back to local metres)."""
 
     index: int
-    polygon: Polygon
     leg_count: int
+    source: object = field(repr=False)
+    to_local: object = field(repr=False)
+
+    @cached_property
+    def polygon(self) -> Polygon:
+        return self.to_local(self.source.polygon)  # type: ignore[attr-defined,operator]
 
 
 class PieceKind(StrEnum):

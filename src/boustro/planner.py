@@ -382,7 +382,7 @@ def _flyable(flown: _Flown, radius: float, space) -> _Flown:
 
 def _cells(cell_legs, rt, frame: SweepFrame) -> list[Cell]:
     visit = {ci: k for k, ci in enumerate(rt.cells)}
-    cells = [Cell(visit.get(ci, -1), frame.geom_from_sweep(cl.cell.polygon), len(cl.rows))
+    cells = [Cell(visit.get(ci, -1), len(cl.rows), cl.cell, frame.geom_from_sweep)
              for ci, cl in enumerate(cell_legs)]
     cells.sort(key=lambda c: (c.index < 0, c.index))
     return cells

@@ -43,7 +43,7 @@ from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
-from .geometry import as_ring, drop_degenerate, linework_distance, polygons_of
+from .geometry import as_ring, drop_degenerate, linework_distance, polygons_of, signed_area
 from .trim import trim_teeth, width
 
 _EDGE, _SPLIT = 0, 1
@@ -739,8 +739,9 @@ def wavefront_area(sk: Skeleton, d: float) -> MultiPolygon:
     """The offset at distance ``d`` as polygons with holes, from a skeleton's history."""
     rings = sk.wavefront(d)
     polys = [Polygon(r) for r in rings]
-    outers = [p for p, r in zip(polys, rings, strict=True) if _area(r) > 0]
-    holes = [p for p, r in zip(polys, rings, strict=True) if _area(r) < 0]
+    signs = [signed_area(r) for r in rings]
+    outers = [p for p, a in zip(polys, signs, strict=True) if a > 0]
+    holes = [p for p, a in zip(polys, signs, strict=True) if a < 0]
     # Each hole belongs to the smallest outer ring that holds it whole (islands inside holes
     # inside outers nest, so "holds a point of it" is not enough).
     owner: dict[int, list[Polygon]] = {i: [] for i in range(len(outers))}
@@ -756,11 +757,6 @@ def wavefront_area(sk: Skeleton, d: float) -> MultiPolygon:
     out = [Polygon(o.exterior.coords, [h.exterior.coords for h in owner[i]])
            for i, o in enumerate(outers)]
     return MultiPolygon([p for p in out if p.area > 0])
-
-
-def _area(r: np.ndarray) -> float:
-    x, y = r[:, 0] - r[:, 0].mean(), r[:, 1] - r[:, 1].mean()
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
 
 
 def keeps_distance(result: BaseGeometry, area: BaseGeometry, d: float) -> bool:

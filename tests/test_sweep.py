@@ -122,7 +122,7 @@ def _cell_legs(rows, left, right, ends=None, vias=()):
                     tuple(np.array(v, float).reshape(-1, 2) for v in vias))
 
 
-def test_zigzag_points_with_a_bridge_and_a_bent_connection_by_hand():
+def test_zigzag_with_a_bridge_and_a_bent_connection_by_hand():
     # Rows y = 5 and 15 from x = 0 to 100, y = 25 from 10 to 90. Row 15 steps up to y = 17
     # between x = 40 and 60 (its bridge, left to right); the left connection from row 15 to
     # row 25 bends at (5, 20); the others are chords.
@@ -130,7 +130,6 @@ def test_zigzag_points_with_a_bridge_and_a_bent_connection_by_hand():
                     left=[[(0, 5), (0, 15)], [(0, 15), (5, 20), (10, 25)]],
                     right=[[(100, 5), (100, 15)], [(100, 15), (90, 25)]],
                     vias=[[], [(40, 15), (45, 17), (55, 17), (60, 15)], []])
-    assert not cl.straight
     up = zigzag(cl, from_bottom=True, from_left=True)
     assert up.points.tolist() == [[0, 5], [100, 5], [100, 15], [60, 15], [55, 17], [45, 17],
                                   [40, 15], [0, 15], [5, 20], [10, 25], [90, 25]]
@@ -140,12 +139,11 @@ def test_zigzag_points_with_a_bridge_and_a_bent_connection_by_hand():
     assert down.legs == (((10, 25), (90, 25)), ((100, 15), (0, 15)), ((0, 5), (100, 5)))
 
 
-def test_zigzag_points_of_chords_with_turnarounds_by_hand():
+def test_zigzag_of_chords_with_turnarounds_by_hand():
     # Two rows from x = 0 to 100 flown from x = -5 to 105 (5 m turnarounds), joined by the
-    # chords between those ends: every point laid out at once.
+    # chords between those ends.
     cl = _cell_legs([(5, 0, 100), (15, 0, 100)], left=[[(-5, 5), (-5, 15)]],
                     right=[[(105, 5), (105, 15)]], ends=[(-5, 105), (-5, 105)])
-    assert cl.straight
     z = zigzag(cl, from_bottom=True, from_left=True)
     assert z.points.tolist() == [[-5, 5], [0, 5], [100, 5], [105, 5], [105, 15], [100, 15],
                                  [0, 15], [-5, 15]]

@@ -21,7 +21,7 @@ import numpy as np
 
 from .model import PieceKind
 from .paths import Router
-from .sweep import CellLegs, Zigzag, zigzag, zigzag_points
+from .sweep import CellLegs, Zigzag, zigzag
 
 
 class HopKind(StrEnum):
@@ -56,29 +56,6 @@ class Route:
     cost: float = 0.0
 
 
-@dataclass(frozen=True, eq=False)
-class _Option:
-    """One of a cell's four zig-zags by its points alone (:func:`~boustro.sweep.zigzag_points`:
-    its entry, exit and cost come from them); the whole :class:`~boustro.sweep.Zigzag` is made
-    only for the option flown (:meth:`flown`)."""
-
-    cell: CellLegs
-    from_bottom: bool
-    from_left: bool
-    points: np.ndarray
-
-    @property
-    def entry(self) -> np.ndarray:
-        return self.points[0]
-
-    @property
-    def exit(self) -> np.ndarray:
-        return self.points[-1]
-
-    def flown(self) -> Zigzag:
-        return zigzag(self.cell, self.from_bottom, self.from_left)  # type: ignore[return-value]
-
-
 def _cost(d: np.ndarray, pace=None) -> np.ndarray:
     """Cost of displacements ``d`` (``(..., 2)``): metres, or seconds with ``pace`` (seconds
     per metre along unit directions, ``(n, 2) -> (n,)``: the wind's effect)."""
@@ -94,11 +71,11 @@ def _cost(d: np.ndarray, pace=None) -> np.ndarray:
     return out.reshape(length.shape)
 
 
-def _zigzag_cost(z: Zigzag | _Option, pace=None) -> float:
+def _zigzag_cost(z: Zigzag, pace=None) -> float:
     return float(_cost(np.diff(z.points, axis=0), pace).sum())
 
 
-def _corners(options: list[list[Zigzag | _Option]], start: np.ndarray | None,
+def _corners(options: list[list[Zigzag]], start: np.ndarray | None,
              end: np.ndarray | None, pace=None,
              own: list[np.ndarray] | None = None) -> tuple[float, list[int]]:
     """Each cell's option (entry corner) by dynamic programming over the order given, with
@@ -109,7 +86,7 @@ def _corners(options: list[list[Zigzag | _Option]], start: np.ndarray | None,
     if own is None:
         own = [np.array([_zigzag_cost(z, pace) for z in zs]) for zs in options]
 
-    def gap(a: np.ndarray, zs: list[Zigzag | _Option], into: bool) -> np.ndarray:
+    def gap(a: np.ndarray, zs: list[Zigzag], into: bool) -> np.ndarray:
         pts = np.array([z.entry if into else z.exit for z in zs])
         return _cost(pts - a if into else a - pts, pace)
 
@@ -187,14 +164,14 @@ def cost_bound(cell_legs: list[CellLegs], start: np.ndarray | None = None,
     return _least(order, options, _option_costs(options, pace), nearest, pace)
 
 
-def _options(cell_legs: list[CellLegs]) -> tuple[list[int], dict[int, list[_Option]]]:
+def _options(cell_legs: list[CellLegs]) -> tuple[list[int], dict[int, list[Zigzag]]]:
     """The cells with legs, and each one's four zig-zags (from either end leg, either side)."""
     order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
-    return order, {i: [_Option(cell_legs[i], fb, fl, zigzag_points(cell_legs[i], fb, fl))
-                       for fb in (True, False) for fl in (True, False)] for i in order}
+    return order, {i: [z for z in (zigzag(cell_legs[i], fb, fl) for fb in (True, False)
+                                   for fl in (True, False)) if z is not None] for i in order}
 
 
-def _option_costs(options: dict[int, list[_Option]], pace) -> dict[int, np.ndarray]:
+def _option_costs(options: dict[int, list[Zigzag]], pace) -> dict[int, np.ndarray]:
     """Each option's cost (:func:`_zigzag_cost`); in the wind, every segment of every option
     through one call of ``pace``."""
     if pace is None:
@@ -220,7 +197,7 @@ def _routed(seq: list[int], chosen: list[int], options, free: Router, transit,
             router: dict, pace=None) -> tuple[float, Route]:
     """The route flying ``seq`` with options ``chosen``, and its length or time (a break
     between flight parts counts as never shorter)."""
-    zigzags = tuple(options[i][c].flown() for i, c in zip(seq, chosen, strict=True))
+    zigzags = tuple(options[i][c] for i, c in zip(seq, chosen, strict=True))
     hops = tuple(_hop(a.exit, b.entry, free, transit, router)
                  for a, b in itertools.pairwise(zigzags))
     total = sum(_zigzag_cost(z, pace) for z in zigzags) + sum(
@@ -229,7 +206,7 @@ def _routed(seq: list[int], chosen: list[int], options, free: Router, transit,
     return total, Route(tuple(seq), zigzags, hops, total)
 
 
-def _nearest_first(order: list[int], options: dict[int, list[_Option]],
+def _nearest_first(order: list[int], options: dict[int, list[Zigzag]],
                    start: np.ndarray | None) -> list[int]:
     """Another order to try: from the first cell (or the one nearest ``start``), always on to
     the cell with an entry nearest any exit of the cell before (straight distances)."""

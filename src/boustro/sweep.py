@@ -11,7 +11,6 @@ not give a mission hundreds of useless waypoints.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 import shapely
@@ -41,12 +40,6 @@ class CellLegs:
     #: Per row, the ``(m, 2)`` points a leg flies between its ends, left to right, where it
     #: steps off its row past a wiggle (see :func:`boustro.decompose._bridged`); else none.
     vias: tuple[np.ndarray, ...] = ()
-
-    @cached_property
-    def straight(self) -> bool:
-        """Whether every connection is a chord (two points) and no leg steps off its row."""
-        return (all(len(c) == 2 for c in (*self.left, *self.right))
-                and all(len(v) == 0 for v in self.vias))
 
 
 @dataclass(frozen=True, eq=False)
@@ -196,6 +189,7 @@ def zigzag(cl: CellLegs, from_bottom: bool, from_left: bool) -> Zigzag | None:
     ends = rows if cl.ends is None else [(y, *e) for (y, _, _), e in
                                          zip(rows, cl.ends.tolist(), strict=True)]
     none = np.zeros((0, 2))
+    pts: list = []  # (x, y) pairs: one array at the end, not one per point
     legs, conns, turns, vias = [], [], [], []
     left = from_left
     prev = None
@@ -206,41 +200,17 @@ def zigzag(cl: CellLegs, from_bottom: bool, from_left: bool) -> Zigzag | None:
         ea, eb = ((el, y), (er, y)) if left else ((er, y), (el, y))
         if prev is not None:
             c = (cl.left if left else cl.right)[min(prev, i)]
-            conns.append(c if i > prev else c[::-1])
+            c = c if i > prev else c[::-1]
+            conns.append(c)
+            pts.extend(c[1:-1].tolist())
         via = cl.vias[i] if cl.vias else none
+        via = via if left else via[::-1]
+        pts += [ea, a, *via.tolist(), b, eb]
         legs.append((a, b))
         turns.append((np.array([ea, a]) if ea != a else None,
                       np.array([b, eb]) if eb != b else None))
-        vias.append(via if left else via[::-1])
+        vias.append(via)
         left = not left
         prev = i
-    return Zigzag(zigzag_points(cl, from_bottom, from_left), tuple(legs), tuple(conns),
-                  tuple(turns), tuple(vias))
-
-
-def zigzag_points(cl: CellLegs, from_bottom: bool, from_left: bool) -> np.ndarray:
-    """The points of :func:`zigzag` (the same array): each leg from its run-in to its run-out
-    (``(x_end, y), (x, y), via..., (x, y), (x_end, y)``), the connections' inner points
-    between, repeated points dropped. Legs and their ends are laid out for all rows at once;
-    only cells with bridges or with a connection that bends are joined row by row."""
-    n = len(cl.rows)
-    idx = np.arange(n) if from_bottom else np.arange(n - 1, -1, -1)
-    r = cl.rows[idx]
-    e = r[:, 1:3] if cl.ends is None else cl.ends[idx]
-    left = (np.arange(n) % 2 == 0) == from_left  # flown from its left end
-    y = r[:, 0]
-    quad = np.stack([np.where(left, e[:, 0], e[:, 1]), y, np.where(left, r[:, 1], r[:, 2]), y,
-                     np.where(left, r[:, 2], r[:, 1]), y, np.where(left, e[:, 1], e[:, 0]), y],
-                    axis=1).reshape(n, 4, 2)
-    if cl.straight:
-        return unrepeated(quad.reshape(-1, 2))
-    chunks: list[np.ndarray] = []
-    none = np.zeros((0, 2))
-    for p, i in enumerate(idx.tolist()):
-        if p:
-            prev = int(idx[p - 1])
-            c = (cl.left if left[p] else cl.right)[min(prev, i)]
-            chunks.append((c if i > prev else c[::-1])[1:-1])
-        via = cl.vias[i] if cl.vias else none
-        chunks += [quad[p, :2], via if left[p] else via[::-1], quad[p, 2:]]
-    return unrepeated(np.concatenate(chunks))
+    return Zigzag(unrepeated(np.array(pts, float)), tuple(legs), tuple(conns), tuple(turns),
+                  tuple(vias))

@@ -87,16 +87,25 @@ def turnaround_ends(cells: list[SweepCell], turn: Router, distance: float) -> li
     carried on past both ends by up to ``distance`` metres, as far as the straight run stays
     in ``turn``'s domain (the airspace less every zone's margin)."""
     out = []
+    shapely.prepare(turn.space)
     for c in cells:
         y, xl, xr = c.rows.T
         ends = np.column_stack([xl, xr]).astype(float)
         for col, sign in ((0, -1.0), (1, 1.0)):
-            x = ends[:, col]
+            x = ends[:, col].copy()
+            far = x + sign * distance
             runs = shapely.linestrings(np.stack([np.column_stack([x, y]), np.column_stack(
-                [x + sign * distance, y])], axis=1))
-            inside = shapely.intersection(runs, turn.space)
-            for k, (piece, x0) in enumerate(zip(inside, x.tolist(), strict=True)):
-                ends[k, col] = x0 + sign * _run_from(piece, x0, sign)
+                [far, y])], axis=1))
+            # Most runs lie whole in the domain: they reach their far end (the 1e-6 as
+            # _run_from's); only the others are cut where they leave it.
+            whole = shapely.covers(turn.space, runs)
+            ends[whole, col] = x[whole] + sign * np.maximum(0.0, sign * (far[whole] - x[whole])
+                                                            - 1e-6)
+            cut = np.flatnonzero(~whole)
+            if len(cut):
+                inside = shapely.intersection(runs[cut], turn.space)
+                for k, piece in zip(cut.tolist(), inside, strict=True):
+                    ends[k, col] = x[k] + sign * _run_from(piece, float(x[k]), sign)
         out.append(ends)
     return out
 

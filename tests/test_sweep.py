@@ -151,3 +151,22 @@ def test_zigzag_of_chords_with_turnarounds_by_hand():
     other = zigzag(cl, from_bottom=False, from_left=False)
     assert other.points.tolist() == [[105, 15], [100, 15], [0, 15], [-5, 15], [-5, 5], [0, 5],
                                      [100, 5], [105, 5]]
+
+
+def test_turnaround_ends_by_hand():
+    # Rows at y = 5 and 15 from x = 0 to 100 in a domain from x = -3 to 110 with a zone's
+    # margin from x = 104 to 106 across y 0-10 (the first row only). 10 m turnarounds reach
+    # the domain's left edge (3 m), the margin (4 m) on the first row and their full 10 m on
+    # the second, each a micrometre short. A leg end outside the domain (by a rounding error
+    # far larger than any) is cut where GEOS cuts its run: it does not move.
+    from boustro.sweep import turnaround_ends
+
+    domain = MultiPolygon([Polygon([(-3, 0), (110, 0), (110, 20), (-3, 20)],
+                                   [[(104, 0.0001), (106, 0.0001), (106, 10), (104, 10)]])])
+    cell = SweepCell(np.array([[5.0, 0.0, 100.0], [15.0, 0.0, 100.0]]), ())
+    (ends,) = turnaround_ends([cell], Router(domain), 10.0)
+    assert np.allclose(ends, [[-3 + 1e-6, 104 - 1e-6], [-3 + 1e-6, 110 - 1e-6]], rtol=0,
+                       atol=1e-12)
+    outside = SweepCell(np.array([[5.0, -3.5, 50.0]]), ())
+    (ends,) = turnaround_ends([outside], Router(domain), 10.0)
+    assert np.allclose(ends, [[-3.5, 60 - 1e-6]], rtol=0, atol=1e-12)

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from .decompose import SweepCell
+from .decompose import SweepCell, row_intervals
 from .errors import InfeasiblePlan
 from .geometry import polyline_length, unrepeated
 from .paths import Router, along_wall
@@ -85,29 +85,39 @@ def straighten(path: np.ndarray, domain) -> np.ndarray:
 def turnaround_ends(cells: list[SweepCell], turn: Router, distance: float) -> list[np.ndarray]:
     """Per cell, ``(k, 2)`` x positions where each row's flight begins and ends: each leg
     carried on past both ends by up to ``distance`` metres, as far as the straight run stays
-    in ``turn``'s domain (the airspace less every zone's margin)."""
-    out = []
-    shapely.prepare(turn.space)
-    for c in cells:
-        y, xl, xr = c.rows.T
-        ends = np.column_stack([xl, xr]).astype(float)
-        for col, sign in ((0, -1.0), (1, 1.0)):
-            x = ends[:, col].copy()
-            far = x + sign * distance
-            runs = shapely.linestrings(np.stack([np.column_stack([x, y]), np.column_stack(
-                [far, y])], axis=1))
-            # Most runs lie whole in the domain: they reach their far end (the 1e-6 as
-            # _run_from's); only the others are cut where they leave it.
-            whole = shapely.covers(turn.space, runs)
-            ends[whole, col] = x[whole] + sign * np.maximum(0.0, sign * (far[whole] - x[whole])
-                                                            - 1e-6)
-            cut = np.flatnonzero(~whole)
-            if len(cut):
-                inside = shapely.intersection(runs[cut], turn.space)
-                for k, piece in zip(cut.tolist(), inside, strict=True):
-                    ends[k, col] = x[k] + sign * _run_from(piece, float(x[k]), sign)
+    in ``turn``'s domain (the airspace less every zone's margin), less a micrometre.
+
+    The domain's intervals on every row (:func:`~boustro.decompose.row_intervals`, all rows
+    at once) give how far each run reaches: to the end of the interval that holds the leg's
+    end. A leg end that no interval holds (by a rounding error) has its run cut by GEOS."""
+    rows = [c.rows for c in cells]
+    ys = np.concatenate([r[:, 0] for r in rows]) if rows else np.zeros(0)
+    spans = row_intervals(turn.space, ys, 0.0) if len(ys) else []
+    out, k = [], 0
+    for r in rows:
+        ends = np.column_stack([r[:, 1], r[:, 2]]).astype(float)
+        for i in range(len(r)):
+            iv = spans[k + i]
+            for col, sign in ((0, -1.0), (1, 1.0)):
+                x0 = float(ends[i, col])
+                ends[i, col] = x0 + sign * _reach(iv, x0, sign, distance, turn, float(r[i, 0]))
         out.append(ends)
+        k += len(r)
     return out
+
+
+def _reach(iv: np.ndarray, x0: float, sign: float, distance: float, turn: Router,
+           y: float) -> float:
+    """How far (less a micrometre, at least 0) the run from ``x0`` along the row at ``y``
+    (``sign``: the way it goes) stays in the domain whose intervals on the row are ``iv``."""
+    far = x0 + sign * distance
+    for a, b in iv.tolist():
+        if a - 1e-9 <= x0 <= b + 1e-9:
+            edge = a if sign < 0 else b
+            reach = sign * (far - x0) if sign * (far - edge) <= 0 else sign * (edge - x0)
+            return max(0.0, reach - 1e-6)
+    run = shapely.linestrings([(x0, y), (far, y)])
+    return _run_from(shapely.intersection(run, turn.space), x0, sign)
 
 
 def _run_from(piece, x0: float, sign: float) -> float:

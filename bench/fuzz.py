@@ -4,7 +4,11 @@ and pass the self-check, re-verified here with shapely, or raise a named error
 (InvalidRegion, InfeasiblePlan, InvalidSettings). A crash, a hang (over --limit seconds) or a
 self-check failure is counted and printed with its input, to be kept as a regression test.
 
-Run: ``make fuzz`` (10,000 examples) or ``python bench/fuzz.py --examples N``.
+``--turnaround M`` carries every leg on past its ends by up to M metres (the command's
+default is 10 m), so the turnarounds are fuzzed too: they must stay inside the boundary and
+clear of every zone's margin like the rest of the path.
+
+Run: ``make fuzz`` (10,000 examples) or ``python bench/fuzz.py --examples N [--turnaround M]``.
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ class Hang(Exception):
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--examples", type=int, default=10_000)
+    ap.add_argument("--turnaround", type=float, default=0.0)
     ap.add_argument("--limit", type=float, default=30.0, help="seconds per example")
     args = ap.parse_args(argv)
     stats = {"planned": 0, "named": 0, "crash": 0, "hang": 0, "unsafe": 0}
@@ -56,7 +61,8 @@ def main(argv: list[str] | None = None) -> int:
             rings += [RawRing(z, f"zone {i}", kind="exclusion", group=i + 1)
                       for i, z in enumerate(zs)]
             region = build_region(rings)
-            p = boustro.plan(region, boustro.Settings(spacing, margin=margin, angle=angle))
+            p = boustro.plan(region, boustro.Settings(spacing, margin=margin, angle=angle),
+                             turnaround=args.turnaround)
         except (InvalidRegion, InfeasiblePlan, InvalidSettings):
             stats["named"] += 1
             return

@@ -228,12 +228,12 @@ class RowGraph:
 
 def rows_of(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
             bridge: float | None = None, *, settled=None,
-            strips: dict | None = None) -> RowGraph:
+            strip_cache: dict | None = None) -> RowGraph:
     """The :class:`RowGraph` of ``space`` (sweep frame) on rows near ``ys`` (sorted): rows
     settled off wiggles and bridged past them (by up to ``bridge`` spacings, default
     ``BRIDGE``; 0: no bridges), their intervals, the strips, moved cap rows and left-out
-    splinters. ``settled``: :func:`_settle` of the same space and rows, and ``strips``: the
-    strips of the rows it was asked for before, by their heights (filled in), both shared
+    splinters. ``settled``: :func:`_settle` of the same space and rows, and ``strip_cache``:
+    the strips of rows asked for before, keyed by their heights (filled in here), both shared
     between the graphs of :func:`row_graphs`."""
     space = as_multipolygon(space)
     bridge = BRIDGE if bridge is None else bridge
@@ -246,11 +246,11 @@ def rows_of(space: MultiPolygon | Polygon, ys: np.ndarray, spacing: float,
     row_of = np.concatenate([np.full(len(iv), k) for k, iv in enumerate(intervals)]).astype(int)
     ivs = np.vstack(intervals) if row_of.size else np.zeros((0, 2))
     splinters = _splinters(ivs, row_of, spacing)
-    strips = {} if strips is None else strips
+    strip_cache = {} if strip_cache is None else strip_cache
     key = ys.tobytes()
-    if key not in strips:
-        strips[key] = _strips(space, ys)
-    linked, moved, gone = _caps(_link(strips[key], ys, row_of, ivs), ys, row_of, spacing)
+    if key not in strip_cache:
+        strip_cache[key] = _strips(space, ys)
+    linked, moved, gone = _caps(_link(strip_cache[key], ys, row_of, ivs), ys, row_of, spacing)
     gone |= _lone_splinters(linked, np.flatnonzero(splinters))
     return RowGraph(ys, row_of, ivs, tuple(linked), moved, frozenset(gone), bridges)
 
@@ -263,12 +263,12 @@ def row_graphs(space: MultiPolygon | Polygon, ys: np.ndarray,
     the strips of the same rows made once."""
     space = as_multipolygon(space)
     ys = np.asarray(ys, float)
-    settled, strips = _settle(space, ys, spacing), {}
-    graphs = [rows_of(space, ys, spacing, settled=settled, strips=strips)]
+    settled, cache = _settle(space, ys, spacing), {}
+    graphs = [rows_of(space, ys, spacing, settled=settled, strip_cache=cache)]
     for limit in SHALLOWER:
         if graphs[-1].deepest > limit * spacing + 1e-9:
             graphs.append(rows_of(space, ys, spacing, bridge=limit, settled=settled,
-                                  strips=strips))
+                                  strip_cache=cache))
     return graphs
 
 

@@ -80,7 +80,7 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
     fl = _flight(p, wind, veh, 0.0, 2)
     home = _launch(p)[0]
     tr = _Transits(Router(_space(p)), np.asarray(home.home, float), fl, wind, veh, 0.0)
-    cuts = greedy_cuts(fl, tr, vertical, battery.usable_s, veh)
+    cuts = greedy_cuts(fl, tr, vertical, battery.usable_s)
     g = _assemble(p, fl, cuts, tr, home)
     g_time = sum(path_time(part, wind, veh) + vertical for part in g.parts)
     g_over = max(path_time(part, wind, veh) + vertical for part in g.parts) - battery.usable_s

@@ -141,3 +141,28 @@ def test_the_string_along_a_noisy_wall_is_the_shortest_path(xs):
     assert path.tolist()[0] == a.tolist() and path.tolist()[-1] == b.tolist()
     assert strip.buffer(1e-6).covers(shapely.linestrings(path))
     assert path_length(path) == pytest.approx(_visibility_shortest(strip, a, b), abs=1e-6)
+
+
+def test_paths_from_one_point_are_the_routers_shortest_paths():
+    """From (10, 50), west of the block: the straight line where it sees the target, round
+    the block's corners otherwise (to (90, 50): 2 * 30 * sqrt(2) + 20, as above), each as
+    long as the router's own search finds and inside the domain."""
+    router = Router(SQUARE)
+    a = np.array([10.0, 50.0])
+    tree = router.paths_from(a)
+    assert tree.path(np.array([30.0, 90.0])).tolist() == [[10, 50], [30, 90]]
+    assert path_length(tree.path(np.array([90.0, 50.0]))) == pytest.approx(
+        60 * math.sqrt(2) + 20)
+    for x, y in itertools.product(range(5, 100, 10), repeat=2):
+        b = np.array([float(x), float(y)])
+        if not SQUARE.covers(shapely.Point(b)):
+            continue
+        found = tree.path(b)
+        assert path_length(found) == pytest.approx(path_length(router.path(a, b)), abs=1e-9)
+        assert found[0].tolist() == a.tolist() and found[-1].tolist() == b.tolist()
+        assert SQUARE.buffer(1e-6).covers(shapely.linestrings(found))
+
+
+def test_paths_from_one_point_do_not_reach_another_piece():
+    apart = MultiPolygon([box(0, 0, 10, 10).difference(box(4, 4, 6, 6)), box(20, 0, 30, 10)])
+    assert Router(apart).paths_from(np.array([1.0, 5.0])).path(np.array([25.0, 5.0])) is None

@@ -72,6 +72,28 @@ def test_every_sortie_starts_and_ends_at_home_and_flies_whole_legs():
     assert all(t["time_s"] <= 30 + 1e-6 for t in dict(q.info)["sorties"])
 
 
+def test_a_battery_just_as_long_as_the_flight_flies_it_in_one_sortie():
+    """The cut prices a sortie as the flight-time model prices its polyline, corners where
+    the transits meet the legs included (10 m/s, 2.5 m/s^2: each costs up to 4 s), so a
+    battery a micro-second longer than the whole flight needs one sortie, and one 0.1 s
+    shorter two. The L with two zones from a launch point west of it."""
+    from boustro.wind import path_time
+
+    reg = boustro.region_from_polygon(
+        [(0, 0), (120, 0), (120, 40), (40, 40), (40, 100), (0, 100)],
+        [[(10, 10), (20, 10), (20, 20), (10, 20)], [(15, 60), (25, 60), (25, 70), (15, 70)]])
+    s = boustro.Settings(8, margin=3, angle=90)
+    p = boustro.plan(reg, s, launch=launch_for(reg, s, (-20.0, 50.0)))
+    veh = Vehicle(10.0)
+    whole = split_sorties(p, CALM, veh, battery=_battery(1e5), altitude=10)
+    assert len(whole.parts) == 1
+    need = path_time(whole.parts[0], CALM, veh) + 2.0
+    assert len(split_sorties(p, CALM, veh, battery=_battery(need + 1e-6),
+                             altitude=10).parts) == 1
+    assert len(split_sorties(p, CALM, veh, battery=_battery(need - 0.1),
+                             altitude=10).parts) == 2
+
+
 def test_a_large_battery_flies_one_sortie():
     q = split_sorties(_rectangle(), CALM, FAST, battery=_battery(600), altitude=10)
     assert len(q.parts) == 1

@@ -13,6 +13,8 @@ from boustro.errors import InvalidSettings
 from boustro.wind import (
     Vehicle,
     Wind,
+    bend_times,
+    corner_times,
     flight_time,
     ground_speed,
     u_turn_length,
@@ -115,3 +117,23 @@ def test_fixed_wing_time_grows_with_a_tighter_radius_limit():
     loose = flight_time(p, Wind(), Vehicle(18, "fixed-wing", turn_radius=5)).total
     tight = flight_time(p, Wind(), Vehicle(18, "fixed-wing", turn_radius=60)).total
     assert tight > loose
+
+
+def test_bend_times_worked_by_hand_and_as_corner_times():
+    """10 m/s, 2.5 m/s^2, calm: a right angle slows to 5 m/s, (10 - 5)^2 / (2 * 2.5 * 10) =
+    0.5 s each side; a reversal stops, 10^2 / 50 = 2 s each side; straight on, 0 (and with
+    no way in, the fourth, 0). Every bend as :func:`corner_times` prices the same three
+    points, in wind too."""
+    veh = Vehicle(10.0, acceleration=2.5)
+    at = np.zeros((4, 2))
+    before = np.array([[-1.0, 0], [-1.0, 0], [-1.0, 0], [0.0, 0]])
+    after = np.array([[0.0, 3], [-5.0, 0], [4.0, 0], [2.0, 2]])
+    assert bend_times(before, at, after, Wind(0, 0), veh).tolist() == pytest.approx(
+        [1.0, 4.0, 0.0, 0.0])
+    rng = np.random.default_rng(3)
+    pts = rng.uniform(-50, 50, (20, 3, 2))
+    for wind in (Wind(0, 0), Wind(4, 230)):
+        got = bend_times(pts[:, 0], pts[:, 1], pts[:, 2], wind, veh, north=7.0)
+        want = [corner_times(p, wind, veh, north=7.0)[1] for p in pts]
+        assert got == pytest.approx(want, rel=1e-12)
+    assert not bend_times(before, at, after, Wind(0, 0), Vehicle(20.0, "fixed-wing")).any()

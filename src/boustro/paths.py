@@ -96,6 +96,14 @@ class Router:
         found = self._paths[key]
         return None if found is None else found.copy()
 
+    def paths_from(self, a: np.ndarray) -> PathTree | None:
+        """Shortest paths from ``a`` to many points (:class:`PathTree`), each as short as
+        :meth:`path` finds, or ``None`` where there are too many reflex vertices (over
+        :data:`CROWD`) for a search over all of them to pay."""
+        if len(self.nodes) > CROWD:
+            return None
+        return PathTree(self, np.asarray(a, float))
+
     def _path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
         if self.visible(a, b[None, :])[0]:
             return np.array([a, b])
@@ -217,6 +225,60 @@ class Router:
             chain.append(nodes[u])
             u = parent[u]
         return np.vstack([a[None, :], np.array(chain[::-1]), b[None, :]])
+
+
+class PathTree:
+    """Shortest paths from one point ``a`` of a router's domain to many: Dijkstra over every
+    reflex vertex once (each one's distance from ``a`` and the vertex before it), after which
+    the path to a point ``b`` is the straight line when ``a`` sees ``b``, else the way to the
+    vertex ``b`` sees that makes it shortest, and on to ``b``."""
+
+    def __init__(self, router: Router, a: np.ndarray) -> None:
+        self.router, self.a = router, a
+        nodes = router.nodes
+        self.dist = np.full(len(nodes), math.inf)
+        self.parent = np.full(len(nodes), -1)
+        if not len(nodes):
+            return
+        seen = router.visible(a, nodes)
+        self.dist[seen] = np.hypot(*(nodes[seen] - a).T)
+        heap = [(float(self.dist[i]), i) for i in np.flatnonzero(seen).tolist()]
+        heapq.heapify(heap)
+        done = np.zeros(len(nodes), bool)
+        while heap:
+            d, u = heapq.heappop(heap)
+            if done[u]:
+                continue
+            done[u] = True
+            cand = np.flatnonzero(~done)
+            w = d + np.hypot(*(nodes[cand] - nodes[u]).T)
+            better = w < self.dist[cand]
+            cand, w = cand[better], w[better]
+            if not len(cand):
+                continue
+            vis = router._seen.between(u, cand, router.grown)
+            for j, wj in zip(cand[vis].tolist(), w[vis].tolist(), strict=True):
+                self.dist[j] = wj
+                self.parent[j] = u
+                heapq.heappush(heap, (wj, j))
+
+    def path(self, b: np.ndarray) -> np.ndarray | None:
+        """The shortest path from ``a`` to ``b`` as a ``(k, 2)`` array, or ``None`` when none
+        lies in the domain."""
+        b = np.asarray(b, float)
+        r = self.router
+        if r.visible(self.a, b[None, :])[0]:
+            return np.array([self.a, b])
+        reached = np.flatnonzero(np.isfinite(self.dist))
+        vis = reached[r.visible(b, r.nodes[reached])] if len(reached) else reached
+        if not len(vis):
+            return None
+        u = int(vis[np.argmin(self.dist[vis] + np.hypot(*(r.nodes[vis] - b).T))])
+        chain = []
+        while u >= 0:
+            chain.append(r.nodes[u])
+            u = int(self.parent[u])
+        return np.vstack([self.a[None, :], np.array(chain[::-1]), b[None, :]])
 
 
 def segments_inside(domain, p: np.ndarray, targets: np.ndarray) -> np.ndarray:

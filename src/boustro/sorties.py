@@ -11,9 +11,10 @@ autopilot's budget.
 Split points are chosen by dynamic programming over the leg ends along the planned order:
 fewest sorties first, then the least total time, exactly for that order (a greedy cut, which
 fills each battery in turn, is :func:`greedy_cuts` for comparison). The times the program uses
-are sums over the path's segments and corners, with each end's turn onto a transit counted as
-a full stop; every sortie is then measured whole, and if one exceeds its battery or its budget
-the limit is lowered by the excess and the cut made again.
+are the flight-time model's, summed over the path's segments and corners (the corners where a
+sortie's transits meet its legs included), so they are the sorties' times; every sortie is
+still measured whole, and if one exceeds its battery or its budget the limit is lowered by
+the excess and the cut made again.
 
 Geometry in local metres (the planning frame); times in seconds; transits are shortest paths
 in the airspace less every zone grown by its margin, and the whole result is checked again
@@ -35,7 +36,15 @@ from .geometry import polyline_length, unrepeated
 from .model import Leg, Piece, PieceKind, Plan
 from .paths import Router
 from .planner import verified
-from .wind import Vehicle, Wind, corner_times, path_time, segment_times
+from .wind import (
+    Vehicle,
+    Wind,
+    bend_times,
+    corner_times,
+    ground_speed,
+    path_time,
+    segment_times,
+)
 
 #: Mission items per file each autopilot stores (``--autopilot``): PX4's dataman default,
 #: ArduPilot on Pixhawk-class flash and with SD-card storage, DJI WPML's waypoint limit.
@@ -146,11 +155,12 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
              else launch.airspace)
     fl = _flight(plan, wind, vehicle, north, budget.per_leg)
     transits = _Transits(Router(space), np.asarray(launch.home, float), fl, wind, vehicle, north)
+    transits.fill()
     vertical = altitude / battery.climb_rate + altitude / battery.descent_rate if battery else 0.0
     usable = battery.usable_s if battery else math.inf
     limit, items_limit = usable, budget.max_items
     for _ in range(_ROUNDS):
-        cuts = best_cuts(fl, transits, vertical, limit, items_limit, overlap, vehicle)
+        cuts = best_cuts(fl, transits, vertical, limit, items_limit, overlap)
         out = _assemble(plan, fl, cuts, transits, launch)
         times = [path_time(p, wind, vehicle, north) + vertical for p in out.parts]
         counts = budget.count(out) if budget.count else [None] * len(times)
@@ -260,6 +270,9 @@ class _Transits:
         self.wind, self.vehicle, self.north = wind, vehicle, north
         self._paths: dict[tuple[int, int], np.ndarray] = {}
         self._times: dict[tuple[int, int], float] = {}
+        # Every transit starts or ends at home: one search from there serves them all (a
+        # shortest path flown back is the shortest way back).
+        self._tree = router.paths_from(home)
 
     def path(self, unit: int, out: bool) -> np.ndarray:
         """Home to the unit's first point (``out``), or its last point home."""
@@ -267,28 +280,68 @@ class _Transits:
         if key not in self._paths:
             p = self.fl.path[self.fl.span[unit][0 if out else 1]]
             a, b = (self.home, p) if out else (p, self.home)
-            found = self.router.path(a, b)
+            if self._tree is None:
+                found = self.router.path(a, b)
+            else:
+                found = self._tree.path(p)
+                found = found if out or found is None else found[::-1].copy()
             if found is None:
                 raise no_route_home("from the launch point to the survey" if out else
                                     "back to the launch point", a, b)
             self._paths[key] = found
         return self._paths[key]
 
+    def fill(self) -> None:
+        """The transits home sees straight (most of them), all at once: their paths, and
+        their times with the corners where they meet the units."""
+        fl, home = self.fl, self.home
+        ends = [(fl.span[:, 0], True), (fl.span[:, 1], False)]
+        for idx, out in ends:
+            pts = fl.path[idx]
+            seen = np.flatnonzero(self.router.visible(home, pts))
+            p = pts[seen]
+            legs_side = fl.path[idx[seen] + (1 if out else -1)]
+            homes = np.broadcast_to(home, p.shape)
+            d = p - homes if out else homes - p
+            length = np.hypot(*d.T)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                vg = ground_speed(d / length[:, None], self.wind.vector(self.north),
+                                  self.vehicle.airspeed)
+                seg = np.where(length > 1e-9, length / vg, 0.0)
+            bend = (bend_times(homes, p, legs_side, self.wind, self.vehicle, self.north) if out
+                    else bend_times(legs_side, p, homes, self.wind, self.vehicle, self.north))
+            for k, u in enumerate(seen.tolist()):
+                if not np.isfinite(seg[k]):
+                    continue  # a track the wind forbids: path_time says which
+                key = (u, int(out))
+                self._paths[key] = np.array([home, p[k]]) if out else np.array([p[k], home])
+                self._times[key] = float(seg[k] + bend[k])
+
     def time(self, unit: int, out: bool) -> float:
+        """Seconds of the transit to the unit (``out``) or from it, with the corner where
+        it meets the unit's first or last segment."""
         key = (unit, int(out))
         if key not in self._times:
-            self._times[key] = path_time(self.path(unit, out), self.wind, self.vehicle,
-                                         self.north)
+            path = self.path(unit, out)
+            fl, (a, b) = self.fl, self.fl.span[unit]
+            bend = np.vstack([path[-2:], fl.path[a + 1]]) if out else np.vstack(
+                [fl.path[b - 1], path[:2]])
+            self._times[key] = path_time(path, self.wind, self.vehicle, self.north) + float(
+                corner_times(bend, self.wind, self.vehicle, self.north)[1])
         return self._times[key]
 
 
-def _survey_time(fl: _Flight, i: int, e: int, vehicle: Vehicle) -> float:
-    """Seconds from unit ``i``'s first point to unit ``e``'s last, the turns onto the
-    transits at both ends counted as full stops (``v / a`` each)."""
+def _run_time(fl: _Flight, i: int, e: int) -> float:
+    """Seconds from unit ``i``'s first point to unit ``e``'s last along the planned flight,
+    without the corners at those two points (the transits' times hold them)."""
     a, b = fl.span[i][0], fl.span[e][1]
-    t = fl.seg[b] - fl.seg[a] + fl.corner[b] - fl.corner[a + 1]
-    return float(t + (2 * vehicle.airspeed / vehicle.acceleration
-                      if vehicle.kind == "multirotor" else 0.0))
+    return float(fl.seg[b] - fl.seg[a] + fl.corner[b] - fl.corner[a + 1])
+
+
+def _sortie_time(fl: _Flight, transits: _Transits, i: int, e: int, vertical: float) -> float:
+    """Seconds a sortie of units ``i`` to ``e`` takes by the flight-time model (what
+    :func:`boustro.wind.path_time` gives for its polyline), with its climb and descent."""
+    return vertical + transits.time(i, True) + _run_time(fl, i, e) + transits.time(e, False)
 
 
 def _items(fl: _Flight, i: int, e: int, transits: _Transits) -> int:
@@ -299,7 +352,7 @@ def _items(fl: _Flight, i: int, e: int, transits: _Transits) -> int:
 
 
 def best_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,
-              max_items: int | None, overlap: int, vehicle: Vehicle) -> list[tuple[int, int]]:
+              max_items: int | None, overlap: int) -> list[tuple[int, int]]:
     """The sorties (first and last unit of each) that cover every unit in order with the
     fewest sorties and then the least total time, each within ``limit`` seconds and
     ``max_items``; the start of each sortie after the first repeats ``overlap`` units of the
@@ -313,10 +366,9 @@ def best_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,
             start = _start(fl, prev, overlap)
             if fl.part[start] != fl.part[e]:
                 break
-            core = _survey_time(fl, start, e, vehicle) + vertical
-            if core > limit:
+            if _run_time(fl, start, e) + vertical > limit:
                 break  # more units only take longer
-            t = core + transits.time(start, True) + transits.time(e, False)
+            t = _sortie_time(fl, transits, start, e, vertical)
             if t > limit or (max_items is not None and _items(fl, start, e, transits) >
                              max_items):
                 continue
@@ -324,7 +376,7 @@ def best_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,
             cand = (count + 1, total + t, prev)
             if best[e] is None or cand[:2] < best[e][:2]:  # type: ignore[index]
                 best[e] = cand
-        if best[e] is None and (need := _alone(fl, transits, vertical, e, vehicle)) > limit:
+        if best[e] is None and (need := _sortie_time(fl, transits, e, e, vertical)) > limit:
             raise InfeasiblePlan(f"leg {e} with its transits needs {need / 60:.1f} min, more "
                                  f"than one battery gives ({limit / 60:.1f} min usable): "
                                  "raise --endurance or lower --reserve")
@@ -352,21 +404,13 @@ def _start(fl: _Flight, prev: int, overlap: int) -> int:
     return first if prev >= 0 else 0
 
 
-def _alone(fl: _Flight, transits: _Transits, vertical: float, e: int,
-           vehicle: Vehicle) -> float:
-    """Seconds a sortie of unit ``e`` alone takes: climb, out, the leg, back, descent."""
-    return (_survey_time(fl, e, e, vehicle) + vertical + transits.time(e, True)
-            + transits.time(e, False))
-
-
-def greedy_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,
-                vehicle: Vehicle) -> list[tuple[int, int]]:
+def greedy_cuts(fl: _Flight, transits: _Transits, vertical: float,
+                limit: float) -> list[tuple[int, int]]:
     """The baseline: fill each battery in turn along the planned order."""
     cuts, start = [], 0
     for e in range(len(fl.units)):
-        if e > start and (fl.part[e] != fl.part[start] or _survey_time(
-                fl, start, e, vehicle) + vertical + transits.time(start, True)
-                + transits.time(e, False) > limit):
+        if e > start and (fl.part[e] != fl.part[start] or _sortie_time(
+                fl, transits, start, e, vertical) > limit):
             cuts.append((start, e - 1))
             start = e
     cuts.append((start, len(fl.units) - 1))

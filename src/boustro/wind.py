@@ -155,12 +155,34 @@ def _multirotor_corners(pts: np.ndarray, wind: np.ndarray, veh: Vehicle) -> floa
     u, _ = _segments(pts)
     if len(u) < 2:
         return 0.0
-    vg = ground_speed(u, wind, veh.airspeed)
-    theta = _turn_angles(pts)
-    vin, vout = vg[:-1], vg[1:]
+    return float(np.sum(_corner_cost(u[:-1], u[1:], wind, veh)))
+
+
+def _corner_cost(u_in: np.ndarray, u_out: np.ndarray, wind: np.ndarray,
+                 veh: Vehicle) -> np.ndarray:
+    """Seconds a multirotor loses turning from unit direction ``u_in`` to ``u_out`` (rows):
+    it slows to ``v (1 + cos theta) / 2`` at the corner and speeds up again at
+    ``acceleration``."""
+    vin, vout = ground_speed(u_in, wind, veh.airspeed), ground_speed(u_out, wind, veh.airspeed)
+    theta = np.arccos(np.clip(np.sum(u_in * u_out, axis=1), -1, 1))
     vc = np.minimum(vin, vout) * (1 + np.cos(theta)) / 2
     a = veh.acceleration
-    return float(np.sum((vin - vc) ** 2 / (2 * a * vin) + (vout - vc) ** 2 / (2 * a * vout)))
+    return (vin - vc) ** 2 / (2 * a * vin) + (vout - vc) ** 2 / (2 * a * vout)
+
+
+def bend_times(before: np.ndarray, at: np.ndarray, after: np.ndarray, wind: Wind,
+               vehicle: Vehicle, north: float = 0.0) -> np.ndarray:
+    """Seconds a multirotor's corner costs at each point of ``at`` between ``before`` and
+    ``after`` (``(n, 2)`` each, planning grid): :func:`corner_times` of many three-point
+    polylines at once (0 where a side is shorter than a micrometre, or for a fixed-wing)."""
+    d_in, d_out = at - before, after - at
+    l_in, l_out = np.hypot(*d_in.T), np.hypot(*d_out.T)
+    ok = (l_in > 1e-9) & (l_out > 1e-9)
+    out = np.zeros(len(at))
+    if vehicle.kind == "multirotor" and ok.any():
+        out[ok] = _corner_cost(d_in[ok] / l_in[ok, None], d_out[ok] / l_out[ok, None],
+                               wind.vector(north), vehicle)
+    return out
 
 
 def path_time(pts: np.ndarray, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> float:
@@ -182,12 +204,7 @@ def corner_times(pts: np.ndarray, wind: Wind, vehicle: Vehicle,
     if len(keep) < 2 or vehicle.kind != "multirotor":
         return out
     u = np.diff(pts, axis=0)[keep] / d[keep, None]
-    vg = ground_speed(u, wind.vector(north), vehicle.airspeed)
-    theta = np.arccos(np.clip(np.sum(u[:-1] * u[1:], axis=1), -1, 1))
-    vin, vout = vg[:-1], vg[1:]
-    vc = np.minimum(vin, vout) * (1 + np.cos(theta)) / 2
-    a = vehicle.acceleration
-    out[keep[1:]] = (vin - vc) ** 2 / (2 * a * vin) + (vout - vc) ** 2 / (2 * a * vout)
+    out[keep[1:]] = _corner_cost(u[:-1], u[1:], wind.vector(north), vehicle)
     return out
 
 

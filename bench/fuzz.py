@@ -8,7 +8,14 @@ self-check failure is counted and printed with its input, to be kept as a regres
 default is 10 m), so the turnarounds are fuzzed too: they must stay inside the boundary and
 clear of every zone's margin like the rest of the path.
 
-Run: ``make fuzz`` (10,000 examples) or ``python bench/fuzz.py --examples N [--turnaround M]``.
+``--sorties`` plans each example from a launch point 20 m off its south-west corner and cuts
+it into sorties for a battery of 40 % of the single flight and one more climb and descent
+(10 m/s, calm, 30 m altitude):
+every sortie must also start and end at home, stay in the airspace, fit the battery by the
+flight-time model, and the sorties together fly the single plan's legs.
+
+Run: ``make fuzz`` (10,000 examples) or
+``python bench/fuzz.py --examples N [--turnaround M] [--sorties]``.
 """
 
 from __future__ import annotations
@@ -19,6 +26,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import shapely
 from hypothesis import HealthCheck, given, settings
 from shapely.geometry import LineString, MultiLineString
@@ -26,6 +34,9 @@ from shapely.geometry import LineString, MultiLineString
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import boustro
 from boustro import InfeasiblePlan, InvalidRegion, InvalidSettings, RawRing, build_region
+from boustro.flight import launch_for
+from boustro.sorties import Battery, split_sorties
+from boustro.wind import Vehicle, Wind, path_time
 from strategies import survey
 
 
@@ -38,6 +49,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--examples", type=int, default=10_000)
     ap.add_argument("--turnaround", type=float, default=0.0)
     ap.add_argument("--limit", type=float, default=30.0, help="seconds per example")
+    ap.add_argument("--sorties", action="store_true", help="also cut into sorties")
     args = ap.parse_args(argv)
     stats = {"planned": 0, "named": 0, "crash": 0, "hang": 0, "unsafe": 0}
     slowest = (0.0, None)
@@ -61,8 +73,13 @@ def main(argv: list[str] | None = None) -> int:
             rings += [RawRing(z, f"zone {i}", kind="exclusion", group=i + 1)
                       for i, z in enumerate(zs)]
             region = build_region(rings)
-            p = boustro.plan(region, boustro.Settings(spacing, margin=margin, angle=angle),
-                             turnaround=args.turnaround)
+            s = boustro.Settings(spacing, margin=margin, angle=angle)
+            launch = None
+            if args.sorties:
+                x0, y0, _, _ = region.outline.bounds
+                launch = launch_for(region, s, (x0 - 20.0, y0 - 20.0))
+            p = boustro.plan(region, s, turnaround=args.turnaround, launch=launch)
+            cut = _sorties(p) if args.sorties else None
         except (InvalidRegion, InfeasiblePlan, InvalidSettings):
             stats["named"] += 1
             return
@@ -80,8 +97,11 @@ def main(argv: list[str] | None = None) -> int:
         if dt > slowest[0]:
             slowest = (dt, (len(outer), len(zs), round(spacing, 2), round(margin, 2), angle))
         path = MultiLineString([LineString(q) for q in p.parts])
-        safe = p.check.ok and region.outline.buffer(1e-3).covers(path) and all(
+        allowed = region.outline if launch is None else launch.airspace
+        safe = p.check.ok and allowed.buffer(1e-3).covers(path) and all(
             shapely.distance(z.polygon, path) >= margin - 1e-3 for z in region.zones)
+        if cut is not None:
+            safe = safe and _sorties_safe(p, *cut, margin)
         stats["planned" if safe else "unsafe"] += 1
         if not safe:
             bad.append(f"unsafe: {case!r}")
@@ -96,6 +116,34 @@ def main(argv: list[str] | None = None) -> int:
     for line in bad[:20]:
         print(line)
     return 1 if stats["crash"] or stats["hang"] or stats["unsafe"] else 0
+
+
+CALM, FAST = Wind(0, 0), Vehicle(10.0)
+ALTITUDE = 30.0
+
+
+def _sorties(p: boustro.Plan) -> tuple[boustro.Plan, float, float]:
+    """The plan cut for a battery of 40 % of its single flight and one more climb and
+    descent, with the usable seconds and the climb and descent each sortie adds."""
+    battery = Battery(1.0)
+    vertical = ALTITUDE / battery.climb_rate + ALTITUDE / battery.descent_rate
+    usable = 0.4 * (path_time(p.parts[0], CALM, FAST) + vertical) + vertical
+    battery = Battery(usable / 60.0 / 0.8, 0.2)
+    return split_sorties(p, CALM, FAST, battery=battery, altitude=ALTITUDE), usable, vertical
+
+
+def _sorties_safe(p: boustro.Plan, q: boustro.Plan, usable: float, vertical: float,
+                  margin: float) -> bool:
+    home = np.asarray(p.launch.home)  # type: ignore[union-attr]
+    path = MultiLineString([LineString(part) for part in q.parts])
+    legs = sorted((leg.start, leg.end) for leg in p.legs)
+    return (q.check.ok and p.launch.airspace.buffer(1e-3).covers(path)  # type: ignore[union-attr]
+            and all(shapely.distance(z.polygon, path) >= margin - 1e-3 for z in p.region.zones)
+            and all(np.allclose(part[0], home) and np.allclose(part[-1], home)
+                    for part in q.parts)
+            and all(path_time(part, CALM, FAST) + vertical <= usable + 1e-6
+                    for part in q.parts)
+            and sorted((leg.start, leg.end) for leg in q.legs) == legs)
 
 
 if __name__ == "__main__":

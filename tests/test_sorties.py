@@ -14,7 +14,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from shapely.geometry import LineString
+import shapely
+from hypothesis import HealthCheck, given, settings
+from shapely.geometry import LineString, MultiLineString
 
 import boustro
 from boustro.cli import main
@@ -23,6 +25,7 @@ from boustro.flight import launch_for
 from boustro.sorties import Battery, Budget, split_sorties
 from boustro.wind import Vehicle, Wind
 from conftest import shared
+from strategies import survey
 from test_flight import _case, _flown
 
 CALM = Wind(0, 0)
@@ -212,3 +215,40 @@ def test_bad_sortie_options_exit_2_and_write_nothing(tmp_path: Path, bad, capsys
                  "--spacing", "10", "--endurance", "8", *bad])
     assert code == 2 and not out.exists()
     assert bad[0] in capsys.readouterr().err
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(survey())
+def test_random_regions_cut_into_sorties_that_fit_and_keep_every_margin(case):
+    """Random regions from 20 m off their south-west corner, cut for a battery of 40 % of
+    the single flight and one more climb and descent: each sortie starts and ends at home,
+    stays in the airspace, keeps every zone's margin (shapely on the flown polyline), fits
+    the battery by the flight-time model, and together they fly the plan's legs; or the cut
+    is refused by name."""
+    from boustro import InvalidRegion, RawRing, build_region
+    from boustro.wind import path_time
+
+    outer, zs, spacing, margin, angle = case
+    rings = [RawRing(outer, "outer", kind="boundary", group=0)]
+    rings += [RawRing(z, f"zone {i}", kind="exclusion", group=i + 1) for i, z in enumerate(zs)]
+    veh = Vehicle(10.0)
+    try:
+        region = build_region(rings)
+        s = boustro.Settings(spacing, margin=margin, angle=angle)
+        x0, y0, _, _ = region.outline.bounds
+        p = boustro.plan(region, s, launch=launch_for(region, s, (x0 - 20.0, y0 - 20.0)))
+        vertical = 30 / 2.5 + 30 / 1.5
+        usable = 0.4 * (path_time(p.parts[0], CALM, veh) + vertical) + vertical
+        q = split_sorties(p, CALM, veh, battery=Battery(usable / 48.0), altitude=30)
+    except (InvalidRegion, InfeasiblePlan, InvalidSettings):
+        return
+    home = np.asarray(p.launch.home)
+    path = MultiLineString([LineString(part) for part in q.parts])
+    assert q.check.ok and p.launch.airspace.buffer(1e-3).covers(path)
+    for z in region.zones:
+        assert shapely.distance(z.polygon, path) >= margin - 1e-3
+    for part in q.parts:
+        assert np.allclose(part[0], home) and np.allclose(part[-1], home)
+        assert path_time(part, CALM, veh) + vertical <= usable + 1e-6
+    assert sorted((leg.start, leg.end) for leg in q.legs) == sorted(
+        (leg.start, leg.end) for leg in p.legs)

@@ -14,7 +14,9 @@ flight time from home and back):
   back: also a lower bound, tighter;
 - ``dp`` and ``greedy``: sorties used by the dynamic program (fewest sorties, then least
   time) and by filling each battery in turn along the same order, and their total time;
-- ``overhead``: the sorties' total time over the single flight's.
+- ``overhead``: the sorties' total time over the single flight's;
+- ``one fewer``: the least longest sortie of any cut of the same order into one sortie
+  fewer, as a share of the usable battery (over 1: that cut does not exist).
 
 Run: ``make bench-sorties``.
 """
@@ -38,6 +40,8 @@ from boustro.sorties import (
     _assemble,
     _flight,
     _launch,
+    _run_time,
+    _sortie_time,
     _Transits,
     greedy_cuts,
     split_sorties,
@@ -84,9 +88,31 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
     g = _assemble(p, fl, cuts, tr, home)
     g_time = sum(path_time(part, wind, veh) + vertical for part in g.parts)
     g_over = max(path_time(part, wind, veh) + vertical for part in g.parts) - battery.usable_s
+    fewer = longest_of(fl, tr, vertical, dp_n - 1) / battery.usable_s if dp_n > 1 else 0.0
     return (f"| {name} | {endurance:g} | {single / 60:.1f} | {bound} | {tight} | {dp_n} "
             f"({dp_time / 60:.1f} min) | {len(cuts)} ({g_time / 60:.1f} min"
-            f"{', over' if g_over > 1e-6 else ''}) | {dp_time / single:.2f}x |")
+            f"{', over' if g_over > 1e-6 else ''}) | {dp_time / single:.2f}x | "
+            f"{fewer:.3f} |")
+
+
+def longest_of(fl, tr, vertical: float, k: int) -> float:
+    """The least, over every cut of the planned order into ``k`` sorties, of its longest
+    sortie's time (s): how near the cut comes to one battery fewer (a dynamic program over
+    the leg ends, as the cut's own, minimising the longest instead of the count)."""
+    n = len(fl.units)
+    best = [_sortie_time(fl, tr, 0, e, vertical) for e in range(n)]
+    for _ in range(k - 1):
+        nxt = [math.inf] * n
+        for e in range(n):
+            for i in range(e, 0, -1):
+                if best[i - 1] >= nxt[e]:
+                    continue
+                t = _sortie_time(fl, tr, i, e, vertical)
+                nxt[e] = min(nxt[e], max(best[i - 1], t))
+                if _run_time(fl, i, e) + vertical >= nxt[e]:
+                    break  # longer sorties only take longer
+        best = nxt
+    return best[n - 1]
 
 
 def _space(p: boustro.Plan):
@@ -101,8 +127,8 @@ def _space(p: boustro.Plan):
 
 def main() -> int:
     print("| case | endurance min | single min | bound | bound with overhead | dp sorties "
-          "(total) | greedy (total) | dp overhead |")
-    print("|---|---|---|---|---|---|---|---|")
+          "(total) | greedy (total) | dp overhead | one fewer: longest / usable |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for name in ("a_L_2holes", "b_convex", "c_comb3", "d_5holes"):
         region, _ = prepare_region(read_rings(CASES / f"{name}.local.geojson"))
         print(row(name, region, boustro.Settings(5, margin=5), 8.0), flush=True)

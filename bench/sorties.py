@@ -40,10 +40,9 @@ from boustro.sorties import (
     _assemble,
     _flight,
     _launch,
-    _run_time,
-    _sortie_time,
     _Transits,
     greedy_cuts,
+    longest_of,
     split_sorties,
 )
 from boustro.wind import Vehicle, Wind, path_time
@@ -93,26 +92,6 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
             f"({dp_time / 60:.1f} min) | {len(cuts)} ({g_time / 60:.1f} min"
             f"{', over' if g_over > 1e-6 else ''}) | {dp_time / single:.2f}x | "
             f"{fewer:.3f} |")
-
-
-def longest_of(fl, tr, vertical: float, k: int) -> float:
-    """The least, over every cut of the planned order into ``k`` sorties, of its longest
-    sortie's time (s): how near the cut comes to one battery fewer (a dynamic program over
-    the leg ends, as the cut's own, minimising the longest instead of the count)."""
-    n = len(fl.units)
-    best = [_sortie_time(fl, tr, 0, e, vertical) for e in range(n)]
-    for _ in range(k - 1):
-        nxt = [math.inf] * n
-        for e in range(n):
-            for i in range(e, 0, -1):
-                if best[i - 1] >= nxt[e]:
-                    continue
-                t = _sortie_time(fl, tr, i, e, vertical)
-                nxt[e] = min(nxt[e], max(best[i - 1], t))
-                if _run_time(fl, i, e) + vertical >= nxt[e]:
-                    break  # longer sorties only take longer
-        best = nxt
-    return best[n - 1]
 
 
 def _space(p: boustro.Plan):

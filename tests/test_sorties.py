@@ -64,6 +64,19 @@ def test_rectangle_worked_by_hand():
     assert dict(q.info)["estimated_time_s"] == pytest.approx(52.0, abs=0.01)
 
 
+def test_one_sortie_fewer_is_priced_by_hand():
+    """26 s usable on the rectangle above: legs 0-1 (24 s), leg 2 alone (2 + 2 + 10 + 10.2 =
+    24.2 s) and leg 3 alone (2 + 10.44 + 10 + 3 = 25.44 s), as no two of legs 1-3 fit. Two
+    sorties at best: after leg 0 the second needs 47.05 s, after leg 1 the longer 28 s, after
+    leg 2 the first 44.2 s; so 28 s usable, 28 / 60 / 0.8 = 0.58 min of battery."""
+    q = split_sorties(_rectangle(), CALM, FAST, battery=_battery(26), altitude=10)
+    assert [(s["first_leg"], s["last_leg"]) for s in dict(q.info)["sorties"]] == [
+        (0, 1), (2, 2), (3, 3)]
+    assert dict(q.info)["one_sortie_fewer"] == {"longest_s": 28.0, "endurance_min": 0.58}
+    one = split_sorties(_rectangle(), CALM, FAST, battery=_battery(600), altitude=10)
+    assert "one_sortie_fewer" not in dict(one.info)
+
+
 def test_every_sortie_starts_and_ends_at_home_and_flies_whole_legs():
     p = _rectangle()
     q = split_sorties(p, CALM, FAST, battery=_battery(30), altitude=10)
@@ -168,6 +181,7 @@ def test_three_batteries_three_plan_files_each_safe_and_within_px4(tmp_path: Pat
     assert [f.name for f in files] == ["m-1.plan", "m-2.plan", "m-3.plan"]
     report = json.loads(rep.read_text())
     assert [s["time_s"] <= 6.4 * 60 for s in report["sorties"]] == [True] * 3
+    assert report["one_sortie_fewer"]["endurance_min"] > 8  # two would not fit
     for f in files:
         items = json.loads(f.read_text())["mission"]["items"]
         assert len(items) < 500
@@ -252,3 +266,7 @@ def test_random_regions_cut_into_sorties_that_fit_and_keep_every_margin(case):
         assert path_time(part, CALM, veh) + vertical <= usable + 1e-6
     assert sorted((leg.start, leg.end) for leg in q.legs) == sorted(
         (leg.start, leg.end) for leg in p.legs)
+    fewer = dict(q.info).get("one_sortie_fewer")  # none where the flight parts forbid it
+    assert fewer is None or len(q.parts) > 1
+    if fewer:  # else the cut would have used one sortie fewer
+        assert fewer["longest_s"] > usable - 0.05

@@ -657,6 +657,11 @@ def _print_result(args: argparse.Namespace, result: Plan, report: dict, written:
             items = f", {s['items']} items" if "items" in s else ""
             print(f"  {'':<23s}  {s['sortie']}: {s['time_s'] / 60:.1f} min, "
                   f"{s['distance_m'] / 1000:.2f} km, {s['legs']} legs{items}{use}")
+        fewer = report.get("one_sortie_fewer")
+        if fewer:
+            print(f"  {'one sortie fewer':<23s}  needs {fewer['endurance_min']:.2f} min "
+                  f"batteries at this reserve (its longest sortie "
+                  f"{fewer['longest_s'] / 60:.2f} min)")
     elif "batteries" in report:
         print(f"  {'batteries':<23s}  {report['batteries']} ({args.endurance:g} min each)")
     if len(result.parts) > 1 and not sorties:

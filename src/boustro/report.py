@@ -137,6 +137,9 @@ def survey_report(result: Plan, total_time_s: float, trigger_distance: float | N
     if sorties:
         rep["sorties"] = [dict(s) for s in sorties]  # type: ignore[union-attr]
         rep["batteries"] = len(sorties)  # type: ignore[arg-type]
+        fewer = dict(result.info).get("one_sortie_fewer")
+        if fewer:
+            rep["one_sortie_fewer"] = dict(fewer)  # type: ignore[call-overload]
         if trigger_distance:
             for s in rep["sorties"]:  # type: ignore[union-attr]
                 s["photos"] = int(sum(int(leg.length // trigger_distance) + 1

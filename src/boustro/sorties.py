@@ -184,6 +184,13 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
              "straight_rtl_unsafe_share", "launch_point")
     transit = sum(p.length for p in out.pieces if p.kind == PieceKind.HOME_TRANSIT)
     info = tuple((k, v) for k, v in plan.info if k not in stale)
+    if battery and len(cuts) > 1 and not overlap:
+        # What one battery fewer would take: its longest sortie, and the endurance that
+        # leaves that much usable at this reserve (within the same item budget).
+        need = longest_of(fl, transits, vertical, len(cuts) - 1, items_limit)
+        if math.isfinite(need):
+            info += (("one_sortie_fewer", {"longest_s": round(need, 1), "endurance_min": round(
+                need / 60.0 / (1.0 - battery.reserve), 2)}),)
     info += (("sorties", [s.as_dict(usable if battery else None, k + 1)
                           for k, s in enumerate(sorties)]),
              ("estimated_time_s", round(sum(times), 1)), ("launch_point", "given"),
@@ -415,6 +422,33 @@ def greedy_cuts(fl: _Flight, transits: _Transits, vertical: float,
             start = e
     cuts.append((start, len(fl.units) - 1))
     return cuts
+
+
+def longest_of(fl: _Flight, transits: _Transits, vertical: float, k: int,
+               max_items: int | None = None) -> float:
+    """The least, over every cut of the planned order into ``k`` sorties within
+    ``max_items``, of its longest sortie's time (s): the usable battery that one sortie
+    fewer than the cut would need (``inf`` if no such cut). A dynamic program over the leg
+    ends, as :func:`best_cuts`, minimising the longest sortie instead of the count."""
+    n = len(fl.units)
+
+    def price(i: int, e: int) -> float:
+        if fl.part[i] != fl.part[e] or (max_items is not None
+                                        and _items(fl, i, e, transits) > max_items):
+            return math.inf
+        return _sortie_time(fl, transits, i, e, vertical)
+
+    best = [price(0, e) for e in range(n)]
+    for _ in range(k - 1):
+        nxt = [math.inf] * n
+        for e in range(n):
+            for i in range(e, 0, -1):
+                if _run_time(fl, i, e) + vertical >= nxt[e]:
+                    break  # longer sorties only take longer
+                if best[i - 1] < nxt[e]:
+                    nxt[e] = min(nxt[e], max(best[i - 1], price(i, e)))
+        best = nxt
+    return best[n - 1]
 
 
 def _assemble(plan: Plan, fl: _Flight, cuts: list[tuple[int, int]], transits: _Transits,

@@ -36,15 +36,7 @@ from .geometry import polyline_length, unrepeated
 from .model import Leg, Piece, PieceKind, Plan
 from .paths import Router
 from .planner import verified
-from .wind import (
-    Vehicle,
-    Wind,
-    bend_times,
-    corner_times,
-    ground_speed,
-    path_time,
-    segment_times,
-)
+from .wind import Vehicle, Wind, bend_times, corner_times, path_time, segment_times
 
 #: Mission items per file each autopilot stores (``--autopilot``): PX4's dataman default,
 #: ArduPilot on Pixhawk-class flash and with SD-card storage, DJI WPML's waypoint limit.
@@ -309,12 +301,10 @@ class _Transits:
             p = pts[seen]
             legs_side = fl.path[idx[seen] + (1 if out else -1)]
             homes = np.broadcast_to(home, p.shape)
-            d = p - homes if out else homes - p
-            length = np.hypot(*d.T)
-            with np.errstate(invalid="ignore", divide="ignore"):
-                vg = ground_speed(d / length[:, None], self.wind.vector(self.north),
-                                  self.vehicle.airspeed)
-                seg = np.where(length > 1e-9, length / vg, 0.0)
+            a, b = (homes, p) if out else (p, homes)
+            # Every transit a segment of one polyline, a to b, b to the next a, ...
+            seg = segment_times(np.stack([a, b], axis=1).reshape(-1, 2), self.wind,
+                                self.vehicle, self.north)[::2]
             bend = (bend_times(homes, p, legs_side, self.wind, self.vehicle, self.north) if out
                     else bend_times(legs_side, p, homes, self.wind, self.vehicle, self.north))
             for k, u in enumerate(seen.tolist()):
@@ -331,10 +321,11 @@ class _Transits:
         if key not in self._times:
             path = self.path(unit, out)
             fl, (a, b) = self.fl, self.fl.span[unit]
-            bend = np.vstack([path[-2:], fl.path[a + 1]]) if out else np.vstack(
-                [fl.path[b - 1], path[:2]])
+            bend = (path[-2], path[-1], fl.path[a + 1]) if out else (
+                fl.path[b - 1], path[0], path[1])
             self._times[key] = path_time(path, self.wind, self.vehicle, self.north) + float(
-                corner_times(bend, self.wind, self.vehicle, self.north)[1])
+                bend_times(*(np.atleast_2d(q) for q in bend), self.wind, self.vehicle,
+                           self.north)[0])
         return self._times[key]
 
 

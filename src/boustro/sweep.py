@@ -114,8 +114,7 @@ def _reach(iv: np.ndarray, x0: float, sign: float, distance: float, turn: Router
     for a, b in iv.tolist():
         if a - 1e-9 <= x0 <= b + 1e-9:
             edge = a if sign < 0 else b
-            reach = sign * (far - x0) if sign * (far - edge) <= 0 else sign * (edge - x0)
-            return max(0.0, reach - 1e-6)
+            return max(0.0, min(distance, sign * (edge - x0)) - 1e-6)
     run = shapely.linestrings([(x0, y), (far, y)])
     return _run_from(shapely.intersection(run, turn.space), x0, sign)
 

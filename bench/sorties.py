@@ -11,7 +11,11 @@ flight time from home and back):
 - ``bound``: ceil(single / usable endurance), the issue's lower bound;
 - ``bound with overhead``: ceil(survey / (usable - overhead)), where every sortie's overhead
   is at least its climb and descent and a straight flight from home to the nearest leg end and
-  back: also a lower bound, tighter;
+  back (an estimate, not strictly a bound: the survey time holds the single flight's own
+  transits home and the connections where the cuts fall);
+- ``fewest possible``: no cut of the plan's legs, in any order and by any transits, uses
+  fewer (:func:`boustro.sorties.fewest_sorties`: each sortie's climb and descent, its legs at
+  cruise, and the way out across the rows to its farthest leg and back; turns free);
 - ``dp`` and ``greedy``: sorties used by the dynamic program (fewest sorties, then least
   time) and by filling each battery in turn along the same order, and their total time;
 - ``overhead``: the sorties' total time over the single flight's;
@@ -80,6 +84,7 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
     q = split_sorties(p, wind, veh, battery=battery, altitude=ALTITUDE)
     dp_time = float(dict(q.info)["estimated_time_s"])
     dp_n = len(q.parts)
+    least = dict(q.info)["fewest_possible_sorties"]
     fl = _flight(p, wind, veh, 0.0, 2)
     home = _launch(p)[0]
     tr = _Transits(Router(_space(p)), np.asarray(home.home, float), fl, wind, veh, 0.0)
@@ -88,7 +93,8 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
     g_time = sum(path_time(part, wind, veh) + vertical for part in g.parts)
     g_over = max(path_time(part, wind, veh) + vertical for part in g.parts) - battery.usable_s
     fewer = longest_of(fl, tr, vertical, dp_n - 1) / battery.usable_s if dp_n > 1 else 0.0
-    return (f"| {name} | {endurance:g} | {single / 60:.1f} | {bound} | {tight} | {dp_n} "
+    return (f"| {name} | {endurance:g} | {single / 60:.1f} | {bound} | {tight} | {least} | "
+            f"{dp_n} "
             f"({dp_time / 60:.1f} min) | {len(cuts)} ({g_time / 60:.1f} min"
             f"{', over' if g_over > 1e-6 else ''}) | {dp_time / single:.2f}x | "
             f"{fewer:.3f} |")
@@ -105,9 +111,10 @@ def _space(p: boustro.Plan):
 
 
 def main() -> int:
-    print("| case | endurance min | single min | bound | bound with overhead | dp sorties "
-          "(total) | greedy (total) | dp overhead | one fewer: longest / usable |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| case | endurance min | single min | bound | bound with overhead | fewest "
+          "possible | dp sorties (total) | greedy (total) | dp overhead | one fewer: longest / "
+          "usable |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name in ("a_L_2holes", "b_convex", "c_comb3", "d_5holes"):
         region, _ = prepare_region(read_rings(CASES / f"{name}.local.geojson"))
         print(row(name, region, boustro.Settings(5, margin=5), 8.0), flush=True)

@@ -22,7 +22,7 @@ import boustro
 from boustro.cli import main
 from boustro.errors import InfeasiblePlan, InvalidSettings
 from boustro.flight import launch_for
-from boustro.sorties import Battery, Budget, split_sorties
+from boustro.sorties import Battery, Budget, fewest_sorties, split_sorties
 from boustro.wind import Vehicle, Wind
 from conftest import shared
 from strategies import survey
@@ -75,6 +75,25 @@ def test_one_sortie_fewer_is_priced_by_hand():
     assert dict(q.info)["one_sortie_fewer"] == {"longest_s": 28.0, "endurance_min": 0.58}
     one = split_sorties(_rectangle(), CALM, FAST, battery=_battery(600), altitude=10)
     assert "one_sortie_fewer" not in dict(one.info)
+
+
+def test_the_fewest_possible_sorties_worked_by_hand():
+    """The rectangle's legs lie 0, 10, 20 and 30 m across from home, 10 s each; climb and
+    descent 2 s. Farthest first, 26 s usable: the first sortie has 26 - 2 - 6 = 18 s for
+    legs (the leg at 30 m, 8 s of the one at 20), the second 26 - 2 - 4 = 20 s (2 s of it, the
+    leg at 10, 8 s of the one at 0), a third the last 2 s: 3, as the cut uses. 40 s: 32 s
+    in the first (three legs and 2 s of the fourth) and a second: 2, as the cut uses."""
+    for usable, least in ((26, 3), (40, 2)):
+        q = split_sorties(_rectangle(), CALM, FAST, battery=_battery(usable), altitude=10)
+        assert dict(q.info)["fewest_possible_sorties"] == least == len(q.parts)
+    # 21 s: the first sortie holds 13 s of legs, the second 15 s, a third the last 12 s.
+    p = _rectangle()
+    assert fewest_sorties(p.legs, np.array([0.0, 5.0]), p.angle, 21.0, 2.0, FAST, CALM) == 3
+    # Wind makes any ground speed at most 10 + 5 m/s: the legs 40 / 15 s, the reach 2 r / 15.
+    assert fewest_sorties(p.legs, np.array([0.0, 5.0]), p.angle, 12.0, 2.0, FAST,
+                          Wind(5, 0)) == 4
+    # A leg farther than the battery can reach and come back from.
+    assert fewest_sorties(p.legs, np.array([0.0, 5.0]), p.angle, 7.0, 2.0, FAST, CALM) is None
 
 
 def test_every_sortie_starts_and_ends_at_home_and_flies_whole_legs():
@@ -270,3 +289,5 @@ def test_random_regions_cut_into_sorties_that_fit_and_keep_every_margin(case):
     assert fewer is None or len(q.parts) > 1
     if fewer:  # else the cut would have used one sortie fewer
         assert fewer["longest_s"] > usable - 0.05
+    # No cut can beat the lower bound: above the cut it would be wrong (or the cut unsafe).
+    assert dict(q.info)["fewest_possible_sorties"] <= len(q.parts)

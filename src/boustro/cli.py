@@ -657,6 +657,10 @@ def _print_result(args: argparse.Namespace, result: Plan, report: dict, written:
             items = f", {s['items']} items" if "items" in s else ""
             print(f"  {'':<23s}  {s['sortie']}: {s['time_s'] / 60:.1f} min, "
                   f"{s['distance_m'] / 1000:.2f} km, {s['legs']} legs{items}{use}")
+        least = report.get("fewest_possible_sorties")
+        if least is not None:
+            print(f"  {'fewest possible':<23s}  {least} (no cut of these legs into sorties, "
+                  "in any order, needs fewer)")
         fewer = report.get("one_sortie_fewer")
         if fewer:
             print(f"  {'one sortie fewer':<23s}  needs {fewer['endurance_min']:.2f} min "

@@ -140,6 +140,9 @@ def survey_report(result: Plan, total_time_s: float, trigger_distance: float | N
         fewer = dict(result.info).get("one_sortie_fewer")
         if fewer:
             rep["one_sortie_fewer"] = dict(fewer)  # type: ignore[call-overload]
+        least = dict(result.info).get("fewest_possible_sorties")
+        if least is not None:
+            rep["fewest_possible_sorties"] = least
         if trigger_distance:
             for s in rep["sorties"]:  # type: ignore[union-attr]
                 s["photos"] = int(sum(int(leg.length // trigger_distance) + 1

@@ -31,6 +31,7 @@ import numpy as np
 
 from .errors import InfeasiblePlan, InvalidSettings
 from .flight import Launch, home_space, launch_for, no_route_home, rtl_share, rtl_warnings
+from .frame import SweepFrame
 from .freespace import dilated_zones
 from .geometry import polyline_length, unrepeated
 from .model import Leg, Piece, PieceKind, Plan
@@ -183,6 +184,12 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
         if math.isfinite(need):
             info += (("one_sortie_fewer", {"longest_s": round(need, 1), "endurance_min": round(
                 need / 60.0 / (1.0 - battery.reserve), 2)}),)
+    if battery:
+        # However the legs were cut and ordered, no fewer sorties could fly them.
+        least = fewest_sorties(plan.legs, np.asarray(launch.home, float), plan.angle + north,
+                               usable, vertical, vehicle, wind)
+        if least is not None:
+            info += (("fewest_possible_sorties", least),)
     info += (("sorties", [s.as_dict(usable if battery else None, k + 1)
                           for k, s in enumerate(sorties)]),
              ("estimated_time_s", round(sum(times), 1)), ("launch_point", "given"),
@@ -440,6 +447,50 @@ def longest_of(fl: _Flight, transits: _Transits, vertical: float, k: int,
                     nxt[e] = min(nxt[e], max(best[i - 1], price(i, e)))
         best = nxt
     return best[n - 1]
+
+
+def fewest_sorties(legs: tuple[Leg, ...] | list[Leg], home: np.ndarray, grid_angle: float,
+                   usable_s: float, vertical: float, vehicle: Vehicle,
+                   wind: Wind) -> int | None:
+    """A lower bound on the sorties any cut of ``legs`` into battery-sized flights from
+    ``home`` needs, in any order and by any transits: ``None`` if a leg lies too far for
+    any sortie to reach it and come back.
+
+    Each sortie takes ``vertical`` seconds to climb and descend, flies each of its legs, and
+    reaches the farthest of them: a closed path from home that reaches the line at distance
+    ``r`` across the legs (sweep frame at ``grid_angle``, the legs' heading in the planning
+    grid) flies at least ``2 r`` across them, and legs along their row fly none of it. No
+    ground speed exceeds ``airspeed + wind speed``, so a sortie whose farthest leg is at
+    ``r`` takes at least ``vertical + (2 r + sum of (leg length - the leg's own travel
+    across)) / that speed``. Letting legs be split between sorties (a relaxation), filling
+    the sorties farthest first is optimal: the count it needs is the bound. Turns and
+    connections are free here, so real cuts need more where legs are short.
+
+    Local metres, seconds; ``usable_s`` is the usable time of one battery."""
+    if not legs:
+        return 0
+    g = vehicle.airspeed + wind.speed
+    frame = SweepFrame(grid_angle)
+    h0 = frame.to_sweep(np.asarray(home, float)[None, :])[0, 1]
+    reach, cost = [], []
+    for leg in legs:
+        pts = np.asarray(leg.points, float)
+        h = frame.to_sweep(pts)[:, 1] - h0
+        reach.append(0.0 if h.min() <= 0.0 <= h.max() else float(np.abs(h).min()))
+        cost.append((polyline_length(pts) - float(np.abs(np.diff(h)).sum())) / g)
+    order = np.argsort(reach)[::-1]
+    count, room = 0, 0.0
+    for i in order.tolist():
+        left = cost[i]
+        while left > room + 1e-9:
+            left -= room
+            # A new sortie, its farthest leg this one (the legs left are no farther).
+            room = usable_s - vertical - 2.0 * reach[i] / g
+            if room <= 0.0:
+                return None
+            count += 1
+        room -= left
+    return max(count, 1)
 
 
 def _assemble(plan: Plan, fl: _Flight, cuts: list[tuple[int, int]], transits: _Transits,

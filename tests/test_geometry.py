@@ -1,17 +1,18 @@
 """Shared geometric primitives (boustro.geometry): the R-tree linework distance against
-GEOS's own, on hand-made and random linework."""
+GEOS's own, on hand-made and random linework; coverage of a zig-zag by hand."""
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapely.geometry import LineString, MultiLineString, Polygon, box
 
-from boustro.geometry import linework_distance, segments_of
+from boustro.geometry import coverage, linework_distance, segments_of
 
 
 def test_segments_of_a_polygon_are_its_rings_edges():
@@ -45,3 +46,17 @@ def test_linework_distance_equals_geos(a, b, polygon):
     line_a = g.boundary if g.geom_type == "Polygon" else g
     assert linework_distance(g, h) == pytest.approx(float(shapely.distance(line_a, h)),
                                                     abs=1e-9)
+
+
+def test_a_zigzag_one_spacing_apart_covers_its_rectangle_whole():
+    # Legs at y = 5, 15, 25, 35 across a 100 x 40 rectangle, joined at x = 0 and 100: every
+    # point lies within 5 m of a leg, and the swaths of neighbouring legs meet exactly (their
+    # offset curves coincide, the case the swath's nudge is for). In a rectangle 70 m tall
+    # the 30 m above y = 40 is one gap, 100 x 30.
+    zz = np.array([(0, 5), (100, 5), (100, 15), (0, 15), (0, 25), (100, 25), (100, 35),
+                   (0, 35)], float)
+    covered, gaps = coverage(box(0, 0, 100, 40), [zz], 5.0)
+    assert covered == pytest.approx(4000.0, abs=1e-4) and not gaps
+    covered, gaps = coverage(box(0, 0, 100, 70), [zz], 5.0)
+    assert covered == pytest.approx(4000.0, abs=1e-4) and len(gaps) == 1
+    assert gaps[0].area == pytest.approx(3000.0, abs=1e-4)

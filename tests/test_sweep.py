@@ -12,7 +12,7 @@ from shapely.geometry import LineString, MultiPolygon, Polygon, box
 import boustro
 from boustro.decompose import SweepCell
 from boustro.paths import Router
-from boustro.sweep import connect, straighten, zigzag
+from boustro.sweep import connect, flown_back, straighten, zigzag
 from conftest import rect, region
 
 
@@ -137,6 +137,33 @@ def test_zigzag_with_a_bridge_and_a_bent_connection_by_hand():
     assert down.points.tolist() == [[10, 25], [90, 25], [100, 15], [60, 15], [55, 17],
                                     [45, 17], [40, 15], [0, 15], [0, 5], [100, 5]]
     assert down.legs == (((10, 25), (90, 25)), ((100, 15), (0, 15)), ((0, 5), (100, 5)))
+
+
+def _same_zigzag(a, b) -> None:
+    assert np.array_equal(a.points, b.points) and a.legs == b.legs
+    assert [c.tolist() for c in a.connections] == [c.tolist() for c in b.connections]
+    assert [[None if t is None else t.tolist() for t in pair] for pair in a.turnarounds] == [
+        [None if t is None else t.tolist() for t in pair] for pair in b.turnarounds]
+    assert [v.tolist() for v in a.vias] == [v.tolist() for v in b.vias]
+
+
+def test_a_zigzag_flown_back_is_the_one_from_the_other_end():
+    # The bridged cell above: three legs from the bottom left end at the top right, (90, 25);
+    # flown back they are the zig-zag from the top leg's right end, bridge and bend reversed.
+    cl = _cell_legs([(5, 0, 100), (15, 0, 100), (25, 10, 90)],
+                    left=[[(0, 5), (0, 15)], [(0, 15), (5, 20), (10, 25)]],
+                    right=[[(100, 5), (100, 15)], [(100, 15), (90, 25)]],
+                    vias=[[], [(40, 15), (45, 17), (55, 17), (60, 15)], []])
+    back = flown_back(zigzag(cl, from_bottom=True, from_left=True))
+    assert back.points.tolist() == [[90, 25], [10, 25], [5, 20], [0, 15], [40, 15], [45, 17],
+                                    [55, 17], [60, 15], [100, 15], [100, 5], [0, 5]]
+    _same_zigzag(back, zigzag(cl, from_bottom=False, from_left=False))
+    # Two legs with 5 m turnarounds end on the side they began: the top leg's left end.
+    cl = _cell_legs([(5, 0, 100), (15, 0, 100)], left=[[(-5, 5), (-5, 15)]],
+                    right=[[(105, 5), (105, 15)]], ends=[(-5, 105), (-5, 105)])
+    back = flown_back(zigzag(cl, from_bottom=True, from_left=True))
+    assert back.turnarounds[0][0].tolist() == [[-5, 15], [0, 15]]
+    _same_zigzag(back, zigzag(cl, from_bottom=False, from_left=True))
 
 
 def test_zigzag_of_chords_with_turnarounds_by_hand():

@@ -195,8 +195,16 @@ def extent(geom: BaseGeometry) -> float:
     return max(x1 - x0, y1 - y0, 1e-12)
 
 
+#: Swaths are grown by this share of their half-width (nanometres): legs one spacing apart
+#: have offset curves that coincide exactly, which GEOS nodes three times slower than
+#: curves that overlap (d_5holes' zig-zag at 10 m: 5.6 ms against 1.7 ms, the same area to
+#: a thousandth of a square metre).
+SWATH_NUDGE = 1e-9
+
+
 def swath(paths: list[np.ndarray], half_width: float) -> BaseGeometry:
-    """The area within ``half_width`` of any of the polylines ``paths``.
+    """The area within ``half_width`` (grown by :data:`SWATH_NUDGE`) of any of the polylines
+    ``paths``.
 
     GEOS's buffer of a long zig-zag line is fast but now and then comes out self-intersecting
     (a few percent of plans); then the union of each segment's buffer (convex pieces, always
@@ -205,6 +213,7 @@ def swath(paths: list[np.ndarray], half_width: float) -> BaseGeometry:
     lines = [p for p in paths if len(p) >= 2]
     if not lines:
         return Polygon()
+    half_width = half_width * (1.0 + SWATH_NUDGE)
     quick = shapely.buffer(shapely.linestrings(lines[0]) if len(lines) == 1
                            else shapely.multilinestrings(
                                [shapely.linestrings(p) for p in lines]), half_width, quad_segs=4)

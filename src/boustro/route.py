@@ -21,7 +21,7 @@ import numpy as np
 
 from .model import PieceKind
 from .paths import Router
-from .sweep import CellLegs, Zigzag, zigzag
+from .sweep import CellLegs, Zigzag, flown_back, zigzag
 
 
 class HopKind(StrEnum):
@@ -165,10 +165,17 @@ def cost_bound(cell_legs: list[CellLegs], start: np.ndarray | None = None,
 
 
 def _options(cell_legs: list[CellLegs]) -> tuple[list[int], dict[int, list[Zigzag]]]:
-    """The cells with legs, and each one's four zig-zags (from either end leg, either side)."""
+    """The cells with legs, and each one's four zig-zags (from the bottom leg's left and
+    right ends, then from the top leg's): those from the top are those from the bottom
+    flown back (from the top's left end, the one from the bottom that ends there)."""
     order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
-    return order, {i: [z for z in (zigzag(cell_legs[i], fb, fl) for fb in (True, False)
-                                   for fl in (True, False)) if z is not None] for i in order}
+    out = {}
+    for i in order:
+        left, right = zigzag(cell_legs[i], True, True), zigzag(cell_legs[i], True, False)
+        odd = len(cell_legs[i].rows) % 2 == 1  # then each ends on the side it did not start
+        top_left, top_right = (right, left) if odd else (left, right)
+        out[i] = [left, right, flown_back(top_left), flown_back(top_right)]
+    return order, out
 
 
 def _option_costs(options: dict[int, list[Zigzag]], pace) -> dict[int, np.ndarray]:

@@ -195,6 +195,19 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
     return out
 
 
+def flown_back(z: Zigzag) -> Zigzag:
+    """The zig-zag ``z`` flown from its exit to its entry: the same legs, connections,
+    turnarounds and vias, each backwards and in reverse order. It is the cell's zig-zag from
+    the other end leg (:func:`zigzag`), found without building it again."""
+    def back(a: np.ndarray | None) -> np.ndarray | None:
+        return None if a is None else a[::-1]
+
+    return Zigzag(z.points[::-1], tuple((b, a) for a, b in reversed(z.legs)),
+                  tuple(c[::-1] for c in reversed(z.connections)),
+                  tuple((back(t_out), back(t_in)) for t_in, t_out in reversed(z.turnarounds)),
+                  tuple(v[::-1] for v in reversed(z.vias)))
+
+
 def zigzag(cl: CellLegs, from_bottom: bool, from_left: bool) -> Zigzag | None:
     """Fly the cell's legs in turn from the bottom or top leg, starting at its left or right
     end, alternating direction; each connection is the one joining those two ends. ``None``

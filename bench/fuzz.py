@@ -12,7 +12,8 @@ clear of every zone's margin like the rest of the path.
 it into sorties for a battery of 40 % of the single flight and one more climb and descent
 (10 m/s, calm, 30 m altitude):
 every sortie must also start and end at home, stay in the airspace, fit the battery by the
-flight-time model, and the sorties together fly the single plan's legs.
+flight-time model, and the sorties together fly the single plan's legs, no fewer than
+the lower bound (:func:`boustro.sorties.fewest_sorties`) says any cut needs.
 
 Run: ``make fuzz`` (10,000 examples) or
 ``python bench/fuzz.py --examples N [--turnaround M] [--sorties]``.
@@ -143,7 +144,8 @@ def _sorties_safe(p: boustro.Plan, q: boustro.Plan, usable: float, vertical: flo
                     for part in q.parts)
             and all(path_time(part, CALM, FAST) + vertical <= usable + 1e-6
                     for part in q.parts)
-            and sorted((leg.start, leg.end) for leg in q.legs) == legs)
+            and sorted((leg.start, leg.end) for leg in q.legs) == legs
+            and dict(q.info)["fewest_possible_sorties"] <= len(q.parts))
 
 
 if __name__ == "__main__":

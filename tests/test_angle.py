@@ -70,6 +70,34 @@ def test_fast_search_is_within_half_a_percent_of_the_exhaustive(name, wind, home
     assert fast.evaluated < full.evaluated
 
 
+class _StubPool:
+    """Stands in for the processes: records whether they were started."""
+
+    def __init__(self) -> None:
+        self.pool, self.started = None, False
+
+    def start(self) -> bool:
+        self.started, self.pool = True, object()
+        return True
+
+    def plans(self, angles):
+        return [(a, None, 1.0) for a in angles]
+
+
+@pytest.mark.parametrize(("took", "started"), [((), False), ((0.05, 0.01), False),
+                                               ((0.05, 0.06), True)])
+def test_the_processes_start_once_the_first_rounds_plans_were_all_slow(took, started):
+    from boustro.angle import SLOW_PLAN_S, _Candidates
+
+    assert 0.01 < SLOW_PLAN_S <= 0.05  # the premise of the cases: 10 ms quick, 50 ms slow
+    cands = _Candidates({"wind": Wind(0, 0), "vehicle": Vehicle(), "north": 0.0}, None, 8)
+    cands.took = list(took)
+    pool = _StubPool()
+    cands.prefetcher(pool)([10.0, 20.0])
+    assert pool.started == started
+    assert sorted(cands.cache) == ([10.0, 20.0] if started else [])
+
+
 def test_candidates_planned_on_two_processes_give_the_same_choice():
     import threading
 

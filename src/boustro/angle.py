@@ -14,6 +14,7 @@ every candidate instead (the reference the fast search is tested against).
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -133,7 +134,9 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
     after each candidate planned. ``launch``, ``entry`` and ``turnaround`` go to every plan
     (:func:`boustro.planner.plan`), so the home transits and turnarounds count in the time.
     ``workers``: processes for the full plans of each round (default: two on a big free space,
-    see :data:`BIG`, else one; starting a pool costs more than a small region's plans)."""
+    see :data:`BIG`; on a smaller one, two for the rounds after the first once its plans each
+    took :data:`SLOW_PLAN_S` or more, else one: starting a pool costs more than quick plans
+    save)."""
     spaces = spaces_for(region, settings)
     refuse_huge(spaces.free, settings)  # before any lattice is laid over it
     context = {"region": region, "settings": settings, "spaces": spaces, "north": north,
@@ -183,6 +186,7 @@ class _Candidates:
         self.c, self.progress, self.expected = context, progress, expected
         self.cache: dict[float, tuple[object, float]] = {}
         self.scores: dict[float, float] = {}
+        self.took: list[float] = []  # seconds each plan made here took
         wind, vehicle, north = context["wind"], context["vehicle"], context["north"]
         self.quick = pace(wind, vehicle, north) if wind.speed > 0 else None
 
@@ -195,10 +199,12 @@ class _Candidates:
         if a in self.cache and not checked:
             return self.cache[a]
         c = self.c
+        start = time.perf_counter()
         p = plan(c["region"], replace(c["settings"], angle=a), north=c["north"],
                  spaces=c["spaces"], check=checked, launch=c["launch"], entry=c["entry"],
                  turnaround=c["turnaround"], turn_radius=c["turn_radius"], pace=self.quick)
         t = flight_time(p, c["wind"], c["vehicle"], c["north"]).total
+        self.took.append(time.perf_counter() - start)
         self._done()
         if not checked:
             self.cache[a] = (p, t)
@@ -216,7 +222,12 @@ class _Candidates:
 
     def prefetcher(self, pool: _Pool):
         def prefetch(angles: list[float]) -> None:
-            todo = [a for a in {round(x % 180.0, 6) for x in angles} if a not in self.cache]
+            todo = sorted(a for a in {round(x % 180.0, 6) for x in angles} if a not in self.cache)
+            # Started lazily: only once the plans here (the first round's, one after another)
+            # all took long enough to pay for the processes.
+            if pool.pool is None and (not self.took or min(self.took) < SLOW_PLAN_S
+                                      or not pool.start()):
+                return
             for a, p, t in pool.plans(todo):
                 self._done()
                 self.cache[a] = (p, t)
@@ -279,18 +290,27 @@ def explain(choice: AngleChoice, wind: Wind, vehicle: Vehicle) -> str:
     return "\n".join(lines)
 
 
-#: A free space with at least this many vertices plans its candidates on two processes.
+#: A free space with at least this many vertices plans its candidates on two processes from
+#: the start; a smaller one once a candidate's plan has taken :data:`SLOW_PLAN_S` or more.
 BIG = 2000
+SLOW_PLAN_S = 0.04
 
 
-def _workers(workers: int | None, free) -> int:
+def _workers(workers: int | None, free) -> tuple[int, bool]:
+    """How many processes plan the candidates, and whether they start only once a plan
+    proves slow enough (see :data:`SLOW_PLAN_S`)."""
+    import multiprocessing
     import os
 
     if workers is not None:
-        return max(1, workers)
+        return max(1, workers), False
     import shapely
 
-    return min(2, os.cpu_count() or 1) if shapely.get_num_coordinates(free) >= BIG else 1
+    cores = min(2, os.cpu_count() or 1)
+    if shapely.get_num_coordinates(free) >= BIG:
+        return cores, False
+    # Not from a process that is itself a worker (a batch's): its siblings use the cores.
+    return (cores, True) if multiprocessing.parent_process() is None else (1, False)
 
 
 _CONTEXT: dict = {}
@@ -314,8 +334,8 @@ def _plan_angle(angle: float):
 class _Pool:
     """Processes for the candidates' full plans, or none (``parallel`` False)."""
 
-    def __init__(self, context: dict, workers: int) -> None:
-        self.context, self.workers, self.pool = context, workers, None
+    def __init__(self, context: dict, workers: tuple[int, bool]) -> None:
+        self.context, (self.workers, self.lazy), self.pool = context, workers, None
 
     @property
     def parallel(self) -> bool:
@@ -326,7 +346,13 @@ class _Pool:
                 and "fork" in multiprocessing.get_all_start_methods())
 
     def __enter__(self) -> _Pool:
-        if self.parallel:
+        if not self.lazy:
+            self.start()
+        return self
+
+    def start(self) -> bool:
+        """Start the processes (once); whether they run."""
+        if self.pool is None and self.parallel:
             import multiprocessing
             from concurrent.futures import ProcessPoolExecutor
 
@@ -336,7 +362,7 @@ class _Pool:
             # deadlock the child, so there the candidates are planned one after another.
             self.pool = ProcessPoolExecutor(self.workers, multiprocessing.get_context("fork"),
                                             initializer=_init, initargs=(self.context,))
-        return self
+        return self.pool is not None
 
     def plans(self, angles: list[float]):
         return self.pool.map(_plan_angle, angles) if self.pool and angles else iter(())

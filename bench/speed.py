@@ -18,9 +18,10 @@ working tree's.
   end to end (the default angle search), each a fresh process, with ``python -c pass``
   beside them (what any Python process costs here).
 
-Every figure is the median of ``--repeat`` runs (CPU time for plans and searches, each in a
-fresh process after one run to warm it; wall time for the processes, after one run that writes
-their bytecode), measured three times for each side, alternating: the least of the three.
+Every figure is the median of ``--repeat`` runs (CPU time for one plan and wall time for the
+search, which may plan on two processes, each in a fresh process after one run to warm it;
+wall time for the processes, after one run that writes their bytecode), measured three times
+for each side, alternating: the least of the three.
 
 Run: ``make bench-speed`` (``python bench/speed.py [--repeat N] [--no-peer] [--baseline REV]``).
 """
@@ -75,11 +76,13 @@ else:
     s = boustro.Settings(req["spacing"], margin=req["margin"])
     run = lambda: choose_angle(region, s, Wind(0, 0), Vehicle(), north=north)
 run()
+# The search may plan on two processes: its time is the wall clock's, not this one's CPU.
+clock = time.process_time if req["what"] == "plan" else time.perf_counter
 times = []
 for _ in range(req["repeat"]):
-    t = time.process_time()
+    t = clock()
     run()
-    times.append(time.process_time() - t)
+    times.append(clock() - t)
 print(json.dumps({"ms": 1000 * statistics.median(times)}))
 """
 
@@ -94,8 +97,8 @@ def _env(src: Path | None) -> dict[str, str]:
 
 
 def timed_ms(req: dict, src: Path | None) -> float:
-    """The median CPU ms of ``req`` (see :data:`TIMER`) with boustro from ``src`` (``None``:
-    the installed one)."""
+    """The median ms of ``req`` (see :data:`TIMER`) with boustro from ``src`` (``None``: the
+    installed one)."""
     r = subprocess.run([sys.executable, "-c", TIMER], input=json.dumps(req), env=_env(src),
                        capture_output=True, text=True, timeout=1800, check=True)
     return float(json.loads(r.stdout.strip().splitlines()[-1])["ms"])

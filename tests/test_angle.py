@@ -84,9 +84,9 @@ class _StubPool:
         return [(a, None, 1.0) for a in angles]
 
 
-@pytest.mark.parametrize(("took", "started"), [((), False), ((0.05, 0.01), False),
-                                               ((0.05, 0.06), True)])
-def test_the_processes_start_once_the_first_rounds_plans_were_all_slow(took, started):
+@pytest.mark.parametrize(("took", "started"), [((0.05, 0.01), False), ((0.05, 0.06), True),
+                                               ((0.05, 0.06, 0.03), False)])
+def test_the_processes_start_once_every_plan_so_far_was_slow(took, started):
     from boustro.angle import SLOW_PLAN_S, _Candidates
 
     assert 0.01 < SLOW_PLAN_S <= 0.05  # the premise of the cases: 10 ms quick, 50 ms slow

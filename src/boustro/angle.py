@@ -134,8 +134,8 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
     after each candidate planned. ``launch``, ``entry`` and ``turnaround`` go to every plan
     (:func:`boustro.planner.plan`), so the home transits and turnarounds count in the time.
     ``workers``: processes for the full plans of each round (default: two on a big free space,
-    see :data:`BIG`; on a smaller one, two for the rounds after the first once its plans each
-    took :data:`SLOW_PLAN_S` or more, else one: starting a pool costs more than quick plans
+    see :data:`BIG`; on a smaller one, two once its first two plans each took
+    :data:`SLOW_PLAN_S` or more, else one: starting a pool costs more than quick plans
     save)."""
     spaces = spaces_for(region, settings)
     refuse_huge(spaces.free, settings)  # before any lattice is laid over it
@@ -223,11 +223,13 @@ class _Candidates:
     def prefetcher(self, pool: _Pool):
         def prefetch(angles: list[float]) -> None:
             todo = sorted(a for a in {round(x % 180.0, 6) for x in angles} if a not in self.cache)
-            # Started lazily: only once the plans here (the first round's, one after another)
-            # all took long enough to pay for the processes.
-            if pool.pool is None and (not self.took or min(self.took) < SLOW_PLAN_S
-                                      or not pool.start()):
-                return
+            if pool.pool is None:
+                # Started lazily: two plans here first, one after another, and the processes
+                # only once every plan made here took long enough to pay for them.
+                while len(self.took) < 2 and todo:
+                    self.evaluate(todo.pop(0))
+                if not todo or min(self.took) < SLOW_PLAN_S or not pool.start():
+                    return
             for a, p, t in pool.plans(todo):
                 self._done()
                 self.cache[a] = (p, t)
@@ -291,7 +293,8 @@ def explain(choice: AngleChoice, wind: Wind, vehicle: Vehicle) -> str:
 
 
 #: A free space with at least this many vertices plans its candidates on two processes from
-#: the start; a smaller one once a candidate's plan has taken :data:`SLOW_PLAN_S` or more.
+#: the start; a smaller one once its first two plans have each taken :data:`SLOW_PLAN_S` or
+#: more (the first plan of a search can be the slowest: it fills the caches).
 BIG = 2000
 SLOW_PLAN_S = 0.04
 

@@ -10,7 +10,7 @@ import pytest
 import shapely
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from shapely.geometry import Polygon, box
+from shapely.geometry import MultiPolygon, Polygon, box
 
 from boustro.skeleton import (
     TRIM_DEPTH,
@@ -69,6 +69,20 @@ def test_equilateral_triangle_all_events_at_one_point():
     # Offset triangle has inradius r - d: area 3 sqrt(3) (r - d)^2.
     assert wavefront_area(sk, 1.0).area == pytest.approx(3 * math.sqrt(3) * (r - 1) ** 2)
     assert wavefront_area(sk, r + 1e-6).is_empty
+
+
+def test_each_hole_goes_to_the_smallest_outer_ring_that_holds_it():
+    # A 100 m frame round a 80 m hole, and in the hole an island of 40 m round a 10 m pond
+    # (MultiPolygon). At 2 m: the frame 96 round a hole of 84, the island 36 round one of 14:
+    # 96^2 - 84^2 + 36^2 - 14^2 = 2160 + 1100. The pond's ring lies inside both outer rings;
+    # it belongs to the island's.
+    frame = Polygon(box(0, 0, 100, 100).exterior.coords, [box(10, 10, 90, 90).exterior.coords])
+    island = Polygon(box(30, 30, 70, 70).exterior.coords, [box(45, 45, 55, 55).exterior.coords])
+    off = wavefront_area(straight_skeleton(MultiPolygon([frame, island])), 2)
+    assert off.is_valid and len(off.geoms) == 2
+    assert off.area == pytest.approx(2160 + 1100)
+    small = min(off.geoms, key=lambda g: g.area)
+    assert len(small.interiors) == 1 and Polygon(small.interiors[0]).area == pytest.approx(196)
 
 
 def test_l_shape_keeps_the_reflex_corner_sharp():

@@ -745,12 +745,20 @@ def wavefront_area(sk: Skeleton, d: float) -> MultiPolygon:
     # Each hole belongs to the smallest outer ring that holds it whole (islands inside holes
     # inside outers nest, so "holds a point of it" is not enough).
     owner: dict[int, list[Polygon]] = {i: [] for i in range(len(outers))}
+    if len(outers) == 1:
+        # One outer ring holds every hole; one that did not would make the polygon invalid,
+        # which the offset's check refuses (:func:`keeps_distance`).
+        owner[0] = holes
+        holes = []
+    grown: dict[int, BaseGeometry] = {}
     for h in holes:
         best = None
         for i, o in enumerate(outers):
-            holds = o.area > h.area and o.contains(h.representative_point()) and o.buffer(
-                1e-9 * math.sqrt(o.area)).contains(h)
-            if holds and (best is None or o.area < outers[best].area):
+            holds = o.area > h.area and o.contains(h.representative_point())
+            if holds and i not in grown:
+                grown[i] = o.buffer(1e-9 * math.sqrt(o.area))
+            if holds and grown[i].contains(h) and (best is None or
+                                                   o.area < outers[best].area):
                 best = i
         if best is not None:
             owner[best].append(h)

@@ -370,12 +370,16 @@ def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarra
     ring = as_ring(orient(area, 1.0).exterior.coords)  # counter-clockwise: interior on the left
     x0, y0, x1, y1 = area.bounds
     tol = 1e-9 * max(x1 - x0, y1 - y0, 1.0)
-    for p in (a, b):
-        ring = _through(ring, np.asarray(p, float), tol)
-        if ring is None:
-            return None
-    ia, ib = _vertex_at(ring, a, tol), _vertex_at(ring, b, tol)
-    if ia is None or ib is None or ia == ib:
+    ring, ia = _through(ring, np.asarray(a, float), tol)
+    if ring is None:
+        return None
+    n = len(ring)
+    ring, ib = _through(ring, np.asarray(b, float), tol)
+    if ring is None:
+        return None
+    if len(ring) > n and ia >= ib:
+        ia += 1  # b went into the ring before a
+    if ia == ib:
         return None
     n = len(ring)
     forward = ring[np.arange(ia, ia + (ib - ia) % n + 1) % n]
@@ -390,17 +394,20 @@ def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarra
     return None
 
 
-def _through(ring: np.ndarray, p: np.ndarray, tol: float) -> np.ndarray | None:
-    """``ring`` with ``p`` as a vertex: as it is when ``p`` is one, with ``p`` put into the
-    edge it lies on, or ``None`` when it lies on none (all within ``tol``)."""
-    if _vertex_at(ring, p, tol) is not None:
-        return ring
+def _through(ring: np.ndarray, p: np.ndarray,
+             tol: float) -> tuple[np.ndarray, int] | tuple[None, None]:
+    """``ring`` with ``p`` as a vertex, and that vertex's index: as it is when ``p`` is one,
+    with ``p`` put into the edge it lies on, or ``(None, None)`` when it lies on none (all
+    within ``tol``)."""
+    k = _vertex_at(ring, p, tol)
+    if k is not None:
+        return ring, k
     q = np.roll(ring, -1, axis=0)
     e = q - ring
     s = np.clip(((p - ring) * e).sum(axis=1) / np.maximum((e * e).sum(axis=1), 1e-300), 0, 1)
     d = np.hypot(*(ring + s[:, None] * e - p).T)
     k = int(np.argmin(d))
-    return np.insert(ring, k + 1, p, axis=0) if d[k] <= tol else None
+    return (np.insert(ring, k + 1, p, axis=0), k + 1) if d[k] <= tol else (None, None)
 
 
 def _vertex_at(ring: np.ndarray, p: np.ndarray, tol: float) -> int | None:

@@ -148,21 +148,24 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
             else [c.rows[:, 1:3] for c in cells])
     domain = free if turn is None or turnaround <= 0 else turn
     grown = domain.grown
-    chords, where = [], []
+    # Every chord between consecutive rows' ends, both sides, as one (n, 2, 2) array.
+    blocks, where = [], []
     for ci, c in enumerate(cells):
-        r, e = c.rows, ends[ci]
-        for i in range(len(r) - 1):
-            for side in (0, 1):
-                chords.append(((e[i, side], r[i, 0]), (e[i + 1, side], r[i + 1, 0])))
-                where.append((ci, i, side))
-    ok = (np.ones(len(chords), bool) if straight or not chords else
-          shapely.covers(grown, shapely.linestrings(np.asarray(chords, float))))
+        y, e = c.rows[:, 0], np.asarray(ends[ci], float)
+        for side in (0, 1):
+            if len(y) > 1:
+                blocks.append(np.stack([np.column_stack([e[:-1, side], y[:-1]]),
+                                        np.column_stack([e[1:, side], y[1:]])], axis=1))
+                where.extend((ci, i, side) for i in range(len(y) - 1))
+    chords = np.concatenate(blocks) if blocks else np.zeros((0, 2, 2))
+    ok = (np.ones(len(chords), bool) if straight or not len(chords) else
+          shapely.covers(grown, shapely.linestrings(chords)))
     conns: dict[tuple[int, int, int], np.ndarray] = {}
     routers: dict[int, Router] = {}
     for (ci, i, side), chord, fine in zip(where, chords, ok.tolist(), strict=True):
-        a, b = np.asarray(chord, float)
+        a, b = chord
         if fine:
-            conns[(ci, i, side)] = np.array([a, b])
+            conns[(ci, i, side)] = chord
             continue
         path = None
         link = cells[ci].links[i] if domain is free else None

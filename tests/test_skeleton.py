@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 import shapely
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import MultiPolygon, Polygon, box
 
@@ -206,16 +206,19 @@ def test_random_offsets_are_valid_safe_and_between_mitre_and_round(poly, ds):
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.floats(-50, 50), st.floats(-50, 50)), min_size=3, max_size=12),
        st.floats(0.2, 15), st.booleans())
+@example([(0.0, 0.0), (0.0, 2.23330801877928e-147), (1.0, -4.0), (2.0, -5.0)], 1.0, False)
 def test_convex_zones_grow_as_the_framed_wavefront_does(points, d, bevel):
     """A convex zone's outward offset, read off its bisectors with no event queue, is the
     framed skeleton's (the general path; bevelled, as the planner grows zones: unbevelled, a
     needle's mitre reaches past the frame), and lies between GEOS's round and mitre growth."""
     from boustro.skeleton import _convex_outward, _framed_outward
 
-    # Edges of a micrometre or less dropped: GEOS bevels such a corner, the skeleton does not.
+    # Edges of a micrometre or less dropped: GEOS bevels such a corner, the skeleton does not
+    # (simplify keeps a ring's fourth vertex however close: an edge of 2e-147 m was seen).
     hull = shapely.MultiPoint(points).convex_hull.simplify(1e-6)
     if not isinstance(hull, Polygon) or hull.area < 1.0:
         return
+    hull = shapely.remove_repeated_points(hull, 1e-6)
     fast = _convex_outward(hull, d, bevel)
     if fast is None:  # a corner that is bevelled: the general path only
         assert bevel

@@ -204,7 +204,10 @@ def test_random_offsets_are_valid_safe_and_between_mitre_and_round(poly, ds):
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.lists(st.tuples(st.floats(-50, 50), st.floats(-50, 50)), min_size=3, max_size=12),
+# Subnormal coordinates (below 2.2e-308) left out: with them GEOS's convex hull came out not
+# convex.
+@given(st.lists(st.tuples(st.floats(-50, 50, allow_subnormal=False),
+                          st.floats(-50, 50, allow_subnormal=False)), min_size=3, max_size=12),
        st.floats(0.2, 15), st.booleans())
 @example([(0.0, 0.0), (0.0, 2.23330801877928e-147), (1.0, -4.0), (2.0, -5.0)], 1.0, False)
 def test_convex_zones_grow_as_the_framed_wavefront_does(points, d, bevel):

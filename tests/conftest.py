@@ -3,6 +3,7 @@ reference regions) and small region builders."""
 
 from __future__ import annotations
 
+import os
 import socket
 import threading
 import time
@@ -10,8 +11,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import settings
 
 import boustro
+
+# CI (`.ci/run`) draws the same examples every run, so a red CI is a change's doing, not the
+# draw's; `make test` elsewhere draws new ones each time (and `bench/fuzz.py` thousands).
+settings.register_profile("ci", derandomize=True, database=None)
+if os.environ.get("HYPOTHESIS_PROFILE"):
+    settings.load_profile(os.environ["HYPOTHESIS_PROFILE"])
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared"

@@ -24,7 +24,7 @@ in the airspace less every zone grown by its margin, and the whole result is che
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -449,7 +449,7 @@ def longest_of(fl: _Flight, transits: _Transits, vertical: float, k: int,
     return best[n - 1]
 
 
-def fewest_sorties(legs: tuple[Leg, ...] | list[Leg], home: np.ndarray, grid_angle: float,
+def fewest_sorties(legs: Sequence[Leg], home: np.ndarray, grid_angle: float,
                    usable_s: float, vertical: float, vehicle: Vehicle,
                    wind: Wind) -> int | None:
     """A lower bound on the sorties any cut of ``legs`` into battery-sized flights from

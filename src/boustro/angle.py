@@ -14,6 +14,7 @@ every candidate instead (the reference the fast search is tested against).
 from __future__ import annotations
 
 import math
+import sys
 import time
 from dataclasses import dataclass, replace
 
@@ -312,8 +313,10 @@ def _workers(workers: int | None, free) -> tuple[int, bool]:
     cores = min(2, os.cpu_count() or 1)
     if shapely.get_num_coordinates(free) >= BIG:
         return cores, False
-    # Not from a process that is itself a worker (a batch's): its siblings use the cores.
-    return (cores, True) if multiprocessing.parent_process() is None else (1, False)
+    # Not from a process that is itself a worker (a batch's): its siblings use the cores. And
+    # only where forking a process that has loaded numpy and GEOS is known to be sound.
+    lazy = multiprocessing.parent_process() is None and sys.platform.startswith("linux")
+    return (cores, True) if lazy else (1, False)
 
 
 _CONTEXT: dict = {}

@@ -96,6 +96,31 @@ def test_the_fewest_possible_sorties_worked_by_hand():
     assert fewest_sorties(p.legs, np.array([0.0, 5.0]), p.angle, 7.0, 2.0, FAST, CALM) is None
 
 
+def test_what_the_model_leaves_out_of_tight_turns_is_said_by_hand():
+    """At 10 m/s and 2.5 m/s^2 reversing takes 2 v / a = 8 s; the model gives the turn
+    between legs 10 m apart and the 20 m of leg either side 1.5 v / a + 10 / v = 7 s: 1 s
+    short a turn. One sortie over the rectangle turns 3 times: 3 s of its 150 s reserve
+    (12.5 min at 20 %). Legs v^2 / (2 a) = 20 m apart or more (runs past their ends count),
+    or a vehicle that turns on the spot, leave nothing out."""
+    from boustro.sorties import turn_shortfall
+
+    veh = Vehicle(10.0, acceleration=2.5)
+    assert turn_shortfall(10, veh) == pytest.approx(1.0)
+    assert turn_shortfall(20, veh) == 0.0 and turn_shortfall(10, FAST) == 0.0
+    # Runs of 2 m past each end: 2 - (10 + 4) / 10 = 0.6 s; of 5 m, none.
+    assert turn_shortfall(10, veh, 2.0) == pytest.approx(0.6)
+    assert turn_shortfall(10, veh, 5.0) == 0.0
+    assert turn_shortfall(10, Vehicle(10.0, kind="fixed-wing", turn_radius=20)) == 0.0
+    q = split_sorties(_rectangle(), CALM, veh, battery=_battery(600), altitude=10)
+    said = [w for w in q.warnings if "flight-time model counts" in w]
+    assert len(q.parts) == 1 and said == [
+        "each turn between legs 10 m apart takes at least 1.0 s more than the flight-time "
+        "model counts at 10 m/s and 2.5 m/s^2 (reversing takes 2 v / a): up to 3 s in a "
+        "sortie, of its 150 s reserve"]
+    fast = split_sorties(_rectangle(), CALM, FAST, battery=_battery(600), altitude=10)
+    assert not [w for w in fast.warnings if "flight-time model counts" in w]
+
+
 def test_every_sortie_starts_and_ends_at_home_and_flies_whole_legs():
     p = _rectangle()
     q = split_sorties(p, CALM, FAST, battery=_battery(30), altitude=10)

@@ -197,9 +197,44 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
              ("straight_rtl_unsafe_share", round(share, 4)), ("finish", launch.finish))
     kept = tuple(w for w in plan.warnings
                  if "separate flights" not in w and "straight return to launch" not in w)
+    if battery:
+        warnings += _turn_warning(out, plan.settings.spacing, vehicle, battery,
+                                  float(dict(plan.info).get("turnaround_m", 0.0)))
     return replace(out, check=report, info=info, launch=launch, rtl_unsafe=tuple(stretches),
                    warnings=kept + tuple(warnings) + tuple(rtl_warnings(share)),
                    airspace=launch.airspace if plan.airspace is None else plan.airspace)
+
+
+def turn_shortfall(spacing: float, vehicle: Vehicle, turnaround: float = 0.0) -> float:
+    """Seconds per turn between neighbouring legs ``spacing`` metres apart, each carried on
+    ``turnaround`` metres past its end, that the flight-time model leaves out at least, for a
+    multirotor at ``airspeed`` ``v`` (calm air) that accelerates at ``a``: reversing along
+    the legs takes ``2 v / a`` at least, while the model gives the turn, the runs and the
+    stretches of leg it brakes and speeds up on ``1.5 v / a + (spacing + 2 turnaround) / v``
+    (all at ``v``, and two right-angle corners of ``v / (4 a)`` each). Zero for a fixed-wing
+    and where ``spacing + 2 turnaround`` is ``v^2 / (2 a)`` or more. Runs cut short by the
+    boundary only make the shortfall larger."""
+    if vehicle.kind != "multirotor":
+        return 0.0
+    v, a = vehicle.airspeed, vehicle.acceleration
+    return max(0.0, 0.5 * v / a - (spacing + 2.0 * turnaround) / v)
+
+
+def _turn_warning(out: Plan, spacing: float, vehicle: Vehicle, battery: Battery,
+                  turnaround: float) -> list[str]:
+    """What the model's turns between neighbouring legs leave out, against the reserve, when
+    they leave anything out (see :func:`turn_shortfall`)."""
+    short = turn_shortfall(spacing, vehicle, turnaround)
+    turns = [sum(1 for p in out.pieces if p.kind == PieceKind.CONNECTION and p.part == k)
+             for k in range(len(out.parts))]
+    worst = short * max(turns, default=0)
+    if worst <= 0:
+        return []
+    reserve = battery.endurance * 60.0 * battery.reserve
+    return [f"each turn between legs {spacing:g} m apart takes at least {short:.1f} s more "
+            f"than the flight-time model counts at {vehicle.airspeed:g} m/s and "
+            f"{vehicle.acceleration:g} m/s^2 (reversing takes 2 v / a): up to {worst:.0f} s "
+            f"in a sortie, of its {reserve:.0f} s reserve"]
 
 
 def _launch(plan: Plan) -> tuple[Launch, list[str]]:

@@ -115,13 +115,13 @@ def process_ms(args: list[str], repeat: int, src: Path | None) -> float:
     return 1000 * statistics.median(times)
 
 
-def paired(measure, rounds: int = 3) -> tuple[float, float]:
+def paired(measure, base_src: Path, rounds: int = 3) -> tuple[float, float]:
     """``measure(src)`` for the working tree and the baseline, alternating, ``rounds`` times
     each: the least of each side's medians (the machine's quietest moment for both)."""
     now, then = [], []
     for _ in range(rounds):
         now.append(measure(None))
-        then.append(measure(BASE_SRC))
+        then.append(measure(base_src))
     return min(now), min(then)
 
 
@@ -141,10 +141,7 @@ def peer_ms(outer, holes, repeat: int) -> float | None:
     return 1000 * json.loads(r.stdout.strip().splitlines()[-1])["time_s"]
 
 
-BASE_SRC: Path | None = None
-
-
-def rows(repeat: int, peer: bool):
+def rows(repeat: int, peer: bool, base_src: Path):
     """(figure, case, ms, baseline ms, issue key, peer ms) for every figure."""
     out = []
     local = {name: (o, h) for name, o, h in regions()}
@@ -152,23 +149,23 @@ def rows(repeat: int, peer: bool):
         outer, holes = local[name]
         req = {"what": "plan", "outer": outer, "holes": holes, "spacing": SPACING,
                "margin": MARGIN, "repeat": repeat}
-        ms, base = paired(lambda src, q=req: timed_ms(q, src))
+        ms, base = paired(lambda src, q=req: timed_ms(q, src), base_src)
         out.append(("one plan", name, ms, base, ("plan", name),
                     peer_ms(outer, holes, repeat) if peer else None))
     for name in ("a_L_2holes", "d_5holes"):
         req = {"what": "auto", "path": str(CASES / f"{name}.geojson"), "spacing": SPACING,
                "margin": MARGIN, "repeat": max(3, repeat // 3)}
-        ms, base = paired(lambda src, q=req: timed_ms(q, src))
+        ms, base = paired(lambda src, q=req: timed_ms(q, src), base_src)
         out.append(("auto angle search", name, ms, base, ("auto", name), None))
     py = sys.executable
-    ms, base = paired(lambda src: process_ms([py, "-c", "pass"], repeat, src))
+    ms, base = paired(lambda src: process_ms([py, "-c", "pass"], repeat, src), base_src)
     out.append(("python -c pass", "", ms, base, None, None))
-    ms, base = paired(lambda src: process_ms([py, "-c", "import boustro"], repeat, src))
+    ms, base = paired(lambda src: process_ms([py, "-c", "import boustro"], repeat, src), base_src)
     out.append(("python -c 'import boustro'", "", ms, base, ("import", ""), None))
     with tempfile.TemporaryDirectory() as tmp:
         cli = [py, "-m", "boustro.cli", "plan", str(CASES / "a_L_2holes.geojson"), "-o",
                str(Path(tmp) / "x.geojson"), "--spacing", "10", "-q"]
-        ms, base = paired(lambda src: process_ms(cli, max(3, repeat // 3), src))
+        ms, base = paired(lambda src: process_ms(cli, max(3, repeat // 3), src), base_src)
         out.append(("boustro plan to .geojson", "a_L_2holes", ms, base, ("cli", "a_L_2holes"),
                     None))
     return out
@@ -186,23 +183,21 @@ def verdict(ms: float, base: float, key) -> tuple[str, str]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    global BASELINE, BASE_SRC
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=15)
     ap.add_argument("--no-peer", action="store_true", help="skip coverage-path-planner")
     ap.add_argument("--baseline", default=BASELINE, help="the commit to measure against")
     args = ap.parse_args(argv)
-    BASELINE = args.baseline
     with tempfile.TemporaryDirectory() as tmp:
-        archive = subprocess.run(["git", "-C", str(ROOT), "archive", BASELINE, "src"],
+        archive = subprocess.run(["git", "-C", str(ROOT), "archive", args.baseline, "src"],
                                  capture_output=True, check=True).stdout
         subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
-        BASE_SRC = Path(tmp) / "src"
-        print(f"baseline: {BASELINE}, re-measured in this run\n")
+        print(f"baseline: {args.baseline}, re-measured in this run\n")
         print("| figure | case | ms (median) | baseline ms | / baseline | target | met | "
               f"{PEER} ms | boustro / peer |")
         print("|---|---|---|---|---|---|---|---|---|")
-        for what, case, ms, base, key, peer in rows(args.repeat, not args.no_peer):
+        table = rows(args.repeat, not args.no_peer, Path(tmp) / "src")
+        for what, case, ms, base, key, peer in table:
             target, met = verdict(ms, base, key)
             vs = f"{ms / peer:.0f}x" if peer else "-"
             print(f"| {what} | {case} | {ms:.1f} | {base:.1f} | {ms / base:.2f} | {target} | "

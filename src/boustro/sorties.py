@@ -24,6 +24,7 @@ in the airspace less every zone grown by its margin, and the whole result is che
 from __future__ import annotations
 
 import math
+from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
@@ -190,6 +191,8 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
                                usable, vertical, vehicle, wind)
         if least is not None:
             info += (("fewest_possible_sorties", least),)
+        warnings += _turn_warning(out, plan.settings.spacing, vehicle, battery,
+                                  float(dict(plan.info).get("turnaround_m", 0.0)))
     info += (("sorties", [s.as_dict(usable if battery else None, k + 1)
                           for k, s in enumerate(sorties)]),
              ("estimated_time_s", round(sum(times), 1)), ("launch_point", "given"),
@@ -197,9 +200,6 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
              ("straight_rtl_unsafe_share", round(share, 4)), ("finish", launch.finish))
     kept = tuple(w for w in plan.warnings
                  if "separate flights" not in w and "straight return to launch" not in w)
-    if battery:
-        warnings += _turn_warning(out, plan.settings.spacing, vehicle, battery,
-                                  float(dict(plan.info).get("turnaround_m", 0.0)))
     return replace(out, check=report, info=info, launch=launch, rtl_unsafe=tuple(stretches),
                    warnings=kept + tuple(warnings) + tuple(rtl_warnings(share)),
                    airspace=launch.airspace if plan.airspace is None else plan.airspace)
@@ -225,9 +225,8 @@ def _turn_warning(out: Plan, spacing: float, vehicle: Vehicle, battery: Battery,
     """What the model's turns between neighbouring legs leave out, against the reserve, when
     they leave anything out (see :func:`turn_shortfall`)."""
     short = turn_shortfall(spacing, vehicle, turnaround)
-    turns = [sum(1 for p in out.pieces if p.kind == PieceKind.CONNECTION and p.part == k)
-             for k in range(len(out.parts))]
-    worst = short * max(turns, default=0)
+    turns = Counter(p.part for p in out.pieces if p.kind == PieceKind.CONNECTION)
+    worst = short * max(turns.values(), default=0)
     if worst <= 0:
         return []
     reserve = battery.endurance * 60.0 * battery.reserve

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import boustro
-from boustro.formats import part_paths, read_rings, write_output
+from boustro.formats import part_paths, read_rings, stale_parts, write_output
 from boustro.geo import origin_frame
 from boustro.mission import MissionSettings, mission_items
 from boustro.planner import north_of
@@ -183,6 +183,23 @@ def test_several_flight_parts_write_one_mission_file_each(tmp_path: Path):
                                                            tmp_path / "m-2.csv"]
     assert all(f.exists() for f in written)
     assert part_paths("x/m.dji.kmz", 2)[1] == Path("x/m-2.dji.kmz")
+
+
+def test_files_named_as_parts_but_not_written_are_stale(tmp_path: Path):
+    # Left by earlier plans: the whole survey in one file and a seventh sortie; not parts:
+    # another name, a number with letters, another extension, a folder.
+    for name in ("m.plan", "m-7.plan", "m-2.plan", "m-1.plan", "m-notes.plan", "m-1a.plan",
+                 "m-3.waypoints", "mm-4.plan"):
+        (tmp_path / name).write_text("{}")
+    (tmp_path / "m-9.plan").mkdir()
+    written = part_paths(tmp_path / "m.plan", 2)
+    assert stale_parts(tmp_path / "m.plan", written) == [tmp_path / "m.plan",
+                                                         tmp_path / "m-7.plan"]
+    assert stale_parts(tmp_path / "m.plan", [tmp_path / "m.plan"]) == [
+        tmp_path / "m-1.plan", tmp_path / "m-2.plan", tmp_path / "m-7.plan"]
+    (tmp_path / "x-3.dji.kmz").write_text("")
+    assert stale_parts(tmp_path / "x.dji.kmz", []) == [tmp_path / "x-3.dji.kmz"]
+    assert stale_parts(tmp_path / "nowhere" / "m.plan", []) == []
 
 
 def test_kml_polygons_as_drawn_in_google_earth(tmp_path: Path):

@@ -265,6 +265,23 @@ def test_sorties_fly_the_single_plans_legs(tmp_path: Path):
     assert all(p.coords[0] == pytest.approx(p.coords[-1]) for p in paths)
 
 
+def test_mission_files_left_by_an_earlier_plan_are_named_even_when_quiet(tmp_path: Path,
+                                                                         capsys):
+    out = tmp_path / "m.waypoints"
+    for old in ("m.waypoints", "m-9.waypoints"):  # a single flight, and a ninth sortie
+        (tmp_path / old).write_text("QGC WPL 110\n")
+    assert main(["plan", str(shared("cases", "a_L_2holes.local.geojson")), "-o", str(out),
+                 "--altitude", "50", "--spacing", "10",
+                 "--endurance", "4", "--home=-30,60", "-q"]) == 0
+    err = capsys.readouterr().err
+    written = sorted(f.name for f in tmp_path.glob("m-?.waypoints") if f.name != "m-9.waypoints")
+    assert written == [f"m-{k}.waypoints" for k in range(1, len(written) + 1)]
+    assert 2 <= len(written) < 9
+    assert (f"{tmp_path / 'm.waypoints'}, {tmp_path / 'm-9.waypoints'} are named as this "
+            "plan's missions but not written by it") in err
+    assert not any(name in err for name in written)
+
+
 @pytest.mark.parametrize("bad", [["--reserve", "1"], ["--sortie-overlap", "-1"],
                                  ["--max-items", "3"], ["--climb-rate", "0"]])
 def test_bad_sortie_options_exit_2_and_write_nothing(tmp_path: Path, bad, capsys):

@@ -18,7 +18,15 @@ from .angle import choose_angle, explain
 from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset, presets
 from .errors import BoustroError, InputError, InvalidSettings, SafetyCheckFailed
 from .flight import ENTRIES, Launch, launch_for
-from .formats import FORMATS, MISSION_FORMATS, atomic_write, format_of, read_rings, write_output
+from .formats import (
+    FORMATS,
+    MISSION_FORMATS,
+    atomic_write,
+    format_of,
+    read_rings,
+    stale_parts,
+    write_output,
+)
 from .geo import LONLAT, transformer
 from .mission import MissionSettings, mission_items
 from .model import Plan, Settings
@@ -621,9 +629,13 @@ def _run_plan(args: argparse.Namespace) -> int:
     if show:
         print("\r" + " " * 60 + "\r", end="", file=sys.stderr, flush=True)
     written: list[Path] = []
+    stale: list[Path] = []
     for out in outputs:
-        written += write_output(out, done.result, done.frame, done.mission, args.format,
-                                done.north, args.background)
+        files = write_output(out, done.result, done.frame, done.mission, args.format,
+                             done.north, args.background)
+        written += files
+        if format_of(out, args.format) in MISSION_FORMATS:
+            stale += stale_parts(out, files)
     if args.terrain_profile:
         from .render import write_profile
 
@@ -637,6 +649,12 @@ def _run_plan(args: argparse.Namespace) -> int:
         written.append(Path(args.report))
     if not args.quiet:
         _print_result(args, done.result, done.report, written, done.explanation)
+    if stale:
+        # Even with -q: a pilot loading every NAME-*.plan from here would fly an old plan.
+        one = len(stale) == 1
+        print(f"boustro: warning: {', '.join(map(str, stale))} {'is' if one else 'are'} named "
+              f"as this plan's missions but not written by it: delete {'it' if one else 'them'} "
+              "before loading the missions", file=sys.stderr)
     return 0
 
 

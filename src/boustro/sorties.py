@@ -422,8 +422,9 @@ def best_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,
     if best[n - 1] is None:
         why = ["the mission-item budget (raise --max-items)"] if max_items else []
         if overlap:
-            why.append(f"the battery once each sortie flies {overlap} legs of the one before "
-                       "again (lower --sortie-overlap)")
+            why.append(f"the battery once each sortie flies {overlap} "
+                       f"leg{'s' if overlap > 1 else ''} of the one before again (lower "
+                       "--sortie-overlap)")
         raise InfeasiblePlan("no cut of the survey into sorties fits " + (
             " or ".join(why) if why else "the battery"))
     cuts, e = [], n - 1

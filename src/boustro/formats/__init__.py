@@ -43,14 +43,36 @@ def format_of(path: str | Path, fmt: str | None = None) -> str:
     return kind
 
 
+def _stem_suffix(p: Path) -> tuple[str, str]:
+    suffix = "".join(p.suffixes[-2:]) if p.name.lower().endswith(".dji.kmz") else p.suffix
+    return p.name[: len(p.name) - len(suffix)], suffix
+
+
 def part_paths(path: str | Path, parts: int) -> list[Path]:
     """``NAME.ext`` for one part; ``NAME-1.ext``, ``NAME-2.ext``, ... for several."""
     p = Path(path)
     if parts <= 1:
         return [p]
-    suffix = "".join(p.suffixes[-2:]) if p.name.lower().endswith(".dji.kmz") else p.suffix
-    stem = p.name[: len(p.name) - len(suffix)]
+    stem, suffix = _stem_suffix(p)
     return [p.with_name(f"{stem}-{i}{suffix}") for i in range(1, parts + 1)]
+
+
+def stale_parts(path: str | Path, written: list[Path]) -> list[Path]:
+    """Files beside ``path`` named as its parts would be (``NAME.ext``, ``NAME-<n>.ext``) that
+    are not among ``written``: left by an earlier plan with more (or fewer) flights, so not
+    part of this one. In part order, ``NAME.ext`` first."""
+    p = Path(path)
+    stem, suffix = _stem_suffix(p)
+    ours = {w.resolve() for w in written}
+    found = []
+    if p.parent.is_dir():
+        for f in p.parent.iterdir():
+            number = f.name[len(stem) + 1: len(f.name) - len(suffix)] if (
+                f.name.startswith(f"{stem}-") and f.name.endswith(suffix)) else None
+            if (f.name == p.name or (number and number.isdigit())) and f.is_file() \
+                    and f.resolve() not in ours:
+                found.append((0 if f.name == p.name else int(number), f))
+    return [f for _, f in sorted(found)]
 
 
 def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = None,

@@ -2,8 +2,14 @@
 installed) and shapely's unlimited-mitre buffer, measured in the same run.
 
 Regions: random star polygons of 100, 1,000, 5,000 and 20,000 vertices, and a square with 200
-square holes. Each baseline runs in a child process with a time limit (GEOS's mitre buffer is
-very slow on large spiky polygons); a baseline over the limit is reported as '>LIMIT'.
+square holes (ours: the whole skeleton, then its offset). Each baseline runs in a child process
+with a time limit (GEOS's mitre buffer is very slow on large spiky polygons); a baseline over
+the limit is reported as '>LIMIT'.
+
+Then digitised fields as the planner offsets them (``skeleton.offset`` with bevels, its
+wavefront stopped at the offset and its result checked): the boundaries of square fields of
+1, 2.5 and 5 km, a vertex every metre, moved by 1 m of noise (``tests/noisy.py``), against
+GEOS's round buffer (which keeps no corner).
 
 Run: ``python bench/skeleton.py [--limit SECONDS]``.
 """
@@ -16,11 +22,16 @@ import multiprocessing as mp
 import statistics
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
+import shapely
 from shapely.geometry import Polygon, box
 
-from boustro.skeleton import straight_skeleton, wavefront_area
+from boustro.skeleton import offset, straight_skeleton, wavefront_area
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from noisy import digitise, rect
 
 D = 5.0
 
@@ -108,7 +119,22 @@ def main(argv: list[str] | None = None) -> int:
         mi = limited(_mitre, poly, args.limit)
         print(f"{name:20s} {n:8d} {mine:9.3f} {fmt(cg)} {ratio(cg, mine)} {fmt(mi)} "
               f"{ratio(mi, mine)}", flush=True)
+    print(f"\n{'digitised field':20s} {'vertices':>8s} {'offset':>9s} {'round':>9s} {'ratio':>9s}")
+    for side in (1000, 2500, 5000):
+        area = digitise(rect(0, 0, side, side), sigma=1.0, step=1.0).outline
+        n = shapely.get_num_coordinates(area) - len(shapely.get_parts(area.boundary))
+        mine = statistics.median(_timed(lambda a=area: offset(a, D, bevel=True))
+                                 for _ in range(args.repeat))
+        rnd = statistics.median(_timed(lambda a=area: a.buffer(-D)) for _ in range(args.repeat))
+        print(f"{f'{side / 1000:g} km square':20s} {n:8d} {mine:9.3f} {rnd:9.3f} "
+              f"{ratio(rnd, mine)}", flush=True)
     return 0
+
+
+def _timed(run) -> float:
+    t = time.perf_counter()
+    run()
+    return time.perf_counter() - t
 
 
 if __name__ == "__main__":

@@ -44,8 +44,30 @@ def test_linework_distance_equals_geos(a, b, polygon):
         g = LineString(a)
     h = LineString(b)
     line_a = g.boundary if g.geom_type == "Polygon" else g
-    assert linework_distance(g, h) == pytest.approx(float(shapely.distance(line_a, h)),
-                                                    abs=1e-9)
+    exact = float(shapely.distance(line_a, h))
+    assert linework_distance(g, h) == pytest.approx(exact, abs=1e-9)
+    # Bounded: the distance where it is below the bound, the bound itself where it is not.
+    for within in (0.5, 5.0, 50.0):
+        assert linework_distance(g, h, within) == pytest.approx(min(exact, within), abs=1e-9)
+
+
+def test_a_bounded_linework_distance_by_hand():
+    # A segment 3 m above a 10 m square's top side, 4 m long: 3 m from its boundary.
+    sq, seg = box(0, 0, 10, 10), LineString([(2, 13), (6, 13)])
+    assert linework_distance(sq, seg, within=5.0) == pytest.approx(3.0)
+    assert linework_distance(sq, seg, within=3.0) == pytest.approx(3.0)
+    assert linework_distance(sq, seg, within=2.0) == 2.0
+
+
+@pytest.mark.filterwarnings("ignore:divide by zero:RuntimeWarning")
+def test_subnormal_coordinates_are_measured_by_geos():
+    # The R-tree cannot hold an envelope this small: every pair is measured instead.
+    tiny = 5e-324
+    seg = LineString([(0, tiny), (tiny, 2 * tiny)])
+    far = LineString([(0, 1), (1, 1)])
+    assert linework_distance(seg, far) == pytest.approx(1.0)
+    assert linework_distance(seg, far, within=10.0) == pytest.approx(1.0)
+    assert linework_distance(seg, far, within=0.5) == 0.5
 
 
 def test_a_zigzag_one_spacing_apart_covers_its_rectangle_whole():

@@ -152,20 +152,39 @@ def lines_of(paths: list[np.ndarray]) -> np.ndarray:
     return shapely.linestrings(np.vstack(paths), indices=np.repeat(np.arange(len(paths)), sizes))
 
 
-def linework_distance(a: BaseGeometry, b: BaseGeometry) -> float:
+def linework_distance(a: BaseGeometry, b: BaseGeometry, within: float = math.inf) -> float:
     """The least distance between two geometries' linework (for polygons, their boundaries):
     the same number as ``shapely.distance`` of the two, in O((n + m) log n) through an R-tree
-    of the larger side's segments, where GEOS compares every pair of segments."""
+    of the larger side's segments, where GEOS compares every pair of segments.
+
+    With a finite ``within``: that distance where it is below ``within``, else ``within``
+    itself (only the pairs of segments that close are measured: several times quicker than
+    the nearest of every segment, for a caller that compares the distance with a bound)."""
     sa, sb = segments_of(a), segments_of(b)
     if not len(sa) or not len(sb):
         return math.inf
     if len(sa) < len(sb):
         sa, sb = sb, sa
-    _, dist = shapely.STRtree(sa).query_nearest(sb, return_distance=True, all_matches=False)
-    if len(dist) < len(sb):  # an envelope the tree cannot measure (denormal coordinates)
-        return float(shapely.distance(shapely.geometrycollections(list(sa)),
-                                      shapely.geometrycollections(list(sb))))
-    return float(np.min(dist))
+    tree = shapely.STRtree(sa)
+    if _measurable(sa) and _measurable(sb):
+        if math.isfinite(within):
+            near_b, near_a = tree.query(sb, predicate="dwithin", distance=within)
+            if not len(near_b):
+                return within
+            return min(float(np.min(shapely.distance(sa[near_a], sb[near_b]))), within)
+        _, dist = tree.query_nearest(sb, return_distance=True, all_matches=False)
+        if len(dist) == len(sb):
+            return float(np.min(dist))
+    # An envelope the tree cannot measure (denormal coordinates): every pair, by GEOS.
+    return min(float(shapely.distance(shapely.geometrycollections(list(sa)),
+                                      shapely.geometrycollections(list(sb)))), within)
+
+
+def _measurable(segments: np.ndarray) -> bool:
+    """Whether no coordinate of ``segments`` (line geometries) is subnormal, which the R-tree's
+    envelopes cannot hold (a query then leaves the segment out)."""
+    xy = np.abs(shapely.get_coordinates(segments))
+    return not bool(np.any((xy > 0) & (xy < np.finfo(float).tiny)))
 
 
 def polygons_of(geom: BaseGeometry) -> list[Polygon]:

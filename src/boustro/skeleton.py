@@ -778,7 +778,7 @@ def keeps_distance(result: BaseGeometry, area: BaseGeometry, d: float) -> bool:
     tol = 1e-9 * max(x1 - x0, y1 - y0, 1.0)
     if not area.buffer(tol).covers(result):
         return False
-    return linework_distance(result, area) >= d - tol - 1e-9 * d
+    return linework_distance(result, area, within=d) >= d - tol - 1e-9 * d
 
 
 #: Largest shortfall of the distance (fraction of ``d``) that :func:`offset` repairs by
@@ -794,7 +794,7 @@ def _repaired(result: BaseGeometry, area: BaseGeometry, d: float) -> MultiPolygo
     offset's own boundary at least ``e`` from it), so twice the shortfall is safe."""
     if result.is_empty or not result.is_valid:
         return None
-    short = d - linework_distance(result, area)
+    short = d - linework_distance(result, area, within=d)
     if short > _REPAIR * d:
         return None
     fixed = MultiPolygon(polygons_of(result.buffer(-2 * max(short, 0.0) - 1e-9 * d,

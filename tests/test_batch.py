@@ -221,3 +221,20 @@ def test_flatgeobuf_and_geojsonseq(tmp_path: Path, ext, driver):
     # GeoJSONSeq is lon/lat (RFC 8142), which GDAL writes to 6 decimals (about 0.1 m).
     assert json.loads(out.read_text())["properties"]["region_area_m2"] == pytest.approx(
         _utm_field().area, rel=1e-6 if driver == "FlatGeobuf" else 2e-3)
+
+
+def test_a_fault_of_ours_in_one_field_is_its_row_not_the_batchs_end(tmp_path: Path, monkeypatch):
+    import boustro.cli as cli
+    from boustro.batch import plan_one
+
+    def broken(*a, **k):
+        raise ValueError("boom")
+
+    monkeypatch.setattr(cli, "plan_request", broken)
+    field = {"type": "Feature", "properties": {"name": "f"}, "geometry": {
+        "type": "Polygon", "coordinates": [[[0, 0], [100, 0], [100, 80], [0, 80], [0, 0]]]}}
+    row = plan_one(("f", 3, json.dumps(field), ["--crs", "local", "--spacing", "20"],
+                    str(tmp_path), ["geojson"]))
+    assert row["status"] == "error"
+    assert row["error"].startswith("internal error: ValueError: boom (a fault in boustro")
+    assert not list(tmp_path.iterdir())

@@ -121,6 +121,26 @@ def test_safety_check_failure_is_exit_code_3_and_writes_nothing(tmp_path: Path, 
     assert not out.exists()
 
 
+def test_a_fault_of_ours_is_one_line_exit_1_and_writes_nothing(tmp_path: Path, monkeypatch,
+                                                               capsys):
+    import boustro.cli as cli
+
+    def broken(*a, **k):
+        raise ValueError("boom")
+
+    monkeypatch.setattr(cli, "plan_request", broken)
+    out = tmp_path / "plan.geojson"
+    args = ["plan", str(shared("cases", "a_L_2holes.geojson")), "-o", str(out), "--spacing",
+            "10"]
+    assert main(args) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("boustro: internal error: ValueError: boom (a fault in boustro")
+    assert "Traceback" not in err and err.count("\n") == 1
+    assert not out.exists()
+    with pytest.raises(ValueError, match="boom"):  # --debug shows where
+        main([*args, "--debug"])
+
+
 CASES = ["a_L_2holes", "b_convex", "c_comb3", "d_5holes"]
 
 

@@ -95,6 +95,20 @@ def test_a_row_along_a_zone_edge_runs_along_it():
     assert iv25.tolist() == [[0, 40], [60, 100]]
 
 
+def test_a_bridge_over_a_hair_wide_free_space_does_not_crash():
+    # Found by bench/fuzz.py: a notched field with a margin of 2e-26 m at 45 degrees, where
+    # GEOS's rectangle clip of the free space round a candidate bridge gave a ring that the
+    # overlay refused ("side location conflict"). The bridge is judged on the general
+    # intersection instead, and the plan is made and checked.
+    outer = [(0.0, 0.0), (50.13140829, 0.0), (50.13140829, 103.87129886),
+             (41.00253762, 103.87129886), (41.00253762, 33.14857509),
+             (35.00253762, 33.14857509), (35.00253762, 108.40528894), (0.0, 108.40528894)]
+    p = boustro.plan(boustro.region_from_polygon(outer),
+                     boustro.Settings(21.22182795126044, margin=2.2154375827898818e-26,
+                                      angle=45.0))
+    assert p.check.ok and p.legs
+
+
 def test_row_intervals_in_any_order_of_heights():
     space = Polygon([(0, 0), (10, 0), (10, 10), (0, 10)])
     assert [iv.tolist() for iv in row_intervals(space, np.array([7.0, 2.0]), 1e-9)] == [

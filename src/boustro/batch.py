@@ -98,6 +98,9 @@ def plan_one(task: tuple[str, int, str, list[str], str, list[str]]) -> dict:
     except SystemExit:
         row["error"] = "bad options"
         return row
+    except Exception as e:  # one field's fault of ours must not stop the others
+        row["error"] = f"internal error: {cli.internal_message(e)}"
+        return row
     s = done.result.summary()
     row.update(status="planned", area_m2=s["region_area_m2"], path_length_m=s["path_length_m"],
                estimated_time_s=s.get("estimated_time_s"), coverage=s["coverage"],

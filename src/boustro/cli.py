@@ -712,6 +712,13 @@ def _run_batch(parser: argparse.ArgumentParser, argv: list[str]) -> int:
         return e.exit_code
 
 
+def internal_message(e: Exception) -> str:
+    """What to say of an error that is no fault of the input: what it was, and what to do."""
+    return (f"{type(e).__name__}: {e} (a fault in boustro, not in the input; files it had "
+            "not finished are not written. Please report it with the input and the command; "
+            "--debug shows where it happened)")
+
+
 def error_message(e: BoustroError, parser: argparse.ArgumentParser) -> str:
     """The one-line message of an error, a library parameter named by its flag."""
     if isinstance(e, InvalidSettings):
@@ -768,6 +775,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("boustro: interrupted", file=sys.stderr)
         return 130
+    except Exception as e:  # a bug of ours or of a library: said in one line, not a traceback
+        if getattr(args, "debug", False):
+            raise
+        print(f"boustro: internal error: {internal_message(e)}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

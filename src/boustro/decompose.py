@@ -427,7 +427,17 @@ def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: f
         x0, x3 = pts[0][0], pts[3][0]
         own = band(space, y - half, y + half, x0, x3)
         swath = shapely.buffer(shapely.linestrings(pts), half, cap_style="flat")
-        if own.difference(swath).area <= spacing * spacing:
+        try:
+            left = own.difference(swath)
+        except shapely.errors.GEOSException:
+            # GEOS's rectangle clip can return a ring that touches itself where the free
+            # space is a hair wide (a margin of 1e-26 m); the general intersection cannot.
+            try:
+                left = shapely.intersection(space, box(x0, y - half, x3, y + half)).difference(
+                    swath)
+            except shapely.errors.GEOSException:
+                continue  # no bridge here: the row flies in pieces
+        if left.area <= spacing * spacing:
             return pts
     return None
 

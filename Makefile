@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench fuzz clean leaflet bench-skeleton bench-wind bench-scaling bench-peers \
-	bench-noise bench-sorties bench-batch bench-speed
+	bench-noise bench-sorties bench-batch bench-speed bench-search
 
 LEAFLET := src/boustro/data/leaflet
 # Leaflet-Geoman (MIT), the drawing and editing plugin of the interactive planner.
@@ -71,6 +71,9 @@ bench-batch: $(STAMP)
 
 bench-sorties: $(STAMP)
 	$(BIN)/python bench/sorties.py
+
+bench-search: $(STAMP)
+	$(BIN)/python bench/search.py
 
 bench-wind: $(STAMP)
 	$(BIN)/python bench/wind.py

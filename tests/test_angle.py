@@ -32,19 +32,19 @@ def test_estimate_of_a_rectangle_by_hand():
 
 
 def test_end_shifts_of_overlapping_intervals_by_hand():
-    # Row 0 [0, 10] overlaps row 1's [2, 5] (ends move 2 and 5: mean 3.5) and [7, 12] (7 and
-    # 2: 4.5); row 1's [12.5, 14] overlaps nothing; row 2 is empty; row 3's [11, 13] touches
-    # only an empty row. Touching ends ([10, 12] after [0, 10]) are no overlap.
+    # Row 0 [0, 10] overlaps row 1's [2, 5] and [7, 12]: a split, so both pairs count 0 (not
+    # 3.5 and 4.5, the ends' mean moves). Row 1's [12.5, 14] overlaps nothing; row 2 is
+    # empty; row 3's [11, 13] touches only an empty row. Touching ends ([10, 12] after
+    # [0, 10]) are no overlap.
     rows = [np.array([[0.0, 10.0]]), np.array([[2.0, 5.0], [7.0, 12.0], [12.5, 14.0]]),
             np.zeros((0, 2)), np.array([[11.0, 13.0]])]
-    assert _end_shifts(rows).tolist() == [3.5, 4.5]
+    assert _end_shifts(rows).tolist() == [0.0, 0.0]
     assert _end_shifts([np.array([[0.0, 10.0]]), np.array([[10.0, 12.0]])]).tolist() == []
-
-
-#: The one configuration where the fast search is known to miss by more than 0.5 %: the
-#: exhaustive search refines from 100 degrees, which the estimate ranks 14th of the 21 coarse
-#: angles, so the fast search plans nothing near it (4.2 % slower: 867 s against 832 s).
-_COARSE_MISS = pytest.mark.xfail(strict=True, reason="the estimate ranks 100 degrees 14th")
+    # One to one: [0, 10] then [2, 13] (ends move 2 and 3: 2.5), then [1, 13] (1 and 0: 0.5);
+    # and a merge above: [1, 13] and [20, 30] both under [0, 40] count 0.
+    rows = [np.array([[0.0, 10.0]]), np.array([[2.0, 13.0]]),
+            np.array([[1.0, 13.0], [20.0, 30.0]]), np.array([[0.0, 40.0]])]
+    assert _end_shifts(rows).tolist() == [2.5, 0.5, 0.0, 0.0]
 
 
 @pytest.mark.parametrize("name", CASES)
@@ -52,13 +52,11 @@ _COARSE_MISS = pytest.mark.xfail(strict=True, reason="the estimate ranks 100 deg
                                         (Wind(8, 45), True), (Wind(5, 200), True)],
                          ids=["calm", "8 m/s from NE", "8 m/s from NE, from home",
                               "5 m/s from SSW, from home"])
-def test_fast_search_is_within_half_a_percent_of_the_exhaustive(name, wind, home, request):
+def test_fast_search_is_within_half_a_percent_of_the_exhaustive(name, wind, home):
     """The issue's bound: the fast search's choice costs at most 0.5 % more than the
     exhaustive search's (it is the same angle on most of these; the bound is what holds),
     also from a launch point 30 m off the field's south-west corner, where the home transits
     count in every plan's time."""
-    if home and name == "d_5holes" and wind.from_deg == 45:
-        request.applymarker(_COARSE_MISS)
     reg, frame = prepare_region(read_rings(shared("cases", f"{name}.geojson")))
     north = north_of(reg, frame)
     s, veh = boustro.Settings(10, margin=5), Vehicle(15)

@@ -92,8 +92,12 @@ def estimate(free_s, spacing: float, frame: SweepFrame, wind: Wind, vehicle: Veh
 
 def _end_shifts(rows: list[np.ndarray]) -> np.ndarray:
     """For each pair of overlapping intervals in consecutive rows, how far their ends move
-    along the row (the mean of both sides): the leg changes a zig-zag makes. Pairs in order:
-    by row, then by interval of the lower row, then of the upper.
+    along the row (the mean of both sides): the leg changes a zig-zag makes. Where either
+    interval of a pair overlaps another too, the cells split or merge there: the zig-zag
+    does not fly from one's end to the other's (across the zone between them) but ends, and
+    the next cell's begins; such a pair counts as a leg change straight across (0), the least
+    a transition between neighbouring rows flies. Pairs in order: by row, then by interval of
+    the lower row, then of the upper.
 
     A row's intervals are sorted and disjoint, so those of the next row that overlap interval
     ``[a0, a1]`` are one run: from the first that ends after ``a0`` to the last that starts
@@ -120,7 +124,10 @@ def _end_shifts(rows: list[np.ndarray]) -> np.ndarray:
     i = np.repeat(lower, count)
     j = np.repeat(lo, count) + (np.arange(count.sum()) - np.repeat(np.cumsum(count) - count,
                                                                    count))
-    return (np.abs(iv[i, 0] - iv[j, 0]) + np.abs(iv[i, 1] - iv[j, 1])) / 2
+    n = len(iv)
+    one_to_one = (np.bincount(i, minlength=n)[i] == 1) & (np.bincount(j, minlength=n)[j] == 1)
+    return np.where(one_to_one, (np.abs(iv[i, 0] - iv[j, 0]) + np.abs(iv[i, 1] - iv[j, 1])) / 2,
+                    0.0)
 
 
 def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float = 0.0,

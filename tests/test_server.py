@@ -87,6 +87,20 @@ def test_bad_input_is_400_with_the_commands_message(client, entry):
                        ).status_code == 200  # still answering
 
 
+def test_a_fault_of_ours_is_500_with_a_message_the_page_shows(monkeypatch):
+    import boustro.server as server
+
+    def broken(*a, **k):
+        raise ValueError("boom")
+
+    monkeypatch.setattr(server, "plan_body", broken)
+    region = json.loads(shared("cases", "a_L_2holes.geojson").read_text())
+    r = TestClient(create_app(), raise_server_exceptions=False).post(
+        "/api/plan", json={"region": region, "settings": {"spacing": 10}})
+    assert r.status_code == 500
+    assert r.json()["error"].startswith("internal error: ValueError: boom (a fault in boustro")
+
+
 def test_oversize_bodies_are_refused(client):
     r = client.post("/api/plan", content=b" " * (MAX_BODY + 1),
                     headers={"Content-Type": "application/json"})

@@ -99,7 +99,8 @@ def plan_one(task: tuple[str, int, str, list[str], str, list[str]]) -> dict:
         row["error"] = "bad options"
         return row
     except Exception as e:  # one field's fault of ours must not stop the others
-        row["error"] = f"internal error: {cli.internal_message(e)}"
+        row["error"] = "internal error: " + cli.internal_message(
+            e, "boustro plan --debug on the field alone shows where it happened")
         return row
     s = done.result.summary()
     row.update(status="planned", area_m2=s["region_area_m2"], path_length_m=s["path_length_m"],

@@ -712,11 +712,10 @@ def _run_batch(parser: argparse.ArgumentParser, argv: list[str]) -> int:
         return e.exit_code
 
 
-def internal_message(e: Exception) -> str:
+def internal_message(e: Exception, where: str = "--debug shows where it happened") -> str:
     """What to say of an error that is no fault of the input: what it was, and what to do."""
-    return (f"{type(e).__name__}: {e} (a fault in boustro, not in the input; files it had "
-            "not finished are not written. Please report it with the input and the command; "
-            "--debug shows where it happened)")
+    return (f"{type(e).__name__}: {e} (a fault in boustro, not in the input: please report it "
+            f"with the input and the options; {where})")
 
 
 def error_message(e: BoustroError, parser: argparse.ArgumentParser) -> str:

@@ -253,12 +253,19 @@ async def page(request: Request) -> Response:
     return HTMLResponse(page_html())
 
 
+async def _fault(request: Request, exc: Exception) -> Response:
+    """A fault of ours, as the page shows errors (the server still logs its traceback)."""
+    return JSONResponse({"error": "internal error: " + cli.internal_message(
+        exc, "the server's log shows where it happened")}, 500)
+
+
 def create_app() -> Starlette:
     """The web app: the page at ``/``, the API under ``/api``."""
     return Starlette(routes=[Route("/", page), Route("/api/plan", api_plan, methods=["POST"]),
                              Route("/api/export", api_export, methods=["POST"]),
                              Route("/api/read", api_read, methods=["POST"]),
-                             Route("/favicon.ico", lambda request: Response(status_code=204))])
+                             Route("/favicon.ico", lambda request: Response(status_code=204))],
+                     exception_handlers={Exception: _fault})
 
 
 def serve(host: str = "127.0.0.1", port: int = 8765, open_browser: bool = False) -> int:

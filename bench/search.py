@@ -1,15 +1,16 @@
-"""Angle-search benchmark: the fast search's choice (:func:`boustro.angle.choose_angle`)
-against the exhaustive one's (every candidate planned in full), on more configurations than
-``tests/test_angle.py`` holds.
+"""Angle-search benchmark: the fast search's choice (:func:`boustro.angle.choose_angle`,
+``--angle auto``) and the thorough one's (``--angle thorough``) against the exhaustive one's
+(every candidate planned in full), on more configurations than ``tests/test_angle.py``
+holds.
 
 Regions: the four shared cases (local metres), the shipped example, and two digitised fields
 (``tests/noisy.py``: a 600 x 400 m rectangle with two zones, 1 m of noise every 2 m; a 300 m
 circle with a zone, 0.7 m every 3 m). Spacing 6 and 15 m, margin 5 m, a 14 m/s multirotor,
 calm air, 6 m/s from 300 and 9 m/s from 120 degrees, with and without a launch point 30 m
-off the south-west corner. Prints, per configuration, both choices and the fast one's time
-over the exhaustive one's; then how many cost more, and by how much.
+off the south-west corner. Prints, per configuration, the choices and their times over the
+exhaustive one's; then, for each search, how many cost more, and by how much.
 
-Run: ``make bench-search`` (about 10 minutes: the exhaustive search plans 27-29 angles).
+Run: ``make bench-search`` (about 15 minutes: the exhaustive search plans 27-29 angles).
 """
 
 from __future__ import annotations
@@ -46,10 +47,11 @@ def regions() -> dict[str, boustro.Region]:
 
 
 def main() -> int:
-    ratios = []
-    print("| region | spacing m | wind | from home | fast deg | fast s | exhaustive deg | "
-          "exhaustive s | fast / exhaustive |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    ratios: dict[str, list[float]] = {"auto": [], "thorough": []}
+    print("| region | spacing m | wind | from home | auto deg | auto s | thorough deg | "
+          "thorough s | exhaustive deg | exhaustive s | auto / exhaustive | thorough / "
+          "exhaustive |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name, reg in regions().items():
         for spacing in (6.0, 15.0):
             for wind in (Wind(0, 0), Wind(6, 300), Wind(9, 120)):
@@ -57,18 +59,24 @@ def main() -> int:
                     s, veh = boustro.Settings(spacing, margin=5), Vehicle(14)
                     x0, y0, _, _ = reg.outline.bounds
                     launch = launch_for(reg, s, (x0 - 30, y0 - 30)) if home else None
-                    fast = choose_angle(reg, s, wind, veh, launch=launch)
                     full = choose_angle(reg, s, wind, veh, launch=launch, exhaustive=True)
-                    r = fast.time.total / full.time.total
-                    ratios.append(r)
+                    cells = []
+                    for mode, out in ratios.items():
+                        c = choose_angle(reg, s, wind, veh, launch=launch, mode=mode)
+                        out.append(c.time.total / full.time.total)
+                        cells.append(f"{c.rows[0].angle:.2f} | {c.time.total:.1f}")
                     print(f"| {name} | {spacing:g} | {wind.speed:g} m/s from {wind.from_deg:g} "
-                          f"| {'yes' if home else 'no'} | {fast.rows[0].angle:.2f} | "
-                          f"{fast.time.total:.1f} | {full.rows[0].angle:.2f} | "
-                          f"{full.time.total:.1f} | {r:.4f} |", flush=True)
-    r = np.array(ratios)
-    print(f"\n{len(r)} configurations: the fast choice costs more in {int((r > 1 + 1e-9).sum())}, "
-          f"more than 0.5 % in {int((r > 1.005).sum())}; mean excess "
-          f"{100 * (statistics.mean(r) - 1):.2f} %, worst {100 * (r.max() - 1):.1f} %")
+                          f"| {'yes' if home else 'no'} | {' | '.join(cells)} | "
+                          f"{full.rows[0].angle:.2f} | {full.time.total:.1f} | "
+                          f"{ratios['auto'][-1]:.4f} | {ratios['thorough'][-1]:.4f} |",
+                          flush=True)
+    print()
+    for mode, out in ratios.items():
+        r = np.array(out)
+        print(f"{mode}: of {len(r)} configurations its choice costs more than the exhaustive "
+              f"search's in {int((r > 1 + 1e-9).sum())}, more than 0.5 % in "
+              f"{int((r > 1.005).sum())}; {100 * (statistics.mean(r) - 1):.2f} % more on "
+              f"average, {100 * (r.max() - 1):.1f} % at worst")
     return 0
 
 

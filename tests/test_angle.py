@@ -68,6 +68,21 @@ def test_fast_search_is_within_half_a_percent_of_the_exhaustive(name, wind, home
     assert fast.evaluated < full.evaluated
 
 
+def test_the_thorough_search_plans_every_refinement_angle():
+    # a_L_2holes at 15 m in 6 m/s from 300 degrees (14 m/s): its plan time jumps between
+    # angles half a degree apart (bench-search), and the fast search's two best-scored
+    # refinement angles miss where the exhaustive search lands; planning all four of each
+    # refinement finds it.
+    reg, _ = prepare_region(read_rings(shared("cases", "a_L_2holes.local.geojson")))
+    s, veh, wind = boustro.Settings(15, margin=5), Vehicle(14), Wind(6, 300)
+    fast = choose_angle(reg, s, wind, veh)
+    thorough = choose_angle(reg, s, wind, veh, mode="thorough")
+    full = choose_angle(reg, s, wind, veh, exhaustive=True)
+    assert fast.time.total > 1.05 * full.time.total
+    assert thorough.time.total <= 1.005 * full.time.total
+    assert fast.evaluated < thorough.evaluated < full.evaluated
+
+
 class _StubPool:
     """Stands in for the processes: records whether they were started."""
 

@@ -32,6 +32,13 @@ from .wind import FlightTime, Vehicle, Wind, flight_time, pace, u_turn_length
 #: wind), and with one the search missed the exhaustive one's choice by up to 5.9 % (a_L_2holes
 #: from a launch point in 8 m/s of wind); with two, by at most 0.5 % there.
 FULL_COARSE, FULL_FINE = 3, 2
+#: ``mode="thorough"``: every angle of each refinement (four) planned in full. Between angles
+#: half a degree apart a small field's plan time can jump by 5-10 % at wide spacing, which no
+#: estimate sees; on ``bench/search.py``'s 84 configurations the choice then costs more than
+#: the exhaustive search's by over 0.5 % in 5 (21 with two), for four more plans a search.
+THOROUGH_FINE = 4
+#: The searches ``choose_angle`` knows by name (else ``mode`` is degrees).
+MODES = ("auto", "thorough", "wind")
 
 
 @dataclass(frozen=True)
@@ -136,7 +143,9 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
                  turn_radius: float | None = None, table: bool = False,
                  exhaustive: bool = False, workers: int | None = None) -> AngleChoice:
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time over 0-180
-    degrees, coarse to fine: see the module docstring), ``"wind"`` (legs across the wind) or a
+    degrees, coarse to fine: see the module docstring), ``"thorough"`` (the same, with every
+    angle of each refinement planned in full: :data:`THOROUGH_FINE`), ``"wind"`` (legs across
+    the wind) or a
     number of degrees. ``table``: also plan the method's rule, legs along the wind, the
     fewest-legs angle and 0 degrees, for :func:`explain`. ``progress(done, total)`` is called
     after each candidate planned. ``launch``, ``entry`` and ``turnaround`` go to every plan
@@ -151,23 +160,25 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
                "launch": launch, "entry": entry, "turnaround": turnaround,
                "turn_radius": turn_radius, "wind": wind, "vehicle": vehicle}
     cands = _Candidates(context, progress,
-                        8 if mode == "auto" and not exhaustive else int(180 / coarse) + 16)
+                        {"auto": 8, "thorough": 12}.get(mode, 0) if not exhaustive
+                        else int(180 / coarse) + 16)
     fewest = (fewest_legs_angle(spaces.free) - north) % 180.0
-    if mode == "auto":
+    if mode in ("auto", "thorough"):
         grid = [*np.arange(0.0, 180.0, coarse).tolist(), fewest, perpendicular_to_wind(wind),
                 wind.from_deg % 180.0]
         with _Pool(context, _workers(workers, spaces.free)) as pool:
             chosen = _search(grid, coarse, cands.evaluate, cands.score, exhaustive,
                              always=[fewest],
-                             prefetch=cands.prefetcher(pool) if pool.parallel else None)
+                             prefetch=cands.prefetcher(pool) if pool.parallel else None,
+                             fine=THOROUGH_FINE if mode == "thorough" else FULL_FINE)
     elif mode == "wind":
         chosen = perpendicular_to_wind(wind)
     else:
         try:
             chosen = float(mode) % 180.0
         except ValueError:
-            raise InvalidSettings("angle", f"must be auto, wind or degrees, got {mode!r}") \
-                from None
+            raise InvalidSettings("angle", f"must be auto, thorough, wind or degrees, got "
+                                  f"{mode!r}") from None
     key = round(chosen % 180.0, 6)
     if turn_radius is None and key in cands.cache:
         final = checked(cands.cache[key][0], turnaround, spaces)
@@ -246,7 +257,7 @@ class _Candidates:
 
 
 def _search(grid: list[float], coarse: float, evaluate, score, exhaustive: bool,
-            always: list[float], prefetch=None) -> float:
+            always: list[float], prefetch=None, fine: int = FULL_FINE) -> float:
     """Coarse to fine: the grid, then steps of a quarter and a twentieth of ``coarse`` around
     the best. Exhaustive: every angle planned in full; else every angle scored and only the
     best few planned, with ``always`` (the fewest-legs angle, often the quickest, which the
@@ -268,7 +279,7 @@ def _search(grid: list[float], coarse: float, evaluate, score, exhaustive: bool,
     best = planned_best(grid, FULL_COARSE, always)
     for step in (coarse / 4, coarse / 20):
         around = [best + j * step for j in (-2, -1, 1, 2)]
-        cand = planned_best(around, FULL_FINE)
+        cand = planned_best(around, fine)
         if evaluate(cand)[1] < evaluate(best)[1]:
             best = cand
     return best

@@ -14,6 +14,7 @@ import numpy as np
 import shapely
 
 from . import __version__
+from .angle import MODES as ANGLE_MODES
 from .angle import choose_angle, explain
 from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset, presets
 from .errors import BoustroError, InputError, InvalidSettings, SafetyCheckFailed
@@ -101,11 +102,13 @@ def _parser(parser_class: type[argparse.ArgumentParser] = _Parser) -> argparse.A
                     help="clearance from every exclusion zone, metres (default 5)")
     pl.add_argument("--boundary-margin", type=float, default=None, metavar="M",
                     help="clearance inside the boundary, metres (default: --margin)")
-    pl.add_argument("--angle", default="auto", metavar="DEG|auto|wind",
+    pl.add_argument("--angle", default="auto", metavar="DEG|auto|thorough|wind",
                     help="heading of the legs, degrees clockwise from north (0 = north-south "
                          "legs, 90 = east-west); 'wind': legs across the wind; 'auto' "
                          "(default): the angle with the least estimated flight time in the "
-                         "given wind (calm air if none)")
+                         "given wind (calm air if none); 'thorough': as auto, with more "
+                         "candidate angles planned in full (about half as long again, and "
+                         "closer to the quickest)")
     _wind_options(pl)
     pl.add_argument("--crs", default="auto",
                     help="CRS of the input: auto (default: the file's metric CRS if it "
@@ -373,11 +376,11 @@ def survey_settings(args: argparse.Namespace) -> tuple[Settings, MissionSettings
     if spacing is None:
         raise InvalidSettings("spacing", "give --spacing, or a camera with --altitude or --gsd")
     angle = None
-    if args.angle not in ("auto", "wind"):
+    if args.angle not in ANGLE_MODES:
         try:
             angle = float(args.angle)
         except ValueError:
-            raise InvalidSettings("angle", f"must be degrees, auto or wind, got "
+            raise InvalidSettings("angle", f"must be degrees, auto, thorough or wind, got "
                                   f"{args.angle!r}") from None
     settings = Settings(spacing=spacing, margin=args.margin,
                         boundary_margin=args.boundary_margin, angle=angle)
@@ -501,7 +504,7 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
     wind = Wind(args.wind_speed, args.wind_from)
     vehicle = Vehicle(args.airspeed if args.airspeed is not None else args.speed, args.vehicle,
                       turn_radius=args.turn_radius)
-    mode = args.angle if args.angle in ("auto", "wind") else str(settings.angle)
+    mode = args.angle if args.angle in ANGLE_MODES else str(settings.angle)
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
                           progress=progress, launch=launch, entry=args.entry,
                           turnaround=turnaround,

@@ -145,11 +145,11 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time over 0-180
     degrees, coarse to fine: see the module docstring), ``"thorough"`` (the same, with every
     angle of each refinement planned in full: :data:`THOROUGH_FINE`), ``"wind"`` (legs across
-    the wind) or a
-    number of degrees. ``table``: also plan the method's rule, legs along the wind, the
-    fewest-legs angle and 0 degrees, for :func:`explain`. ``progress(done, total)`` is called
-    after each candidate planned. ``launch``, ``entry`` and ``turnaround`` go to every plan
-    (:func:`boustro.planner.plan`), so the home transits and turnarounds count in the time.
+    the wind) or a number of degrees. ``table``: also plan the method's rule, legs along the
+    wind, the fewest-legs angle and 0 degrees, for :func:`explain`. ``progress(done, total)``
+    is called after each candidate planned. ``launch``, ``entry`` and ``turnaround`` go to
+    every plan (:func:`boustro.planner.plan`), so the home transits and turnarounds count in
+    the time.
     ``workers``: processes for the full plans of each round (default: two on a big free space,
     see :data:`BIG`; on a smaller one, two once its first two plans each took
     :data:`SLOW_PLAN_S` or more, else one: starting a pool costs more than quick plans
@@ -160,7 +160,7 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
                "launch": launch, "entry": entry, "turnaround": turnaround,
                "turn_radius": turn_radius, "wind": wind, "vehicle": vehicle}
     cands = _Candidates(context, progress,
-                        {"auto": 8, "thorough": 12}.get(mode, 0) if not exhaustive
+                        {"auto": 8, "thorough": 12}.get(mode, 1) if not exhaustive
                         else int(180 / coarse) + 16)
     fewest = (fewest_legs_angle(spaces.free) - north) % 180.0
     if mode in ("auto", "thorough"):

@@ -178,18 +178,21 @@ def _crossings(edges: np.ndarray, ys: np.ndarray,
 
 
 def band(space: BaseGeometry, y0: float, y1: float, x0: float | None = None,
-         x1: float | None = None) -> BaseGeometry:
+         x1: float | None = None, exact: bool = False) -> BaseGeometry:
     """The part of ``space`` between heights ``y0`` and ``y1`` (and ``x0`` and ``x1`` when
-    given) (GEOS's fast rectangle clip; its general intersection where the clip meets a
-    degenerate ring)."""
+    given): GEOS's fast rectangle clip, or its general intersection where the clip meets a
+    degenerate ring or ``exact`` asks for it (the clip can return a ring touching itself
+    where ``space`` is a hair wide, which a later overlay refuses)."""
     if x0 is None or x1 is None:
         x0, _, x1, _ = space.bounds
         x0, x1 = x0 - 1.0, x1 + 1.0
-        return band(space, y0, y1, x0, x1)
-    try:
-        return shapely.clip_by_rect(space, x0, y0, x1, y1)
-    except shapely.errors.GEOSException:
-        return shapely.intersection(space, box(x0, y0, x1, y1))
+        return band(space, y0, y1, x0, x1, exact)
+    if not exact:
+        try:
+            return shapely.clip_by_rect(space, x0, y0, x1, y1)
+        except shapely.errors.GEOSException:
+            pass
+    return shapely.intersection(space, box(x0, y0, x1, y1))
 
 
 def _strips(space: BaseGeometry, ys: np.ndarray) -> list[tuple[int, Polygon]]:
@@ -425,16 +428,12 @@ def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: f
     for i in ok.tolist():
         pts = cands[i]
         x0, x3 = pts[0][0], pts[3][0]
-        own = band(space, y - half, y + half, x0, x3)
         swath = shapely.buffer(shapely.linestrings(pts), half, cap_style="flat")
         try:
-            left = own.difference(swath)
-        except shapely.errors.GEOSException:
-            # GEOS's rectangle clip can return a ring that touches itself where the free
-            # space is a hair wide (a margin of 1e-26 m); the general intersection cannot.
+            left = band(space, y - half, y + half, x0, x3).difference(swath)
+        except shapely.errors.GEOSException:  # the clip's ring (a margin of 1e-26 m)
             try:
-                left = shapely.intersection(space, box(x0, y - half, x3, y + half)).difference(
-                    swath)
+                left = band(space, y - half, y + half, x0, x3, exact=True).difference(swath)
             except shapely.errors.GEOSException:
                 continue  # no bridge here: the row flies in pieces
         if left.area <= spacing * spacing:

@@ -165,8 +165,8 @@ def linework_distance(a: BaseGeometry, b: BaseGeometry, within: float = math.inf
         return math.inf
     if len(sa) < len(sb):
         sa, sb = sb, sa
-    tree = shapely.STRtree(sa)
     if _measurable(sa) and _measurable(sb):
+        tree = shapely.STRtree(sa)
         if math.isfinite(within):
             near_b, near_a = tree.query(sb, predicate="dwithin", distance=within)
             if not len(near_b):

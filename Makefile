@@ -4,7 +4,7 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test lint bench fuzz clean leaflet bench-skeleton bench-wind bench-scaling bench-peers \
+.PHONY: demo test lint bench fuzz clean web-assets bench-skeleton bench-wind bench-scaling bench-peers \
 	bench-noise bench-sorties bench-batch bench-speed bench-search
 
 LEAFLET := src/boustro/data/leaflet
@@ -15,24 +15,29 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -e '.[dev]'
-	$(MAKE) --no-print-directory leaflet
 	touch $(STAMP)
 
-# Leaflet (BSD-2-Clause) from the npm registry, inlined into map pages; without npm the map
-# page falls back to a plain SVG viewer.
-leaflet:
-	@if [ ! -f $(LEAFLET)/leaflet.js ] && command -v npm >/dev/null 2>&1; then \
-	  tmp=$$(mktemp -d) && (cd $$tmp && npm pack leaflet@1.9.4 --silent >/dev/null 2>&1 && \
-	  tar xzf leaflet-1.9.4.tgz) && mkdir -p $(LEAFLET) && \
-	  cp $$tmp/package/dist/leaflet.js $$tmp/package/dist/leaflet.css \
-	     $$tmp/package/LICENSE $(LEAFLET)/ ; rm -rf $$tmp; \
-	fi; [ -f $(LEAFLET)/leaflet.js ] || echo "note: Leaflet not fetched; map pages use the SVG viewer"
-	@if [ ! -f $(GEOMAN)/leaflet-geoman.js ] && command -v npm >/dev/null 2>&1; then \
-	  tmp=$$(mktemp -d) && (cd $$tmp && npm pack @geoman-io/leaflet-geoman-free@2.20.2 --silent \
-	  >/dev/null 2>&1 && tar xzf geoman-io-leaflet-geoman-free-2.20.2.tgz) && mkdir -p $(GEOMAN) && \
-	  cp $$tmp/package/dist/leaflet-geoman.js $$tmp/package/dist/leaflet-geoman.css \
-	     $$tmp/package/LICENSE $(GEOMAN)/ ; rm -rf $$tmp; \
-	fi; [ -f $(GEOMAN)/leaflet-geoman.js ] || echo "note: Leaflet-Geoman not fetched; 'boustro serve' cannot draw"
+# Leaflet (BSD-2-Clause) and Leaflet-Geoman (MIT) are part of the package, with their licence
+# files, under src/boustro/data/ (every wheel and sdist carries them; nothing is fetched at
+# install or run time). `make web-assets` replaces them with the versions named here, from the
+# npm registry.
+LEAFLET_VERSION := 1.9.4
+GEOMAN_VERSION := 2.20.2
+
+web-assets:
+	tmp=$$(mktemp -d) && cd $$tmp && \
+	  npm pack leaflet@$(LEAFLET_VERSION) @geoman-io/leaflet-geoman-free@$(GEOMAN_VERSION) \
+	    --silent >/dev/null && \
+	  mkdir l g && tar xzf leaflet-$(LEAFLET_VERSION).tgz -C l && \
+	  tar xzf geoman-io-leaflet-geoman-free-$(GEOMAN_VERSION).tgz -C g && cd - >/dev/null && \
+	  mkdir -p $(LEAFLET) $(GEOMAN) && \
+	  cp $$tmp/l/package/dist/leaflet.js $$tmp/l/package/dist/leaflet.css \
+	     $$tmp/l/package/LICENSE $(LEAFLET)/ && \
+	  cp $$tmp/g/package/dist/leaflet-geoman.js $$tmp/g/package/dist/leaflet-geoman.css \
+	     $$tmp/g/package/LICENSE $(GEOMAN)/ && \
+	  echo "leaflet $(LEAFLET_VERSION)" > $(LEAFLET)/VERSION && \
+	  echo "@geoman-io/leaflet-geoman-free $(GEOMAN_VERSION)" > $(GEOMAN)/VERSION && \
+	  rm -rf $$tmp
 
 demo: $(STAMP)
 	mkdir -p out

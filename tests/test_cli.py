@@ -271,3 +271,48 @@ def test_a_building_drawn_as_a_hole_on_the_boundary_is_cut_out_with_a_warning(
     # By hand: the building is the box (0, 40)-(20, 60); the path keeps 5 m from it.
     assert path.distance(box(0, 40, 20, 60)) >= 5 - 1e-3
     assert box(0, 0, 100, 100).buffer(1e-3).covers(path)
+
+
+def _without(monkeypatch, *modules: str) -> None:
+    """Import as if ``modules`` were not installed (and boustro's modules that import them
+    at the top were not imported yet)."""
+    for m in modules:
+        monkeypatch.setitem(sys.modules, m, None)
+    monkeypatch.delitem(sys.modules, "boustro.server", raising=False)
+
+
+@pytest.mark.parametrize("modules,argv,message", [
+    (("starlette", "uvicorn"), ["serve"],
+     "boustro serve needs the web extra: pip install 'boustro[web]'"),
+    (("pyogrio", "pyogrio.raw"), ["plan", "{data}/field.gpkg", "-o", "{tmp}/p.geojson",
+                                  "--spacing", "10"],
+     "needs the gis extra: pip install 'boustro[gis]'"),
+    (("rasterio",), ["plan", "{case}", "-o", "{tmp}/p.geojson", "--spacing", "10",
+                     "--altitude", "40", "--dem", "{data}/dem.tif"],
+     "needs the terrain extra: pip install 'boustro[terrain]'"),
+    (("rasterio",), ["plan", "{case}", "-o", "{tmp}/p.png", "--spacing", "10",
+                     "--background", "{data}/dem.tif"],
+     "needs the background extra: pip install 'boustro[background]'"),
+])
+def test_a_missing_extra_is_one_line_naming_it(tmp_path: Path, monkeypatch, capsys, modules,
+                                               argv, message):
+    (tmp_path / "field.gpkg").write_bytes(b"not read")
+    (tmp_path / "dem.tif").write_bytes(b"not read")
+    case = str(shared("cases", "a_L_2holes.geojson"))
+    _without(monkeypatch, *modules)
+    argv = [a.format(data=tmp_path, tmp=tmp_path, case=case) for a in argv]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("boustro: error: ") and message in err[0]
+    assert "internal error" not in err[0]
+    assert not (tmp_path / "p.geojson").exists() and not (tmp_path / "p.png").exists()
+
+
+def test_batch_on_dask_without_the_extra_names_it(tmp_path: Path, monkeypatch, capsys):
+    _without(monkeypatch, "dask", "dask.distributed")
+    fields = tmp_path / "fields.geojson"
+    fields.write_text(shared("cases", "b_convex.geojson").read_text())
+    assert main(["batch", str(fields), "-o", str(tmp_path / "out"), "--scheduler",
+                 "tcp://127.0.0.1:1", "--spacing", "20"]) == 2
+    err = capsys.readouterr().err
+    assert "boustro batch --scheduler needs the dask extra: pip install 'boustro[dask]'" in err

@@ -51,8 +51,7 @@ def test_png_and_svg_of_the_shared_cases(case_layers, tmp_path: Path):
 
 def test_leaflet_page_inlines_leaflet_and_holds_every_layer(case_layers):
     page = leaflet_page(case_layers[1])
-    if page is None:
-        pytest.skip("Leaflet was not fetched at install (no npm)")
+    assert page is not None  # Leaflet ships in the package
     p, _ = case_layers
     assert "<script src=" not in page and "<link" not in page  # nothing loaded from outside
     for name in ("Boundary", "Free space", "Cells", "Exclusion zones", "Legs", "Connections",

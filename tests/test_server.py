@@ -6,7 +6,6 @@ with the mouse, see the plan, download the .plan, drag a vertex and see the plan
 from __future__ import annotations
 
 import json
-import shutil
 import socket
 import threading
 import time
@@ -19,6 +18,7 @@ from starlette.testclient import TestClient
 
 from boustro.cli import main
 from boustro.server import MAX_BODY, create_app
+from browser import chromium, draw_l_with_zone, open_page
 from conftest import shared
 
 DATA = Path(__file__).resolve().parent / "data"
@@ -108,9 +108,14 @@ def test_oversize_bodies_are_refused(client):
 
 
 @pytest.mark.parametrize("settings,match", [
-    ({"spacing": 10, "background": "/etc/passwd"}, "not available"),
-    ({"spacing": 10, "bogus": 1}, "unrecognized arguments"),
-    ({"spacing": 10, "vehicle": "balloon"}, "invalid choice"),
+    ({"spacing": 10, "bogus": 1}, "'bogus': not a setting"),
+    ({"spacing": 10, "help": True}, "'help': not a setting"),
+    ({"spacing": 10, "version": True}, "'version': not a setting"),
+    ({"spacing": 10, "vehicle": "balloon"}, "vehicle: must be one of multirotor, fixed-wing"),
+    ({"spacing": "ten"}, "spacing: must be a number, got 'ten'"),
+    ({"spacing": 10, "sensor": [13.2]}, "sensor: must be a list of 2 numbers"),
+    ({"spacing": 10, "portrait": "yes"}, "portrait: must be true or false"),
+    ({"spacing": 10, "crs": "+proj=utm +zone=35 +init=/etc/x:1"}, "crs: a CRS that names"),
     ({"spacing": 10, "reserve": 2, "endurance": 8}, "--reserve"),
     ("spacing=10", "settings")])
 def test_bad_settings_are_named(client, settings, match):
@@ -119,30 +124,89 @@ def test_bad_settings_are_named(client, settings, match):
     assert r.status_code == 400 and match in r.json()["error"]
 
 
+#: Every spelling that once reached a file option through argparse: exact names, unique
+#: abbreviations (argparse accepted them), ``key=value`` keys, dashes for underscores.
+FILE_SPELLINGS = ["zones", "zone", "zon", "airspace", "airspac", "background", "backgr",
+                  "dem", "de", "report", "repo", "output", "input", "layer", "where",
+                  "terrain_profile", "terrain_prof", "terrain-profile", "dem={path}",
+                  "zones={path}", "spacing=10 --zones={path}", "-o", "--zones", "o"]
+
+
+@pytest.mark.parametrize("spelling", FILE_SPELLINGS)
+def test_no_setting_names_a_file_and_none_is_opened(client, tmp_path: Path, monkeypatch,
+                                                    spelling):
+    # A zones file that would plan (a zone inside the convex case): read, it would give a plan.
+    zones = tmp_path / "zones.geojson"
+    zones.write_text(json.dumps({"type": "Feature", "properties": {"kind": "exclusion"},
+                                 "geometry": {"type": "Polygon", "coordinates": [[
+                                     [23.761, 61.4985], [23.7615, 61.4985], [23.7615, 61.4988],
+                                     [23.761, 61.4985]]]}}))
+    opened: list[str] = []
+    real_open = open
+
+    def watching(file, *a, **k):
+        if str(tmp_path) in str(file):
+            opened.append(str(file))
+        return real_open(file, *a, **k)
+
+    monkeypatch.setattr("builtins.open", watching)
+    monkeypatch.setattr("io.open", watching)
+    key = spelling.replace("{path}", str(zones))
+    region = json.loads(shared("cases", "b_convex.geojson").read_text())
+    r = client.post("/api/plan", json={"region": region,
+                                       "settings": {"spacing": 20, key: str(zones)}})
+    assert r.status_code == 400, r.text
+    assert repr(key) in r.json()["error"] and "not a setting" in r.json()["error"]
+    assert "features" not in r.json()  # no plan
+    assert opened == []  # the file was never read
+    # The file exists and says nothing about it: the message is the same for a missing one.
+    r2 = client.post("/api/plan", json={"region": region, "settings": {
+        "spacing": 20, key: str(tmp_path / "missing.geojson")}})
+    assert r2.json()["error"] == r.json()["error"]
+
+
+def test_a_region_whose_crs_names_a_file_is_refused(client):
+    region = json.loads(shared("cases", "b_convex.geojson").read_text())
+    region["crs_proj4"] = "+init=/etc/passwd:x"
+    r = client.post("/api/plan", json={"region": region, "settings": {"spacing": 20}})
+    assert r.status_code == 400 and "names a file" in r.json()["error"]
+
+
+def test_settings_take_the_commands_types(client):
+    # Numbers as JSON numbers or as the command's text, and lists for nargs options.
+    region = json.loads(shared("cases", "b_convex.geojson").read_text())
+    a = client.post("/api/plan", json={"region": region, "settings": {
+        "spacing": 20, "angle": 0, "wind_speed": 3}}).json()
+    b = client.post("/api/plan", json={"region": region, "settings": {
+        "spacing": "20", "angle": "0", "wind_speed": "3"}}).json()
+    assert a == b and a["properties"]["spacing_m"] == 20 and a["properties"]["angle_deg"] == 0
+    cam = client.post("/api/plan", json={"region": region, "settings": {
+        "sensor": [13.2, 8.8], "focal": 8.8, "image": [5472, 3648], "altitude": 80,
+        "angle": 0}})
+    assert cam.status_code == 200, cam.text
+
+
 def test_a_mission_without_altitude_is_refused(client):
     region = json.loads(shared("cases", "b_convex.geojson").read_text())
     r = client.post("/api/export?format=plan", json={"region": region,
                                                      "settings": {"spacing": 10}})
-    assert r.status_code == 400 and "--altitude" in r.json()["error"]
+    assert r.status_code == 400 and "altitude" in r.json()["error"]
 
 
 def test_files_are_read_into_a_drawing(client):
     src = shared("cases", "a_L_2holes.geojson")
     r = client.post(f"/api/read?name={src.name}", content=src.read_bytes())
     assert r.status_code == 200
-    (feature,) = r.json()["features"]
-    assert feature["geometry"]["type"] == "Polygon"
-    assert len(feature["geometry"]["coordinates"]) == 3  # the L and its two zones (holes)
+    boundary, *zones = r.json()["features"]
+    assert boundary["geometry"]["type"] == "Polygon" and boundary["properties"] == {}
+    # The L's two holes as zones of their own, which the page draws as zones.
+    assert [z["properties"]["kind"] for z in zones] == ["exclusion", "exclusion"]
     kml = DATA / "bad" / "kml_without_polygon.kml"
     r = client.post(f"/api/read?name={kml.name}", content=kml.read_bytes())
     assert r.status_code == 400 and "no Polygon" in r.json()["error"]
 
 
 # -- the page in a browser ------------------------------------------------------------------
-
-def _chromium() -> str | None:
-    return shutil.which("chromium") or shutil.which("chromium-browser")
-
 
 @pytest.fixture(scope="module")
 def server_url():
@@ -163,36 +227,16 @@ def server_url():
     thread.join(5)
 
 
-@pytest.mark.skipif(_chromium() is None, reason="no Chromium installed")
+@pytest.mark.skipif(chromium() is None, reason="no Chromium installed")
 def test_draw_plan_download_and_drag_in_chromium(server_url, tmp_path: Path, mavsdk_system):
     sync_api = pytest.importorskip("playwright.sync_api")
     from mavsdk.plugins.mission_raw.mission_raw import MissionRaw
 
+    errors: list[str] = []
     with sync_api.sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=_chromium(), args=["--no-sandbox"])
-        page = browser.new_page(viewport={"width": 1200, "height": 800}, accept_downloads=True)
-        errors: list[str] = []
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(server_url + "?tiles=off")  # no network in the test: no imagery
-        page.evaluate("window.boustro.map.setView([61.5, 23.8], 18)")
+        browser, page = open_page(pw, server_url, errors)
         page.fill("#altitude", "50")
-        box = page.locator("#map").bounding_box()
-        x0, y0 = box["x"] + 250, box["y"] + 150
-
-        def clicks(points):
-            for dx, dy in points:
-                page.mouse.click(x0 + dx, y0 + dy)
-                page.wait_for_timeout(40)
-
-        # An L of about 140 m x 140 m at zoom 18 (0.29 m per pixel), and a zone in it.
-        page.click("#draw-boundary")
-        clicks([(0, 0), (480, 0), (480, 240), (240, 240), (240, 480), (0, 480), (0, 0)])
-        page.click("#draw-zone")
-        clicks([(60, 60), (160, 60), (160, 160), (60, 160), (60, 60)])
-        page.click("#place-home")
-        clicks([(-60, 540)])  # south-west of the L, outside it
-        page.wait_for_function("window.boustro.plans > 0 && !window.boustro.busy")
+        draw_l_with_zone(page)
         summary = page.inner_text("#summary")
         assert "safety check\tpassed" in summary, summary
         plan = page.evaluate("window.boustro.plan")

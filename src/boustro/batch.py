@@ -23,7 +23,7 @@ from collections.abc import Iterator
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-from .errors import BoustroError, InputError
+from .errors import BoustroError, InputError, MissingExtra
 
 COLUMNS = ("id", "status", "error", "area_m2", "path_length_m", "estimated_time_s",
            "coverage", "sorties")
@@ -193,8 +193,7 @@ class _executor:
             try:
                 from dask.distributed import Client
             except ImportError:
-                raise InputError("--scheduler needs dask.distributed: pip install "
-                                 "'boustro[dask]'") from None
+                raise MissingExtra("boustro batch --scheduler", "dask") from None
             try:
                 self.client = Client(self.args.scheduler, timeout=10)
             except OSError as e:

@@ -17,7 +17,7 @@ from . import __version__
 from .angle import MODES as ANGLE_MODES
 from .angle import choose_angle, explain
 from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset, presets
-from .errors import BoustroError, InputError, InvalidSettings, SafetyCheckFailed
+from .errors import BoustroError, InputError, InvalidSettings, MissingExtra, SafetyCheckFailed
 from .flight import ENTRIES, Launch, launch_for
 from .formats import (
     FORMATS,
@@ -695,11 +695,16 @@ def _print_result(args: argparse.Namespace, result: Plan, report: dict, written:
         print(explanation)
     for out in written:
         print(f"  wrote {out}")
-    from .render import leaflet_installed
 
-    if any(o.suffix.lower() == ".html" for o in written) and not leaflet_installed():
-        print("boustro: note: Leaflet is not installed, so the map page is a plain SVG viewer "
-              "(run 'make leaflet' in a checkout, or see the README)", file=sys.stderr)
+
+def _run_serve(args: argparse.Namespace) -> int:
+    try:
+        from .server import serve
+    except ImportError as e:
+        if e.name and e.name.split(".")[0] in ("starlette", "uvicorn"):
+            raise MissingExtra("boustro serve", "web") from None
+        raise
+    return serve(args.host, args.port, args.open)
 
 
 def _run_batch(parser: argparse.ArgumentParser, argv: list[str]) -> int:
@@ -765,9 +770,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "show":
             return _run_show(args)
         if args.command == "serve":
-            from .server import serve
-
-            return serve(args.host, args.port, args.open)
+            return _run_serve(args)
         return _run_plan(args)
     except BoustroError as e:
         if getattr(args, "debug", False):

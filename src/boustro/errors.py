@@ -17,6 +17,15 @@ class InputError(BoustroError):
     """A file that cannot be read or understood (missing, truncated, not JSON/WKT/KML, ...)."""
 
 
+class MissingExtra(InputError):
+    """A feature whose optional dependencies (an extra of the package) are not installed:
+    ``what`` needs the ``extra``, and the message says how to install it."""
+
+    def __init__(self, what: str, extra: str) -> None:
+        self.what, self.extra = what, extra
+        super().__init__(f"{what} needs the {extra} extra: pip install 'boustro[{extra}]'")
+
+
 class InvalidSettings(BoustroError, ValueError):
     """A survey setting out of range; the message names the parameter by its Python name
     (``spacing``, ``boundary_margin``); the CLI shows the matching flag instead."""

@@ -64,13 +64,13 @@ class Background:
 def load_background(path: str | Path, crs: str | None, max_pixels: int = 2000) -> Background:
     """A georeferenced image (e.g. a GeoTIFF orthophoto) warped into the plan's local frame
     (needs the ``rasterio`` extra), at most ``max_pixels`` on its longer side."""
-    from .errors import InputError, InvalidSettings
+    from .errors import InputError, InvalidSettings, MissingExtra
 
     try:
         import rasterio
         from rasterio.warp import Resampling, calculate_default_transform, reproject
     except ImportError:
-        raise InvalidSettings("background", "needs rasterio (pip install rasterio)") from None
+        raise MissingExtra("a background image (background)", "background") from None
     if crs is None or crs == "local":
         raise InvalidSettings("background", "the plan's coordinates have no known CRS")
     try:
@@ -481,13 +481,9 @@ def _summary_html(summary: dict) -> str:
                    for k, v in summary_rows(summary))
 
 
-def leaflet_installed() -> bool:
-    """Whether map pages get Leaflet (fetched at install time; see the README)."""
-    return _leaflet() is not None
-
-
 def _leaflet() -> tuple[str, str] | None:
-    """Leaflet's script and style, when the install fetched them (see the Makefile)."""
+    """Leaflet's script and style, shipped in the package (``data/leaflet``); ``None`` only
+    in a broken install."""
     from importlib import resources
 
     base = resources.files("boustro").joinpath("data/leaflet")

@@ -5,7 +5,7 @@ declare (FastAPI's pydantic would validate a second time what the command's own 
 already validate), and Starlette's test client drives it in the tests. Planning is CPU work,
 run in a worker thread so the server keeps answering while it plans.
 
-API (JSON), the same options as ``boustro plan`` with underscores for dashes:
+API (JSON), the options of ``boustro plan`` that name no file, with underscores for dashes:
 
 - ``POST /api/plan``: ``{"region": <GeoJSON>, "settings": {"spacing": 10, "margin": 5, ...}}``
   gives the plan as the command's GeoJSON (the summary under ``properties``).
@@ -15,9 +15,10 @@ API (JSON), the same options as ``boustro plan`` with underscores for dashes:
 - ``POST /api/read?name=FILE``: a region file's bytes (GeoJSON, KML/KMZ, WKT) as the page's
   drawing (lon/lat GeoJSON).
 - Bad input: HTTP 400 and ``{"error": "<the command's message>"}``; a body over
-  :data:`MAX_BODY` bytes: 413. Options that name files on the server (``background``,
-  ``airspace``, ``report``, ``output``) are refused; nothing is read from or written to the
-  server's disk but the temporary file an export is written to before it is sent.
+  :data:`MAX_BODY` bytes: 413. The settings are an allow-list (:data:`SETTINGS`) of exact
+  names, none naming a file: any other name is a 400 naming it. Nothing is read from or
+  written to the server's disk but the temporary file an export is written to before it is
+  sent.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from __future__ import annotations
 import argparse
 import io
 import json
+import re
 import tempfile
 import zipfile
 from pathlib import Path
@@ -36,15 +38,36 @@ from starlette.responses import HTMLResponse, JSONResponse, Response
 from starlette.routing import Route
 
 from . import cli
-from .errors import BoustroError
+from .errors import BoustroError, MissingExtra
 from .formats import FORMATS, write_output
 from .formats.geojson import parse_geojson, plan_to_geojson
+from .region import EXCLUSION_KINDS
 
 #: Largest request body (bytes): a drawn field with a few thousand vertices is far below.
 MAX_BODY = 2_000_000
-#: Options that name a file on the server's disk: not available through the API.
-FILE_OPTIONS = frozenset({"background", "airspace", "report", "output", "input", "layer",
-                          "where", "dem", "terrain_profile", "zones", "debug", "quiet"})
+#: The settings the API takes: the command's options (underscores for dashes) that name no file
+#: on the server and print nothing. An allow-list, matched exactly: any other name, an
+#: abbreviation or a ``key=value`` key included, is refused with a 400 naming it.
+SETTINGS = frozenset({
+    "spacing", "margin", "boundary_margin", "angle", "crs", "origin",
+    "camera", "sensor", "focal", "image", "portrait", "altitude", "gsd", "side_overlap",
+    "front_overlap", "speed",
+    "wind_speed", "wind_from", "airspeed", "vehicle", "turn_radius",
+    "home", "finish", "turnaround", "entry",
+    "endurance", "reserve", "climb_rate", "descent_rate", "sortie_overlap", "autopilot",
+    "max_items",
+})
+#: PROJ and WKT parameters that name a file (init files, grids): a CRS that holds one could
+#: make the server read from its disk, so the API refuses it.
+_CRS_FILE = re.compile(r"init\s*=|grids?\s*=|PARAMETERFILE|[/\\]", re.IGNORECASE)
+#: OGC's CRS addresses (resolved from PROJ's database, not fetched), left out of that search.
+_OGC_URL = re.compile(r"https?://www\.opengis\.net/def/crs/[A-Za-z0-9./:_-]+")
+
+
+def names_file(crs: object) -> bool:
+    """Whether a CRS given to the API (a string, or a GeoJSON ``crs`` member) could name a
+    file on the server."""
+    return bool(_CRS_FILE.search(_OGC_URL.sub("", json.dumps(crs))))
 #: Export formats by name, with the extension the command would give them.
 EXTENSIONS = {"geojson": ".geojson", "qgc-plan": ".plan", "waypoints": ".waypoints",
               "kml": ".kml", "kmz": ".kmz", "csv": ".csv", "dji-wpml": ".dji.kmz",
@@ -60,54 +83,85 @@ class ApiError(Exception):
         self.message, self.status = message, status
 
 
-class _RaisingParser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:
-        raise ApiError(message)
-
-
-def options(settings: object) -> list[str]:
-    """``--flag=value`` arguments of ``boustro plan`` from a settings object."""
+def request_args(settings: object, fmt: str) -> argparse.Namespace:
+    """The command's options for a plan written as ``fmt``, from the API's ``settings``: the
+    command's defaults, with each allowed setting (:data:`SETTINGS`) converted as the
+    command converts its flag. Never argv: nothing is parsed, so nothing is abbreviated."""
     if not isinstance(settings, dict):
         raise ApiError("\"settings\" must be an object of the command's options")
-    argv: list[str] = []
+    parser = cli._parser()
+    plan = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    actions = {a.dest: a for a in plan.choices["plan"]._actions}
+    args = argparse.Namespace(**{dest: a.default for dest, a in actions.items()
+                                 if dest != "help"})
+    args.command, args.input, args.output, args.format = ("plan", "drawing.geojson",
+                                                          [f"plan{EXTENSIONS[fmt]}"], fmt)
+    args.quiet = True
     for key, value in settings.items():
-        if not isinstance(key, str) or key in FILE_OPTIONS:
-            raise ApiError(f"{key}: not available here (it names a file or is for the "
-                           "command line)")
-        flag = "--" + key.replace("_", "-")
-        if value is None or value is False:
-            continue
-        if value is True:
-            argv.append(flag)
-        elif isinstance(value, list | tuple):
-            if key == "home":
-                argv.append(f"{flag}={','.join(str(v) for v in value)}")
-            else:
-                argv += [flag, *(str(v) for v in value)]
-        elif isinstance(value, str | int | float):
-            argv.append(f"{flag}={value}")
-        else:
-            raise ApiError(f"{flag}: must be a number, a string or a list")
-    return argv
+        if not isinstance(key, str) or key not in SETTINGS:
+            raise ApiError(f"{key!r}: not a setting of the API (its settings are the "
+                           "command's options with underscores, exactly, and none that "
+                           "names a file)")
+        if value is not None:
+            setattr(args, key, _setting(actions[key], key, value))
+    if names_file(args.crs):
+        raise ApiError("crs: a CRS that names a file (init=, grids) is not available here")
+    return args
+
+
+def _setting(action: argparse.Action, key: str, value: object) -> object:
+    """``value`` as the command's option ``action`` would hold it; a 400 naming ``key``."""
+    if isinstance(action, argparse._StoreTrueAction):
+        if not isinstance(value, bool):
+            raise ApiError(f"{key}: must be true or false, got {value!r}")
+        return value
+    if key == "home":  # the command's X,Y text
+        if isinstance(value, list | tuple):
+            value = ",".join(str(v) for v in value)
+        if not isinstance(value, str):
+            raise ApiError(f"{key}: must be [x, y] or \"x,y\", got {value!r}")
+        return value
+    if action.nargs is not None:
+        if not isinstance(value, list | tuple) or len(value) != action.nargs:
+            raise ApiError(f"{key}: must be a list of {action.nargs} numbers, got {value!r}")
+        return [_scalar(action, key, v) for v in value]
+    return _scalar(action, key, value)
+
+
+def _scalar(action: argparse.Action, key: str, value: object) -> object:
+    if isinstance(value, bool) or not isinstance(value, str | int | float):
+        raise ApiError(f"{key}: must be a number or a string, got {value!r}")
+    try:
+        out = action.type(str(value)) if action.type is not None else str(value)
+    except ValueError:
+        what = {float: "a number", int: "a whole number"}.get(action.type, "valid")
+        raise ApiError(f"{key}: must be {what}, got {value!r}") from None
+    if action.choices is not None and out not in action.choices:
+        raise ApiError(f"{key}: must be one of {', '.join(map(str, action.choices))}, got "
+                       f"{value!r}")
+    return out
 
 
 def plan_body(body: object, fmt: str = "geojson") -> cli.Planned:
     """Plan a request body as ``boustro plan`` would, for an output of format ``fmt``."""
     if not isinstance(body, dict) or not isinstance(body.get("region"), dict):
         raise ApiError("the body must be {\"region\": <GeoJSON>, \"settings\": {...}}")
-    parser = cli._parser(_RaisingParser)
+    args = request_args(body.get("settings", {}), fmt)
+    region = body["region"]
+    for member in ("crs_proj4", "crs"):
+        if names_file(region.get(member, "")):
+            raise ApiError(f"region: a {member} that names a file (init=, grids) is not "
+                           "available here")
     ext = EXTENSIONS[fmt]
-    args = parser.parse_args(["plan", "drawing.geojson", "-o", f"plan{ext}", "--format", fmt,
-                              *options(body.get("settings", {}))])
     try:
-        rings = parse_geojson(json.dumps(body["region"]), "drawing")
+        rings = parse_geojson(json.dumps(region), "drawing")
         _, mission, _ = cli.survey_settings(args)
         if fmt in ("qgc-plan", "waypoints", "csv", "dji-wpml") and mission is None:
-            raise ApiError("--altitude: a mission file needs --altitude (or a camera with "
-                           "--gsd)")
+            raise ApiError("altitude: a mission file needs an altitude (or a camera with a "
+                           "GSD)")
         return cli.plan_request(args, rings, [Path(f"plan{ext}")])
     except BoustroError as e:
-        raise ApiError(cli.error_message(e, parser)) from None
+        raise ApiError(cli.error_message(e, cli._parser())) from None
 
 
 def export(done: cli.Planned, fmt: str) -> tuple[bytes, str]:
@@ -173,7 +227,7 @@ async def api_export(request: Request) -> Response:
 
 def drawing_of(rings) -> dict:
     """Rings read from a file as the page's drawing: a GeoJSON FeatureCollection in lon/lat,
-    a polygon per boundary with its holes, ``kind: exclusion`` for zones, the home point."""
+    a polygon per ring, ``kind: exclusion`` for zones (holes included), the home point."""
     if rings.crs is not None:
         if rings.crs == "local":
             raise ApiError("the file is in local metres with no place on Earth: open a file "
@@ -191,21 +245,25 @@ def drawing_of(rings) -> dict:
         pts = [[float(a), float(b)] for a, b in zip(x, y, strict=True)]
         return pts + pts[:1] if pts and pts[0] != pts[-1] else pts
 
-    groups: dict[object, list] = {}
-    for k, r in enumerate(rings.rings):
-        groups.setdefault(r.group if r.group is not None else f"ring {k}", []).append(r)
+    # Zones as features of their own (``kind: exclusion``, with their margin), not as holes
+    # of a boundary: the page draws, edits and moves them as zones.
+    # A hole is a zone of a boundary, and an island (surveyed again) of a zone.
+    def zone(r) -> bool:
+        return (r.kind or "").strip().lower() in EXCLUSION_KINDS
+
+    outer_is_zone = {r.group: zone(r) for r in rings.rings if not r.hole and r.group is not None}
     features = []
-    for members in groups.values():
-        outer = [r for r in members if not r.hole]
-        for o in outer:
-            holes = [ring(r) for r in members if r.hole] if len(outer) == 1 else []
-            props: dict = {}
-            if o.kind == "exclusion":
-                props["kind"] = "exclusion"
-                if o.margin is not None:
-                    props["margin"] = o.margin
-            features.append({"type": "Feature", "properties": props,
-                             "geometry": {"type": "Polygon", "coordinates": [ring(o), *holes]}})
+    for r in rings.rings:
+        is_zone = not outer_is_zone.get(r.group, False) if r.hole else zone(r)
+        props: dict = {}
+        if is_zone:
+            props["kind"] = "exclusion"
+            if r.margin is not None:
+                props["margin"] = r.margin
+        elif r.hole or r.kind is not None:
+            props["kind"] = "boundary"
+        features.append({"type": "Feature", "properties": props,
+                         "geometry": {"type": "Polygon", "coordinates": [ring(r)]}})
     if rings.home is not None:
         x, y = to_ll(*rings.home)
         features.append({"type": "Feature", "properties": {"kind": "home"},
@@ -270,7 +328,10 @@ def create_app() -> Starlette:
 
 def serve(host: str = "127.0.0.1", port: int = 8765, open_browser: bool = False) -> int:
     """Run the app with uvicorn until interrupted."""
-    import uvicorn
+    try:
+        import uvicorn
+    except ImportError:
+        raise MissingExtra("boustro serve", "web") from None
 
     if open_browser:
         import threading

@@ -1,6 +1,6 @@
 """The interactive planner's page (``data/planner.html``): one HTML document with Leaflet and
-Leaflet-Geoman inlined (fetched from the npm registry at install time), so that it loads
-nothing from the network but the satellite tiles (and a plain background when offline).
+Leaflet-Geoman inlined (shipped in the package under ``data/``, with their licences), so that
+it loads nothing from the network but the satellite tiles (and a plain background offline).
 
 The page keeps the drawing (boundaries, zones each with its own margin, the home point) as
 Leaflet layers, sends it with the settings to ``POST /api/plan`` after every edit (debounced),
@@ -24,11 +24,6 @@ def _asset(folder: str, name: str) -> str:
         return path.read_text(encoding="utf-8")
     except FileNotFoundError:
         return ""
-
-
-def installed() -> bool:
-    """Whether Leaflet and Leaflet-Geoman were fetched (``make leaflet``)."""
-    return bool(_asset("leaflet", "leaflet.js")) and bool(_asset("geoman", "leaflet-geoman.js"))
 
 
 def page_html() -> str:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, MissingExtra
 from ..geo import LONLAT, transformer
 from ..terrain import Terrain
 
@@ -25,8 +25,7 @@ def read_dem(path: str | Path, frame) -> Terrain:
     try:
         import rasterio
     except ImportError:
-        raise InputError(f"{path}: reading a DEM needs rasterio: pip install "
-                         "'boustro[background]'") from None
+        raise MissingExtra(f"{path}: reading a DEM", "terrain") from None
     p = Path(path)
     if not p.is_file():
         raise InputError(f"{p}: no such file (--dem)")

@@ -20,7 +20,7 @@ import numpy as np
 import shapely
 from shapely.geometry import mapping
 
-from ..errors import InputError
+from ..errors import InputError, MissingExtra
 from ..geometry import polygons_of
 from ..region import Rings
 from .geojson import parse_geojson
@@ -120,8 +120,7 @@ def layer_features(path: str | Path, layer: str | None = None, where: str | None
         import pyogrio
         import pyogrio.raw
     except ImportError:
-        raise InputError(f"{path}: reading this format needs GDAL: pip install "
-                         "'boustro[gis]'") from None
+        raise MissingExtra(f"{path}: reading this format (through GDAL)", "gis") from None
     p = Path(path)
     try:
         layers = [str(row[0]) for row in pyogrio.list_layers(p)]

@@ -1,0 +1,169 @@
+"""The planner's page (boustro.web, data/planner.html) is honest about its state, in a real
+Chromium through Playwright: errors clear the plan and the summary, every file goes through
+the server's readers, each tool disarms the others, the straight-RTL stretches are drawn and
+a file's zones arrive as zones."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from browser import L_FIELD, L_ZONE, chromium, clicks, draw_l_with_zone, open_page
+from conftest import shared
+
+pytest.importorskip("starlette")
+sync_api = pytest.importorskip("playwright.sync_api")
+
+pytestmark = pytest.mark.skipif(chromium() is None, reason="no Chromium installed")
+
+
+@pytest.fixture(scope="module")
+def pw():
+    with sync_api.sync_playwright() as p:
+        yield p
+
+
+@pytest.fixture
+def page(pw, server_url):
+    errors: list[str] = []
+    browser, page = open_page(pw, server_url, errors)
+    page.page_errors = errors
+    yield page
+    browser.close()
+    assert uncaught(page) == []
+
+
+def uncaught(page) -> list[str]:
+    """The page's errors, less the browser's note of each 400 the API answered."""
+    return [e for e in page.page_errors if "status of 400" not in e]
+
+
+def kinds(page) -> list[str]:
+    """The kinds of the drawing's features, as the page sends them."""
+    return [f["properties"].get("kind", "boundary") for f in
+            page.evaluate("window.boustro.body.region.features")]
+
+
+def wait_plan(page, n: int = 1) -> None:
+    page.wait_for_function(f"window.boustro.plans >= {n} && !window.boustro.busy")
+
+
+def test_an_error_clears_the_plan_and_the_summary(page):
+    draw_l_with_zone(page, home=False)
+    assert "safety check\tpassed" in page.inner_text("#summary")
+    assert page.locator("path.boustro-leg").count() > 0
+    page.fill("#margin", "500")  # the margins eat the whole field: a 400
+    page.dispatch_event("#margin", "change")
+    page.wait_for_function("window.boustro.errors.length > 0 && !window.boustro.busy")
+    assert page.inner_text("#summary") == ""
+    assert page.locator("path.boustro-leg").count() == 0
+    assert "no free space" in page.inner_text("#messages")
+    assert page.evaluate("window.boustro.plan") is None
+
+
+def test_busy_shows_while_a_request_runs(page):
+    release = []
+    page.route("**/api/plan", lambda route: release.append(route))
+    page.click("#draw-boundary")
+    clicks(page, L_FIELD)
+    page.wait_for_function("document.getElementById('busy').classList.contains('on')")
+    page.wait_for_timeout(100)
+    assert release and page.is_visible("#busy")
+    release[0].continue_()
+    wait_plan(page)
+    assert not page.evaluate("document.getElementById('busy').classList.contains('on')")
+
+
+def test_a_geojson_in_a_metric_crs_opens_where_it_is(page):
+    page.set_input_files("#file", str(shared("cases", "a_L_2holes.local.geojson")))
+    wait_plan(page)
+    assert page.inner_text("#messages").count("error") == 0
+    assert kinds(page) == ["boundary", "exclusion", "exclusion"]
+    lon, lat = page.evaluate("window.boustro.body.region.features[0].geometry.coordinates[0][0]")
+    assert 23.79 < lon < 23.81 and 61.49 < lat < 61.51  # near the origin its CRS names
+
+
+def test_a_file_that_is_not_json_is_an_error_on_the_page(page, tmp_path: Path):
+    bad = tmp_path / "broken.geojson"
+    bad.write_text("{ this is not JSON")
+    page.set_input_files("#file", str(bad))
+    page.wait_for_function("window.boustro.errors.length > 0 && !window.boustro.busy")
+    text = page.inner_text("#messages")
+    assert "broken.geojson" in text and "JSON" in text
+    assert uncaught(page) == []  # said on the page, not an uncaught error
+
+
+def test_a_files_zones_are_zones(page):
+    page.set_input_files("#file", str(shared("cases", "a_L_2holes.geojson")))
+    wait_plan(page)
+    assert kinds(page) == ["boundary", "exclusion", "exclusion"]
+    zones = page.evaluate("""window.boustro.drawing().filter((l) => l.boustroKind === 'zone')
+        .map((l) => [l.options.color, !!l.getPopup()])""")
+    assert zones == [["#c0392b", True], ["#c0392b", True]]  # red, with the margin popup
+    plan = page.evaluate("window.boustro.plan")
+    assert plan["properties"]["self_check"] == "passed"
+
+
+def test_place_home_is_disarmed_by_another_tool(page):
+    page.click("#place-home")
+    page.click("#draw-boundary")  # changed my mind: the first vertex is not home
+    clicks(page, L_FIELD)
+    wait_plan(page)
+    assert "home" not in kinds(page)
+    page.click("#place-home")
+    page.click("#draw-zone")
+    clicks(page, L_ZONE)
+    wait_plan(page, 2)
+    assert kinds(page) == ["boundary", "exclusion"]
+
+
+def test_a_cancelled_zone_leaves_no_zone_behind(page):
+    page.click("#draw-zone")
+    page.evaluate("window.boustro.map.pm.disableDraw()")  # what the toolbar's Cancel does
+    page.click(".leaflet-pm-icon-polygon")  # a polygon from Geoman's own toolbar
+    clicks(page, L_FIELD)
+    wait_plan(page)
+    assert kinds(page) == ["boundary"]
+
+
+def test_the_straight_rtl_stretches_the_warning_names_are_drawn(page):
+    page.click("#draw-boundary")
+    clicks(page, L_FIELD)
+    page.click("#draw-zone")
+    clicks(page, L_ZONE)
+    page.click("#place-home")
+    clicks(page, [(-100, 110)])  # west of the zone: from the east arm the line home crosses it
+    wait_plan(page)
+    plan = page.evaluate("window.boustro.plan")
+    unsafe = [f for f in plan["features"] if f["properties"]["kind"] == "rtl_unsafe"]
+    assert unsafe and "rtl_unsafe" in page.inner_text("#messages")
+    assert page.locator("path.boustro-rtl_unsafe").count() == len(unsafe)
+
+
+@pytest.fixture(scope="module")
+def server_url():
+    import socket
+    import threading
+    import time
+
+    import uvicorn
+
+    from boustro.server import create_app
+
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    server = uvicorn.Server(uvicorn.Config(create_app(), host="127.0.0.1", port=port,
+                                           log_level="warning"))
+    thread = threading.Thread(target=server.run, daemon=True)
+    thread.start()
+    while not server.started:
+        time.sleep(0.02)
+    yield f"http://127.0.0.1:{port}/"
+    server.should_exit = True
+    thread.join(5)
+
+
+

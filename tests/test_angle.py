@@ -70,15 +70,16 @@ def test_fast_search_is_within_half_a_percent_of_the_exhaustive(name, wind, home
 
 def test_the_thorough_search_plans_every_refinement_angle():
     # a_L_2holes at 15 m in 6 m/s from 300 degrees (14 m/s): its plan time jumps between
-    # angles half a degree apart (bench-search), and the fast search's two best-scored
-    # refinement angles miss where the exhaustive search lands; planning all four of each
-    # refinement finds it.
+    # angles half a degree apart (bench-search). Planning all four angles of each refinement
+    # lands within half a percent of the exhaustive search, and never behind the fast
+    # search. (Before flights without a launch point flew back to their start, the fast
+    # search missed by over 5 % here; with the way back counted it is within 1 %.)
     reg, _ = prepare_region(read_rings(shared("cases", "a_L_2holes.local.geojson")))
     s, veh, wind = boustro.Settings(15, margin=5), Vehicle(14), Wind(6, 300)
     fast = choose_angle(reg, s, wind, veh)
     thorough = choose_angle(reg, s, wind, veh, mode="thorough")
     full = choose_angle(reg, s, wind, veh, exhaustive=True)
-    assert fast.time.total > 1.05 * full.time.total
+    assert thorough.time.total <= fast.time.total + 1e-6
     assert thorough.time.total <= 1.005 * full.time.total
     assert fast.evaluated < thorough.evaluated < full.evaluated
 

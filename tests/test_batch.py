@@ -238,3 +238,109 @@ def test_a_fault_of_ours_in_one_field_is_its_row_not_the_batchs_end(tmp_path: Pa
     assert row["status"] == "error"
     assert row["error"].startswith("internal error: ValueError: boom (a fault in boustro")
     assert not list(tmp_path.iterdir())
+
+
+def _poly(ring, **props) -> dict:
+    ring = [list(map(float, p)) for p in ring]
+    return {"type": "Feature", "properties": props,
+            "geometry": {"type": "Polygon", "coordinates": [ring + ring[:1]]}}
+
+
+def _park(tmp_path: Path) -> tuple[Path, list[Polygon]]:
+    """A concave park (local metres placed at 23.8 E, 61.5 N) with 22 buildings as
+    ``kind: exclusion`` features, two of them on its edge, and a building outside it."""
+    outer = [(0, 0), (300, 0), (300, 120), (180, 120), (180, 220), (0, 220)]
+    buildings = []
+    for i in range(20):
+        x, y = 20 + 50 * (i % 5), 20 + 45 * (i // 5)
+        if x > 160 and y > 100:
+            x, y = x - 120, y + 0  # keep them in the park's west arm
+        buildings.append([(x, y), (x + 14, y), (x + 14, y + 10), (x, y + 10)])
+    buildings += [[(290, 50), (310, 50), (310, 60), (290, 60)],  # on the east edge
+                  [(-10, 100), (8, 100), (8, 112), (-10, 112)]]  # on the west edge
+    outside = [(400, 400), (420, 400), (420, 420), (400, 420)]
+    feats = [_park_field := _poly(outer, name="park")]
+    feats += [_poly(b, kind="exclusion", name=f"building {i}") for i, b in enumerate(buildings)]
+    feats.append(_poly(outside, kind="exclusion", name="far shed"))
+    src = tmp_path / "park.geojson"
+    src.write_text(json.dumps({"type": "FeatureCollection", "features": feats,
+                               "crs_proj4": "+proj=tmerc +lat_0=61.5 +lon_0=23.8 +k=1 +x_0=0 "
+                                            "+y_0=0 +ellps=WGS84 +units=m +no_defs"}))
+    assert _park_field["properties"]["name"] == "park"
+    return src, [Polygon(b) for b in buildings]
+
+
+def test_a_park_with_its_buildings_as_features_is_one_field_that_keeps_every_margin(
+        tmp_path: Path, capsys):
+    src, buildings = _park(tmp_path)
+    out = tmp_path / "out"
+    assert main(["batch", str(src), "-o", str(out), "--id-field", "name", "--formats",
+                 "geojson,plan", "--spacing", "10", "--altitude", "40", "--angle", "0",
+                 "--workers", "1", "-q"]) == 0
+    assert "1 zone lie in or touch no field" in capsys.readouterr().err
+    (row,) = _summary(out)
+    assert row["id"] == "park" and row["status"] == "planned"
+    doc = json.loads((out / "park.geojson").read_text())
+    path = shapely.union_all([shapely.geometry.shape(f["geometry"]) for f in doc["features"]
+                              if f["properties"]["kind"] == "path"])
+    assert min(b.distance(path) for b in buildings) >= 5 - 1e-3
+    fences = json.loads((out / "park.plan").read_text())["geoFence"]["polygons"]
+    assert sum(not f["inclusion"] for f in fences) == 22  # every building, none far away
+    # The same plan as `boustro plan` on the whole file.
+    alone = tmp_path / "plan.geojson"
+    assert main(["plan", str(src), "-o", str(alone), "--spacing", "10", "--angle", "0",
+                 "-q"]) == 0
+    want = json.loads(alone.read_text())["properties"]
+    got = doc["properties"]
+    for key in ("path_length_m", "legs", "coverage", "min_zone_clearance_m"):
+        assert got[key] == want[key], key
+
+
+def test_nested_rings_and_zones_files_plan_as_plan_does(tmp_path: Path):
+    # Two fields; the first holds a pond given as a plain polygon (a zone by nesting) with an
+    # island in it (surveyed again); a zones file adds a shed to the second.
+    a = [(0, 0), (200, 0), (200, 150), (0, 150)]
+    pond = [(60, 40), (140, 40), (140, 110), (60, 110)]
+    island = [(90, 65), (110, 65), (110, 85), (90, 85)]
+    b = [(300, 0), (450, 0), (450, 150), (300, 150)]
+    crs = "+proj=tmerc +lat_0=61.5 +lon_0=23.8 +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m"
+    src = tmp_path / "two.geojson"
+    src.write_text(json.dumps({"type": "FeatureCollection", "crs_proj4": crs, "features": [
+        _poly(a, name="a"), _poly(pond, name="pond"), _poly(island, name="island"),
+        _poly(b, name="b")]}))
+    zones = tmp_path / "sheds.geojson"
+    zones.write_text(json.dumps({"type": "FeatureCollection", "crs_proj4": crs, "features": [
+        _poly([(350, 50), (380, 50), (380, 80), (350, 80)], name="shed")]}))
+    out = tmp_path / "out"
+    opts = ["--spacing", "10", "--angle", "0", "-q"]
+    assert main(["batch", str(src), "-o", str(out), "--id-field", "name", "--workers", "1",
+                 "--zones", str(zones), *opts]) == 0
+    rows = {r["id"]: r for r in _summary(out)}
+    assert set(rows) == {"a", "b"} and all(r["status"] == "planned" for r in rows.values())
+    for name, feats in (("a", [_poly(a), _poly(pond), _poly(island)]), ("b", [_poly(b)])):
+        one = tmp_path / f"{name}.geojson"
+        one.write_text(json.dumps({"type": "FeatureCollection", "crs_proj4": crs,
+                                   "features": feats}))
+        alone = tmp_path / f"{name}-plan.geojson"
+        assert main(["plan", str(one), "-o", str(alone), "--zones", str(zones), *opts]) == 0
+        want = json.loads(alone.read_text())["properties"]
+        got = json.loads((out / f"{name}.geojson").read_text())["properties"]
+        for key in ("path_length_m", "legs", "coverage", "min_zone_clearance_m"):
+            assert got[key] == want[key], (name, key)
+    got_b = json.loads((out / "b.geojson").read_text())["properties"]
+    assert got_b["min_zone_clearance_m"] >= 5 - 1e-3  # the shed is b's zone
+
+
+def test_a_repeated_id_gets_a_suffix_and_the_batch_goes_on(tmp_path: Path, capsys):
+    src = tmp_path / "dup.geojson"
+    sq = [(0, 0), (100, 0), (100, 100), (0, 100)]
+    src.write_text(json.dumps({"type": "FeatureCollection", "crs_proj4": UTM34, "features": [
+        _poly([(500000 + x, 6800000 + y) for x, y in sq], name="x"),
+        _poly([(500300 + x, 6800000 + y) for x, y in sq], name="x")]}))
+    out = tmp_path / "out"
+    assert main(["batch", str(src), "-o", str(out), "--id-field", "name", "--spacing", "20",
+                 "--angle", "0", "--workers", "1", "-q"]) == 0
+    assert [r["id"] for r in _summary(out)] == ["x", "x-2"]
+    assert all(r["status"] == "planned" for r in _summary(out))
+    err = capsys.readouterr().err
+    assert "--id-field 'name' repeats" in err and "feature 1 ('x' -> x-2)" in err

@@ -4,6 +4,7 @@ planner, that break one invariant each, and the failure names what and where."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from shapely.geometry import LineString
 
 import boustro
@@ -69,3 +70,20 @@ def test_a_transition_through_the_zone_fails():
     assert any("exclusion zone" in f for f in report.failures)
     assert any("transitions leave the free space" in f for f in report.failures)
     assert LineString(path).distance(reg.zones[0].polygon) == 0
+
+
+def test_coverage_counts_the_legs_not_the_connections_along_the_boundary():
+    # A 100 x 50 field, margin 5: free space x 5..95, y 5..45 (3600 m^2). Spacing 10, two
+    # legs at y = 10 and y = 40 cover y 5..15 and 35..45 of it: 2 * 90 * 10 = 1800 m^2, half.
+    # The connection up the east wall (x = 95, y 10..40) flies with the camera off: counted,
+    # it would add x 90..95, y 15..35 (100 m^2, 2.8 points).
+    reg = boustro.region_from_polygon(rect(0, 0, 100, 50))
+    s = boustro.Settings(10, margin=5)
+    free = spaces_for(reg, s).free
+    legs = (Leg((5.0, 10.0), (95.0, 10.0), 0, 0), Leg((95.0, 40.0), (5.0, 40.0), 0, 1))
+    conn = Piece("connection", np.array([[95.0, 10.0], [95.0, 40.0]]))
+    path = np.array([[5.0, 10.0], [95.0, 10.0], [95.0, 40.0], [5.0, 40.0]])
+    report = check_plan(reg, s, free, legs, (conn,), (path,))
+    assert report.ok
+    assert report.covered_area == pytest.approx(1800.0, abs=0.5)
+    assert report.coverage == pytest.approx(0.5, abs=2e-4)

@@ -227,7 +227,12 @@ def test_an_airspace_that_misses_home_is_refused():
     with pytest.raises(InvalidSettings, match="outside the airspace"):
         launch_for(reg, s, (-50.0, 50.0), box(-10, -10, 210, 110))
     launch = launch_for(reg, s, (-50.0, 50.0), box(-60, -10, 210, 110))
-    assert shapely.equals(launch.airspace, box(-60, -10, 210, 110))
+    # The given airspace is the fence; the aircraft flies the fence margin (3 m) inside it.
+    assert shapely.equals(launch.fence, box(-60, -10, 210, 110))
+    assert shapely.equals(launch.airspace, box(-57, -7, 207, 107))
+    with pytest.raises(InvalidSettings, match=r"2\.0 m from the airspace's edge, inside the "
+                                              r"fence margin \(3 m\)"):
+        launch_for(reg, s, (-58.0, 50.0), box(-60, -10, 210, 110))
 
 
 def test_turnaround_runs_past_the_leg_ends_up_to_the_boundary():

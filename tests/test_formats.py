@@ -42,7 +42,9 @@ def test_mission_items_follow_the_flight(planned):
     p, _ = planned
     (items,) = mission_items(p, MS)
     cmds = [it.command for it in items]
-    assert cmds[0] == 22 and cmds[1] == 178 and cmds[-1] == 20
+    # Without a launch point: back where it took off (a planned transit), and lands there.
+    assert cmds[0] == 22 and cmds[1] == 178 and cmds[-1] == 21
+    assert (items[-1].x, items[-1].y) == (items[0].x, items[0].y)
     assert cmds.count(206) == 2 * len(p.legs)  # on at each leg start, off at each end
     on = [it for it in items if it.kind == "trigger_on"]
     assert all(it.params[0] == 12.0 for it in on)
@@ -66,7 +68,7 @@ def test_waypoints_load_in_pymavlink(planned, tmp_path: Path):
     assert n == len(items) + 1  # row 0 is home
     got = [loader.wp(i) for i in range(1, n)]
     assert [w.command for w in got] == [it.command for it in items]
-    positioned = [w for w in got if w.command in (16, 22)]
+    positioned = [w for w in got if w.command in (16, 21, 22)]
     for w, (lon, lat), it in zip(positioned, ll, pos, strict=True):
         assert w.x == pytest.approx(lat, abs=1e-7) and w.y == pytest.approx(lon, abs=1e-7)
         assert w.z == pytest.approx(it.altitude)
@@ -87,15 +89,16 @@ def test_plan_loads_in_mavsdk(planned, tmp_path: Path, mavsdk_system):
     items, pos, ll = expected(p, frame)
     assert len(data.mission_items) == len(items)
     assert [m.command for m in data.mission_items] == [it.command for it in items]
-    got = [m for m in data.mission_items if m.command in (16, 22)]
+    got = [m for m in data.mission_items if m.command in (16, 21, 22)]
     for m, (lon, lat), it in zip(got, ll, pos, strict=True):
         assert m.x == round(lat * 1e7) or abs(m.x - lat * 1e7) <= 1
         assert abs(m.y - lon * 1e7) <= 1
         assert m.z == pytest.approx(it.altitude)
         assert m.frame == 3
-    # Fence: one inclusion polygon (5001) for the boundary, one exclusion (5002) per zone.
+    # Fence: one inclusion polygon (5001), the boundary grown by the fence margin, one
+    # exclusion (5002) per zone.
     cmds = [g.command for g in data.geofence_items]
-    n_bound = sum(len(b.coords) for b in p.region.boundaries)
+    n_bound = sum(len(g.exterior.coords) - 1 for g in p.fence.geoms)
     n_zones = sum(len(z.ring.coords) for z in p.region.zones)
     assert cmds.count(5001) == n_bound and cmds.count(5002) == n_zones
 
@@ -239,3 +242,31 @@ def test_failed_write_leaves_no_file(planned, tmp_path: Path, monkeypatch):
     with pytest.raises(RuntimeError):
         write_output(tmp_path / "m.plan", p, frame, MS)
     assert list(tmp_path.iterdir()) == []
+
+
+KML_FIELD = """<?xml version="1.0" encoding="UTF-8"?>
+<kml xmlns="http://www.opengis.net/kml/2.2"><Document>
+<Placemark><name>field</name><Polygon><outerBoundaryIs><LinearRing><coordinates>
+23.800,61.500 23.803,61.500 23.803,61.5015 23.800,61.5015 23.800,61.500
+</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>
+{point}
+</Document></kml>"""
+
+
+@pytest.mark.parametrize("point,home", [
+    ("<Placemark><name>Launch</name><Point><coordinates>23.7995,61.5005</coordinates></Point>"
+     "</Placemark>", (23.7995, 61.5005)),
+    ("<Placemark><name>take-off here</name><Point><coordinates>23.799,61.5</coordinates>"
+     "</Point></Placemark>", (23.799, 61.5)),
+    ("<Placemark><name>P1</name><ExtendedData><Data name=\"kind\"><value>home</value></Data>"
+     "</ExtendedData><Point><coordinates>23.7998,61.5002</coordinates></Point></Placemark>",
+     (23.7998, 61.5002)),
+    ("<Placemark><name>gate</name><Point><coordinates>23.7998,61.5002</coordinates></Point>"
+     "</Placemark>", None)])
+def test_a_kml_point_named_like_a_launch_point_is_home(tmp_path: Path, point, home):
+    from boustro.formats.kml import parse_kml
+
+    src = tmp_path / "f.kml"
+    src.write_text(KML_FIELD.format(point=point))
+    for rings in (parse_kml(src.read_bytes(), src.name), read_rings(src)):  # own, and GDAL's
+        assert rings.home == (pytest.approx(home) if home else None)

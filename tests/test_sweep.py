@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import math
 
 import numpy as np
 import pytest
@@ -24,19 +25,23 @@ def test_rectangle_east_west_legs():
     assert ys == [float(y) for y in range(10, 111, 10)]
     for leg in p.legs:
         assert sorted([leg.start[0], leg.end[0]]) == pytest.approx([5, 195], abs=1e-3)
-    # 11 legs of 190 m and 10 connections of 10 m along the wall.
+    # 11 legs of 190 m and 10 connections of 10 m along the wall; an odd number of legs ends
+    # at the far corner, and the flight (no launch point) flies back to where it took off,
+    # straight across the free space: hypot(190, 100) m, one more turn.
     # (The free space is shrunk by 0.3 mm, hence the tolerance.)
-    assert p.length == pytest.approx(11 * 190 + 10 * 10, abs=0.05)
-    assert p.turns == 20
+    assert p.length == pytest.approx(11 * 190 + 10 * 10 + math.hypot(190, 100), abs=0.05)
+    assert p.turns == 21
+    assert math.dist(p.parts[0][0], p.parts[0][-1]) < 1e-6
     assert p.check.coverage == pytest.approx(1.0, abs=1e-9)
 
 
 def test_rectangle_north_south_legs():
-    # Legs north-south: 19 legs at x = 10, 20, ..., 190, each 110 m, 18 connections of 10 m.
+    # Legs north-south: 19 legs at x = 10, 20, ..., 190, each 110 m, 18 connections of 10 m,
+    # and the way back from the far corner, hypot(180, 110) m.
     p = boustro.plan(region(rect(0, 0, 200, 120)), boustro.Settings(10, margin=5, angle=0))
     xs = sorted(round(leg.start[0], 3) for leg in p.legs)
     assert xs == [float(x) for x in range(10, 191, 10)]
-    assert p.length == pytest.approx(19 * 110 + 18 * 10, abs=0.05)
+    assert p.length == pytest.approx(19 * 110 + 18 * 10 + math.hypot(180, 110), abs=0.05)
 
 
 def test_default_angle_is_fewest_legs():

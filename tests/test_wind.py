@@ -76,11 +76,16 @@ def test_wind_equal_to_airspeed_is_refused():
 def test_calm_air_time_of_a_rectangle():
     # 11 legs of 190 m and 10 connections of 10 m at 10 m/s, each of the 20 corners a
     # 90-degree turn: v_c = 5 m/s, cost (10 - 5)^2 / (2 * 2.5 * 10) * 2 = 1 s per corner.
+    # Then the way back to the take-off point from the far corner, hypot(190, 100) m, and
+    # its corner off the last leg: cos theta = -190 / hypot(190, 100), v_c = 10 (1 + cos
+    # theta) / 2 = 0.5755 m/s, cost (10 - v_c)^2 / (2 * 2.5 * 10) * 2 = 3.553 s.
     p = boustro.plan(region(rect(0, 0, 200, 120)), boustro.Settings(10, margin=5, angle=90))
     ft = flight_time(p, Wind(), Vehicle(10, acceleration=2.5))
     assert ft.legs == pytest.approx(11 * 19.0, abs=0.01)
     assert ft.connections == pytest.approx(10 * 1.0, abs=0.01)
-    assert ft.corners == pytest.approx(20 * 1.0, abs=1e-6)
+    assert ft.transitions == pytest.approx(math.hypot(190, 100) / 10, abs=0.01)
+    vc = 10 * (1 - 190 / math.hypot(190, 100)) / 2
+    assert ft.corners == pytest.approx(20 * 1.0 + (10 - vc) ** 2 / 50 * 2, abs=1e-3)
 
 
 def test_u_turn_lengths():

@@ -2,7 +2,12 @@
 or on a Dask cluster, with one summary table.
 
 Each feature is a field (its holes are its zones, as in ``plan``), named by ``--id-field`` or
-by its index. A task carries the feature as GeoJSON text in the input's CRS and the command's
+by its index, except the zones: features with ``"kind": "exclusion"``, polygons without a kind
+inside an odd number of others (as ``plan`` sorts them out by nesting) and the polygons of
+``--zones FILE``. Each zone belongs to every field it lies in or touches, never becomes a field,
+and the zones that touch no field are counted in one warning line. A repeated ``--id-field`` value
+gets a suffix (``-2``, ``-3``), with a warning, and the rest of the batch goes on. A task
+carries the field's features as GeoJSON text in the input's CRS and the command's
 options, so it is the same work on a local process pool and on a ``dask.distributed`` cluster
 (through the client's ``concurrent.futures`` executor). Results stream back as they finish,
 with at most eight tasks per worker submitted and not yet collected, and only a small row kept
@@ -23,6 +28,8 @@ from collections.abc import Iterator
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from pathlib import Path
 
+import numpy as np
+
 from .errors import BoustroError, InputError, MissingExtra
 
 COLUMNS = ("id", "status", "error", "area_m2", "path_length_m", "estimated_time_s",
@@ -34,9 +41,12 @@ EXTENSIONS = {"geojson": ".geojson", "plan": ".plan", "waypoints": ".waypoints",
 
 
 def features(path: Path, id_field: str | None, layer: str | None = None,
-             where: str | None = None) -> tuple[list[tuple[str, str]], str | None]:
-    """The fields of a file as ``(id, GeoJSON text of a one-feature collection)`` and the
-    file's CRS (``None`` for lon/lat): GIS files through GDAL, GeoJSON directly."""
+             where: str | None = None, zones: list[dict] | None = None,
+             warnings: list[str] | None = None) -> tuple[list[tuple[str, str]], str | None]:
+    """The fields of a file as ``(id, GeoJSON text of the field's collection: the field and
+    the zones that lie in or touch it)`` and the file's CRS (``None`` for lon/lat): GIS files
+    through GDAL, GeoJSON directly. ``zones``: more zones as GeoJSON features in that CRS (see
+    :func:`zone_features`); what is worth a warning is appended to ``warnings``."""
     from .formats.gdal import GDAL_EXTENSIONS
 
     if path.suffix.lower() in GDAL_EXTENSIONS:
@@ -54,20 +64,132 @@ def features(path: Path, id_field: str | None, layer: str | None = None,
         crs = doc.get("crs_proj4") or ((doc.get("crs") or {}).get("properties") or {}).get("name")
     else:
         raise InputError(f"{path}: a batch reads GeoJSON or, with boustro[gis], GIS files")
-    out, seen = [], set()
-    for k, f in enumerate(feats):
-        props = (f or {}).get("properties") or {}
+    warnings = [] if warnings is None else warnings
+    fields, belongs = _roles(feats, zones or [], warnings)
+    out, seen, repeated = [], set(), []
+    for k in fields:
+        props = (feats[k] or {}).get("properties") or {}
         fid = str(props.get(id_field, "")) if id_field else str(k)
         if id_field and id_field not in props:
             raise InputError(f"{path}: feature {k} has no {id_field!r} (--id-field)")
         if fid in seen:
-            raise InputError(f"{path}: feature {k}: the id {fid!r} is not unique (--id-field)")
+            n = 2
+            while f"{fid}-{n}" in seen:
+                n += 1
+            repeated.append(f"feature {k} ({fid!r} -> {fid}-{n!s})")
+            fid = f"{fid}-{n}"
         seen.add(fid)
-        doc = {"type": "FeatureCollection", "features": [f]}
+        doc = {"type": "FeatureCollection", "features": [feats[k], *belongs[k]]}
         if crs:
             doc["crs_proj4"] = crs
         out.append((fid, json.dumps(doc)))
+    if repeated:
+        warnings.append(f"{path}: --id-field {id_field!r} repeats; renamed "
+                        f"{', '.join(repeated)}")
     return out, crs
+
+
+def _roles(feats: list, extra: list[dict], warnings: list[str]) -> tuple[list[int], dict]:
+    """Which features are fields (indices, in order) and, per field, the zone features (and
+    islands in them) that belong to it: those it holds or touches. A polygon without a kind
+    inside an odd number of others is a zone, inside an even number an island surveyed with
+    the field around it, as ``plan`` sorts rings out by nesting."""
+    import shapely
+    from shapely.geometry import shape
+
+    from .region import EXCLUSION_KINDS
+
+    def geom(f):
+        try:
+            g = shape((f or {}).get("geometry"))
+            return g if g.geom_type in ("Polygon", "MultiPolygon") and g.is_valid else None
+        except Exception:  # a field that cannot be read: its own row says why
+            return None
+
+    def kind(f) -> str:
+        return str(((f or {}).get("properties") or {}).get("kind") or "").strip().lower()
+
+    shapes = [geom(f) for f in feats]
+    plain = [k for k, f in enumerate(feats) if not kind(f) and shapes[k] is not None]
+    inside: dict[int, list[int]] = {k: [] for k in plain}
+    if plain:  # each plain polygon's containers (an R-tree query, not every pair)
+        geoms = [shapes[k] for k in plain]
+        inner, outer = shapely.STRtree(geoms).query(geoms, predicate="within")
+        for i, j in zip(inner.tolist(), outer.tolist(), strict=True):
+            if i != j:
+                inside[plain[i]].append(plain[j])
+    zones = [(f, shapes[k]) for k, f in enumerate(feats)
+             if kind(f) in EXCLUSION_KINDS and shapes[k] is not None]
+    zones += [(f, geom(f)) for f in extra]
+    fields = [k for k, f in enumerate(feats) if kind(f) not in EXCLUSION_KINDS
+              and not inside.get(k)]
+    belongs: dict[int, list] = {k: [] for k in fields}
+    for k in plain:  # a nested polygon goes to the outermost field holding it
+        if inside[k]:
+            outer = min(inside[k], key=lambda j: len(inside[j]))
+            if outer in belongs:
+                belongs[outer].append(feats[k])
+    tree_geoms = [shapes[k] if shapes[k] is not None else shapely.Point() for k in fields]
+    tree = shapely.STRtree(tree_geoms)
+    alone = 0
+    for f, g in zones:
+        hits = [fields[i] for i in tree.query(g, predicate="intersects")] if g is not None else []
+        for k in hits:
+            belongs[k].append(f)
+        alone += not hits
+    if alone:
+        warnings.append(f"{alone} zone{'s' if alone > 1 else ''} lie in or touch no field "
+                        "(left out)")
+    return fields, belongs
+
+
+def zone_features(spec: str, crs: str | None) -> list[dict]:
+    """The polygons of ``--zones FILE[:LAYER]`` as ``kind: exclusion`` GeoJSON features in the
+    batch file's CRS (``crs``; ``None`` for lon/lat), each with its own margin."""
+    from .formats import read_rings
+    from .geo import LONLAT, transformer
+
+    path, _, layer = spec.partition(":") if not Path(spec).exists() else (spec, "", "")
+    rings = read_rings(path, layer or None)
+    if "local" in (rings.crs, crs) and rings.crs != crs:
+        raise InputError(f"{path}: the zones are in local metres and the fields are not, or "
+                         "the other way round (--zones)")
+    convert = None if rings.crs == crs else transformer(rings.crs or LONLAT,
+                                                        crs or LONLAT).transform
+    groups: dict[object, list] = {}
+    for k, r in enumerate(rings.rings):
+        groups.setdefault(r.group if r.group is not None else f"ring {k}", []).append(r)
+    out = []
+    for members in groups.values():
+        polys = []
+        for r in members:
+            c = np.asarray(r.coords, float)[:, :2]
+            if convert is not None:
+                c = np.column_stack(convert(c[:, 0], c[:, 1]))
+            polys.append([*c.tolist(), c[0].tolist()])
+        outer = next(r for r in members if not r.hole)
+        props = {"kind": "exclusion", "name": outer.label}
+        if outer.margin is not None:
+            props["margin"] = outer.margin
+        holes = [p for r, p in zip(members, polys, strict=True) if r.hole]
+        shell = polys[members.index(outer)]
+        out.append({"type": "Feature", "properties": props,
+                    "geometry": {"type": "Polygon", "coordinates": [shell, *holes]}})
+    return out
+
+
+def _without_zones(argv: list[str]) -> tuple[list[str], str | None]:
+    """``plan``'s options without ``--zones FILE`` (the batch gives each field its zones), and
+    that file."""
+    out, spec, it = [], None, iter(argv)
+    for a in it:
+        if a == "--zones":
+            spec = next(it, None)
+        elif a.startswith("--zones="):
+            spec = a.split("=", 1)[1]
+        else:
+            out.append(a)
+    return out, spec
 
 
 def safe_name(fid: str) -> str:
@@ -152,8 +274,16 @@ def batch(args: argparse.Namespace, plan_argv: list[str]) -> int:
     if unknown or not formats:
         raise InputError(f"--formats: unknown {', '.join(unknown) or '(none)'} (use "
                          f"{', '.join(EXTENSIONS)})")
+    plan_argv, zones_spec = _without_zones(plan_argv)
+    crs_of = None
+    warnings: list[str] = []
+    if zones_spec is not None:
+        _, crs_of = features(src, None, args.layer, args.where, [], [])
+    zones = zone_features(zones_spec, crs_of) if zones_spec is not None else []
     outdir.mkdir(parents=True, exist_ok=True)
-    fields, crs = features(src, args.id_field, args.layer, args.where)
+    fields, crs = features(src, args.id_field, args.layer, args.where, zones, warnings)
+    for w in warnings:
+        print(f"boustro: warning: {w}", file=sys.stderr)
     kept = _done(outdir) if args.resume else {}
     todo = [k for k, (fid, _) in enumerate(fields) if fid not in kept]
     tasks = ((fields[k][0], k, fields[k][1], plan_argv, str(outdir), formats) for k in todo)

@@ -7,8 +7,13 @@ geometry and measures, before anything is written,
 - that every point of it keeps at least each zone's margin from that zone,
 - that every leg and every connection between legs keeps the boundary margin and lies in the
   free space,
-- the coverage: the share of the free space within spacing/2 of the path, and where the
-  largest gaps are.
+- that every point of it lies at least the fence margin inside the inclusion fence,
+- the coverage: the share of the free space within spacing/2 of the legs (where the camera
+  is on; connections, transitions and turnarounds fly with it off), and where the largest
+  gaps are.
+
+:func:`check_track` holds the flown track of a mission (its items in order, and where its last
+item takes the aircraft) to the same margins and fence.
 
 Tolerance: :data:`boustro.geometry.CHECK_TOL` (1 mm).
 """
@@ -42,12 +47,14 @@ def check_plan(
     parts: tuple[np.ndarray, ...],
     airspace: MultiPolygon | None = None,
     turnarounds: bool = False,
+    fence: MultiPolygon | None = None,
 ) -> CheckReport:
     """Measure the plan against the safety invariants; ``ok`` is False with the reasons in
     ``failures`` when any is broken. ``airspace`` (when a launch point is given) is where the
     whole path must stay; the survey itself (legs, and connections and transitions unless
     ``turnarounds`` carry the flight past the legs' ends, into the boundary margin, or a
-    fixed-wing turns there) stays in the free space."""
+    fixed-wing turns there) stays in the free space. ``fence``: the inclusion fence, which
+    every point keeps ``settings.fence_margin`` from."""
     failures: list[str] = []
     lines = [LineString(p) for p in parts if len(p) >= 2]
     path = MultiLineString(lines)
@@ -62,8 +69,13 @@ def check_plan(
                                                    if p.kind == PieceKind.TRANSITION])
     min_boundary, sweep_failures = _sweep(region, settings, free, sweep_lines, transitions)
     failures += sweep_failures
+    min_fence = None
+    if fence is not None and lines:
+        min_fence, fence_failures = _fence(path, fence, settings.fence_margin)
+        failures += fence_failures
     free_area = float(free.area)
-    covered_area, gaps = _coverage(free, parts, settings) if lines and free_area > 0 else (
+    camera_on = [leg.points for leg in legs]
+    covered_area, gaps = _coverage(free, camera_on, settings) if legs and free_area > 0 else (
         0.0, [])
     return CheckReport(
         ok=not failures,
@@ -74,7 +86,41 @@ def check_plan(
         free_area=free_area,
         covered_area=covered_area,
         gaps=tuple(gaps),
+        min_fence_clearance=min_fence,
     )
+
+
+def check_track(region: Region, settings: Settings, tracks, allowed: MultiPolygon,
+                fence: MultiPolygon | None) -> tuple[list[str], float | None]:
+    """The flown track of each mission file (``tracks``: ``(n, 2)`` local metres, home and
+    every positioned item in order, and where the last item takes the aircraft) held to the
+    zones' margins, inside ``allowed`` (the airspace, or the field's outline) and the fence
+    margin inside ``fence``: the failures, and the least distance to the fence's edge."""
+    lines = [LineString(t) for t in tracks if len(t) >= 2]
+    if not lines:
+        return [], None
+    track = MultiLineString(lines)
+    failures = [f.replace("the path", "the flown track") for f in _inside(
+        track, allowed, "airspace")]
+    failures += [f.replace("the path", "the flown track")
+                 for f in _zone_clearance(region, settings, track)[1]]
+    least = None
+    if fence is not None:
+        least, more = _fence(track, fence, settings.fence_margin)
+        failures += [f.replace("the path", "the flown track") for f in more]
+    return failures, least
+
+
+def _fence(path: MultiLineString, fence: MultiPolygon, margin: float):
+    """The least distance from ``path`` to ``fence``'s edge, and the failures: outside it, or
+    closer to its edge than ``margin``."""
+    failures = _inside(path, fence, "inclusion fence")
+    d = linework_distance(fence.boundary, path)
+    if not failures and d < margin - CHECK_TOL:
+        x, y = _near(path, fence.boundary)
+        failures.append(f"the path comes {d:.3f} m from the inclusion fence (fence margin "
+                        f"{margin:g} m) near ({x:.2f}, {y:.2f})")
+    return d, failures
 
 
 def _inside(path: MultiLineString, allowed, what: str) -> list[str]:

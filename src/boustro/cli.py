@@ -29,7 +29,7 @@ from .formats import (
     write_output,
 )
 from .geo import LONLAT, transformer
-from .mission import MissionSettings, mission_items
+from .mission import MissionSettings, checked_items, mission_items
 from .model import Plan, Settings
 from .planner import check_turnaround, north_of
 from .region import prepare_region
@@ -102,6 +102,11 @@ def _parser(parser_class: type[argparse.ArgumentParser] = _Parser) -> argparse.A
                     help="clearance from every exclusion zone, metres (default 5)")
     pl.add_argument("--boundary-margin", type=float, default=None, metavar="M",
                     help="clearance inside the boundary, metres (default: --margin)")
+    pl.add_argument("--fence-margin", type=float, default=3.0, metavar="M",
+                    help="room for position error between the flight and the missions' "
+                         "inclusion fence, metres (default 3): the fence is drawn that far "
+                         "outside the field (or the default airspace); a given --airspace "
+                         "is the fence, and the flight keeps that far inside it")
     pl.add_argument("--angle", default="auto", metavar="DEG|auto|thorough|wind",
                     help="heading of the legs, degrees clockwise from north (0 = north-south "
                          "legs, 90 = east-west); 'wind': legs across the wind; 'auto' "
@@ -383,7 +388,8 @@ def survey_settings(args: argparse.Namespace) -> tuple[Settings, MissionSettings
             raise InvalidSettings("angle", f"must be degrees, auto, thorough or wind, got "
                                   f"{args.angle!r}") from None
     settings = Settings(spacing=spacing, margin=args.margin,
-                        boundary_margin=args.boundary_margin, angle=angle)
+                        boundary_margin=args.boundary_margin, angle=angle,
+                        fence_margin=args.fence_margin)
     mission = None
     if altitude is not None:
         mission = MissionSettings(altitude=altitude, speed=args.speed, trigger_distance=trigger,
@@ -513,6 +519,7 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
     ft = choice.time
     result = replace(choice.plan, info=(
         *choice.plan.info, ("estimated_time_s", round(ft.total, 1)),
+        ("camera_off_s", round(ft.total - ft.legs, 1)),
         ("flight_time", ft.as_dict()),
         ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),
         ("vehicle", {"kind": vehicle.kind, "airspeed_m_s": vehicle.airspeed}),
@@ -522,6 +529,8 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
         result = replace(result, info=(*result.info, ("home_transit_s", round(pieces_time(
             result, "home_transit", wind, vehicle, north), 1))))
     result = _terrain(args, result, frame, mission)
+    if mission is not None:  # the missions as flown, checked before any file is written
+        checked_items(result, mission)
     total = float(dict(result.info)["estimated_time_s"])
     report = survey_report(result, total, mission.trigger_distance if mission else None,
                            args.endurance)

@@ -47,6 +47,10 @@ class Launch:
     finish: str = "land"
     #: Whether the airspace was given (``--airspace``), not derived from field and home.
     given: bool = False
+    #: With a given airspace, that airspace: the missions' inclusion fence, ``airspace``
+    #: being it shrunk by the fence margin (where the aircraft flies). ``None``: the fence
+    #: is ``airspace`` grown by the margin (:func:`fence_for`).
+    fence: MultiPolygon | None = None
 
     def __post_init__(self) -> None:
         if self.finish not in FINISHES:
@@ -56,7 +60,11 @@ class Launch:
 def launch_for(region: Region, settings: Settings, home: tuple[float, float],
                airspace: BaseGeometry | None = None, finish: str = "land") -> Launch:
     """The launch of a survey of ``region`` from ``home`` (local metres), checked: home inside
-    the airspace and clear of every zone's margin, the field inside the airspace."""
+    the airspace and clear of every zone's margin, the field inside the airspace.
+
+    A given ``airspace`` is the inclusion fence, never flown outside: the aircraft flies in it
+    shrunk by ``settings.fence_margin``, which must hold home. By default the airspace is
+    the field's outline, with the convex hull of outline and home when home is outside it."""
     x, y = (float(v) for v in home)
     if not (math.isfinite(x) and math.isfinite(y)):
         raise InvalidSettings("home", f"must be two finite coordinates, got {home!r}")
@@ -76,6 +84,13 @@ def launch_for(region: Region, settings: Settings, home: tuple[float, float],
             raise InvalidSettings("home", "the launch point lies outside the airspace")
         if outline.difference(space.buffer(CHECK_TOL)).area > 1e-6 * outline.area:
             raise InvalidSettings("airspace", "the airspace must hold the whole field")
+        fence, m = as_multipolygon(space), settings.fence_margin
+        space = as_multipolygon(space.buffer(-m, join_style="mitre")) if m > 0 else fence
+        edge = float(fence.boundary.distance(pt))
+        if not space.buffer(CHECK_TOL).covers(pt):
+            raise InvalidSettings("home", f"the launch point is {edge:.1f} m from the "
+                                  f"airspace's edge, inside the fence margin ({m:g} m): take "
+                                  "off farther in, or give a larger airspace")
     for z in region.zones:
         m = settings.margin if z.margin is None else z.margin
         d = float(z.polygon.distance(pt))
@@ -83,7 +98,22 @@ def launch_for(region: Region, settings: Settings, home: tuple[float, float],
             where = "inside" if d == 0 else f"{d:.1f} m from"
             raise InvalidSettings("home", f"the launch point is {where} exclusion zone "
                                   f"{z.ring.label} (margin {m:g} m): take off elsewhere")
-    return Launch((x, y), as_multipolygon(space), finish, airspace is not None)
+    return Launch((x, y), as_multipolygon(space), finish, airspace is not None,
+                  fence if airspace is not None else None)
+
+
+def fence_for(outline: MultiPolygon, launch: Launch | None, airspace: MultiPolygon | None,
+              margin: float) -> MultiPolygon:
+    """The inclusion fence of a flight that stays in ``airspace`` (else the field's
+    ``outline``): a given airspace itself (``launch.fence``; the flight keeps ``margin``
+    inside it), else the airspace grown by ``margin`` (mitred: its edges parallel to the
+    airspace's, as many vertices), so that the flight keeps that room from the fence."""
+    if launch is not None and launch.fence is not None:
+        return launch.fence
+    allowed = outline if airspace is None else airspace
+    if margin <= 0:
+        return as_multipolygon(allowed)
+    return as_multipolygon(allowed.buffer(margin, join_style="mitre", mitre_limit=2.0))
 
 
 def home_space(airspace: BaseGeometry, dilated: BaseGeometry,
@@ -161,8 +191,11 @@ def _resample(path: np.ndarray, step: float) -> np.ndarray:
     return np.vstack(out)
 
 
-def airspace_polygons(airspace, region: Region) -> list:
-    """The inclusion fences a mission carries: the airspace, or the field's boundaries."""
+def airspace_polygons(airspace, region: Region, fence=None) -> list:
+    """The inclusion fences a mission carries: the plan's ``fence`` (:func:`fence_for`), or
+    for a plan made without one, the airspace, or the field's boundaries."""
+    if fence is not None:
+        airspace = fence
     if airspace is None:
         return [b.coords for b in region.boundaries]
     return [np.asarray(p.exterior.coords)[:-1] for p in polygons_of(airspace)]

@@ -3,10 +3,15 @@
 Each part is flown as: takeoff (22) at the start of its path (the launch point, when given),
 speed (178), then for each leg a waypoint (16) at its start, camera trigger by distance on
 (206), a waypoint at its end and the trigger off (206 with distance 0); the vertices of
-connections, transitions, turnarounds and home transits are waypoints. Without a launch
-point a bare return to launch (20) closes the part; with one the home transit ends over home,
-where the aircraft lands (21) or returns to launch (20). Positions stay in local metres here;
-the format writers turn them into WGS84 lon/lat.
+connections, transitions, turnarounds and home transits are waypoints. The last transit
+ends over home (the launch point; without one, where the part took off, the start of its
+first leg), where the aircraft lands (21) or returns to launch (20) from directly above, so
+that nothing the autopilot flies is a straight line the self-check has not seen. Positions stay
+in local metres here; the format writers turn them into WGS84 lon/lat.
+
+:func:`flown_track` is what the autopilot flies from a part's items, and
+:func:`checked_items` the items of every part with their flown tracks held to the margins and
+the fence (:func:`boustro.check.check_track`): every writer of a mission file writes those.
 """
 
 from __future__ import annotations
@@ -16,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InvalidSettings
+from .errors import InvalidSettings, SafetyCheckFailed
 from .model import Plan
 
 TAKEOFF, WAYPOINT, RTL, LAND, SPEED, TRIGGER = 22, 16, 20, 21, 178, 206
@@ -85,7 +90,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
         part = part_of_leg[i] if what == "leg" else part_of_piece[i]
         if part != part_no:
             if current is not None:
-                current.extend(_finish(plan, heights, current))
+                current.extend(_finish(plan, heights, current, ms.vehicle))
             part_no = part
             current = []
             parts.append(current)
@@ -120,7 +125,34 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
                     heights.between(current, x, y)
                     current.append(wp(x, y, kind=plan.pieces[i].kind))
     if current is not None:
-        current.extend(_finish(plan, heights, current))
+        current.extend(_finish(plan, heights, current, ms.vehicle))
+    return parts
+
+
+def flown_track(items: list[Item]) -> np.ndarray:
+    """What the autopilot flies from one part's ``items``, ``(n, 2)`` local metres: from home
+    (the take-off item's position, where it climbs) through every positioned item in order,
+    and where the last item takes it (a return to launch: straight back to home; a landing:
+    down where it is)."""
+    pts = [(it.x, it.y) for it in items if it.x is not None]
+    if items and items[-1].command == RTL and pts:
+        pts.append(pts[0])
+    return np.asarray(pts, float).reshape(-1, 2)
+
+
+def checked_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
+    """:func:`mission_items`, every part's :func:`flown_track` checked against the zones'
+    margins, the airspace and the fence; raises :class:`~boustro.errors.SafetyCheckFailed`
+    naming what fails."""
+    from .check import check_track
+
+    parts = mission_items(plan, ms)
+    allowed = plan.airspace if plan.airspace is not None else plan.region.outline
+    failures, _ = check_track(plan.region, plan.settings, [flown_track(p) for p in parts],
+                              allowed, plan.fence)
+    if failures:
+        raise SafetyCheckFailed("safety check of the mission as flown failed: "
+                                + "; ".join(failures))
     return parts
 
 
@@ -130,19 +162,26 @@ def _at(items: list[Item], x: float, y: float) -> bool:
     return last is not None and abs(last.x - x) <= 1e-6 and abs(last.y - y) <= 1e-6
 
 
-def _finish(plan: Plan, heights: _Heights, items: list[Item]) -> list[Item]:
-    """How a flight part ends: without a launch point, a bare return to launch (the autopilot
-    flies it straight); with one, the planned transit has brought the aircraft over home,
-    where it lands (21) or returns to launch (20) from directly above."""
+def _finish(plan: Plan, heights: _Heights, items: list[Item],
+            vehicle: str = "multirotor") -> list[Item]:
+    """How a flight part ends: the planned transit has brought the aircraft over home (the
+    launch point; without one, where the part took off), where it lands (21), or with
+    ``finish="rtl"`` returns to launch (20) from directly above. A fixed-wing without a launch
+    point returns to launch from its last waypoint (a straight line, in the flown track)."""
     launch = plan.launch
-    if launch is None:
+    if launch is None and vehicle == "fixed-wing":
         return [Item(RTL, FRAME_MISSION, kind="rtl")]
-    x, y = (float(v) for v in launch.home)  # type: ignore[attr-defined]
+    if launch is None:
+        x, y = float(items[0].x), float(items[0].y)  # type: ignore[arg-type]
+        finish = "land"
+    else:
+        x, y = (float(v) for v in launch.home)  # type: ignore[attr-defined]
+        finish = launch.finish  # type: ignore[attr-defined]
     over: list[Item] = []
     if not _at(items, x, y):
         heights.between(items, x, y)
         over = [heights.item(WAYPOINT, x, y, kind="home_transit")]
-    if launch.finish == "land":  # type: ignore[attr-defined]
+    if finish == "land":
         return [*over, Item(LAND, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, 0.0,
                             kind="land")]
     return [*over, Item(RTL, FRAME_MISSION, kind="rtl")]

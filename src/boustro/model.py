@@ -85,18 +85,22 @@ class Settings:
     boundary_margin: clearance kept inside the boundary; ``None`` means the zone margin.
     angle: heading of the legs in degrees clockwise from north (0 = north-south legs,
         90 = east-west legs); ``None`` lets the planner choose (fewest legs).
+    fence_margin: room for position error (metres) between every point the aircraft flies
+        and the missions' inclusion fence (ArduPilot's FENCE_MARGIN, whose default is 2 m).
     """
 
     spacing: float
     margin: float = 5.0
     boundary_margin: float | None = None
     angle: float | None = None
+    fence_margin: float = 3.0
 
     def __post_init__(self) -> None:
         _positive("spacing", float(self.spacing))
         _positive("margin", float(self.margin), allow_zero=True)
         if self.boundary_margin is not None:
             _positive("boundary_margin", float(self.boundary_margin), allow_zero=True)
+        _positive("fence_margin", float(self.fence_margin), allow_zero=True)
         if self.angle is not None and not math.isfinite(self.angle):
             raise InvalidSettings("angle", f"must be a finite number of degrees, got "
                                   f"{self.angle!r}")
@@ -205,6 +209,8 @@ class CheckReport:
     covered_area: float
     gaps: tuple[tuple[float, float, float], ...] = ()  # (x, y, area) of the largest gaps
     checked: bool = True
+    #: The least distance from the path to the inclusion fence's edge (``None``: no fence).
+    min_fence_clearance: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -236,6 +242,9 @@ class Plan:
     #: The terrain-following profile (:class:`boustro.terrain.Profile`) with a DEM, else
     #: ``None`` (altitudes relative to the launch point, flat ground assumed).
     terrain: object = None
+    #: The missions' inclusion fence (MultiPolygon): every point flown lies at least
+    #: ``settings.fence_margin`` inside it (see :func:`boustro.flight.fence_for`).
+    fence: object = None
 
     @property
     def length(self) -> float:
@@ -274,10 +283,15 @@ class Plan:
             "min_boundary_clearance_m": None
             if c.min_boundary_clearance is None
             else round(c.min_boundary_clearance, 4),
+            "min_fence_clearance_m": None
+            if c.min_fence_clearance is None
+            else round(c.min_fence_clearance, 4),
             "angle_deg": round(self.angle, 4),
             "spacing_m": self.settings.spacing,
             "margin_m": self.settings.margin,
             "boundary_margin_m": self.settings.inner_margin,
+            "fence_margin_m": self.settings.fence_margin,
+            "camera_off_m": round(sum(p.length for p in self.pieces), 3),
             "self_check": "passed" if c.ok else ("not run" if not c.checked else "failed"),
             "warnings": list(self.warnings),
             **dict(self.info),

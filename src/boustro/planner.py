@@ -23,7 +23,15 @@ from .decompose import (
     swath_cover,
 )
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
-from .flight import Launch, entry_target, home_space, no_route_home, rtl_share, rtl_warnings
+from .flight import (
+    Launch,
+    entry_target,
+    fence_for,
+    home_space,
+    no_route_home,
+    rtl_share,
+    rtl_warnings,
+)
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
@@ -67,6 +75,23 @@ class Spaces:
     def dilated(self):
         """Every zone grown by its margin."""
         return dilated_zones(self.region, self.settings)
+
+    @cached_property
+    def closing(self) -> Router:
+        """The router of the transits that bring a flight without a launch point back to
+        where it started: the field less every zone grown by its margin (local metres)."""
+        return Router(self.clear(self.region.outline))
+
+    def turn_space(self, launch: Launch | None) -> MultiPolygon:
+        """Where legs carried on past their ends fly: the transit space, inside a given
+        airspace shrunk by the fence margin (the field may reach the fence there)."""
+        if launch is None or launch.fence is None:
+            return self.transit
+        cache = self.__dict__.setdefault("_turn", {})
+        key = id(launch)
+        if key not in cache:
+            cache[key] = (launch, as_multipolygon(self.transit.intersection(launch.airspace)))
+        return cache[key][1]
 
     def clear(self, airspace: MultiPolygon) -> MultiPolygon:
         """``airspace`` less every zone grown by its margin: where home transits (and a
@@ -139,30 +164,28 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     start = entry_target(free, entry)
     if start is None and launch is not None:
         start = np.asarray(launch.home, float)
+    # Without a launch point the flight comes back to where it began (and lands there): the
+    # route's corners are chosen for that (closed), unless an entry side fixes the start.
     ends = (None if start is None else frame.to_sweep(start[None, :])[0],
             None if launch is None else frame.to_sweep(np.array([launch.home]))[0])
     check_turnaround(turnaround)
-    # Turnarounds stay over the field (its boundary, clear of every zone's margin): the
-    # airspace a launch point opens is for getting there, not for turning. A fixed-wing
-    # turns in its airspace (see :func:`_fixed_wing_airspace`).
-    airspace = None if launch is None else launch.airspace
-    if turn_radius is not None:
-        airspace = spaces.fixed_wing_airspace(launch, turnaround, turn_radius)
-        turn = spaces.clear(airspace)
-    else:  # the transit space is made only for legs carried on past their ends
-        turn = spaces.transit if turnaround > 0 else None
+    airspace, turn = _turn_spaces(spaces, launch, turnaround, turn_radius)
     sweep_pace = None if pace is None else (lambda u: pace(frame.from_sweep(u)))
     cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround),
                                        sweep_pace)
     flown = _assemble(rt, frame, _home_router(spaces, launch, frame,
                                               turn if turn_radius is not None else None))
+    if launch is None and turn_radius is None:
+        # (A fixed-wing returns to launch: a straight line the flown-track check judges.)
+        flown = _closed(flown, spaces.closing)
     if turn_radius is not None and check:  # (an angle search compares unchecked plans)
         flown = _flyable(flown, turn_radius, turn)
     cells = _cells(cell_legs, rt, frame)
     if not flown.legs:
         raise InfeasiblePlan("the free space is too small for a single leg")
+    fence = fence_for(region.outline, launch, airspace, settings.fence_margin)
     report = verified(region, settings, free, flown.legs, flown.pieces, flown.paths,
-                      airspace, turnaround > 0 or turn_radius is not None) if check else \
+                      airspace, turnaround > 0 or turn_radius is not None, fence) if check else \
         CheckReport(
         False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
     info, warnings, unsafe = _launch_info(spaces, launch, flown, rtl=check)
@@ -175,7 +198,21 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
                 pieces=flown.pieces, parts=flown.paths, check=report,
                 warnings=tuple(_warnings(region, report, flown.paths, check) + warnings),
                 flight=flown.flight, info=info, launch=launch, rtl_unsafe=unsafe,
-                airspace=airspace)
+                airspace=airspace, fence=fence)
+
+
+def _turn_spaces(spaces: Spaces, launch: Launch | None, turnaround: float,
+                 turn_radius: float | None):
+    """The airspace (``None``: the field) and where legs carried on past their ends (or a
+    fixed-wing's turns) fly. Turnarounds stay over the field (its boundary, clear of every
+    zone's margin): the airspace a launch point opens is for getting there, not for turning.
+    A fixed-wing turns in its airspace (see :func:`_fixed_wing_airspace`)."""
+    airspace = None if launch is None else launch.airspace
+    if turn_radius is not None:
+        airspace = spaces.fixed_wing_airspace(launch, turnaround, turn_radius)
+        return airspace, spaces.clear(airspace)
+    # (the transit space is made only for legs carried on past their ends)
+    return airspace, spaces.turn_space(launch) if turnaround > 0 else None
 
 
 def checked(p: Plan, turnaround: float = 0.0, spaces: Spaces | None = None) -> Plan:
@@ -183,7 +220,7 @@ def checked(p: Plan, turnaround: float = 0.0, spaces: Spaces | None = None) -> P
     same self-check, coverage warning and straight-RTL share (from ``spaces``' zones grown by
     their margins, else computed), without planning it again."""
     report = verified(p.region, p.settings, p.free_space, p.legs, p.pieces, p.parts,
-                      p.airspace, turnaround > 0)
+                      p.airspace, turnaround > 0, p.fence)
     extra = [w for w in _warnings(p.region, report, p.parts, True) if w not in p.warnings]
     p = replace(p, check=report, warnings=(*p.warnings, *extra))
     if p.launch is None or dict(p.info).get("straight_rtl_unsafe_share", 0.0) is not None:
@@ -197,10 +234,11 @@ def checked(p: Plan, turnaround: float = 0.0, spaces: Spaces | None = None) -> P
 
 
 def verified(region: Region, settings: Settings, free, legs, pieces, parts, airspace,
-             past_ends: bool) -> CheckReport:
+             past_ends: bool, fence=None) -> CheckReport:
     """The self-check's report (:func:`boustro.check.check_plan`); raises
     :class:`~boustro.errors.SafetyCheckFailed` with its failures if it did not pass."""
-    report = check_plan(region, settings, free, legs, pieces, parts, airspace, past_ends)
+    report = check_plan(region, settings, free, legs, pieces, parts, airspace, past_ends,
+                        fence)
     if not report.ok:
         raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
     return report
@@ -257,6 +295,7 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
                 return None  # its chords alone cost more than the plan to beat
             cell_legs = connect(list(dec.cells), free_router, turn, run, dec.bridges)
             rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
+                       closed=True,
                        pace=pace, bound=bound if k == 0 else math.inf)
             if k == 0 and rt.cost > bound:
                 return None
@@ -342,6 +381,35 @@ def _assemble(rt, frame: SweepFrame, home) -> _Flown:
     return _Flown(tuple(legs), tuple(pieces), paths, tuple(flight))
 
 
+def _closed(flown: _Flown, router: Router) -> _Flown:
+    """Without a launch point: each flight part flown back to where it took off (its first
+    point) by a planned transit in ``router``'s space, so that the mission ends where it
+    started and no straight return to launch crosses what the self-check has not seen."""
+    pieces, flight, paths = list(flown.pieces), [], []
+
+    def part_of(entry: tuple[str, int]) -> int:
+        return flown.legs[entry[1]].part if entry[0] == "leg" else flown.pieces[entry[1]].part
+
+    entries = list(flown.flight)
+    for k, entry in enumerate(entries):
+        flight.append(entry)
+        if k + 1 < len(entries) and part_of(entries[k + 1]) == part_of(entry):
+            continue
+        part = part_of(entry)
+        path = flown.paths[part]
+        a, b = path[-1], path[0]
+        if math.dist(a, b) > 1e-6:
+            back = router.path(a, b)
+            if back is None:
+                raise no_route_home("back to where the flight started", a, b)
+            back = np.asarray(back, float)
+            flight.append(("piece", len(pieces)))
+            pieces.append(Piece(PieceKind.HOME_TRANSIT, back, part))
+            path = _join([path, back])
+        paths.append(path)
+    return _Flown(flown.legs, tuple(pieces), tuple(paths), tuple(flight))
+
+
 def _fixed_wing_airspace(region: Region, launch: Launch | None, turnaround: float,
                          radius: float) -> MultiPolygon:
     """Where a fixed-wing may fly: the airspace given with the launch point, else the field
@@ -401,8 +469,8 @@ def _launch_info(spaces: Spaces, launch: Launch | None, flown: _Flown, rtl: bool
     """Summary entries of the launch (transit length, straight-RTL share) and its warnings;
     without ``rtl`` (an unchecked candidate) the share is left ``None`` for :func:`checked`."""
     if launch is None:
-        return (("launch_point", "not given: take-off at the first leg, return to launch "
-                 "straight"),), [], ()
+        return (("launch_point", "not given: take off at the start of the first leg; the "
+                 "mission flies back there by a planned path and lands"),), [], ()
     transit = sum(p.length for p in flown.pieces if p.kind == PieceKind.HOME_TRANSIT)
     share, stretches = rtl_share(flown.paths, launch.home, spaces.dilated) if rtl else (None, [])
     info = (("launch_point", "given"), ("home_transit_m", round(transit, 2)),
@@ -415,7 +483,8 @@ def _warnings(region: Region, report: CheckReport, paths, check: bool) -> list[s
     warnings = list(region.warnings)
     if check and report.coverage < 0.99:
         where = ", ".join(f"{a:.0f} m2 near ({x:.1f}, {y:.1f})" for x, y, a in report.gaps[:3])
-        warnings.append(f"coverage of the free space is {100 * report.coverage:.2f} % (< 99 %)"
+        warnings.append(f"the legs (camera on) cover {100 * report.coverage:.2f} % of the free "
+                        "space (< 99 %)"
                         + (f"; largest gaps: {where}" if where else ""))
     if len(paths) > 1:
         warnings.append(f"the free space falls apart into pieces no safe path joins: the survey "
@@ -427,12 +496,14 @@ def _gap_legs(rt, dec, free_s, spacing: float,
               extra: dict[int, list[np.ndarray]]) -> dict[int, list[np.ndarray]]:
     """Rows that would close the largest coverage gaps of a route, by strip.
 
-    A gap is free space farther than spacing/2 from the path. While the coverage is below
+    A gap is free space farther than spacing/2 from the route. While the coverage is below
     ``COVERAGE_GOAL``, the largest gaps (each above ``GAP_AREA * spacing^2``) get a row in the
     strip that holds most of the gap, at the height that covers most of it (clear of the
     strip's rows and of rows added earlier by a tenth of the spacing), until the gaps taken add
     up to the shortfall.
     """
+    # The whole route, connections and hops too: gap legs found from the camera-on legs
+    # alone were tried (docs/experiments.md) and placed rows that depend on the CRS.
     lines = [z.points for z in rt.zigzags] + [h.coords for h in rt.hops if h.coords is not None]
     # A coarser grid is enough to find gaps worth a leg (the check measures finer).
     _, gaps = coverage(free_s, lines, spacing / 2, step=1.0)

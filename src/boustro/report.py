@@ -52,7 +52,12 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
     if "cells" in s:
         rows.append(("cells (before merging)", f"{s['cells']} ({s.get('cells_before_merge')})"))
     add("flights", "parts", str)
-    add("coverage of free space", "coverage", lambda c: f"{100 * float(c):.1f} %")
+    add("coverage of free space", "coverage",
+        lambda c: f"{100 * float(c):.1f} % (by the legs, camera on)")
+    if "camera_off_m" in s:
+        secs = f", {float(s['camera_off_s']) / 60:.1f} min" if "camera_off_s" in s else ""
+        rows.append(("camera off", f"{_length(float(s['camera_off_m']))}{secs} (turns, "
+                     "transitions, transits)"))
     if "free_area_m2" in s and "region_area_m2" in s:
         rows.append(("free / field area", f"{_area(float(s['free_area_m2']))} / "
                                           f"{_area(float(s['region_area_m2']))}"))
@@ -71,7 +76,11 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
         add("straight RTL unsafe", "straight_rtl_unsafe_share",
             lambda v: f"from {100 * float(v):.1f} % of the path")
     elif "launch_point" in s:
-        rows.append(("launch point", "not given (take-off at the first leg)"))
+        rows.append(("launch point", "not given: take off at the first leg's start; the "
+                     "mission flies back there and lands"))
+    if "min_fence_clearance_m" in s:
+        rows.append(("closest to the fence", _clearance(s["min_fence_clearance_m"],
+                                                        s.get("fence_margin_m", 0))))
     terrain = s.get("terrain")
     if isinstance(terrain, dict):
         rows.append(("terrain", f"{terrain['dem']}: {terrain['agl_min_m']:.1f}-"
@@ -118,6 +127,8 @@ def survey_report(result: Plan, total_time_s: float, trigger_distance: float | N
                          for x, y, a in c.gaps],
         "min_zone_clearance_m": c.min_zone_clearance,
         "min_boundary_clearance_m": c.min_boundary_clearance,
+        "min_fence_clearance_m": c.min_fence_clearance,
+        "camera_off_m": round(sum(p.length for p in result.pieces), 1),
         "path_length_m": round(result.length, 1),
         "legs": len(result.legs), "turns": result.turns, "cells": len(result.cells),
         "parts": len(result.parts),

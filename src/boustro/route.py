@@ -77,14 +77,25 @@ def _zigzag_cost(z: Zigzag, pace=None) -> float:
 
 def _corners(options: list[list[Zigzag]], start: np.ndarray | None,
              end: np.ndarray | None, pace=None,
-             own: list[np.ndarray] | None = None) -> tuple[float, list[int]]:
+             own: list[np.ndarray] | None = None,
+             closed: bool = False) -> tuple[float, list[int]]:
     """Each cell's option (entry corner) by dynamic programming over the order given, with
     hops measured straight (exact where the segment lies in the free space, a lower bound
     elsewhere), from ``start`` and back to ``end`` when given; in metres, or in seconds with
-    ``pace`` (see :func:`_cost`); ``own``: each option's cost, if known. Returns the least
-    total and the options chosen."""
+    ``pace`` (see :func:`_cost`); ``own``: each option's cost, if known. ``closed`` (without
+    ``start`` and ``end``): the flight comes back to where it began, the first cell's entry.
+    Returns the least total and the options chosen."""
     if own is None:
         own = [np.array([_zigzag_cost(z, pace) for z in zs]) for zs in options]
+    if closed and start is None and end is None:
+        best: tuple[float, list[int]] | None = None
+        for j0, z0 in enumerate(options[0]):  # each first corner, and back to it
+            total, chosen = _corners([[z0], *options[1:]], None, z0.entry, pace,
+                                     [own[0][j0:j0 + 1], *own[1:]])
+            if best is None or total < best[0] - 1e-9:
+                best = (total, [j0, *chosen[1:]])
+        assert best is not None
+        return best
 
     def gap(a: np.ndarray, zs: list[Zigzag], into: bool) -> np.ndarray:
         pts = np.array([z.entry if into else z.exit for z in zs])
@@ -118,13 +129,15 @@ FEW_CELLS = 16
 def route(cell_legs: list[CellLegs], free: Router,
           transit: Callable[[], Router | None] | None = None,
           start: np.ndarray | None = None, end: np.ndarray | None = None,
-          pace=None, bound: float = math.inf) -> Route:
+          pace=None, bound: float = math.inf, closed: bool = False) -> Route:
     """Choose each cell's entry corner (first or last leg, left or right end) so the hops
     between cells, from ``start`` and back to ``end`` when given, are shortest (see
     :func:`_corners`), then find each hop as a shortest path. Cells are flown in the order
     given or in reverse, whichever is shorter on straight distances; with few cells the
     nearest-first order competes too, on routed lengths. With ``pace`` (seconds per metre by
-    direction, in the sweep frame) "shorter" means quicker in the wind.
+    direction, in the sweep frame) "shorter" means quicker in the wind. ``closed`` (no
+    ``start`` or ``end``): the corners are chosen for a flight that comes back to where it
+    began (a flight without a launch point, which lands where it took off).
 
     A route whose cost (legs and hops, without ``start`` and ``end``) cannot come under
     ``bound`` by straight hops, in any order it would try, is not routed: it comes back
@@ -136,7 +149,7 @@ def route(cell_legs: list[CellLegs], free: Router,
     best = None
     for seq in [order, order[::-1]] if start is not None or end is not None else [order]:
         total, chosen = _corners([options[i] for i in seq], start, end, pace,
-                                 [costs[i] for i in seq])
+                                 [costs[i] for i in seq], closed)
         if best is None or total < best[0] - 1e-9:
             best = (total, seq, chosen)
     nearest = _nearest_first(order, options, start) if 2 < len(order) <= FEW_CELLS else None
@@ -146,7 +159,7 @@ def route(cell_legs: list[CellLegs], free: Router,
     found = _routed(best[1], best[2], options, free, transit, router, pace)
     if nearest is not None:
         other = _routed(nearest, _corners([options[i] for i in nearest], start, end, pace,
-                                          [costs[i] for i in nearest])[1],
+                                          [costs[i] for i in nearest], closed)[1],
                         options, free, transit, router, pace)
         if other[0] < found[0] - 1e-9:
             found = other

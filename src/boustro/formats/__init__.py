@@ -102,9 +102,9 @@ def write_output(path: str | Path, plan, frame, mission=None, fmt: str | None = 
 
         write_kml(path, plan, frame)
         return [Path(path)]
-    from ..mission import mission_items
+    from ..mission import checked_items
 
-    parts = mission_items(plan, mission)
+    parts = checked_items(plan, mission)
     paths = part_paths(path, len(parts))
     for items, target in zip(parts, paths, strict=True):
         if kind == "qgc-plan":

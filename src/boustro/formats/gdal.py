@@ -24,7 +24,7 @@ from ..errors import InputError, MissingExtra
 from ..geometry import polygons_of
 from ..region import Rings
 from .geojson import parse_geojson
-from .kml import kind_of
+from .kml import is_home, kind_of
 
 #: Extensions only GDAL reads (GeoJSON and KML have boustro's own readers as well, WKT only
 #: those).
@@ -84,10 +84,15 @@ def read_kml(path: str | Path) -> Rings | None:
             return v.strip() if isinstance(v, str) else ""
 
         for k, wkb in enumerate(geoms):
-            polys = polygons_of(shapely.from_wkb(wkb)) if wkb is not None else []
+            geom = shapely.from_wkb(wkb) if wkb is not None else None
+            title = text("name", k)
+            if geom is not None and geom.geom_type == "Point" and is_home(title, text("kind", k)):
+                features.append({"type": "Feature", "properties": {"kind": "home"},
+                                 "geometry": mapping(geom)})
+                continue
+            polys = polygons_of(geom) if geom is not None else []
             if not polys:
                 continue
-            title = text("name", k)
             props = {"name": title} if title else {}
             kind = kind_of(title, text("description", k))
             if kind:

@@ -95,19 +95,49 @@ def kind_of(title: str, description: str) -> str | None:
     return "exclusion" if words & EXCLUSION_KINDS else None
 
 
+#: Words that make a Point placemark's name the launch point, as ``"kind": "home"`` does.
+HOME_WORDS = frozenset({"home", "launch", "take-off", "takeoff", "start"})
+
+
+def is_home(title: str, kind: str = "") -> bool:
+    """Whether a Point placemark named ``title`` (or with ``kind`` in its ExtendedData) is
+    the launch point: a name holding home, launch, take-off or start, or kind home."""
+    words = {w.strip(".,:;()").lower() for w in title.replace("_", " ").split()}
+    return kind.strip().lower() == "home" or bool(words & HOME_WORDS) or \
+        title.strip().lower() in ("launch point", "take off")
+
+
+def _extended(pm, field: str) -> str:
+    """A placemark's ExtendedData value named ``field`` (Data or SchemaData/SimpleData)."""
+    for d in pm.iter(f"{{{NS['k']}}}Data"):
+        if d.get("name", "").lower() == field:
+            return (d.findtext("k:value", default="", namespaces=NS) or "").strip()
+    for d in pm.iter(f"{{{NS['k']}}}SimpleData"):
+        if d.get("name", "").lower() == field:
+            return (d.text or "").strip()
+    return ""
+
+
 def parse_kml(data: bytes, name: str) -> Rings:
-    """Polygons of a KML document (any folder depth); a KMZ is unzipped by the caller."""
+    """Polygons of a KML document (any folder depth), and the launch point (a Point placemark
+    :func:`is_home` names); a KMZ is unzipped by the caller."""
     try:
         root = ET.fromstring(data)
     except ET.ParseError as e:
         raise InputError(f"{name}: not valid KML/XML ({e})") from None
     rings: list[RawRing] = []
     group = 0
+    homes: list[tuple[str, tuple[float, float]]] = []
     for pi, pm in enumerate(root.iter(f"{{{NS['k']}}}Placemark")):
         title = (pm.findtext("k:name", default="", namespaces=NS) or "").strip()
         desc = (pm.findtext("k:description", default="", namespaces=NS) or "").strip().lower()
         label = f"placemark {pi}" + (f" ({title})" if title else "")
         kind = kind_of(title, desc)
+        point = pm.find("k:Point/k:coordinates", NS)
+        if point is not None and is_home(title, _extended(pm, "kind")):
+            xy = _coords(point.text, label)
+            if len(xy):
+                homes.append((label, (float(xy[0, 0]), float(xy[0, 1]))))
         for k, poly in enumerate(pm.iter(f"{{{NS['k']}}}Polygon")):
             where = label if k == 0 else f"{label}, polygon {k}"
             outer = poly.find("k:outerBoundaryIs/k:LinearRing/k:coordinates", NS)
@@ -123,7 +153,10 @@ def parse_kml(data: bytes, name: str) -> Rings:
             group += 1
     if not rings:
         raise InputError(f"{name}: no Polygon in the KML")
-    return Rings(tuple(rings), None)
+    if len(homes) > 1:
+        raise InputError(f"{name}: two launch points ({homes[0][0]} and {homes[1][0]}): keep "
+                         "one")
+    return Rings(tuple(rings), None, home=homes[0][1] if homes else None)
 
 
 def read_kmz(data: bytes, name: str) -> Rings:

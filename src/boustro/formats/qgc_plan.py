@@ -70,7 +70,8 @@ def plan_document(plan: Plan, items: list[Item], frame: GeoFrame, ms: MissionSet
     """The ``.plan`` JSON document of one flight part."""
     home = next(it for it in items if it.x is not None)
     hlat, hlon = _latlon(frame, home.x, home.y)  # type: ignore[arg-type]
-    fences = [_fence(frame, ring, True) for ring in airspace_polygons(plan.airspace, plan.region)]
+    fences = [_fence(frame, ring, True) for ring in airspace_polygons(plan.airspace, plan.region,
+                                                                         plan.fence)]
     fences += [_fence(frame, z.ring.coords, False) for z in plan.region.zones]
     return {
         "fileType": "Plan",

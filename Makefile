@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench fuzz clean web-assets bench-skeleton bench-wind bench-scaling bench-peers \
-	bench-noise bench-sorties bench-batch bench-speed bench-search
+	bench-noise bench-sorties bench-batch bench-speed bench-search bench-sitl
 
 LEAFLET := src/boustro/data/leaflet
 # Leaflet-Geoman (MIT), the drawing and editing plugin of the interactive planner.
@@ -91,6 +91,9 @@ bench-peers: $(STAMP)
 
 bench-speed: $(STAMP)
 	$(BIN)/python bench/speed.py
+
+bench-sitl: $(STAMP)
+	$(BIN)/python bench/sitl.py --markdown
 
 bench-noise: $(STAMP)
 	$(BIN)/python bench/noise.py --markdown

@@ -87,6 +87,27 @@ def mavsdk_system():
     t.join(timeout=2)
 
 
+@pytest.fixture(scope="module")
+def server_url():
+    """The web app served by uvicorn on a free loopback port, for the browser tests."""
+    uvicorn = pytest.importorskip("uvicorn")
+    from boustro.server import create_app
+
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    server = uvicorn.Server(uvicorn.Config(create_app(), host="127.0.0.1", port=port,
+                                           log_level="warning"))
+    thread = threading.Thread(target=server.run, daemon=True)
+    thread.start()
+    while not server.started:
+        time.sleep(0.02)
+    yield f"http://127.0.0.1:{port}/"
+    server.should_exit = True
+    thread.join(5)
+
+
 def tightest_radius(path) -> float:
     """The oracle: the smallest circle through three consecutive vertices, vertices closer
     than a tenth of a millimetre taken as one (where pieces meet, arithmetic leaves such

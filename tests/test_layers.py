@@ -11,9 +11,9 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "boustro"
 CORE = ["region", "geo", "geometry", "skeleton", "freespace", "frame", "decompose", "sweep",
         "paths", "route", "turns", "wind", "camera", "flight", "check", "planner", "model",
-        "trim", "sorties", "angle", "terrain",
+        "trim", "sorties", "angle", "terrain", "corners",
         "errors"]
-IO = ("formats", "render", "mission", "cli", "report", "server", "web", "batch")
+IO = ("formats", "render", "mission", "cli", "report", "server", "web", "batch", "sitl")
 
 
 def imported(module: str) -> set[str]:

@@ -4,6 +4,7 @@ alone (no checkout, no npm, no network) draws a field and a zone and plans them.
 
 from __future__ import annotations
 
+import json
 import shutil
 import socket
 import subprocess
@@ -106,15 +107,24 @@ def test_the_wheels_page_holds_leaflet_and_geoman(wheel_server):
 
 
 @pytest.mark.skipif(chromium() is None, reason="no Chromium installed")
-def test_the_wheels_planner_draws_and_plans_in_chromium(wheel_server):
+def test_the_wheels_planner_draws_plans_and_downloads_in_chromium(wheel_server, tmp_path):
+    # A boundary, a zone and a home point drawn with the mouse; the plan, and its .plan.
     sync_api = pytest.importorskip("playwright.sync_api")
     errors: list[str] = []
     with sync_api.sync_playwright() as pw:
         browser, page = open_page(pw, wheel_server, errors)
-        draw_l_with_zone(page, home=False)
+        draw_l_with_zone(page, home=True)
         plan = page.evaluate("window.boustro.plan")
         assert plan["properties"]["self_check"] == "passed"
+        assert plan["properties"]["launch_point"] == "given"
         assert plan["properties"]["min_zone_clearance_m"] >= 5 - 1e-3
         assert page.locator("path.boustro-leg").count() == plan["properties"]["legs"] > 0
+        with page.expect_download() as dl:
+            page.click("button[data-format=plan]")
+        got = tmp_path / "page.plan"
+        dl.value.save_as(got)
         browser.close()
+    doc = json.loads(got.read_text())
+    cmds = [it["command"] for it in doc["mission"]["items"]]
+    assert doc["fileType"] == "Plan" and cmds[0] == 22 and cmds[-1] == 21
     assert errors == []

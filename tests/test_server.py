@@ -6,9 +6,6 @@ with the mouse, see the plan, download the .plan, drag a vertex and see the plan
 from __future__ import annotations
 
 import json
-import socket
-import threading
-import time
 from pathlib import Path
 
 import pytest
@@ -207,25 +204,6 @@ def test_files_are_read_into_a_drawing(client):
 
 
 # -- the page in a browser ------------------------------------------------------------------
-
-@pytest.fixture(scope="module")
-def server_url():
-    import uvicorn
-
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    server = uvicorn.Server(uvicorn.Config(create_app(), host="127.0.0.1", port=port,
-                                           log_level="warning"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    while not server.started:
-        time.sleep(0.02)
-    yield f"http://127.0.0.1:{port}/"
-    server.should_exit = True
-    thread.join(5)
-
 
 @pytest.mark.skipif(chromium() is None, reason="no Chromium installed")
 def test_draw_plan_download_and_drag_in_chromium(server_url, tmp_path: Path, mavsdk_system):

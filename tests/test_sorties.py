@@ -29,8 +29,9 @@ from strategies import survey
 from test_flight import _case, _flown
 
 CALM = Wind(0, 0)
-#: 10 m/s and (nearly) no time lost in corners: the times below are lengths / 10.
-FAST = Vehicle(10.0, acceleration=1e6)
+#: 10 m/s and (nearly) no time lost speeding up, slowing down or in corners (its ramps take
+#: 0.2 ms): the times below are lengths / 10.
+FAST = Vehicle(10.0, acceleration=1e6, jerk=1e9)
 
 
 def _rectangle(home=(0.0, 5.0)) -> boustro.Plan:
@@ -43,8 +44,9 @@ def _rectangle(home=(0.0, 5.0)) -> boustro.Plan:
 
 def _battery(usable_s: float, vertical: float = 10.0) -> Battery:
     """A battery whose usable time is ``usable_s`` (20 % reserve); climb and descent to
-    10 m at 10 m/s take 1 s each."""
-    return Battery(usable_s / 60 / 0.8, 0.2, vertical, vertical)
+    10 m at 10 m/s take 1 s each (no slow final metres, no time to reach the climb rate)."""
+    return Battery(usable_s / 60 / 0.8, 0.2, vertical, vertical, land_speed=vertical,
+                   slow_alt=0.0, climb_accel=1e9)
 
 
 def test_rectangle_worked_by_hand():
@@ -94,31 +96,6 @@ def test_the_fewest_possible_sorties_worked_by_hand():
                           Wind(5, 0)) == 4
     # A leg farther than the battery can reach and come back from.
     assert fewest_sorties(p.legs, np.array([0.0, 5.0]), p.angle, 7.0, 2.0, FAST, CALM) is None
-
-
-def test_what_the_model_leaves_out_of_tight_turns_is_said_by_hand():
-    """At 10 m/s and 2.5 m/s^2 reversing takes 2 v / a = 8 s; the model gives the turn
-    between legs 10 m apart and the 20 m of leg either side 1.5 v / a + 10 / v = 7 s: 1 s
-    short a turn. One sortie over the rectangle turns 3 times: 3 s of its 150 s reserve
-    (12.5 min at 20 %). Legs v^2 / (2 a) = 20 m apart or more (runs past their ends count),
-    or a vehicle that turns on the spot, leave nothing out."""
-    from boustro.sorties import turn_shortfall
-
-    veh = Vehicle(10.0, acceleration=2.5)
-    assert turn_shortfall(10, veh) == pytest.approx(1.0)
-    assert turn_shortfall(20, veh) == 0.0 and turn_shortfall(10, FAST) == 0.0
-    # Runs of 2 m past each end: 2 - (10 + 4) / 10 = 0.6 s; of 5 m, none.
-    assert turn_shortfall(10, veh, 2.0) == pytest.approx(0.6)
-    assert turn_shortfall(10, veh, 5.0) == 0.0
-    assert turn_shortfall(10, Vehicle(10.0, kind="fixed-wing", turn_radius=20)) == 0.0
-    q = split_sorties(_rectangle(), CALM, veh, battery=_battery(600), altitude=10)
-    said = [w for w in q.warnings if "flight-time model counts" in w]
-    assert len(q.parts) == 1 and said == [
-        "each turn between legs 10 m apart takes at least 1.0 s more than the flight-time "
-        "model counts at 10 m/s and 2.5 m/s^2 (reversing takes 2 v / a): up to 3 s in a "
-        "sortie, of its 150 s reserve"]
-    fast = split_sorties(_rectangle(), CALM, FAST, battery=_battery(600), altitude=10)
-    assert not [w for w in fast.warnings if "flight-time model counts" in w]
 
 
 def test_every_sortie_starts_and_ends_at_home_and_flies_whole_legs():
@@ -210,9 +187,10 @@ def test_battery_settings_are_checked_by_name(bad, option):
 
 def test_three_batteries_three_plan_files_each_safe_and_within_px4(tmp_path: Path,
                                                                   mavsdk_system):
-    """The L with two zones at 4 m spacing (5 m/s) needs 3 batteries of 8 min with 20 %
-    reserve: three .plan files, each under PX4's 500 items, from home and back, every margin
-    kept, and each fitting 6.4 min by the model."""
+    """The L with two zones at 4 m spacing (5 m/s) in batteries of 8 min with 20 % reserve:
+    one .plan file a sortie, each under PX4's 500 items, from home and back, every margin
+    kept, and each fitting 6.4 min by the model, where one sortie fewer would not fit. (Three
+    by the model before it flew as the autopilot's waypoint navigation does; four since.)"""
     from mavsdk.plugins.mission_raw.mission_raw import MissionRaw
 
     crs, _outline, zones = _case("a_L_2holes")
@@ -222,10 +200,11 @@ def test_three_batteries_three_plan_files_each_safe_and_within_px4(tmp_path: Pat
                  "--endurance", "8", "--reserve", "0.2", "--autopilot", "px4", "--home=-30,60",
                  "-q"]) == 0
     files = sorted(tmp_path.glob("m-*.plan"))
-    assert [f.name for f in files] == ["m-1.plan", "m-2.plan", "m-3.plan"]
     report = json.loads(rep.read_text())
-    assert [s["time_s"] <= 6.4 * 60 for s in report["sorties"]] == [True] * 3
-    assert report["one_sortie_fewer"]["endurance_min"] > 8  # two would not fit
+    n = len(report["sorties"])
+    assert n >= 3 and [f.name for f in files] == [f"m-{k}.plan" for k in range(1, n + 1)]
+    assert all(s["time_s"] <= 6.4 * 60 for s in report["sorties"])
+    assert report["one_sortie_fewer"]["endurance_min"] > 8  # one fewer would not fit
     for f in files:
         items = json.loads(f.read_text())["mission"]["items"]
         assert len(items) < 500
@@ -239,7 +218,6 @@ def test_three_batteries_three_plan_files_each_safe_and_within_px4(tmp_path: Pat
         assert cmds[0] == 22 and cmds[-1] == 21  # take off ... land
         first, last = data.mission_items[0], data.mission_items[-1]
         assert (first.x, first.y) == (last.x, last.y)
-    assert len(report["sorties"]) == 3
 
 
 def test_sorties_fly_the_single_plans_legs(tmp_path: Path):
@@ -259,7 +237,8 @@ def test_sorties_fly_the_single_plans_legs(tmp_path: Path):
     doc = json.loads(geo.read_text())
     sorties = {f["properties"]["sortie"] for f in doc["features"]
                if f["properties"]["kind"] in ("leg", "path", "home_transit")}
-    assert sorties == {1, 2, 3}
+    assert sorties == set(range(1, len(doc["properties"]["sorties"]) + 1))
+    assert len(sorties) >= 3
     paths = [LineString(f["geometry"]["coordinates"]) for f in doc["features"]
              if f["properties"]["kind"] == "path"]
     assert all(p.coords[0] == pytest.approx(p.coords[-1]) for p in paths)
@@ -312,7 +291,8 @@ def test_random_regions_cut_into_sorties_that_fit_and_keep_every_margin(case):
         s = boustro.Settings(spacing, margin=margin, angle=angle)
         x0, y0, _, _ = region.outline.bounds
         p = boustro.plan(region, s, launch=launch_for(region, s, (x0 - 20.0, y0 - 20.0)))
-        vertical = 30 / 2.5 + 30 / 1.5
+        # Up at 2.5 m/s after 2.5 s speeding up; down at 1.5 m/s to 10 m, then 0.5 m/s.
+        vertical = 30 / 2.5 + 2.5 / 1.0 + 20 / 1.5 + 10 / 0.5
         usable = 0.4 * (path_time(p.parts[0], CALM, veh) + vertical) + vertical
         q = split_sorties(p, CALM, veh, battery=Battery(usable / 48.0), altitude=30)
     except (InvalidRegion, InfeasiblePlan, InvalidSettings):

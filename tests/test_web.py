@@ -139,31 +139,3 @@ def test_the_straight_rtl_stretches_the_warning_names_are_drawn(page):
     unsafe = [f for f in plan["features"] if f["properties"]["kind"] == "rtl_unsafe"]
     assert unsafe and "rtl_unsafe" in page.inner_text("#messages")
     assert page.locator("path.boustro-rtl_unsafe").count() == len(unsafe)
-
-
-@pytest.fixture(scope="module")
-def server_url():
-    import socket
-    import threading
-    import time
-
-    import uvicorn
-
-    from boustro.server import create_app
-
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    server = uvicorn.Server(uvicorn.Config(create_app(), host="127.0.0.1", port=port,
-                                           log_level="warning"))
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    while not server.started:
-        time.sleep(0.02)
-    yield f"http://127.0.0.1:{port}/"
-    server.should_exit = True
-    thread.join(5)
-
-
-

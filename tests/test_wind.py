@@ -17,6 +17,9 @@ from boustro.wind import (
     corner_times,
     flight_time,
     ground_speed,
+    path_time,
+    rest_to_rest,
+    rounded,
     u_turn_length,
 )
 from conftest import rect, region
@@ -73,19 +76,59 @@ def test_wind_equal_to_airspeed_is_refused():
     assert "wind_speed" in str(e.value)
 
 
+def test_rest_to_rest_segments_by_hand():
+    # 5 m/s, 2.5 m/s^2, 1 m/s^3: a^2 / j = 6.25 >= 5, so speeding up is the jerk alone,
+    # 2 sqrt(5) s over 5 sqrt(5) m; 100 m: 4 sqrt(5) + (100 - 10 sqrt(5)) / 5 s.
+    t, ramp = rest_to_rest(np.array([100.0, 10.0]), np.array([5.0, 5.0]), 2.5, 1.0)
+    assert t[0] == pytest.approx(4 * math.sqrt(5) + (100 - 10 * math.sqrt(5)) / 5)
+    assert ramp[0] == pytest.approx(2 * math.sqrt(5))
+    # 10 m never reaches 5 m/s: it peaks at v^1.5 = 5 (v = 5^(2/3)), 2 sqrt(v) s each way.
+    assert t[1] == pytest.approx(4 * math.sqrt(5 ** (2 / 3)))
+    # 10 m/s: past a^2 / j, so v / a + a / j = 6.5 s over 32.5 m; 100 m: 13 + 35 / 10 s.
+    t, ramp = rest_to_rest(np.array([100.0]), np.array([10.0]), 2.5, 1.0)
+    assert (t[0], ramp[0]) == pytest.approx((16.5, 6.5))
+
+
+def test_waypoints_overlap_by_hand():
+    # Two 100 m segments at 5 m/s: each 4 sqrt(5) + (100 - 10 sqrt(5)) / 5 s. Straight on,
+    # the second speeds up while the first slows down (2 sqrt(5) s): no loss over one 200 m
+    # segment. At a right angle the corner midway through that overlap would lie
+    # sqrt(2) * S(sqrt(5)) = sqrt(2) * 5^1.5 / 6 = 2.64 m from the waypoint, more than
+    # WPNAV_RADIUS (2 m): the overlap shrinks to 2 x with sqrt(2) x^3 / 6 = 2.
+    veh = Vehicle(5.0, acceleration=2.5, jerk=1.0, wp_radius=2.0)
+    one = 4 * math.sqrt(5) + (100 - 10 * math.sqrt(5)) / 5
+    straight = path_time(np.array([[0, 0], [100, 0], [200, 0]], float), Wind(), veh)
+    assert straight == pytest.approx(2 * one - 2 * math.sqrt(5))
+    assert straight == pytest.approx(path_time(np.array([[0, 0], [200, 0]], float), Wind(),
+                                               veh))
+    x = (12 / math.sqrt(2)) ** (1 / 3)
+    right = path_time(np.array([[0, 0], [100, 0], [100, 100]], float), Wind(), veh)
+    assert right == pytest.approx(2 * one - 2 * x)
+    # The corner is flown inside the waypoint, 2 m from it at the overlap's middle.
+    from shapely.geometry import LineString, Point
+
+    curve = rounded(np.array([[0, 0], [100, 0], [100, 100]], float), Wind(), veh)
+    assert LineString(curve).distance(Point(100, 0)) == pytest.approx(2.0, abs=0.01)
+
+
 def test_calm_air_time_of_a_rectangle():
-    # 11 legs of 190 m and 10 connections of 10 m at 10 m/s, each of the 20 corners a
-    # 90-degree turn: v_c = 5 m/s, cost (10 - 5)^2 / (2 * 2.5 * 10) * 2 = 1 s per corner.
-    # Then the way back to the take-off point from the far corner, hypot(190, 100) m, and
-    # its corner off the last leg: cos theta = -190 / hypot(190, 100), v_c = 10 (1 + cos
-    # theta) / 2 = 0.5755 m/s, cost (10 - v_c)^2 / (2 * 2.5 * 10) * 2 = 3.553 s.
+    # 10 m/s, 2.5 m/s^2, 1 m/s^3: 11 legs of 190 m (13 + 125 / 10 = 25.5 s each, ramps 6.5
+    # s), 10 connections of 10 m (peak 5^(2/3) m/s, 4 sqrt(5^(2/3)) s, ramps half that) and
+    # the way back from the far corner, hypot(190, 100) m (13 + (L - 65) / 10 s). At each of
+    # the 20 right angles the overlap is the connection's ramp (its corner 1.18 m from the
+    # waypoint); off the last leg onto the way back, the corner would lie 11 m out, so the
+    # overlap is 2 x with x^3 / 6 |u_out - u_in| = 2 (WPNAV_RADIUS).
     p = boustro.plan(region(rect(0, 0, 200, 120)), boustro.Settings(10, margin=5, angle=90))
     ft = flight_time(p, Wind(), Vehicle(10, acceleration=2.5))
+    back = math.hypot(190, 100)
+    conn = 4 * math.sqrt(5 ** (2 / 3))
+    u_in, u_out = np.array([1.0, 0.0]), -np.array([190, 100]) / back
+    x = (12 / np.hypot(*(u_out - u_in))) ** (1 / 3)
+    total = 11 * 25.5 + 10 * conn + 13 + (back - 65) / 10 - 20 * conn / 2 - 2 * x
     assert ft.legs == pytest.approx(11 * 19.0, abs=0.01)
     assert ft.connections == pytest.approx(10 * 1.0, abs=0.01)
-    assert ft.transitions == pytest.approx(math.hypot(190, 100) / 10, abs=0.01)
-    vc = 10 * (1 - 190 / math.hypot(190, 100)) / 2
-    assert ft.corners == pytest.approx(20 * 1.0 + (10 - vc) ** 2 / 50 * 2, abs=1e-3)
+    assert ft.transitions == pytest.approx(back / 10, abs=0.01)
+    assert ft.total == pytest.approx(total, abs=0.01)
 
 
 def test_u_turn_lengths():
@@ -125,16 +168,21 @@ def test_fixed_wing_time_grows_with_a_tighter_radius_limit():
 
 
 def test_bend_times_worked_by_hand_and_as_corner_times():
-    """10 m/s, 2.5 m/s^2, calm: a right angle slows to 5 m/s, (10 - 5)^2 / (2 * 2.5 * 10) =
-    0.5 s each side; a reversal stops, 10^2 / 50 = 2 s each side; straight on, 0 (and with
-    no way in, the fourth, 0). Every bend as :func:`corner_times` prices the same three
-    points, in wind too."""
-    veh = Vehicle(10.0, acceleration=2.5)
-    at = np.zeros((4, 2))
-    before = np.array([[-1.0, 0], [-1.0, 0], [-1.0, 0], [0.0, 0]])
-    after = np.array([[0.0, 3], [-5.0, 0], [4.0, 0], [2.0, 2]])
-    assert bend_times(before, at, after, Wind(0, 0), veh).tolist() == pytest.approx(
-        [1.0, 4.0, 0.0, 0.0])
+    """5 m/s, 2.5 m/s^2, 1 m/s^3, calm, segments of 100 m (each 2 sqrt(5) s slower than at
+    speed, half of it at either end): at a right angle the waypoint's share is the two halves
+    less the overlap 2 x (test_waypoints_overlap_by_hand); straight on, none; ``counted``
+    leaves out the half of a side priced by a path_time of its own. Every bend as
+    :func:`corner_times` prices the same three points, in wind too."""
+    veh = Vehicle(5.0, acceleration=2.5)
+    at = np.zeros((3, 2))
+    before = np.array([[-100.0, 0], [-100.0, 0], [-100.0, 0]])
+    after = np.array([[0.0, 100], [100.0, 0], [0.0, 100]])
+    x = (12 / math.sqrt(2)) ** (1 / 3)
+    half = math.sqrt(5)
+    got = bend_times(before, at, after, Wind(0, 0), veh)
+    assert got.tolist() == pytest.approx([2 * half - 2 * x, 0.0, 2 * half - 2 * x])
+    assert bend_times(before, at, after, Wind(0, 0), veh, counted="before")[0] == \
+        pytest.approx(half - 2 * x)
     rng = np.random.default_rng(3)
     pts = rng.uniform(-50, 50, (20, 3, 2))
     for wind in (Wind(0, 0), Wind(4, 230)):

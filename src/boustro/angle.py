@@ -181,7 +181,7 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
                                   f"{mode!r}") from None
     key = round(chosen % 180.0, 6)
     if turn_radius is None and key in cands.cache:
-        final = checked(cands.cache[key][0], turnaround, spaces)
+        final = checked(cands.cache[key][0], turnaround, spaces, vehicle)
     else:  # a fixed-wing's turns are flown only in a checked plan
         final, _ = cands.evaluate(chosen, checked=True)
     ft = flight_time(final, wind, vehicle, north)
@@ -221,7 +221,8 @@ class _Candidates:
         start = time.perf_counter()
         p = plan(c["region"], replace(c["settings"], angle=a), north=c["north"],
                  spaces=c["spaces"], check=checked, launch=c["launch"], entry=c["entry"],
-                 turnaround=c["turnaround"], turn_radius=c["turn_radius"], pace=self.quick)
+                 turnaround=c["turnaround"], turn_radius=c["turn_radius"], pace=self.quick,
+                 vehicle=c["vehicle"])
         t = flight_time(p, c["wind"], c["vehicle"], c["north"]).total
         self.took.append(time.perf_counter() - start)
         self._done()

@@ -90,41 +90,93 @@ def check_plan(
     )
 
 
+#: Slack for a track whose corners are rounded as the autopilot flies them (metres): the
+#: rounded corners are sampled, and a chord between samples sags by a few millimetres.
+ROUNDED_TOL = 0.02
+
+
 def check_track(region: Region, settings: Settings, tracks, allowed: MultiPolygon,
-                fence: MultiPolygon | None) -> tuple[list[str], float | None]:
+                fence: MultiPolygon | None, rounding=None) -> tuple[list[str], float | None]:
     """The flown track of each mission file (``tracks``: ``(n, 2)`` local metres, home and
     every positioned item in order, and where the last item takes the aircraft) held to the
     zones' margins, inside ``allowed`` (the airspace, or the field's outline) and the fence
-    margin inside ``fence``: the failures, and the least distance to the fence's edge."""
+    margin inside ``fence``: the failures, and the least distance to the fence's edge.
+    ``rounding`` (``(n, 2) -> (m, 2)``, e.g. :func:`boustro.wind.rounded`) turns each track
+    into what the autopilot flies round its corners, which is held to the same (within
+    :data:`ROUNDED_TOL`)."""
+    failures, least = _track(region, settings, tracks, allowed, fence, CHECK_TOL)
+    if rounding is not None:
+        more, least_r = _rounded(region, settings, np.vstack([rounding(t) for t in tracks]),
+                                 allowed, fence)
+        failures += more
+        if least is not None and least_r is not None:
+            least = min(least, least_r)
+    return failures, least
+
+
+def _rounded(region: Region, settings: Settings, pts: np.ndarray, allowed, fence):
+    """The points of a track rounded as the autopilot flies it (dense samples of each
+    corner's curve: a chord between two of them is no part of the flight, and one across a
+    reflex corner would leave a space the curve stays in), held to the margins, ``allowed``
+    and the fence within :data:`ROUNDED_TOL`."""
+    what = "the flown track, its corners rounded as the autopilot flies them,"
+    points = shapely.points(pts)
+    failures = []
+    out = ~shapely.covers(allowed.buffer(ROUNDED_TOL, join_style="mitre"), points)
+    if out.any():
+        p = pts[np.argmax(out)]
+        failures.append(f"{what} leaves the airspace near ({p[0]:.2f}, {p[1]:.2f})")
+    for z in region.zones:
+        m = settings.margin if z.margin is None else z.margin
+        d = shapely.distance(z.polygon, points)
+        if d.min() < m - ROUNDED_TOL:
+            p = pts[np.argmin(d)]
+            failures.append(f"{what} comes {d.min():.3f} m from exclusion zone {z.ring.label} "
+                            f"(margin {m:g} m) near ({p[0]:.2f}, {p[1]:.2f})")
+    least = None
+    if fence is not None:
+        inside = shapely.covers(fence.buffer(ROUNDED_TOL, join_style="mitre"), points)
+        d = shapely.distance(fence.boundary, points)
+        least = float(d.min())
+        if not inside.all() or least < settings.fence_margin - ROUNDED_TOL:
+            p = pts[np.argmin(np.where(inside, d, -1.0))]
+            failures.append(f"{what} comes {least:.3f} m from the inclusion fence (fence "
+                            f"margin {settings.fence_margin:g} m) near ({p[0]:.2f}, "
+                            f"{p[1]:.2f})")
+    return failures, least
+
+
+def _track(region, settings, tracks, allowed, fence, tol):
     lines = [LineString(t) for t in tracks if len(t) >= 2]
     if not lines:
         return [], None
     track = MultiLineString(lines)
     failures = [f.replace("the path", "the flown track") for f in _inside(
-        track, allowed, "airspace")]
+        track, allowed, "airspace", tol)]
     failures += [f.replace("the path", "the flown track")
-                 for f in _zone_clearance(region, settings, track)[1]]
+                 for f in _zone_clearance(region, settings, track, tol)[1]]
     least = None
     if fence is not None:
-        least, more = _fence(track, fence, settings.fence_margin)
+        least, more = _fence(track, fence, settings.fence_margin, tol)
         failures += [f.replace("the path", "the flown track") for f in more]
     return failures, least
 
 
-def _fence(path: MultiLineString, fence: MultiPolygon, margin: float):
+def _fence(path: MultiLineString, fence: MultiPolygon, margin: float,
+           tol: float = CHECK_TOL):
     """The least distance from ``path`` to ``fence``'s edge, and the failures: outside it, or
     closer to its edge than ``margin``."""
-    failures = _inside(path, fence, "inclusion fence")
+    failures = _inside(path, fence, "inclusion fence", tol)
     d = linework_distance(fence.boundary, path)
-    if not failures and d < margin - CHECK_TOL:
+    if not failures and d < margin - tol:
         x, y = _near(path, fence.boundary)
         failures.append(f"the path comes {d:.3f} m from the inclusion fence (fence margin "
                         f"{margin:g} m) near ({x:.2f}, {y:.2f})")
     return d, failures
 
 
-def _inside(path: MultiLineString, allowed, what: str) -> list[str]:
-    grown = allowed.buffer(CHECK_TOL, join_style="mitre")
+def _inside(path: MultiLineString, allowed, what: str, tol: float = CHECK_TOL) -> list[str]:
+    grown = allowed.buffer(tol, join_style="mitre")
     shapely.prepare(grown)
     if grown.covers(path):
         return []
@@ -133,14 +185,14 @@ def _inside(path: MultiLineString, allowed, what: str) -> list[str]:
     return [f"the path leaves the {what} for {out.length:.3f} m near ({p.x:.2f}, {p.y:.2f})"]
 
 
-def _zone_clearance(region: Region, settings: Settings,
-                    path: MultiLineString) -> tuple[float | None, list[str]]:
+def _zone_clearance(region: Region, settings: Settings, path: MultiLineString,
+                    tol: float = CHECK_TOL) -> tuple[float | None, list[str]]:
     min_zone, failures = None, []
     for z in region.zones:
         m = settings.margin if z.margin is None else z.margin
         d = float(shapely.distance(z.polygon, path))
         min_zone = d if min_zone is None else min(min_zone, d)
-        if d < m - CHECK_TOL:
+        if d < m - tol:
             x, y = _near(path, z.polygon)
             failures.append(f"the path comes {d:.3f} m from exclusion zone {z.ring.label} "
                             f"(margin {m:g} m) near ({x:.2f}, {y:.2f})")

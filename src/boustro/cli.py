@@ -34,7 +34,7 @@ from .model import Plan, Settings
 from .planner import check_turnaround, north_of
 from .region import prepare_region
 from .report import summary_table, survey_report
-from .sorties import AUTOPILOT_ITEMS, Battery, Budget, split_sorties
+from .sorties import AUTOPILOT_ITEMS, NAVIGATION, Battery, Budget, split_sorties
 from .terrain import Following, check_profile, follow
 from .wind import Vehicle, Wind, pieces_time
 
@@ -107,6 +107,10 @@ def _parser(parser_class: type[argparse.ArgumentParser] = _Parser) -> argparse.A
                          "inclusion fence, metres (default 3): the fence is drawn that far "
                          "outside the field (or the default airspace); a given --airspace "
                          "is the fence, and the flight keeps that far inside it")
+    pl.add_argument("--tracking", type=float, default=0.5, metavar="M",
+                    help="room for the autopilot's tracking error, metres (default 0.5, as "
+                         "ArduCopter swings off its track past a corner in SITL): the plan "
+                         "keeps every zone's margin and this more; 0 plans to the margin")
     pl.add_argument("--angle", default="auto", metavar="DEG|auto|thorough|wind",
                     help="heading of the legs, degrees clockwise from north (0 = north-south "
                          "legs, 90 = east-west); 'wind': legs across the wind; 'auto' "
@@ -265,11 +269,24 @@ def _sortie_options(pl: argparse.ArgumentParser) -> None:
                          "sorties that each fit it (multirotor), from home and back")
     so.add_argument("--reserve", type=float, default=0.2, metavar="FRACTION",
                     help="share of each battery kept in reserve (default 0.2)")
-    so.add_argument("--climb-rate", type=float, default=2.5, metavar="M/S",
-                    help="take-off climb rate to the mission altitude (default 2.5, "
-                         "ArduPilot's WPNAV_SPEED_UP)")
-    so.add_argument("--descent-rate", type=float, default=1.5, metavar="M/S",
-                    help="descent rate to land (default 1.5, ArduPilot's WPNAV_SPEED_DN)")
+    so.add_argument("--climb-rate", type=float, default=None, metavar="M/S",
+                    help="take-off climb rate to the mission altitude (default by "
+                         "--autopilot: ArduPilot's WPNAV_SPEED_UP 2.5, PX4's MPC_Z_V_AUTO_UP 3)")
+    so.add_argument("--descent-rate", type=float, default=None, metavar="M/S",
+                    help="descent rate to land (default by --autopilot: WPNAV_SPEED_DN 1.5, "
+                         "MPC_Z_V_AUTO_DN 1.5)")
+    so.add_argument("--land-speed", type=float, default=None, metavar="M/S",
+                    help="descent rate of a landing's last metres (default by --autopilot: "
+                         "LAND_SPEED 0.5 below LAND_ALT_LOW 10 m, MPC_LAND_SPEED 0.7 below 5 m)")
+    so.add_argument("--accel", type=float, default=None, metavar="M/S2",
+                    help="horizontal acceleration on the mission (default by --autopilot: "
+                         "WPNAV_ACCEL 2.5, MPC_ACC_HOR 3)")
+    so.add_argument("--jerk", type=float, default=None, metavar="M/S3",
+                    help="horizontal jerk on the mission (default by --autopilot: WPNAV_JERK "
+                         "1, MPC_JERK_AUTO 4)")
+    so.add_argument("--wp-radius", type=float, default=None, metavar="M",
+                    help="how far a corner may be cut from its waypoint (default by "
+                         "--autopilot: WPNAV_RADIUS 2, NAV_ACC_RAD 2)")
     so.add_argument("--sortie-overlap", type=int, default=0, metavar="N",
                     help="fly the last N legs of a sortie again at the start of the next")
     so.add_argument("--autopilot", choices=tuple(AUTOPILOT_ITEMS), default="generic",
@@ -279,13 +296,26 @@ def _sortie_options(pl: argparse.ArgumentParser) -> None:
                     help="mission items per file, overriding --autopilot")
 
 
+def navigation(args: argparse.Namespace) -> dict[str, float]:
+    """The autopilot's mission navigation: ``--autopilot``'s defaults, each overridden by its
+    option where given (:data:`boustro.sorties.NAVIGATION`)."""
+    nav = dict(NAVIGATION[args.autopilot])
+    for key in ("accel", "jerk", "wp_radius", "climb_rate", "descent_rate", "land_speed"):
+        if getattr(args, key, None) is not None:
+            nav[key] = float(getattr(args, key))
+    return nav
+
+
 def _sortie_settings(args: argparse.Namespace) -> tuple[Battery | None, int | None]:
     """The battery (with --endurance) and the item budget, validated before planning."""
+    nav = navigation(args)
+    vertical = {k: nav[k] for k in ("climb_rate", "descent_rate", "land_speed", "slow_alt",
+                                    "climb_accel")}
     battery = None
     if args.endurance is not None:
-        battery = Battery(args.endurance, args.reserve, args.climb_rate, args.descent_rate)
+        battery = Battery(args.endurance, args.reserve, **vertical)
     else:
-        Battery(1.0, args.reserve, args.climb_rate, args.descent_rate)  # validate them all
+        Battery(1.0, args.reserve, **vertical)  # validate them all
     if args.sortie_overlap < 0:
         raise InvalidSettings("overlap", f"must be a whole number of legs >= 0, got "
                               f"{args.sortie_overlap}")
@@ -389,11 +419,13 @@ def survey_settings(args: argparse.Namespace) -> tuple[Settings, MissionSettings
                                   f"{args.angle!r}") from None
     settings = Settings(spacing=spacing, margin=args.margin,
                         boundary_margin=args.boundary_margin, angle=angle,
-                        fence_margin=args.fence_margin)
+                        fence_margin=args.fence_margin, tracking=args.tracking)
     mission = None
     if altitude is not None:
+        nav = navigation(args)
         mission = MissionSettings(altitude=altitude, speed=args.speed, trigger_distance=trigger,
-                                  vehicle=args.vehicle)
+                                  vehicle=args.vehicle, accel=nav["accel"], jerk=nav["jerk"],
+                                  wp_radius=nav["wp_radius"])
     return settings, mission, info
 
 
@@ -508,8 +540,10 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
                               "(--crs EPSG:...) or place its (0, 0) with --origin LON,LAT")
     north = north_of(region, frame)
     wind = Wind(args.wind_speed, args.wind_from)
+    nav = navigation(args)
     vehicle = Vehicle(args.airspeed if args.airspeed is not None else args.speed, args.vehicle,
-                      turn_radius=args.turn_radius)
+                      turn_radius=args.turn_radius, acceleration=nav["accel"], jerk=nav["jerk"],
+                      wp_radius=nav["wp_radius"])
     mode = args.angle if args.angle in ANGLE_MODES else str(settings.angle)
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
                           progress=progress, launch=launch, entry=args.entry,
@@ -532,10 +566,30 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
     if mission is not None:  # the missions as flown, checked before any file is written
         checked_items(result, mission)
     total = float(dict(result.info)["estimated_time_s"])
+    result = _whole_flight(args, result, mission, battery)
     report = survey_report(result, total, mission.trigger_distance if mission else None,
                            args.endurance)
     return Planned(result, frame, mission, north, report,
                    explain(choice, wind, vehicle) if args.explain else None)
+
+
+def _whole_flight(args: argparse.Namespace, result: Plan, mission, battery) -> Plan:
+    """The report's whole flight from take-off to touchdown (``whole_flight_s``: each
+    sortie's time holds its climb and descent; a single flight's gets them here) and the
+    navigation parameters the time model used."""
+    nav = navigation(args)
+    info = dict(result.info)
+    entries = [("navigation", {"autopilot": args.autopilot, "speed_m_s": args.speed, **nav})]
+    if mission is not None:
+        if info.get("sorties"):
+            whole = float(info["estimated_time_s"])
+        else:
+            b = battery or Battery(1.0, args.reserve, **{k: nav[k] for k in (
+                "climb_rate", "descent_rate", "land_speed", "slow_alt", "climb_accel")})
+            whole = float(info["estimated_time_s"]) + len(result.parts) * b.vertical_s(
+                mission.altitude)
+        entries.append(("whole_flight_s", round(whole, 1)))
+    return replace(result, info=(*result.info, *entries))
 
 
 def with_zones(rings, spec: str):

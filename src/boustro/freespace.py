@@ -43,11 +43,17 @@ def outward(area: BaseGeometry, d: float) -> BaseGeometry:
 
 def dilated_zones(region: Region, settings: Settings, zones=None) -> BaseGeometry:
     """The union of the zones (``zones``, default all of the region's), each grown by its
-    margin."""
+    margin and the tracking allowance (:attr:`~boustro.model.Settings.tracking`)."""
     return unary_union(
-        [outward(z.polygon, settings.margin if z.margin is None else z.margin)
+        [outward(z.polygon, planned_margin(z, settings))
          for z in (region.zones if zones is None else zones)]
     )
+
+
+def planned_margin(zone, settings: Settings) -> float:
+    """How far the plan keeps from ``zone``: its margin (its own, else the settings') and
+    the room the autopilot's tracking takes (``settings.tracking``)."""
+    return (settings.margin if zone.margin is None else zone.margin) + settings.tracking
 
 
 def free_space(region: Region, settings: Settings) -> MultiPolygon:
@@ -58,7 +64,7 @@ def free_space(region: Region, settings: Settings) -> MultiPolygon:
     snap heights within ``NOISE`` and stay inside the true free space; slivers are dropped.
     """
     inside = [z for z in region.zones if z.polygon.intersects(region.outline)]
-    margins = {settings.margin if z.margin is None else z.margin for z in inside}
+    margins = {planned_margin(z, settings) for z in inside}
     if margins <= {settings.inner_margin}:
         # One distance everywhere: boundary inward and zones outward at once, one skeleton.
         inner = inward(region.survey_area, settings.inner_margin)
@@ -87,4 +93,4 @@ def _clean(geom: BaseGeometry, region: Region) -> MultiPolygon:
     return as_multipolygon(MultiPolygon(keep)) if keep else MultiPolygon()
 
 
-__all__ = ["dilated_zones", "free_space", "inward", "outward", "transit_space"]
+__all__ = ["dilated_zones", "free_space", "inward", "outward", "planned_margin", "transit_space"]

@@ -40,6 +40,10 @@ class MissionSettings:
     trigger_distance: float | None = None
     hover_speed: float = 5.0
     vehicle: str = "multirotor"
+    #: The autopilot's waypoint navigation (m/s^2, m/s^3, m), for how it rounds corners.
+    accel: float = 2.5
+    jerk: float = 1.0
+    wp_radius: float = 2.0
 
     def __post_init__(self) -> None:
         for opt, v in (("altitude", self.altitude), ("speed", self.speed),
@@ -145,11 +149,14 @@ def checked_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
     margins, the airspace and the fence; raises :class:`~boustro.errors.SafetyCheckFailed`
     naming what fails."""
     from .check import check_track
+    from .wind import Vehicle, Wind, rounded
 
     parts = mission_items(plan, ms)
     allowed = plan.airspace if plan.airspace is not None else plan.region.outline
+    vehicle = Vehicle(ms.speed, ms.vehicle, acceleration=ms.accel, jerk=ms.jerk,
+                      wp_radius=ms.wp_radius)
     failures, _ = check_track(plan.region, plan.settings, [flown_track(p) for p in parts],
-                              allowed, plan.fence)
+                              allowed, plan.fence, lambda t: rounded(t, Wind(), vehicle))
     if failures:
         raise SafetyCheckFailed("safety check of the mission as flown failed: "
                                 + "; ".join(failures))

@@ -87,6 +87,9 @@ class Settings:
         90 = east-west legs); ``None`` lets the planner choose (fewest legs).
     fence_margin: room for position error (metres) between every point the aircraft flies
         and the missions' inclusion fence (ArduPilot's FENCE_MARGIN, whose default is 2 m).
+    tracking: room for the autopilot's tracking error (metres): the plan keeps every zone's
+        margin and this more (ArduCopter in SITL swings 0.3-0.5 m off its track past a
+        corner); the self-check holds the margin itself.
     """
 
     spacing: float
@@ -94,6 +97,7 @@ class Settings:
     boundary_margin: float | None = None
     angle: float | None = None
     fence_margin: float = 3.0
+    tracking: float = 0.0
 
     def __post_init__(self) -> None:
         _positive("spacing", float(self.spacing))
@@ -101,6 +105,7 @@ class Settings:
         if self.boundary_margin is not None:
             _positive("boundary_margin", float(self.boundary_margin), allow_zero=True)
         _positive("fence_margin", float(self.fence_margin), allow_zero=True)
+        _positive("tracking", float(self.tracking), allow_zero=True)
         if self.angle is not None and not math.isfinite(self.angle):
             raise InvalidSettings("angle", f"must be a finite number of degrees, got "
                                   f"{self.angle!r}")

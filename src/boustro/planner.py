@@ -14,6 +14,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Point
 
 from .check import check_plan
+from .corners import clear_corners
 from .decompose import (
     decompose,
     intervals_at,
@@ -41,6 +42,7 @@ from .paths import Router
 from .route import HopKind, cost_bound, route
 from .sweep import connect
 from .turns import fly_turns
+from .wind import Vehicle
 
 #: Longest survey planned (metres of legs, bounded below by free area / spacing).
 MAX_SURVEY_LENGTH = 2_000_000.0
@@ -129,7 +131,7 @@ def spaces_for(region: Region, settings: Settings) -> Spaces:
 def plan(region: Region, settings: Settings, *, north: float = 0.0,
          spaces: Spaces | None = None, check: bool = True, launch: Launch | None = None,
          entry: str = "auto", turnaround: float = 0.0,
-         turn_radius: float | None = None, pace=None) -> Plan:
+         turn_radius: float | None = None, pace=None, vehicle: Vehicle | None = None) -> Plan:
     """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
 
     ``north`` is the bearing of true north in the planning grid (degrees, see
@@ -146,6 +148,10 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     Raises :class:`~boustro.errors.InfeasiblePlan` when the margins leave no free space or no
     safe way joins home and the survey, and :class:`~boustro.errors.SafetyCheckFailed` if the
     check finds a broken invariant.
+
+    ``vehicle`` (a multirotor; default 5 m/s with ArduCopter's limits) is how the corners
+    are flown: vertices whose rounding would enter a margin are moved out of their bends
+    (:mod:`boustro.corners`).
 
     ``spaces`` reuses free and transit spaces computed earlier (:func:`spaces_for`);
     ``check=False`` skips the self-check (for comparing candidate angles only: such a plan
@@ -180,6 +186,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
         flown = _closed(flown, spaces.closing)
     if turn_radius is not None and check:  # (an angle search compares unchecked plans)
         flown = _flyable(flown, turn_radius, turn)
+    elif check:
+        flown = _corners_cleared(flown, spaces, airspace, vehicle)
     cells = _cells(cell_legs, rt, frame)
     if not flown.legs:
         raise InfeasiblePlan("the free space is too small for a single leg")
@@ -215,10 +223,19 @@ def _turn_spaces(spaces: Spaces, launch: Launch | None, turnaround: float,
     return airspace, spaces.turn_space(launch) if turnaround > 0 else None
 
 
-def checked(p: Plan, turnaround: float = 0.0, spaces: Spaces | None = None) -> Plan:
-    """A plan made with ``check=False`` (multirotor) checked as :func:`plan` would have: the
-    same self-check, coverage warning and straight-RTL share (from ``spaces``' zones grown by
-    their margins, else computed), without planning it again."""
+def checked(p: Plan, turnaround: float = 0.0, spaces: Spaces | None = None,
+            vehicle: Vehicle | None = None) -> Plan:
+    """A plan made with ``check=False`` (multirotor) checked as :func:`plan` would have: its
+    corners cleared for ``vehicle``, the same self-check, coverage warning and straight-RTL
+    share (from ``spaces``' zones grown by their margins, else computed), without planning
+    it again."""
+    spaces = spaces if spaces is not None else Spaces(p.free_space, p.region, p.settings)
+    flown = _corners_cleared(_Flown(p.legs, p.pieces, p.parts, p.flight), spaces, p.airspace,
+                             vehicle)
+    transit = round(sum(pc.length for pc in flown.pieces
+                        if pc.kind == PieceKind.HOME_TRANSIT), 2)
+    p = replace(p, pieces=flown.pieces, parts=flown.paths, info=tuple(
+        (k, transit if k == "home_transit_m" else v) for k, v in p.info))
     report = verified(p.region, p.settings, p.free_space, p.legs, p.pieces, p.parts,
                       p.airspace, turnaround > 0, p.fence)
     extra = [w for w in _warnings(p.region, report, p.parts, True) if w not in p.warnings]
@@ -410,6 +427,32 @@ def _closed(flown: _Flown, router: Router) -> _Flown:
     return _Flown(flown.legs, tuple(pieces), tuple(paths), tuple(flight))
 
 
+def _corners_cleared(flown: _Flown, spaces: Spaces, airspace, vehicle) -> _Flown:
+    """The flight with the vertices whose rounding by the autopilot would enter a zone's
+    margin or leave the airspace moved out of their bends (:func:`boustro.corners.
+    clear_corners`)."""
+    allowed = airspace if airspace is not None else spaces.region.outline
+    def rebuild(pieces):
+        return paths_of(flown.legs, pieces, flown.flight)
+
+    pieces, moved = clear_corners(flown.pieces, rebuild, spaces.dilated, allowed,
+                                  vehicle if vehicle is not None else Vehicle(5.0),
+                                  spaces.free)
+    if not moved:
+        return flown
+    return _Flown(flown.legs, pieces, rebuild(pieces), flown.flight)
+
+
+def paths_of(legs, pieces, flight) -> tuple[np.ndarray, ...]:
+    """One joined path per flight part, in flight order."""
+    parts: dict[int, list[np.ndarray]] = {}
+    for what, i in flight:
+        item = legs[i] if what == "leg" else pieces[i]
+        coords = item.points if what == "leg" else item.coords
+        parts.setdefault(item.part, []).append(coords)
+    return tuple(_join(parts[k]) for k in sorted(parts))
+
+
 def _fixed_wing_airspace(region: Region, launch: Launch | None, turnaround: float,
                          radius: float) -> MultiPolygon:
     """Where a fixed-wing may fly: the airspace given with the launch point, else the field
@@ -439,13 +482,8 @@ def _flyable(flown: _Flown, radius: float, space) -> _Flown:
 
     legs_out, pieces, flight = fly_turns(flown.legs, flown.pieces, flown.flight, radius, grown,
                                          detour)
-    parts: dict[int, list[np.ndarray]] = {}
-    for what, i in flight:
-        item = legs_out[i] if what == "leg" else pieces[i]
-        coords = item.points if what == "leg" else item.coords
-        parts.setdefault(item.part, []).append(coords)
-    paths = tuple(_join(parts[k]) for k in sorted(parts))
-    return _Flown(tuple(legs_out), tuple(pieces), paths, tuple(flight))
+    return _Flown(tuple(legs_out), tuple(pieces), paths_of(legs_out, pieces, flight),
+                  tuple(flight))
 
 
 def _cells(cell_legs, rt, frame: SweepFrame) -> list[Cell]:

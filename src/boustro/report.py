@@ -46,6 +46,9 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
             rows.append((label, fmt(s[key])))
 
     add("flight time", "estimated_time_s", lambda t: f"{float(t) / 60:.1f} min" + _how(s))
+    add("take-off to touchdown", "whole_flight_s",
+        lambda t: f"{float(t) / 60:.1f} min (as the autopilot flies it, climb and landing "
+                  "included)")
     add("path length", "path_length_m", lambda v: _length(float(v)))
     if "legs" in s:
         rows.append(("legs / turns", f"{s['legs']} / {s.get('turns', '-')}"))
@@ -141,6 +144,9 @@ def survey_report(result: Plan, total_time_s: float, trigger_distance: float | N
     if endurance_min is not None:
         rep["endurance_min"] = endurance_min
         rep["batteries"] = max(1, math.ceil(total_time_s / (endurance_min * 60)))
+    for key in ("whole_flight_s", "navigation"):
+        if key in dict(result.info):
+            rep[key] = dict(result.info)[key]
     terrain = dict(result.info).get("terrain")
     if terrain is not None:
         rep["terrain"] = terrain

@@ -49,12 +49,14 @@ MAX_BODY = 2_000_000
 #: on the server and print nothing. An allow-list, matched exactly: any other name, an
 #: abbreviation or a ``key=value`` key included, is refused with a 400 naming it.
 SETTINGS = frozenset({
-    "spacing", "margin", "boundary_margin", "fence_margin", "angle", "crs", "origin",
+    "spacing", "margin", "boundary_margin", "fence_margin", "tracking", "angle", "crs",
+    "origin",
     "camera", "sensor", "focal", "image", "portrait", "altitude", "gsd", "side_overlap",
     "front_overlap", "speed",
     "wind_speed", "wind_from", "airspeed", "vehicle", "turn_radius",
     "home", "finish", "turnaround", "entry",
-    "endurance", "reserve", "climb_rate", "descent_rate", "sortie_overlap", "autopilot",
+    "endurance", "reserve", "climb_rate", "descent_rate", "land_speed", "accel", "jerk",
+    "wp_radius", "sortie_overlap", "autopilot",
     "max_items",
 })
 #: PROJ and WKT parameters that name a file (init files, grids): a CRS that holds one could

@@ -24,26 +24,38 @@ in the airspace less every zone grown by its margin, and the whole result is che
 from __future__ import annotations
 
 import math
-from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
+from .corners import breaches, clear_corners
 from .errors import InfeasiblePlan, InvalidSettings
 from .flight import Launch, home_space, launch_for, no_route_home, rtl_share, rtl_warnings
 from .frame import SweepFrame
 from .freespace import dilated_zones
-from .geometry import polyline_length, unrepeated
+from .geometry import CHECK_TOL, polyline_length, unrepeated
 from .model import Leg, Piece, PieceKind, Plan
 from .paths import Router
-from .planner import verified
+from .planner import paths_of, verified
 from .wind import Vehicle, Wind, bend_times, corner_times, path_time, segment_times
 
 #: Mission items per file each autopilot stores (``--autopilot``): PX4's dataman default,
 #: ArduPilot on Pixhawk-class flash and with SD-card storage, DJI WPML's waypoint limit.
 AUTOPILOT_ITEMS: dict[str, int | None] = {"px4": 500, "ardupilot": 718, "ardupilot-sd": 4000,
                                           "dji": 65535, "generic": None}
+#: Each autopilot's mission navigation (``--autopilot``), as its parameters' defaults:
+#: ArduCopter's WPNAV_ACCEL, WPNAV_JERK, WPNAV_RADIUS, WPNAV_SPEED_UP, WPNAV_SPEED_DN,
+#: LAND_SPEED, LAND_ALT_LOW and WPNAV_ACCEL_Z; PX4's MPC_ACC_HOR, MPC_JERK_AUTO, NAV_ACC_RAD,
+#: MPC_Z_V_AUTO_UP, MPC_Z_V_AUTO_DN, MPC_LAND_SPEED, MPC_LAND_ALT2 and MPC_ACC_UP_MAX. DJI and
+#: "generic" take ArduCopter's (no DJI autopilot flew here).
+ARDUCOPTER = {"accel": 2.5, "jerk": 1.0, "wp_radius": 2.0, "climb_rate": 2.5,
+              "descent_rate": 1.5, "land_speed": 0.5, "slow_alt": 10.0, "climb_accel": 1.0}
+NAVIGATION: dict[str, dict[str, float]] = {
+    "ardupilot": ARDUCOPTER, "ardupilot-sd": ARDUCOPTER, "dji": ARDUCOPTER,
+    "generic": ARDUCOPTER,
+    "px4": {"accel": 3.0, "jerk": 4.0, "wp_radius": 2.0, "climb_rate": 3.0,
+            "descent_rate": 1.5, "land_speed": 0.7, "slow_alt": 5.0, "climb_accel": 4.0}}
 #: Lowering the limits and cutting again stops after this many rounds.
 _ROUNDS = 6
 
@@ -51,14 +63,18 @@ _ROUNDS = 6
 @dataclass(frozen=True)
 class Battery:
     """``endurance`` (minutes of flight one battery gives), the ``reserve`` kept (a fraction),
-    and the vertical rates (m/s) at which take-off climbs and landing descends to and from the
-    mission altitude. The defaults are ArduPilot's WPNAV_SPEED_UP and WPNAV_SPEED_DN (2.5 and
-    1.5 m/s)."""
+    and the vertical motion: take-off climbs at ``climb_rate`` (m/s, reached at
+    ``climb_accel`` m/s^2), landing descends at ``descent_rate`` to ``slow_alt`` metres and
+    at ``land_speed`` below (:func:`vertical_s`). The defaults are ArduCopter's
+    WPNAV_SPEED_UP, WPNAV_SPEED_DN, LAND_ALT_LOW, LAND_SPEED and WPNAV_ACCEL_Z."""
 
     endurance: float
     reserve: float = 0.2
     climb_rate: float = 2.5
     descent_rate: float = 1.5
+    land_speed: float = 0.5
+    slow_alt: float = 10.0
+    climb_accel: float = 1.0
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.endurance) and self.endurance > 0):
@@ -67,13 +83,25 @@ class Battery:
         if not (math.isfinite(self.reserve) and 0 <= self.reserve < 1):
             raise InvalidSettings("reserve", f"must be a fraction from 0 to below 1, got "
                                   f"{self.reserve!r}")
-        for name, v in (("climb_rate", self.climb_rate), ("descent_rate", self.descent_rate)):
+        for name, v in (("climb_rate", self.climb_rate), ("descent_rate", self.descent_rate),
+                        ("land_speed", self.land_speed), ("climb_accel", self.climb_accel)):
             if not (math.isfinite(v) and v > 0):
                 raise InvalidSettings(name, f"must be a positive number of m/s, got {v!r}")
 
     @property
     def usable_s(self) -> float:
         return self.endurance * 60.0 * (1.0 - self.reserve)
+
+    def vertical_s(self, altitude: float) -> float:
+        """Seconds of take-off to ``altitude`` metres and of landing from it: the climb at
+        its rate after speeding up to it, the descent at its rate down to ``slow_alt`` and
+        at ``land_speed`` below (ArduCopter's LAND slows down for the last ``slow_alt``
+        metres; in SITL from 40 m: 16.8 s up, 39.6 s down, against 18.5 and 40.0 here)."""
+        if altitude <= 0:
+            return 0.0
+        up = altitude / self.climb_rate + self.climb_rate / self.climb_accel
+        high = max(altitude - self.slow_alt, 0.0)
+        return up + high / self.descent_rate + (altitude - high) / self.land_speed
 
 
 @dataclass(frozen=True)
@@ -148,14 +176,16 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
     space = (home_space(launch.airspace, dilated, plan.free_space) if plan.region.zones
              else launch.airspace)
     fl = _flight(plan, wind, vehicle, north, budget.per_leg)
-    transits = _Transits(Router(space), np.asarray(launch.home, float), fl, wind, vehicle, north)
+    grown = launch.airspace.buffer(CHECK_TOL, join_style="mitre")
+    transits = _Transits(Router(space), np.asarray(launch.home, float), fl, wind, vehicle, north,
+                         (dilated, grown))
     transits.fill()
-    vertical = altitude / battery.climb_rate + altitude / battery.descent_rate if battery else 0.0
+    vertical = battery.vertical_s(altitude) if battery else 0.0
     usable = battery.usable_s if battery else math.inf
     limit, items_limit = usable, budget.max_items
     for _ in range(_ROUNDS):
         cuts = best_cuts(fl, transits, vertical, limit, items_limit, overlap)
-        out = _assemble(plan, fl, cuts, transits, launch)
+        out = _cleared(_assemble(plan, fl, cuts, transits, launch), dilated, launch, vehicle)
         times = [path_time(p, wind, vehicle, north) + vertical for p in out.parts]
         counts = budget.count(out) if budget.count else [None] * len(times)
         over_t = max(t - usable for t in times)
@@ -170,7 +200,8 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
         raise InfeasiblePlan("could not cut the survey into sorties that fit: the flight-time "
                              "model and the cut disagree (report this)")
     report = verified(plan.region, plan.settings, plan.free_space, out.legs, out.pieces,
-                      out.parts, launch.airspace, any(k == "turnaround_m" for k, _ in plan.info))
+                      out.parts, launch.airspace, any(k == "turnaround_m" for k, _ in plan.info),
+                      plan.fence)
     sorties = [Sortie(a, b, t, polyline_length(p), c) for (a, b), t, p, c in
                zip(cuts, times, out.parts, counts, strict=True)]
     share, stretches = rtl_share(out.parts, launch.home, dilated)
@@ -191,8 +222,6 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
                                usable, vertical, vehicle, wind)
         if least is not None:
             info += (("fewest_possible_sorties", least),)
-        warnings += _turn_warning(out, plan.settings.spacing, vehicle, battery,
-                                  float(dict(plan.info).get("turnaround_m", 0.0)))
     info += (("sorties", [s.as_dict(usable if battery else None, k + 1)
                           for k, s in enumerate(sorties)]),
              ("estimated_time_s", round(sum(times), 1)), ("launch_point", "given"),
@@ -205,35 +234,14 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
                    airspace=launch.airspace if plan.airspace is None else plan.airspace)
 
 
-def turn_shortfall(spacing: float, vehicle: Vehicle, turnaround: float = 0.0) -> float:
-    """Seconds per turn between neighbouring legs ``spacing`` metres apart, each carried on
-    ``turnaround`` metres past its end, that the flight-time model leaves out at least, for a
-    multirotor at ``airspeed`` ``v`` (calm air) that accelerates at ``a``: reversing along
-    the legs takes ``2 v / a`` at least, while the model gives the turn, the runs and the
-    stretches of leg it brakes and speeds up on ``1.5 v / a + (spacing + 2 turnaround) / v``
-    (all at ``v``, and two right-angle corners of ``v / (4 a)`` each). Zero for a fixed-wing
-    and where ``spacing + 2 turnaround`` is ``v^2 / (2 a)`` or more. Runs cut short by the
-    boundary only make the shortfall larger."""
-    if vehicle.kind != "multirotor":
-        return 0.0
-    v, a = vehicle.airspeed, vehicle.acceleration
-    return max(0.0, 0.5 * v / a - (spacing + 2.0 * turnaround) / v)
-
-
-def _turn_warning(out: Plan, spacing: float, vehicle: Vehicle, battery: Battery,
-                  turnaround: float) -> list[str]:
-    """What the model's turns between neighbouring legs leave out, against the reserve, when
-    they leave anything out (see :func:`turn_shortfall`)."""
-    short = turn_shortfall(spacing, vehicle, turnaround)
-    turns = Counter(p.part for p in out.pieces if p.kind == PieceKind.CONNECTION)
-    worst = short * max(turns.values(), default=0)
-    if worst <= 0:
-        return []
-    reserve = battery.endurance * 60.0 * battery.reserve
-    return [f"each turn between legs {spacing:g} m apart takes at least {short:.1f} s more "
-            f"than the flight-time model counts at {vehicle.airspeed:g} m/s and "
-            f"{vehicle.acceleration:g} m/s^2 (reversing takes 2 v / a): up to {worst:.0f} s "
-            f"in a sortie, of its {reserve:.0f} s reserve"]
+def _cleared(out: Plan, dilated, launch: Launch, vehicle: Vehicle) -> Plan:
+    """The sorties with their new transits' corners cleared as the planner clears its own
+    (:func:`boustro.corners.clear_corners`), before they are measured against the battery."""
+    pieces, moved = clear_corners(out.pieces, lambda ps: paths_of(out.legs, ps, out.flight),
+                                  dilated, launch.airspace, vehicle, out.free_space)
+    if not moved:
+        return out
+    return replace(out, pieces=pieces, parts=paths_of(out.legs, pieces, out.flight))
 
 
 def _launch(plan: Plan) -> tuple[Launch, list[str]]:
@@ -305,9 +313,12 @@ class _Transits:
     """Home transits to and from every unit, computed when first asked for."""
 
     def __init__(self, router: Router, home: np.ndarray, fl: _Flight, wind: Wind,
-                 vehicle: Vehicle, north: float) -> None:
+                 vehicle: Vehicle, north: float, clear: tuple | None = None) -> None:
         self.router, self.home, self.fl = router, home, fl
         self.wind, self.vehicle, self.north = wind, vehicle, north
+        #: ``(obstacles, allowed)``: each transit's corners cleared for the autopilot's
+        #: rounding (:mod:`boustro.corners`), the one where it meets its unit too.
+        self.clear = clear
         self._paths: dict[tuple[int, int], np.ndarray] = {}
         self._times: dict[tuple[int, int], float] = {}
         # Every transit starts or ends at home: one search from there serves them all (a
@@ -328,8 +339,35 @@ class _Transits:
             if found is None:
                 raise no_route_home("from the launch point to the survey" if out else
                                     "back to the launch point", a, b)
-            self._paths[key] = found
+            self._paths[key] = self._cleared(np.asarray(found, float), unit, out)
         return self._paths[key]
+
+    def _beside(self, unit: int, out: bool) -> np.ndarray:
+        """The unit's point next to where its transit meets it."""
+        a, b = self.fl.span[unit]
+        return self.fl.path[a + 1] if out else self.fl.path[b - 1]
+
+    def _cleared(self, path: np.ndarray, unit: int, out: bool) -> np.ndarray:
+        if self.clear is None:
+            return path
+        nb = self._beside(unit, out)[None, :]
+
+        def rebuild(ps):
+            c = ps[0].coords
+            return (np.vstack([c, nb]) if out else np.vstack([nb, c]),)
+
+        pieces, _ = clear_corners((Piece(PieceKind.HOME_TRANSIT, path, 0),), rebuild,
+                                  *self.clear, self.vehicle)
+        return pieces[0].coords
+
+    def _junction_clear(self, p: np.ndarray, unit: int, out: bool) -> bool:
+        """Whether a straight transit meets its unit at ``p`` with a corner the autopilot's
+        rounding keeps clear."""
+        if self.clear is None:
+            return True
+        nb = self._beside(unit, out)
+        tri = np.array([self.home, p, nb]) if out else np.array([nb, p, self.home])
+        return bool((breaches(tri, self.clear[0], self.clear[1], self.vehicle) <= 0).all())
 
     def fill(self) -> None:
         """The transits home sees straight (most of them), all at once: their paths, and
@@ -343,14 +381,17 @@ class _Transits:
             legs_side = fl.path[idx[seen] + (1 if out else -1)]
             homes = np.broadcast_to(home, p.shape)
             a, b = (homes, p) if out else (p, homes)
-            # Every transit a segment of one polyline, a to b, b to the next a, ...
-            seg = segment_times(np.stack([a, b], axis=1).reshape(-1, 2), self.wind,
-                                self.vehicle, self.north)[::2]
-            bend = (bend_times(homes, p, legs_side, self.wind, self.vehicle, self.north) if out
-                    else bend_times(legs_side, p, homes, self.wind, self.vehicle, self.north))
+            # Each transit one segment, priced whole (path_time: from rest and back to rest).
+            seg = np.array([path_time(np.array([x, y]), self.wind, self.vehicle, self.north)
+                            for x, y in zip(a, b, strict=True)])
+            bend = (bend_times(homes, p, legs_side, self.wind, self.vehicle, self.north,
+                               "before") if out
+                    else bend_times(legs_side, p, homes, self.wind, self.vehicle, self.north,
+                                    "after"))
             for k, u in enumerate(seen.tolist()):
-                if not np.isfinite(seg[k]):
-                    continue  # a track the wind forbids: path_time says which
+                if not np.isfinite(seg[k]) or not self._junction_clear(p[k], u, out):
+                    continue  # the wind forbids it (path_time says which), or it needs
+                    # its corner cleared (path and time do it)
                 key = (u, int(out))
                 self._paths[key] = np.array([home, p[k]]) if out else np.array([p[k], home])
                 self._times[key] = float(seg[k] + bend[k])
@@ -366,7 +407,7 @@ class _Transits:
                 fl.path[b - 1], path[0], path[1])
             self._times[key] = path_time(path, self.wind, self.vehicle, self.north) + float(
                 bend_times(*(np.atleast_2d(q) for q in bend), self.wind, self.vehicle,
-                           self.north)[0])
+                           self.north, "before" if out else "after")[0])
         return self._times[key]
 
 

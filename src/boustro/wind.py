@@ -10,9 +10,16 @@ Time model (documented approximations):
 
 - Straight segments are flown at the ground speed the wind triangle gives for their track at
   the vehicle's airspeed: ``Vg = u.W + sqrt(V^2 - (u x W)^2)``.
-- A *multirotor* slows down for each corner to ``v_c = Vg (1 + cos theta) / 2`` (a full stop
-  to reverse, none to go straight) with acceleration ``a``; braking and speeding up again cost
-  ``(Vg - v_c)^2 / (2 a Vg)`` each over flying the same distance at ``Vg``.
+- A *multirotor* flies its mission as the autopilot's waypoint navigation does (ArduCopter's
+  S-curves, AC_WPNav): every segment between two waypoints is a rest-to-rest profile limited
+  by speed ``Vg``, acceleration ``a`` (WPNAV_ACCEL) and jerk ``j`` (WPNAV_JERK), and the
+  next segment starts while this one slows down, its speeding up laid over this one's
+  slowing down for as long as the shorter of the two lasts (the corner is the sum of the two
+  motions, so it is rounded inside and slowed by its angle). A path of segments ``k`` takes
+  ``sum T_k - sum o_k``: ``T_k`` each segment's rest-to-rest time, ``o_k`` the overlap at
+  each waypoint (:func:`rest_to_rest`). Judged against ArduCopter in SITL (``bench/sitl.py``,
+  docs/benchmarks.md): PX4's limits (MPC_ACC_HOR, MPC_JERK_AUTO) are taken in the same
+  model, not flown here.
 - A *fixed-wing* flies the turn from one leg to the next (through the connection) as arcs of
   its minimum radius ``R``: a U-turn to a leg ``s`` away is ``pi R + (s - 2R)`` when
   ``s >= 2R``, else an omega turn of ``R (pi + 4 phi)`` with ``phi = atan2(h, s/2 + R)``,
@@ -65,6 +72,11 @@ class Vehicle:
     acceleration: float = 2.5
     turn_radius: float | None = None
     bank: float = 30.0
+    #: A multirotor's jerk limit on its mission (m/s^3; ArduCopter's WPNAV_JERK).
+    jerk: float = 1.0
+    #: How far from a waypoint the next segment's start may pull the corner (m;
+    #: ArduCopter's WPNAV_RADIUS, PX4's NAV_ACC_RAD).
+    wp_radius: float = 2.0
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.airspeed) and self.airspeed > 0):
@@ -75,6 +87,8 @@ class Vehicle:
                                   f"{self.kind!r}")
         if not (math.isfinite(self.acceleration) and self.acceleration > 0):
             raise InvalidSettings("acceleration", "must be a positive number (m/s^2)")
+        if not (math.isfinite(self.jerk) and self.jerk > 0):
+            raise InvalidSettings("jerk", "must be a positive number (m/s^3)")
         if self.turn_radius is not None and not (math.isfinite(self.turn_radius)
                                                  and self.turn_radius > 0):
             raise InvalidSettings("turn_radius", f"must be a positive number (m), got "
@@ -151,37 +165,164 @@ def _turn_angles(pts: np.ndarray) -> np.ndarray:
     return np.arccos(dot)
 
 
+def rest_to_rest(length: np.ndarray, speed: np.ndarray, accel: float,
+                 jerk: float) -> tuple[np.ndarray, np.ndarray]:
+    """Seconds to fly segments of ``length`` metres from rest to rest, at most ``speed``
+    (m/s), ``accel`` (m/s^2) and ``jerk`` (m/s^3), and how long each speeds up (= slows
+    down). Speeding up to ``v`` takes ``2 sqrt(v / j)`` while ``v <= a^2 / j`` (the jerk
+    alone), else ``v / a + a / j``, over ``v t / 2`` metres; a segment too short to reach
+    ``speed`` peaks where speeding up and slowing down meet."""
+    length, speed = np.broadcast_arrays(np.asarray(length, float), np.asarray(speed, float))
+    a, j = accel, jerk
+
+    def up(v):
+        return np.where(v <= a * a / j, 2 * np.sqrt(np.maximum(v, 0) / j), v / a + a / j)
+
+    t_full = up(speed)
+    full = speed * t_full <= length  # reaches its speed: 2 * (v t / 2) metres to change it
+    # The peak of a short one: v^1.5 / sqrt(j) = L / 2 (jerk alone), else
+    # v (v / a + a / j) = L.
+    v_jerk = (0.5 * length * math.sqrt(j)) ** (2.0 / 3.0)
+    v_acc = 0.5 * a * (-a / j + np.sqrt((a / j) ** 2 + 4.0 * length / a))
+    peak = np.where(v_jerk <= a * a / j, v_jerk, v_acc)
+    t_short = up(peak)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cruise = np.where(full, (length - speed * t_full) / speed, 0.0)
+    total = np.where(full, 2 * t_full + cruise, 2 * t_short)
+    ramp = np.where(full, t_full, t_short)
+    zero = length <= 1e-9
+    return np.where(zero, 0.0, total), np.where(zero, 0.0, ramp)
+
+
+def _waypoint_times(pts: np.ndarray, wind: np.ndarray, veh: Vehicle):
+    """Per segment of ``pts`` (waypoint to waypoint, micrometre steps dropped): its length,
+    its ground speed, its rest-to-rest time and ramp; and per interior waypoint the overlap
+    of the segments on either side."""
+    d = np.diff(pts, axis=0)
+    length = np.hypot(*d.T)
+    keep = length > 1e-9
+    d, length = d[keep], length[keep]
+    if not len(length):
+        return length, length, length, length, length
+    vg = ground_speed(d / length[:, None], wind, veh.airspeed)
+    vg = np.where(np.isfinite(vg), vg, np.nan)
+    t, ramp = rest_to_rest(length, vg, veh.acceleration, veh.jerk)
+    return length, vg, t, ramp, _overlaps(d / length[:, None], ramp, veh)
+
+
+def _overlaps(u: np.ndarray, ramp: np.ndarray, veh: Vehicle) -> np.ndarray:
+    """How long each segment's speeding up overlaps the last one's slowing down: the shorter
+    of the two, or less where the corner midway through the overlap would lie farther than
+    ``wp_radius`` from the waypoint (found by bisection)."""
+    hi = np.minimum(ramp[:-1], ramp[1:])
+    if not len(hi):
+        return hi
+
+    def corner(o):
+        half = o / 2
+        back = ramp_distance(half, ramp[:-1], veh.acceleration, veh.jerk)
+        ahead = ramp_distance(half, ramp[1:], veh.acceleration, veh.jerk)
+        return np.hypot(*(u[1:] * ahead[:, None] - u[:-1] * back[:, None]).T)
+
+    ok = corner(hi) <= veh.wp_radius
+    if ok.all():
+        return hi
+    lo, top = np.zeros_like(hi), hi.copy()
+    for _ in range(30):
+        mid = (lo + top) / 2
+        fits = corner(mid) <= veh.wp_radius
+        lo, top = np.where(fits, mid, lo), np.where(fits, top, mid)
+    return np.where(ok, hi, lo)
+
+
+def ramp_distance(x: np.ndarray, ramp: np.ndarray, accel: float, jerk: float) -> np.ndarray:
+    """Metres a rest-to-rest profile (:func:`rest_to_rest`) covers in its first ``x`` seconds
+    (= its last ``x``), for ``x`` up to its ramp time ``ramp``: jerk ``j`` for ``t1 =
+    min(a / j, ramp / 2)``, the acceleration ``j t1`` held, then jerk ``-j`` for ``t1``."""
+    x, ramp = np.broadcast_arrays(np.asarray(x, float), np.asarray(ramp, float))
+    j = jerk
+    t1 = np.minimum(accel / j, ramp / 2)
+    am, tc = j * t1, ramp - 2 * t1
+    v1, s1 = j * t1**2 / 2, j * t1**3 / 6
+    v2, s2 = v1 + am * tc, s1 + v1 * tc + am * tc**2 / 2
+    p1 = np.minimum(x, t1)
+    p2 = np.clip(x - t1, 0, tc)
+    p3 = np.clip(x - t1 - tc, 0, t1)
+    return np.where(x <= t1, j * p1**3 / 6, np.where(
+        x <= t1 + tc, s1 + v1 * p2 + am * p2**2 / 2,
+        s2 + v2 * p3 + am * p3**2 / 2 - j * p3**3 / 6))
+
+
+def rounded(pts: np.ndarray, wind: Wind, vehicle: Vehicle, north: float = 0.0,
+            samples: int = 33) -> np.ndarray:
+    """The path ``pts`` as the waypoint navigation flies it (see the module docstring): at
+    each waypoint between two segments, the overlap of one's slowing down with the next's
+    speeding up, ``p(t) = w - u_in S(o - t) + u_out S(t)`` for ``t`` in ``[0, o]`` (``S``:
+    :func:`ramp_distance`), which passes inside the corner; straight elsewhere. A fixed-wing's
+    path is returned as it is (its turns are in it)."""
+    pts = np.asarray(pts, float)
+    if vehicle.kind != "multirotor" or len(pts) < 3:
+        return pts
+    d = np.diff(pts, axis=0)
+    keep = np.flatnonzero(np.hypot(*d.T) > 1e-9)
+    if len(keep) < 2:
+        return pts
+    length, _, _, ramp, overlap = _waypoint_times(pts, wind.vector(north), vehicle)
+    u = d[keep] / length[:, None]
+    verts = pts[keep[1:]]
+    t = np.linspace(0.0, 1.0, samples)[None, :] * overlap[:, None]
+    back = ramp_distance(overlap[:, None] - t, ramp[:-1, None], vehicle.acceleration,
+                         vehicle.jerk)
+    ahead = ramp_distance(t, ramp[1:, None], vehicle.acceleration, vehicle.jerk)
+    curve = verts[:, None, :] - u[:-1, None, :] * back[..., None] + \
+        u[1:, None, :] * ahead[..., None]
+    return np.vstack([pts[:1], curve.reshape(-1, 2), pts[-1:]])
+
+
 def _multirotor_corners(pts: np.ndarray, wind: np.ndarray, veh: Vehicle) -> float:
-    u, _ = _segments(pts)
-    if len(u) < 2:
+    """Seconds the waypoint navigation adds to flying ``pts`` at speed: every segment's
+    rest-to-rest time over its length at speed, less the overlaps at the waypoints."""
+    length, vg, t, _, overlap = _waypoint_times(pts, wind, veh)
+    if not len(length):
         return 0.0
-    return float(np.sum(_corner_cost(u[:-1], u[1:], wind, veh)))
+    return float(np.sum(t - length / vg) - np.sum(overlap))
 
 
-def _corner_cost(u_in: np.ndarray, u_out: np.ndarray, wind: np.ndarray,
-                 veh: Vehicle) -> np.ndarray:
-    """Seconds a multirotor loses turning from unit direction ``u_in`` to ``u_out`` (rows):
-    it slows to ``v (1 + cos theta) / 2`` at the corner and speeds up again at
-    ``acceleration``."""
-    vin, vout = ground_speed(u_in, wind, veh.airspeed), ground_speed(u_out, wind, veh.airspeed)
-    theta = np.arccos(np.clip(np.sum(u_in * u_out, axis=1), -1, 1))
-    vc = np.minimum(vin, vout) * (1 + np.cos(theta)) / 2
-    a = veh.acceleration
-    return (vin - vc) ** 2 / (2 * a * vin) + (vout - vc) ** 2 / (2 * a * vout)
+def _vertex_costs(pts: np.ndarray, wind: np.ndarray, veh: Vehicle) -> np.ndarray:
+    """:func:`_multirotor_corners` per vertex of ``pts`` (they add up to it): half of each
+    adjacent segment's extra time over its length at speed, less the overlap there."""
+    out = np.zeros(len(pts))
+    d = np.hypot(*np.diff(pts, axis=0).T)
+    keep = np.flatnonzero(d > 1e-9)
+    if not len(keep):
+        return out
+    length, vg, t, _, overlap = _waypoint_times(pts, wind, veh)
+    extra = 0.5 * (t - length / vg)
+    starts, ends = keep, keep + 1  # the vertices at each kept segment's ends
+    np.add.at(out, starts, extra)
+    np.add.at(out, ends, extra)
+    np.add.at(out, ends[:-1], -overlap)
+    return out
 
 
 def bend_times(before: np.ndarray, at: np.ndarray, after: np.ndarray, wind: Wind,
-               vehicle: Vehicle, north: float = 0.0) -> np.ndarray:
-    """Seconds a multirotor's corner costs at each point of ``at`` between ``before`` and
-    ``after`` (``(n, 2)`` each, planning grid): :func:`corner_times` of many three-point
-    polylines at once (0 where a side is shorter than a micrometre, or for a fixed-wing)."""
-    d_in, d_out = at - before, after - at
-    l_in, l_out = np.hypot(*d_in.T), np.hypot(*d_out.T)
-    ok = (l_in > 1e-9) & (l_out > 1e-9)
+               vehicle: Vehicle, north: float = 0.0, counted: str = "") -> np.ndarray:
+    """Seconds a multirotor's waypoint costs at each point of ``at`` between ``before`` and
+    ``after`` (``(n, 2)`` each, planning grid): the middle vertex's share of
+    :func:`corner_times` for many three-point polylines at once (0 where a side is shorter
+    than a micrometre, or for a fixed-wing). ``counted`` (``"before"`` or ``"after"``): that
+    side's segment is priced by a :func:`path_time` of its own, which holds its half of the
+    segment's speeding up or slowing down at ``at``: left out here, so the two add up."""
     out = np.zeros(len(at))
-    if vehicle.kind == "multirotor" and ok.any():
-        out[ok] = _corner_cost(d_in[ok] / l_in[ok, None], d_out[ok] / l_out[ok, None],
-                               wind.vector(north), vehicle)
+    if vehicle.kind != "multirotor":
+        return out
+    w = wind.vector(north)
+    for k, tri in enumerate(np.stack([before, at, after], axis=1)):
+        if np.hypot(*(tri[1] - tri[0])) > 1e-9 and np.hypot(*(tri[2] - tri[1])) > 1e-9:
+            out[k] = _vertex_costs(tri, w, vehicle)[1]
+            if counted:
+                side = tri[:2] if counted == "before" else tri[1:]
+                out[k] -= _vertex_costs(side, w, vehicle)[1 if counted == "before" else 0]
     return out
 
 
@@ -196,16 +337,12 @@ def path_time(pts: np.ndarray, wind: Wind, vehicle: Vehicle, north: float = 0.0)
 
 def corner_times(pts: np.ndarray, wind: Wind, vehicle: Vehicle,
                  north: float = 0.0) -> np.ndarray:
-    """Per vertex of ``pts``, the seconds a multirotor's corner there costs (0 at the ends,
-    and at vertices closer than a micrometre to the next)."""
-    out = np.zeros(len(pts))
-    d = np.hypot(*np.diff(pts, axis=0).T)
-    keep = np.flatnonzero(d > 1e-9)
-    if len(keep) < 2 or vehicle.kind != "multirotor":
-        return out
-    u = np.diff(pts, axis=0)[keep] / d[keep, None]
-    out[keep[1:]] = _corner_cost(u[:-1], u[1:], wind.vector(north), vehicle)
-    return out
+    """Per vertex of ``pts``, the seconds a multirotor's waypoint there costs over flying
+    through it at speed (:func:`_vertex_costs`: the ends carry their segment's speeding up
+    or slowing down); 0 for a fixed-wing."""
+    if vehicle.kind != "multirotor":
+        return np.zeros(len(pts))
+    return _vertex_costs(np.asarray(pts, float), wind.vector(north), vehicle)
 
 
 def segment_times(pts: np.ndarray, wind: Wind, vehicle: Vehicle,

@@ -1,0 +1,110 @@
+"""ArduPilot SITL as the judge: fly boustro's missions in ArduCopter's software-in-the-loop
+simulator and compare them with the plan (upload accepted, take-off to touchdown against the
+report's whole_flight_s, the closest the autopilot's position estimate came to each zone, and
+how far it went outside the inclusion fence), with the fence enabled.
+
+    python bench/sitl.py [--binary PATH] [--speedup 20] [--markdown]
+
+The simulator: ``--binary``, ``$BOUSTRO_SITL`` or ``../shared/sitl/arducopter`` (build your own
+with ArduPilot's ``./waf configure --board sitl && ./waf copter``). Cases: the four shared
+cases from a launch point 30 m off the field's south-west corner (``--spacing 10 --margin 5
+--altitude 40``), and a_L_2holes cut into sorties (``--spacing 4 --endurance 8``), each sortie
+flown.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "src"))
+
+from boustro import sitl  # noqa: E402
+from boustro.cli import main  # noqa: E402
+
+CASES = ROOT / "tests" / "data" / "cases"
+#: The fence the autopilot enforces: polygons (FENCE_TYPE bit 2), report only (the flight
+#: goes on, so a breach is counted, not hidden by a return to launch).
+FENCE = {"FENCE_ENABLE": 1, "FENCE_TYPE": 4, "FENCE_ACTION": 0}
+
+
+def plan_case(name: str, out: Path, extra: list[str]) -> tuple[list[Path], dict]:
+    """Plan ``name`` from 30 m off its south-west corner; the mission files and report."""
+    import shapely
+    from shapely.geometry import shape
+
+    doc = json.loads((CASES / f"{name}.local.geojson").read_text())
+    x0, y0, _, _ = shapely.union_all([shape(f["geometry"]) for f in doc["features"]]).bounds
+    report = out / f"{name}.json"
+    args = [str(CASES / f"{name}.local.geojson"), "-o", str(out / f"{name}.plan"), "--report",
+            str(report), "--spacing", "10", "--margin", "5", "--altitude", "40",
+            f"--home={x0 - 30},{y0 - 30}", "-q", *extra]
+    if main(["plan", *args]) != 0:
+        raise SystemExit(f"{name}: boustro plan failed")
+    files = sorted(out.glob(f"{name}*.plan"))
+    return files, json.loads(report.read_text())
+
+
+def fly(path: Path, binary, speedup: float) -> sitl.Judgement:
+    doc = json.loads(path.read_text())
+    return sitl.judge(doc, sitl.fly(doc, binary, speedup=speedup, params=FENCE))
+
+
+def row(label: str, planned: float, j: sitl.Judgement, margin: float = 5.0) -> str:
+    zone = "-" if j.closest_zone_m is None else f"{j.closest_zone_m:.2f}"
+    return (f"| {label} | {'yes' if j.accepted else 'NO'} | {planned:.1f} | {j.flown_s:.1f} | "
+            f"{100 * (j.flown_s - planned) / planned:+.1f} % | {zone} (margin {margin:g}) | "
+            f"{j.outside_fence_m:.2f} | {j.fence_room_m:.2f} | {j.breaches} |")
+
+
+def run(binary, speedup: float) -> list[str]:
+    lines = ["| flight | upload accepted | whole_flight_s | SITL take-off to touchdown s | "
+             "SITL vs model | closest to a zone m | outside the fence m | least room inside "
+             "the fence m | fence breaches |", "|---|---|---|---|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp)
+        for name in ("a_L_2holes", "b_convex", "c_comb3", "d_5holes"):
+            (path,), rep = plan_case(name, out, [])
+            lines.append(row(name, rep["whole_flight_s"], fly(path, binary, speedup)))
+            print(lines[-1], flush=True)
+        sortie_dir = out / "sorties"
+        sortie_dir.mkdir()
+        files, rep = plan_case("a_L_2holes", sortie_dir, ["--spacing", "4", "--endurance", "8"])
+        usable = 8 * 60 * 0.8
+        for path, s in zip(files, rep["sorties"], strict=True):
+            j = fly(path, binary, speedup)
+            lines.append(row(f"a_L_2holes sortie {s['sortie']} (usable {usable:.0f} s)",
+                             s["time_s"], j))
+            print(lines[-1], flush=True)
+    return lines
+
+
+def main_() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--binary", default=None)
+    ap.add_argument("--speedup", type=float, default=20.0)
+    ap.add_argument("--markdown", action="store_true")
+    a = ap.parse_args()
+    exe = sitl.binary(a.binary)
+    if exe is None:
+        print("no SITL program: give --binary or set BOUSTRO_SITL", file=sys.stderr)
+        return 2
+    start = time.monotonic()
+    lines = run(exe, a.speedup)
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT,
+                            capture_output=True, text=True).stdout.strip()
+    print(f"\n{datetime.date.today()} at {commit}, {time.monotonic() - start:.0f} s wall")
+    if a.markdown:
+        print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main_())

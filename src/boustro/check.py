@@ -127,7 +127,7 @@ def _rounded(region: Region, settings: Settings, pts: np.ndarray, allowed, fence
         p = pts[np.argmax(out)]
         failures.append(f"{what} leaves the airspace near ({p[0]:.2f}, {p[1]:.2f})")
     for z in region.zones:
-        m = settings.margin if z.margin is None else z.margin
+        m = settings.zone_margin(z)
         d = shapely.distance(z.polygon, points)
         if d.min() < m - ROUNDED_TOL:
             p = pts[np.argmin(d)]
@@ -189,7 +189,7 @@ def _zone_clearance(region: Region, settings: Settings, path: MultiLineString,
                     tol: float = CHECK_TOL) -> tuple[float | None, list[str]]:
     min_zone, failures = None, []
     for z in region.zones:
-        m = settings.margin if z.margin is None else z.margin
+        m = settings.zone_margin(z)
         d = float(shapely.distance(z.polygon, path))
         min_zone = d if min_zone is None else min(min_zone, d)
         if d < m - tol:

@@ -92,7 +92,7 @@ def launch_for(region: Region, settings: Settings, home: tuple[float, float],
                                   f"airspace's edge, inside the fence margin ({m:g} m): take "
                                   "off farther in, or give a larger airspace")
     for z in region.zones:
-        m = settings.margin if z.margin is None else z.margin
+        m = settings.zone_margin(z)
         d = float(z.polygon.distance(pt))
         if d < m - CHECK_TOL:
             where = "inside" if d == 0 else f"{d:.1f} m from"

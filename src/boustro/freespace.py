@@ -53,7 +53,7 @@ def dilated_zones(region: Region, settings: Settings, zones=None) -> BaseGeometr
 def planned_margin(zone, settings: Settings) -> float:
     """How far the plan keeps from ``zone``: its margin (its own, else the settings') and
     the room the autopilot's tracking takes (``settings.tracking``)."""
-    return (settings.margin if zone.margin is None else zone.margin) + settings.tracking
+    return settings.zone_margin(zone) + settings.tracking
 
 
 def free_space(region: Region, settings: Settings) -> MultiPolygon:

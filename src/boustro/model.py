@@ -110,6 +110,10 @@ class Settings:
             raise InvalidSettings("angle", f"must be a finite number of degrees, got "
                                   f"{self.angle!r}")
 
+    def zone_margin(self, zone: Zone) -> float:
+        """The clearance kept from ``zone``: its own margin, else :attr:`margin`."""
+        return self.margin if zone.margin is None else zone.margin
+
     @property
     def inner_margin(self) -> float:
         """The clearance kept inside the boundary."""

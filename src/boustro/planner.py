@@ -242,8 +242,7 @@ def checked(p: Plan, turnaround: float = 0.0, spaces: Spaces | None = None,
     p = replace(p, check=report, warnings=(*p.warnings, *extra))
     if p.launch is None or dict(p.info).get("straight_rtl_unsafe_share", 0.0) is not None:
         return p
-    dilated = spaces.dilated if spaces is not None else dilated_zones(p.region, p.settings)
-    share, stretches = rtl_share(p.parts, p.launch.home, dilated)
+    share, stretches = rtl_share(p.parts, p.launch.home, spaces.dilated)
     info = tuple((k, round(share, 4) if k == "straight_rtl_unsafe_share" else v)
                  for k, v in p.info)
     return replace(p, info=info, warnings=(*p.warnings, *rtl_warnings(share)),

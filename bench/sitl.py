@@ -8,8 +8,10 @@ how far it went outside the inclusion fence), with the fence enabled.
 The simulator: ``--binary``, ``$BOUSTRO_SITL`` or ``../shared/sitl/arducopter`` (build your own
 with ArduPilot's ``./waf configure --board sitl && ./waf copter``). Cases: the four shared
 cases from a launch point 30 m off the field's south-west corner (``--spacing 10 --margin 5
---altitude 40``), and a_L_2holes cut into sorties (``--spacing 4 --endurance 8``), each sortie
-flown.
+--altitude 40``), a_L_2holes cut into sorties (``--spacing 4 --endurance 8``), each sortie
+flown, and a_L_2holes over the synthetic cone hill of ``examples/hill.tif`` (``--dem``, 60 m
+above the ground, ``--terrain-tolerance 5``), as one flight and cut into sorties (``--spacing
+4 --endurance 8``): its height above the DEM as flown.
 """
 
 from __future__ import annotations
@@ -22,6 +24,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
@@ -53,8 +57,42 @@ def plan_case(name: str, out: Path, extra: list[str]) -> tuple[list[Path], dict]
 
 
 def fly(path: Path, binary, speedup: float) -> sitl.Judgement:
+    return sitl.judge(*_flown(path, binary, speedup))
+
+
+def _flown(path: Path, binary, speedup: float) -> tuple[dict, sitl.Flight]:
     doc = json.loads(path.read_text())
-    return sitl.judge(doc, sitl.fly(doc, binary, speedup=speedup, params=FENCE))
+    return doc, sitl.fly(doc, binary, speedup=speedup, params=FENCE)
+
+
+def plan_terrain(out: Path, extra: tuple[str, ...] = ()) -> tuple[list[Path], dict]:
+    """a_L_2holes over the cone hill, from the README's launch point: its mission files
+    (one per sortie with ``--endurance``) and its report."""
+    plan, report = out / "hill.plan", out / "hill.json"
+    args = [str(CASES / "a_L_2holes.geojson"), "-o", str(plan), "--report", str(report),
+            "--spacing", "10", "--margin", "5", "--altitude", "60", "--home",
+            "23.7995,61.4998", "--dem", str(ROOT / "examples" / "hill.tif"),
+            "--terrain-tolerance", "5", "-q", *extra]
+    if main(["plan", *args]) != 0:
+        raise SystemExit("hill: boustro plan failed")
+    files = sorted(out.glob("hill*.plan"),
+                   key=lambda p: int(p.stem.rpartition("-")[2]) if "-" in p.stem else 0)
+    return files, json.loads(report.read_text())
+
+
+def above_ground(flight: sitl.Flight, altitude: float = 60.0) -> tuple[float, float]:
+    """The least and the most height above the DEM of the estimate (AMSL), from the first
+    time it is ``altitude`` above home (the take-off's climb done) to the last (the landing's
+    descent not begun)."""
+    import rasterio
+
+    high = np.flatnonzero(flight.alt >= altitude - 0.5)
+    keep = slice(high[0], high[-1] + 1)
+    with rasterio.open(ROOT / "examples" / "hill.tif") as dem:
+        ground = np.array([v[0] for v in dem.sample(list(zip(
+            flight.estimate[keep, 1], flight.estimate[keep, 0], strict=True)))])
+    height = flight.amsl[keep] - ground
+    return float(height.min()), float(height.max())
 
 
 def row(label: str, planned: float, j: sitl.Judgement, margin: float = 5.0) -> str:
@@ -83,7 +121,27 @@ def run(binary, speedup: float) -> list[str]:
             lines.append(row(f"a_L_2holes sortie {s['sortie']} (usable {usable:.0f} s)",
                              s["time_s"], j))
             print(lines[-1], flush=True)
+        hill = out / "hill"
+        hill.mkdir()
+        (path,), rep = plan_terrain(hill)
+        lines.append(_over_the_hill("a_L_2holes over the hill", path, rep["whole_flight_s"],
+                                    binary, speedup))
+        hills = out / "hill-sorties"
+        hills.mkdir()
+        files, rep = plan_terrain(hills, ("--spacing", "4", "--endurance", "8"))
+        for path, s in zip(files, rep["sorties"], strict=True):
+            lines.append(_over_the_hill(f"over the hill, sortie {s['sortie']} (usable "
+                                        f"{usable:.0f} s)", path, s["time_s"], binary, speedup))
     return lines
+
+
+def _over_the_hill(label: str, path: Path, planned: float, binary, speedup: float) -> str:
+    doc, flight = _flown(path, binary, speedup)
+    low, high = above_ground(flight)
+    line = row(f"{label} (60 m above ground: flown {low:.1f}-{high:.1f})", planned,
+               sitl.judge(doc, flight))
+    print(line, flush=True)
+    return line
 
 
 def main_() -> int:

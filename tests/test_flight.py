@@ -332,3 +332,79 @@ def test_a_launch_point_kilometres_away_is_refused():
     reg = region(rect(0, 0, 200, 100))
     with pytest.raises(InvalidSettings, match="km from the field"):
         launch_for(reg, boustro.Settings(10, margin=5), (20_000.0, 0.0))
+
+
+#: A 200 x 120 m field in TM35FIN (EPSG:3067) metres at (330000, 6820000), with four sheds
+#: walling in a 40 x 40 m yard (x 130-170, y 40-80 from the field's corner): at margin 3 m
+#: (3.5 m with the 0.5 m tracking allowance) the yard's free space is a 33 x 33 m square,
+#: 1089 m2 centred on (150, 60), that no safe path reaches from outside the sheds.
+X0, Y0 = 330_000.0, 6_820_000.0
+SHEDS = [(120, 30, 180, 40), (120, 80, 180, 90), (120, 40, 130, 80), (170, 40, 180, 80)]
+
+
+def _walled_yard(tmp_path: Path, lonlat: bool = False) -> Path:
+    to = Transformer.from_crs("EPSG:3067", "EPSG:4326", always_xy=True).transform
+
+    def ring(x0, y0, x1, y1):
+        pts = [(X0 + x, Y0 + y) for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0))]
+        return [list(to(*p)) if lonlat else list(p) for p in pts]
+
+    feats = [{"type": "Feature", "properties": {"kind": "boundary"},
+              "geometry": {"type": "Polygon", "coordinates": [ring(0, 0, 200, 120)]}}]
+    feats += [{"type": "Feature", "properties": {"kind": "exclusion", "name": f"shed {i}"},
+               "geometry": {"type": "Polygon", "coordinates": [ring(*s)]}}
+              for i, s in enumerate(SHEDS)]
+    doc = {"type": "FeatureCollection", "features": feats}
+    if not lonlat:
+        doc["crs"] = {"type": "name", "properties": {"name": "EPSG:3067"}}
+    path = tmp_path / ("yard_lonlat.geojson" if lonlat else "yard.geojson")
+    path.write_text(json.dumps(doc))
+    return path
+
+
+def test_a_pocket_no_safe_path_reaches_is_skipped_and_named_in_the_input_crs(tmp_path, capsys):
+    out, report = tmp_path / "p.geojson", tmp_path / "r.json"
+    args = ["plan", str(_walled_yard(tmp_path)), "--spacing", "5", "--margin", "3",
+            f"--home={X0 - 10},{Y0 - 10}", "-o", str(out), "--report", str(report)]
+    assert main(args) == 0
+    err = capsys.readouterr().err
+    assert "skipped 1 piece of free space" in err
+    assert "1089 m2 at (330150.00, 6820060.00)" in err
+    yard = box(X0 + 133.5, Y0 + 43.5, X0 + 166.5, Y0 + 76.5)
+    legs = [shape(f["geometry"]) for f in json.loads(out.read_text())["features"]
+            if f["properties"].get("kind") == "leg"]
+    assert legs and not any(leg.intersects(yard) for leg in legs)
+    # The coverage says what the skip cost: the yard is free space no leg sees.
+    rep = json.loads(report.read_text())
+    free = rep["free_area_m2"]
+    assert rep["coverage_of_free_space"] <= (free - 1089) / free + 1e-3
+    # --require-all keeps the refusal, naming the same place, and writes nothing.
+    out.unlink()
+    assert main([*args, "--require-all"]) == 2
+    assert "1089 m2 at (330150.00, 6820060.00) (--require-all)" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_a_skipped_pocket_is_named_in_lon_lat_for_lon_lat_input(tmp_path, capsys):
+    lon, lat = Transformer.from_crs("EPSG:3067", "EPSG:4326", always_xy=True).transform(
+        X0 + 150, Y0 + 60)
+    home = Transformer.from_crs("EPSG:3067", "EPSG:4326", always_xy=True).transform(
+        X0 - 10, Y0 - 10)
+    assert main(["plan", str(_walled_yard(tmp_path, lonlat=True)), "--spacing", "5",
+                 "--margin", "3", f"--home={home[0]},{home[1]}", "--altitude", "40", "-o",
+                 str(tmp_path / "p.plan")]) == 0
+    err = capsys.readouterr().err
+    line = next(w for w in err.splitlines() if "skipped 1 piece" in w)
+    x, y = (float(v) for v in line.rsplit("(", 1)[1].rstrip(")").split(","))
+    # Within a metre of the yard's centre (1e-5 degrees of latitude is 1.1 m).
+    assert abs(x - lon) < 2e-5 and abs(y - lat) < 1e-5
+
+
+def test_a_larger_airspace_is_advised_only_where_it_opens_a_way():
+    from boustro.flight import wider_helps
+
+    r = region(rect(0, 0, 200, 120))
+    dilated = shapely.union_all([box(*s).buffer(3, join_style="mitre") for s in SHEDS])
+    yard, outside, beyond = np.array([150.0, 60]), np.array([20.0, 60]), np.array([250.0, 60])
+    assert not wider_helps(r, dilated, outside, yard)  # walled in: no airspace opens it
+    assert wider_helps(r, dilated, outside, beyond)  # round the sheds, outside the field

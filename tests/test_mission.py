@@ -14,7 +14,7 @@ from xml.etree import ElementTree as ET
 import numpy as np
 import pytest
 import shapely
-from shapely.geometry import LineString, MultiPolygon, Polygon, box
+from shapely.geometry import LineString, MultiPolygon, Polygon, box, shape
 
 import boustro
 from boustro.check import check_track
@@ -226,3 +226,79 @@ def test_every_turnaround_and_fence_keeps_the_fence_margin(case, turnaround, air
     if airspace == "given":  # never outside the airspace the user gave
         assert shapely.equals(fence, box(x0 - 30.0, y0 - 30.0, x1 + 3.0, y1 + 3.0))
 
+
+
+PARKS = Path(__file__).parent / "data" / "osm" / "helsinki_parks.geojson"
+
+
+def _park_file(tmp_path: Path, park: str) -> tuple[Path, list[Polygon]]:
+    """One park of :data:`PARKS` with its buildings (kind exclusion), and the buildings in
+    TM35FIN metres (EPSG:3067)."""
+    doc = json.loads(PARKS.read_text())
+    feats = [f for f in doc["features"] if park in (f["properties"].get("name"),
+                                                    f["properties"].get("park"))]
+    path = tmp_path / "park.geojson"
+    path.write_text(json.dumps({"type": "FeatureCollection", "features": feats}))
+    to = _to_tm35().transform
+    zones = [shapely.transform(shape(f["geometry"]), lambda c: np.column_stack(to(*c.T)))
+             for f in feats if f["properties"]["kind"] == "exclusion"]
+    return path, zones
+
+
+def _to_tm35():
+    from pyproj import Transformer
+
+    return Transformer.from_crs("EPSG:4326", "EPSG:3067", always_xy=True)
+
+
+def _tm35(lat_lon) -> np.ndarray:
+    x, y = _to_tm35().transform(*np.array([(lo, la) for la, lo in lat_lon], float).T)
+    return np.column_stack([x, y])
+
+
+@pytest.mark.parametrize("park", ["Kaisaniemen puisto", "Vanha kirkkopuisto",
+                                  "Esplanadinpuisto"])
+@pytest.mark.parametrize("launch", [False, True], ids=["no launch point", "launch point"])
+def test_real_parks_with_their_buildings_flown_as_the_files_say(tmp_path, park, launch):
+    """OpenStreetMap parks of Helsinki with the buildings in or touching them as zones
+    (tests/data/osm): the flown track of the .plan (json), the .waypoints (pymavlink) and the
+    DJI wayline, closing return included, keeps 5 m from every building and 3 m inside the
+    .plan's inclusion fence. The launch point is 20 m off the park's south-west corner."""
+    from pymavlink import mavwp
+
+    src, buildings = _park_file(tmp_path, park)
+    args = ["plan", str(src), "--spacing", "15", "--margin", "5", "--altitude", "40", "-q",
+            "-o", str(tmp_path / "m.plan"), "-o", str(tmp_path / "m.waypoints"),
+            "-o", str(tmp_path / "m.dji.kmz")]
+    if launch:
+        lon0, lat0 = shape(json.loads(src.read_text())["features"][0]["geometry"]).bounds[:2]
+        args.append(f"--home={lon0 - 20 / 55_500},{lat0 - 20 / 111_320}")
+    assert main(args) == 0
+    doc = json.loads((tmp_path / "m.plan").read_text())
+    fence = MultiPolygon([Polygon(_tm35([tuple(p) for p in f["polygon"]]))
+                          for f in doc["geoFence"]["polygons"] if f["inclusion"]])
+    lat, lon, _ = doc["mission"]["plannedHomePosition"]
+    items = doc["mission"]["items"]
+    t_plan = _tm35([(lat, lon)] + [(it["params"][4], it["params"][5]) for it in items
+                                   if it["command"] in (TAKEOFF, WAYPOINT, LAND)])
+    if items[-1]["command"] == RTL:
+        t_plan = np.vstack([t_plan, t_plan[:1]])
+    loader = mavwp.MAVWPLoader()
+    n = loader.load(str(tmp_path / "m.waypoints"))
+    wps = [loader.wp(i) for i in range(1, n)]
+    t_wpl = _tm35([(w.x, w.y) for w in wps if w.command in (TAKEOFF, WAYPOINT, LAND)])
+    with zipfile.ZipFile(tmp_path / "m.dji.kmz") as z:
+        root = ET.fromstring(z.read("wpmz/waylines.wpml"))
+    ns = {"k": "http://www.opengis.net/kml/2.2"}
+    t_dji = _tm35([tuple(map(float, m.findtext("k:Point/k:coordinates", namespaces=ns)
+                             .split(",")))[1::-1]
+                   for m in root.findall("k:Document/k:Folder/k:Placemark", ns)])
+    for t in (t_plan, t_wpl, t_dji):
+        _held(t, fence, 3.0, [], 5.0)
+        line = LineString(t)
+        assert min(b.distance(line) for b in buildings) >= 5.0 - FILE_TOL
+    # Every building touching the park is a zone of the mission (an exclusion fence), and so
+    # is every hole of the park's own polygon.
+    holes = sum(len(p.interiors) for p in shape(json.loads(src.read_text())["features"][0][
+        "geometry"]).geoms)
+    assert sum(not f["inclusion"] for f in doc["geoFence"]["polygons"]) == len(buildings) + holes

@@ -42,4 +42,4 @@ def test_a_small_mission_flies_as_planned_in_sitl(tmp_path: Path):
     assert j.closest_zone_m >= 5 - 0.05  # the estimate keeps the margin, less 5 cm
     assert j.outside_fence_m == 0.0 and j.fence_room_m >= 0.5
     print(f"SITL {j.flown_s:.1f} s, model {planned:.1f} s")
-    assert abs(j.flown_s - planned) <= 0.10 * planned
+    assert abs(j.flown_s - planned) <= 0.05 * planned  # the bound on every flight

@@ -31,7 +31,7 @@ from test_flight import _case, _flown
 CALM = Wind(0, 0)
 #: 10 m/s and (nearly) no time lost speeding up, slowing down or in corners (its ramps take
 #: 0.2 ms): the times below are lengths / 10.
-FAST = Vehicle(10.0, acceleration=1e6, jerk=1e9)
+FAST = Vehicle(10.0, acceleration=1e6, jerk=1e9, jerk_time=0.0)
 
 
 def _rectangle(home=(0.0, 5.0)) -> boustro.Plan:
@@ -42,11 +42,33 @@ def _rectangle(home=(0.0, 5.0)) -> boustro.Plan:
     return boustro.plan(reg, s, launch=launch_for(reg, s, home))
 
 
-def _battery(usable_s: float, vertical: float = 10.0) -> Battery:
+def _battery(usable_s: float, vertical: float = 10.0, model_error: float = 0.0) -> Battery:
     """A battery whose usable time is ``usable_s`` (20 % reserve); climb and descent to
-    10 m at 10 m/s take 1 s each (no slow final metres, no time to reach the climb rate)."""
+    10 m at 10 m/s take 1 s each (no slow final metres, no time to reach the climb rate, no
+    hold), and sorties are cut to the usable time less ``model_error``."""
     return Battery(usable_s / 60 / 0.8, 0.2, vertical, vertical, land_speed=vertical,
-                   slow_alt=0.0, climb_accel=1e9)
+                   slow_alt=0.0, climb_accel=1e9, hold=0.0, model_error=model_error)
+
+
+def test_the_cut_leaves_room_for_the_time_models_error():
+    """28.5 s usable on the rectangle below: legs 0-1 (24 s) and 2-3 (28 s) fit. With 2 %
+    for the model's error, sorties are cut to 28.5 / 1.02 = 27.94 s: 2-3 no longer fits,
+    and no other two sorties do (test_rectangle_worked_by_hand), so legs 2 and 3 fly alone
+    (24.2 s and 25.44 s)."""
+    cut = [(s["first_leg"], s["last_leg"]) for s in dict(split_sorties(
+        _rectangle(), CALM, FAST, battery=_battery(28.5), altitude=10).info)["sorties"]]
+    assert cut == [(0, 1), (2, 3)]
+    q = split_sorties(_rectangle(), CALM, FAST, battery=_battery(28.5, model_error=0.02),
+                      altitude=10)
+    assert [(s["first_leg"], s["last_leg"]) for s in dict(q.info)["sorties"]] == [
+        (0, 1), (2, 2), (3, 3)]
+
+
+def test_vertical_motion_by_hand():
+    """ArduCopter's defaults from 40 m: climb 40 / 2.5 + 2.5 / 1 = 18.5 s, hold 2.2 s, descent
+    to 10 m 30 / 1.5 + 1.5 / 2 = 20.75 s, the last 10 m at 0.5 m/s 20 s: 61.45 s."""
+    assert Battery(8).vertical_s(40) == pytest.approx(61.45)
+    assert Battery(8).planned_s == pytest.approx(8 * 60 * 0.8 / 1.02)
 
 
 def test_rectangle_worked_by_hand():
@@ -251,7 +273,7 @@ def test_mission_files_left_by_an_earlier_plan_are_named_even_when_quiet(tmp_pat
         (tmp_path / old).write_text("QGC WPL 110\n")
     assert main(["plan", str(shared("cases", "a_L_2holes.local.geojson")), "-o", str(out),
                  "--altitude", "50", "--spacing", "10",
-                 "--endurance", "4", "--home=-30,60", "-q"]) == 0
+                 "--endurance", "5", "--home=-30,60", "-q"]) == 0
     err = capsys.readouterr().err
     written = sorted(f.name for f in tmp_path.glob("m-?.waypoints") if f.name != "m-9.waypoints")
     assert written == [f"m-{k}.waypoints" for k in range(1, len(written) + 1)]
@@ -291,8 +313,9 @@ def test_random_regions_cut_into_sorties_that_fit_and_keep_every_margin(case):
         s = boustro.Settings(spacing, margin=margin, angle=angle)
         x0, y0, _, _ = region.outline.bounds
         p = boustro.plan(region, s, launch=launch_for(region, s, (x0 - 20.0, y0 - 20.0)))
-        # Up at 2.5 m/s after 2.5 s speeding up; down at 1.5 m/s to 10 m, then 0.5 m/s.
-        vertical = 30 / 2.5 + 2.5 / 1.0 + 20 / 1.5 + 10 / 0.5
+        # Up at 2.5 m/s after 2.5 s speeding up; 2.2 s of hold; down at 1.5 m/s (0.75 s
+        # to speed up) to 10 m, then 0.5 m/s.
+        vertical = 30 / 2.5 + 2.5 / 1.0 + 2.2 + 20 / 1.5 + 0.75 + 10 / 0.5
         usable = 0.4 * (path_time(p.parts[0], CALM, veh) + vertical) + vertical
         q = split_sorties(p, CALM, veh, battery=Battery(usable / 48.0), altitude=30)
     except (InvalidRegion, InfeasiblePlan, InvalidSettings):
@@ -304,12 +327,13 @@ def test_random_regions_cut_into_sorties_that_fit_and_keep_every_margin(case):
         assert shapely.distance(z.polygon, path) >= margin - 1e-3
     for part in q.parts:
         assert np.allclose(part[0], home) and np.allclose(part[-1], home)
-        assert path_time(part, CALM, veh) + vertical <= usable + 1e-6
+        # Within the usable time less 2 % for the model's error.
+        assert path_time(part, CALM, veh) + vertical <= usable / 1.02 + 1e-6
     assert sorted((leg.start, leg.end) for leg in q.legs) == sorted(
         (leg.start, leg.end) for leg in p.legs)
     fewer = dict(q.info).get("one_sortie_fewer")  # none where the flight parts forbid it
     assert fewer is None or len(q.parts) > 1
     if fewer:  # else the cut would have used one sortie fewer
-        assert fewer["longest_s"] > usable - 0.05
+        assert fewer["longest_s"] > usable / 1.02 - 0.05
     # No cut can beat the lower bound: above the cut it would be wrong (or the cut unsafe).
     assert dict(q.info)["fewest_possible_sorties"] <= len(q.parts)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from pyproj import Transformer
 
 from boustro.cli import main
 from boustro.errors import InfeasiblePlan, InvalidSettings
@@ -250,3 +251,35 @@ def test_dji_heights_are_relative_to_the_take_off_points_ground(tmp_path: Path):
     heights = [float(e.text) for e in root.iterfind(".//w:executeHeight", ns)]
     ground = float(cone(23.7995, 61.4998))  # under home, where it takes off
     assert heights == pytest.approx([a - ground for a in amsl], abs=0.01)
+
+
+def test_sorties_over_the_hill_are_timed_as_flown_and_fit_the_battery(tmp_path: Path):
+    """Sorties of a_L_2holes over the cone at 4 m spacing: each sortie's time is what its
+    .plan file flies over the hill (its waypoints at their AMSL altitudes, timed with the
+    climbs held to 2.5 m/s and the descents to 1.5 m/s; the take-off and landing from 60 m),
+    and each fits the 8 min battery's 384 s usable time less 2 % for the model's error."""
+    from boustro.sorties import Battery
+    from boustro.wind import Vehicle, Wind, profile_time
+
+    dem = lonlat_dem(tmp_path / "hill.tif")
+    rep = tmp_path / "r.json"
+    code, _ = _plan(tmp_path, "--dem", str(dem), "--terrain-tolerance", "5",
+                         "--spacing", "4", "--endurance", "8", "--report", str(rep),
+                         out="m.plan")
+    assert code == 0
+    report = json.loads(rep.read_text())
+    assert report["terrain"]["climbs_s"] > 0
+    to = Transformer.from_crs("EPSG:4326", "EPSG:3067", always_xy=True)
+    files = sorted(tmp_path.glob("m-*.plan"), key=lambda p: int(p.stem.split("-")[1]))
+    assert len(files) == len(report["sorties"]) > 1
+    for path, sortie in zip(files, report["sorties"], strict=True):
+        doc = json.loads(path.read_text())
+        lat, lon, ground = doc["mission"]["plannedHomePosition"]
+        pts = [(*to.transform(lon, lat), ground + 60)]
+        pts += [(*to.transform(it["params"][5], it["params"][4]), it["params"][6])
+                for it in doc["mission"]["items"] if it["command"] == 16]
+        pts.append(pts[0])
+        flown = profile_time(np.array(pts), Wind(), Vehicle(5.0), climb_rate=2.5,
+                             descent_rate=1.5, climb_accel=1.0) + Battery(8).vertical_s(60)
+        assert sortie["time_s"] == pytest.approx(flown, rel=0.01)
+        assert sortie["time_s"] <= 384 / 1.02 + 0.05

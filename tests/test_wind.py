@@ -18,6 +18,7 @@ from boustro.wind import (
     flight_time,
     ground_speed,
     path_time,
+    profile_time,
     rest_to_rest,
     rounded,
     u_turn_length,
@@ -89,13 +90,35 @@ def test_rest_to_rest_segments_by_hand():
     assert (t[0], ramp[0]) == pytest.approx((16.5, 6.5))
 
 
+def test_snap_limited_ramps_by_hand():
+    # Jerk ramps of tj = 0.3 s: a pulse of acceleration of D s peaks at j (D - tj), so 5 m/s
+    # (the jerk alone) takes 2 D with D^2 - 0.3 D = 5, D = (0.3 + sqrt(20.09)) / 2; 100 m:
+    # 100 / 5 + 2 D. 10 m/s is past a^2 / j: 10 / 2.5 + 2.5 + 0.3 = 6.8 s; 100 m: 10 + 6.8.
+    d = (0.3 + math.sqrt(20.09)) / 2
+    t, ramp = rest_to_rest(np.array([100.0]), np.array([5.0]), 2.5, 1.0, 0.3)
+    assert (t[0], ramp[0]) == pytest.approx((20 + 2 * d, 2 * d))
+    t, ramp = rest_to_rest(np.array([100.0]), np.array([10.0]), 2.5, 1.0, 0.3)
+    assert (t[0], ramp[0]) == pytest.approx((16.8, 6.8))
+    # 5 m never reaches 5 m/s: it peaks at v = j (D - tj) D where v 2 D = 5 m, i.e.
+    # 2 D^2 (D - 0.3) = 5: 4.99959 at D = 1.4649, 5.00070 at 1.4650, so D = 1.46494 to
+    # 1e-5, and the whole of it is 4 D.
+    t, _ = rest_to_rest(np.array([5.0]), np.array([5.0]), 2.5, 1.0, 0.3)
+    assert t[0] == pytest.approx(4 * 1.46494, abs=1e-4)
+    # Straight on, a waypoint still costs nothing: the overlap is stretched with the ramps.
+    veh = Vehicle(5.0, acceleration=2.5, jerk=1.0, jerk_time=0.3)
+    two = path_time(np.array([[0, 0], [100, 0], [200, 0]], float), Wind(), veh)
+    assert two == pytest.approx(path_time(np.array([[0, 0], [200, 0]], float), Wind(), veh))
+    assert two == pytest.approx(40 + 2 * d)
+
+
 def test_waypoints_overlap_by_hand():
     # Two 100 m segments at 5 m/s: each 4 sqrt(5) + (100 - 10 sqrt(5)) / 5 s. Straight on,
     # the second speeds up while the first slows down (2 sqrt(5) s): no loss over one 200 m
     # segment. At a right angle the corner midway through that overlap would lie
     # sqrt(2) * S(sqrt(5)) = sqrt(2) * 5^1.5 / 6 = 2.64 m from the waypoint, more than
-    # WPNAV_RADIUS (2 m): the overlap shrinks to 2 x with sqrt(2) x^3 / 6 = 2.
-    veh = Vehicle(5.0, acceleration=2.5, jerk=1.0, wp_radius=2.0)
+    # WPNAV_RADIUS (2 m): the overlap shrinks to 2 x with sqrt(2) x^3 / 6 = 2. (Constant
+    # jerk: no snap limit.)
+    veh = Vehicle(5.0, acceleration=2.5, jerk=1.0, wp_radius=2.0, jerk_time=0.0)
     one = 4 * math.sqrt(5) + (100 - 10 * math.sqrt(5)) / 5
     straight = path_time(np.array([[0, 0], [100, 0], [200, 0]], float), Wind(), veh)
     assert straight == pytest.approx(2 * one - 2 * math.sqrt(5))
@@ -119,7 +142,7 @@ def test_calm_air_time_of_a_rectangle():
     # waypoint); off the last leg onto the way back, the corner would lie 11 m out, so the
     # overlap is 2 x with x^3 / 6 |u_out - u_in| = 2 (WPNAV_RADIUS).
     p = boustro.plan(region(rect(0, 0, 200, 120)), boustro.Settings(10, margin=5, angle=90))
-    ft = flight_time(p, Wind(), Vehicle(10, acceleration=2.5))
+    ft = flight_time(p, Wind(), Vehicle(10, acceleration=2.5, jerk_time=0.0))
     back = math.hypot(190, 100)
     conn = 4 * math.sqrt(5 ** (2 / 3))
     u_in, u_out = np.array([1.0, 0.0]), -np.array([190, 100]) / back
@@ -172,8 +195,8 @@ def test_bend_times_worked_by_hand_and_as_corner_times():
     speed, half of it at either end): at a right angle the waypoint's share is the two halves
     less the overlap 2 x (test_waypoints_overlap_by_hand); straight on, none; ``counted``
     leaves out the half of a side priced by a path_time of its own. Every bend as
-    :func:`corner_times` prices the same three points, in wind too."""
-    veh = Vehicle(5.0, acceleration=2.5)
+    :func:`corner_times` prices the same three points, in wind too. (Constant jerk.)"""
+    veh = Vehicle(5.0, acceleration=2.5, jerk_time=0.0)
     at = np.zeros((3, 2))
     before = np.array([[-100.0, 0], [-100.0, 0], [-100.0, 0]])
     after = np.array([[0.0, 100], [100.0, 0], [0.0, 100]])
@@ -190,3 +213,23 @@ def test_bend_times_worked_by_hand_and_as_corner_times():
         want = [corner_times(p, wind, veh, north=7.0)[1] for p in pts]
         assert got == pytest.approx(want, rel=1e-12)
     assert not bend_times(before, at, after, Wind(0, 0), Vehicle(20.0, "fixed-wing")).any()
+
+
+def test_sloping_segments_are_flown_within_the_vertical_limits_by_hand():
+    """100 m across rising 66 m (ArduCopter: 2.5 m/s up, 1.5 m/s down, 1 m/s^2 vertically,
+    jerk 1 m/s^3 in 0.3 s ramps): the ground speed is held to 2.5 * 100 / 66 = 3.79 m/s and
+    the acceleration to 100 / 66 = 1.52 m/s^2; speeding up to 3.79 m/s is past a^2 / j (the
+    jerk alone would peak at j (D - tj) = 1.80 > 1.52), so it takes v / a + a / j + tj.
+    Down the same slope: 1.5 * 100 / 66 = 2.27 m/s, the jerk alone (D = (0.3 + sqrt(0.09 +
+    4 * 2.27)) / 2, peaking at 1.37 <= 1.52), 2 D. Level, it is the path's time."""
+    veh = Vehicle(5.0)
+    up = np.array([[0.0, 0, 0], [100, 0, 66]])
+    kw = {"climb_rate": 2.5, "descent_rate": 1.5, "climb_accel": 1.0}
+    v, a = 2.5 * 100 / 66, 100 / 66
+    assert profile_time(up, Wind(), veh, **kw) == pytest.approx(100 / v + v / a + a + 0.3)
+    v = 1.5 * 100 / 66
+    d = (0.3 + math.sqrt(0.09 + 4 * v)) / 2
+    assert profile_time(up[::-1], Wind(), veh, **kw) == pytest.approx(100 / v + 2 * d)
+    flat = np.array([[0.0, 0, 10], [100, 0, 10], [100, 50, 10]])
+    assert profile_time(flat, Wind(), veh, **kw) == pytest.approx(
+        path_time(flat[:, :2], Wind(), veh))

@@ -59,7 +59,7 @@ def check_plan(
     lines = [LineString(p) for p in parts if len(p) >= 2]
     path = MultiLineString(lines)
     if lines:
-        failures += _inside(path, region.outline if airspace is None else airspace,
+        failures += _inside(region, path, region.outline if airspace is None else airspace,
                             "boundary" if airspace is None else "airspace")
     min_zone, zone_failures = _zone_clearance(region, settings, path) if lines else (None, [])
     failures += zone_failures
@@ -71,7 +71,7 @@ def check_plan(
     failures += sweep_failures
     min_fence = None
     if fence is not None and lines:
-        min_fence, fence_failures = _fence(path, fence, settings.fence_margin)
+        min_fence, fence_failures = _fence(region, path, fence, settings.fence_margin)
         failures += fence_failures
     free_area = float(free.area)
     camera_on = [leg.points for leg in legs]
@@ -125,14 +125,14 @@ def _rounded(region: Region, settings: Settings, pts: np.ndarray, allowed, fence
     out = ~shapely.covers(allowed.buffer(ROUNDED_TOL, join_style="mitre"), points)
     if out.any():
         p = pts[np.argmax(out)]
-        failures.append(f"{what} leaves the airspace near ({p[0]:.2f}, {p[1]:.2f})")
+        failures.append(f"{what} leaves the airspace near {region.at(*p)}")
     for z in region.zones:
         m = settings.zone_margin(z)
         d = shapely.distance(z.polygon, points)
         if d.min() < m - ROUNDED_TOL:
             p = pts[np.argmin(d)]
             failures.append(f"{what} comes {d.min():.3f} m from exclusion zone {z.ring.label} "
-                            f"(margin {m:g} m) near ({p[0]:.2f}, {p[1]:.2f})")
+                            f"(margin {m:g} m) near {region.at(*p)}")
     least = None
     if fence is not None:
         inside = shapely.covers(fence.buffer(ROUNDED_TOL, join_style="mitre"), points)
@@ -141,8 +141,7 @@ def _rounded(region: Region, settings: Settings, pts: np.ndarray, allowed, fence
         if not inside.all() or least < settings.fence_margin - ROUNDED_TOL:
             p = pts[np.argmin(np.where(inside, d, -1.0))]
             failures.append(f"{what} comes {least:.3f} m from the inclusion fence (fence "
-                            f"margin {settings.fence_margin:g} m) near ({p[0]:.2f}, "
-                            f"{p[1]:.2f})")
+                            f"margin {settings.fence_margin:g} m) near {region.at(*p)}")
     return failures, least
 
 
@@ -152,37 +151,38 @@ def _track(region, settings, tracks, allowed, fence, tol):
         return [], None
     track = MultiLineString(lines)
     failures = [f.replace("the path", "the flown track") for f in _inside(
-        track, allowed, "airspace", tol)]
+        region, track, allowed, "airspace", tol)]
     failures += [f.replace("the path", "the flown track")
                  for f in _zone_clearance(region, settings, track, tol)[1]]
     least = None
     if fence is not None:
-        least, more = _fence(track, fence, settings.fence_margin, tol)
+        least, more = _fence(region, track, fence, settings.fence_margin, tol)
         failures += [f.replace("the path", "the flown track") for f in more]
     return failures, least
 
 
-def _fence(path: MultiLineString, fence: MultiPolygon, margin: float,
+def _fence(region: Region, path: MultiLineString, fence: MultiPolygon, margin: float,
            tol: float = CHECK_TOL):
     """The least distance from ``path`` to ``fence``'s edge, and the failures: outside it, or
-    closer to its edge than ``margin``."""
-    failures = _inside(path, fence, "inclusion fence", tol)
+    closer to its edge than ``margin`` (points named by ``region``)."""
+    failures = _inside(region, path, fence, "inclusion fence", tol)
     d = linework_distance(fence.boundary, path)
     if not failures and d < margin - tol:
         x, y = _near(path, fence.boundary)
         failures.append(f"the path comes {d:.3f} m from the inclusion fence (fence margin "
-                        f"{margin:g} m) near ({x:.2f}, {y:.2f})")
+                        f"{margin:g} m) near {region.at(x, y)}")
     return d, failures
 
 
-def _inside(path: MultiLineString, allowed, what: str, tol: float = CHECK_TOL) -> list[str]:
+def _inside(region: Region, path: MultiLineString, allowed, what: str,
+            tol: float = CHECK_TOL) -> list[str]:
     grown = allowed.buffer(tol, join_style="mitre")
     shapely.prepare(grown)
     if grown.covers(path):
         return []
     out = path.difference(grown)
     p = out.representative_point()
-    return [f"the path leaves the {what} for {out.length:.3f} m near ({p.x:.2f}, {p.y:.2f})"]
+    return [f"the path leaves the {what} for {out.length:.3f} m near {region.at(p.x, p.y)}"]
 
 
 def _zone_clearance(region: Region, settings: Settings, path: MultiLineString,
@@ -195,7 +195,7 @@ def _zone_clearance(region: Region, settings: Settings, path: MultiLineString,
         if d < m - tol:
             x, y = _near(path, z.polygon)
             failures.append(f"the path comes {d:.3f} m from exclusion zone {z.ring.label} "
-                            f"(margin {m:g} m) near ({x:.2f}, {y:.2f})")
+                            f"(margin {m:g} m) near {region.at(x, y)}")
     return min_zone, failures
 
 
@@ -212,7 +212,7 @@ def _sweep(region: Region, settings: Settings, free: MultiPolygon, sweep_lines: 
     if min_boundary < settings.inner_margin - CHECK_TOL:
         x, y = _near(sweep, edge)
         failures.append(f"a leg or connection comes {min_boundary:.3f} m from the boundary "
-                        f"(margin {settings.inner_margin:g} m) near ({x:.2f}, {y:.2f})")
+                        f"(margin {settings.inner_margin:g} m) near {region.at(x, y)}")
     grown_free = free.buffer(CHECK_TOL, join_style="mitre")
     shapely.prepare(grown_free)
     inside = shapely.covers(grown_free, sweep_lines)
@@ -220,7 +220,7 @@ def _sweep(region: Region, settings: Settings, free: MultiPolygon, sweep_lines: 
         bad = sweep_lines[int(np.argmin(inside))]
         p = bad.difference(grown_free).representative_point()
         failures.append(f"{np.count_nonzero(~inside)} legs or connections leave the free "
-                        f"space, e.g. near ({p.x:.2f}, {p.y:.2f})")
+                        f"space, e.g. near {region.at(p.x, p.y)}")
     if len(transitions):
         ok = shapely.covers(grown_free, transitions)
         if not ok.all():

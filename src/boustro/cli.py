@@ -17,7 +17,14 @@ from . import __version__
 from .angle import MODES as ANGLE_MODES
 from .angle import choose_angle, explain
 from .camera import DEFAULT_FRONT_OVERLAP, DEFAULT_SIDE_OVERLAP, Camera, preset, presets
-from .errors import BoustroError, InputError, InvalidSettings, MissingExtra, SafetyCheckFailed
+from .errors import (
+    BoustroError,
+    InfeasiblePlan,
+    InputError,
+    InvalidSettings,
+    MissingExtra,
+    SafetyCheckFailed,
+)
 from .flight import ENTRIES, Launch, launch_for
 from .formats import (
     FORMATS,
@@ -31,12 +38,12 @@ from .formats import (
 from .geo import LONLAT, transformer
 from .mission import MissionSettings, checked_items, mission_items
 from .model import Plan, Settings
-from .planner import check_turnaround, north_of
+from .planner import check_turnaround, north_of, pocket_list
 from .region import prepare_region
 from .report import summary_table, survey_report
-from .sorties import AUTOPILOT_ITEMS, NAVIGATION, Battery, Budget, split_sorties
+from .sorties import AUTOPILOT_ITEMS, NAVIGATION, VERTICAL, Battery, Budget, split_sorties
 from .terrain import Following, check_profile, follow
-from .wind import Vehicle, Wind, pieces_time
+from .wind import Vehicle, Wind, path_time, pieces_time, profile_time
 
 DESCRIPTION = """\
 Plan a back-and-forth (boustrophedon) survey flight over a field or site that may be concave
@@ -234,6 +241,10 @@ def _flight_options(pl: argparse.ArgumentParser) -> None:
                          "launch point outside it the convex hull of field and launch point)")
     fl.add_argument("--finish", choices=("land", "rtl"), default="land",
                     help="with a launch point: land there (default) or return to launch")
+    fl.add_argument("--require-all", action="store_true",
+                    help="refuse the plan (exit 2) where a piece of free space cannot be "
+                         "reached from the launch point, instead of skipping it with a "
+                         "warning")
     fl.add_argument("--turnaround", type=float, default=None, metavar="M",
                     help="carry each leg on past its ends by up to M metres, camera off, as "
                          "far as the zones' margins and the field's boundary allow (default "
@@ -309,8 +320,7 @@ def navigation(args: argparse.Namespace) -> dict[str, float]:
 def _sortie_settings(args: argparse.Namespace) -> tuple[Battery | None, int | None]:
     """The battery (with --endurance) and the item budget, validated before planning."""
     nav = navigation(args)
-    vertical = {k: nav[k] for k in ("climb_rate", "descent_rate", "land_speed", "slow_alt",
-                                    "climb_accel")}
+    vertical = {k: nav[k] for k in VERTICAL}
     battery = None
     if args.endurance is not None:
         battery = Battery(args.endurance, args.reserve, **vertical)
@@ -543,7 +553,7 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
     nav = navigation(args)
     vehicle = Vehicle(args.airspeed if args.airspeed is not None else args.speed, args.vehicle,
                       turn_radius=args.turn_radius, acceleration=nav["accel"], jerk=nav["jerk"],
-                      wp_radius=nav["wp_radius"])
+                      wp_radius=nav["wp_radius"], jerk_time=nav["jerk_time"])
     mode = args.angle if args.angle in ANGLE_MODES else str(settings.angle)
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
                           progress=progress, launch=launch, entry=args.entry,
@@ -558,11 +568,8 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
         ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),
         ("vehicle", {"kind": vehicle.kind, "airspeed_m_s": vehicle.airspeed}),
         ("angle_mode", args.angle), *info.items()))
-    result = _sorties(args, result, mission, battery, budget, wind, vehicle, north)
-    if result.launch is not None:
-        result = replace(result, info=(*result.info, ("home_transit_s", round(pieces_time(
-            result, "home_transit", wind, vehicle, north), 1))))
-    result = _terrain(args, result, frame, mission)
+    _require_all(args, result)
+    result = _flown(args, result, frame, mission, (battery, budget), wind, vehicle, north)
     if mission is not None:  # the missions as flown, checked before any file is written
         checked_items(result, mission)
     total = float(dict(result.info)["estimated_time_s"])
@@ -571,6 +578,61 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
                            args.endurance)
     return Planned(result, frame, mission, north, report,
                    explain(choice, wind, vehicle) if args.explain else None)
+
+
+def _flown(args: argparse.Namespace, planned: Plan, frame, mission, limits, wind: Wind,
+           vehicle: Vehicle, north: float) -> Plan:
+    """The plan cut into sorties (``limits``: battery and item budget) and over the terrain.
+    With a DEM the times are the terrain profile's (:func:`_terrain_times`); a sortie that
+    the climbs take past what the battery allows is cut again, shorter by as much."""
+    battery, budget = limits
+    cut = battery
+    for _ in range(4):
+        result = _sorties(args, planned, mission, cut, budget, wind, vehicle, north)
+        if result.launch is not None:
+            result = replace(result, info=(*result.info, ("home_transit_s", round(pieces_time(
+                result, "home_transit", wind, vehicle, north), 1))))
+        result = _terrain_times(_terrain(args, result, frame, mission), wind, vehicle, north,
+                                navigation(args), battery)
+        longest = max((s["time_s"] for s in dict(result.info).get("sorties", ())), default=0.0)
+        if battery is None or longest <= battery.planned_s + 0.05:
+            return result
+        cut = replace(cut, model_error=(1 + cut.model_error) * longest / battery.planned_s - 1
+                      + 1e-3)
+    raise InfeasiblePlan("could not cut sorties that fit the battery over the terrain's climbs "
+                         "(give a larger --endurance)")
+
+
+def _terrain_times(result: Plan, wind: Wind, vehicle: Vehicle, north: float, nav: dict,
+                   battery: Battery | None) -> Plan:
+    """With a terrain profile, each flight part timed as flown over it (:func:`boustro.wind.
+    profile_time`: the climbs and descents at most the autopilot's vertical speeds): the
+    estimated time, the sorties' times and the terrain entry's ``climbs_s`` (what the
+    slopes add) say so."""
+    if result.terrain is None or vehicle.kind != "multirotor":
+        return result
+    extra = [profile_time(p3, wind, vehicle, north, climb_rate=nav["climb_rate"],
+                          descent_rate=nav["descent_rate"], climb_accel=nav["climb_accel"])
+             - path_time(part, wind, vehicle, north)
+             for part, p3 in zip(result.parts, result.terrain.parts, strict=True)]
+    info = dict(result.info)
+    sorties = info.get("sorties")
+    new = {"estimated_time_s": round(float(info["estimated_time_s"]) + sum(extra), 1),
+           "terrain": {**info["terrain"], "climbs_s": round(sum(extra), 1)}}
+    if sorties:
+        new["sorties"] = [{**s, "time_s": round(s["time_s"] + e, 1), **(
+            {"battery_use": round((s["time_s"] + e) / battery.usable_s, 4)} if battery else {})}
+            for s, e in zip(sorties, extra, strict=True)]
+    return replace(result, info=tuple((k, new.get(k, v)) for k, v in result.info))
+
+
+def _require_all(args: argparse.Namespace, result: Plan) -> None:
+    """--require-all: a plan that skipped pockets no safe path reaches is refused."""
+    skipped = dict(result.info).get("skipped_pockets")
+    if getattr(args, "require_all", False) and skipped:
+        raise InfeasiblePlan(f"no safe path reaches {len(skipped)} piece(s) of free space from "
+                             f"the launch point (zones' margins close them off): "
+                             f"{pocket_list(skipped)} (--require-all)")
 
 
 def _whole_flight(args: argparse.Namespace, result: Plan, mission, battery) -> Plan:
@@ -584,8 +646,7 @@ def _whole_flight(args: argparse.Namespace, result: Plan, mission, battery) -> P
         if info.get("sorties"):
             whole = float(info["estimated_time_s"])
         else:
-            b = battery or Battery(1.0, args.reserve, **{k: nav[k] for k in (
-                "climb_rate", "descent_rate", "land_speed", "slow_alt", "climb_accel")})
+            b = battery or Battery(1.0, args.reserve, **{k: nav[k] for k in VERTICAL})
             whole = float(info["estimated_time_s"]) + len(result.parts) * b.vertical_s(
                 mission.altitude)
         entries.append(("whole_flight_s", round(whole, 1)))
@@ -645,11 +706,7 @@ def _terrain(args: argparse.Namespace, result: Plan, frame, mission) -> Plan:
                                                     "(--dem follows the terrain)")))
     from .formats.dem import read_dem
 
-    def where(x: float, y: float) -> str:
-        sx, sy = frame.to_source(np.array([[x, y]]))[0]
-        return f"({sx:.6f}, {sy:.6f})" if frame.source == LONLAT else f"({sx:.1f}, {sy:.1f})"
-
-    profile = follow(result.parts, read_dem(args.dem, frame), how, where)
+    profile = follow(result.parts, read_dem(args.dem, frame), how, result.region.at)
     failures = check_profile(profile)
     if failures:
         raise SafetyCheckFailed("safety check failed: " + "; ".join(failures))

@@ -201,8 +201,29 @@ def airspace_polygons(airspace, region: Region, fence=None) -> list:
     return [np.asarray(p.exterior.coords)[:-1] for p in polygons_of(airspace)]
 
 
-def no_route_home(what: str, a: np.ndarray, b: np.ndarray) -> InfeasiblePlan:
-    return InfeasiblePlan(f"no safe path {what}: from ({a[0]:.1f}, {a[1]:.1f}) to "
-                          f"({b[0]:.1f}, {b[1]:.1f}) every way crosses a zone's margin or "
-                          "leaves the airspace (move the launch point, or give a larger "
-                          "--airspace)")
+def no_route_home(what: str, a: np.ndarray, b: np.ndarray, region: Region,
+                  dilated: BaseGeometry) -> InfeasiblePlan:
+    """The refusal of a home transit from ``a`` to ``b`` (local metres) that no safe path
+    flies; a larger airspace is advised only where it would open a way (see
+    :func:`wider_helps`)."""
+    advice = ("move the launch point, or give a larger airspace" if wider_helps(
+        region, dilated, a, b) else "zones' margins close the way off whatever the "
+              "airspace: move the launch point")
+    return InfeasiblePlan(f"no safe path {what}: from {region.at(*a)} to {region.at(*b)} "
+                          f"every way crosses a zone's margin or leaves the airspace ({advice})")
+
+
+def wider_helps(region: Region, dilated: BaseGeometry, a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether some airspace joins ``a`` and ``b`` clear of the zones' margins
+    (``dilated``): they lie in one piece of a wide box round the field and both points less
+    the margins. Zones that close a pocket off keep it apart however wide the airspace."""
+    if dilated.is_empty:
+        return True
+    x0, y0, x1, y1 = shapely.union_all([region.outline, Point(*a), Point(*b)]).bounds
+    pad = max(x1 - x0, y1 - y0)
+    room = shapely.box(x0 - pad, y0 - pad, x1 + pad, y1 + pad).difference(dilated)
+    pa, pb = Point(*a), Point(*b)
+    for part in polygons_of(room):
+        if part.distance(pa) < 1e-6:
+            return part.distance(pb) < 1e-6
+    return False

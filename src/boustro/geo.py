@@ -93,6 +93,14 @@ class GeoFrame:
         p = self.to_source(np.array([[x, y]]))[0]
         return float(p[0]), float(p[1])
 
+    def place(self, x: float, y: float) -> str:
+        """A planning point as the user wrote points: ``(lon, lat)`` to 6 decimals (about
+        0.1 m) for a geographic input, else the input's metres to 2."""
+        sx, sy = self.point_to_source(x, y)
+        if self.source == LONLAT:
+            return f"({sx:.6f}, {sy:.6f})"
+        return f"({sx:.2f}, {sy:.2f})"
+
     @property
     def placed(self) -> bool:
         """Whether the frame knows where it is on Earth (every frame but ``"local"``)."""

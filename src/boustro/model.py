@@ -7,6 +7,7 @@ except where a field says otherwise.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from functools import cached_property
@@ -45,11 +46,21 @@ class Zone:
 @dataclass(frozen=True, eq=False)
 class Region:
     """What to survey: the union of the ``boundaries`` (counter-clockwise outer rings) less the
-    ``zones``. ``warnings`` carries what cleaning changed or ignored, for the user to read."""
+    ``zones``. ``warnings`` carries what cleaning changed or ignored, for the user to read.
+    ``place`` says a point of the planning frame in the user's terms (the input's CRS, see
+    :meth:`boustro.geo.GeoFrame.place`); without it messages give local metres."""
 
     boundaries: tuple[Ring, ...]
     zones: tuple[Zone, ...] = ()
     warnings: tuple[str, ...] = ()
+    place: Callable[[float, float], str] | None = field(default=None, repr=False)
+
+    def at(self, x: float, y: float) -> str:
+        """The point ``(x, y)`` (local metres) as messages name it: :attr:`place`, else
+        ``(x, y)`` in metres."""
+        if self.place is not None:
+            return self.place(float(x), float(y))
+        return f"({float(x):.2f}, {float(y):.2f})"
 
     @cached_property
     def outline(self) -> MultiPolygon:

@@ -11,7 +11,7 @@ from functools import cached_property
 
 import numpy as np
 import shapely
-from shapely.geometry import MultiPolygon, Point
+from shapely.geometry import MultiPolygon, Point, Polygon
 
 from .check import check_plan
 from .corners import clear_corners
@@ -107,6 +107,39 @@ class Spaces:
             hit = cache[id(airspace)] = (airspace, space)
         return hit[1]
 
+    def reachable(self, launch: Launch | None) -> tuple[Spaces, tuple[Polygon, ...]]:
+        """The spaces a flight from ``launch`` can survey, and the pockets of free space it
+        cannot: pieces that lie in no part of :meth:`clear` (the airspace less the zones'
+        margins) that holds home, so that every way to them crosses a margin or leaves the
+        airspace (enclosed by zones, say). Without a launch point, or with none cut off,
+        these spaces and no pocket. Once per launch."""
+        if launch is None:
+            return self, ()
+        cache = self.__dict__.setdefault("_reach", {})
+        if id(launch) not in cache:
+            cache[id(launch)] = (launch, *self._reachable(launch))
+        return cache[id(launch)][1:]
+
+    def _reachable(self, launch: Launch) -> tuple[Spaces, tuple[Polygon, ...]]:
+        parts = list(self.clear(launch.airspace).geoms)
+        home = Point(launch.home)
+        near = np.array([p.distance(home) for p in parts])
+        space = parts[int(np.argmin(near))]  # home keeps the margins: in (or on) one part
+        grown = space.buffer(NOISE)
+        shapely.prepare(grown)
+        pieces = list(self.free.geoms)
+        inside = [grown.covers(p.representative_point()) for p in pieces]
+        if all(inside):
+            return self, ()
+        kept = [p for p, ok in zip(pieces, inside, strict=True) if ok]
+        if not kept:
+            raise InfeasiblePlan(no_way_in(self.region, launch, pieces))
+        out = Spaces(as_multipolygon(shapely.union_all(kept)), self.region, self.settings)
+        for key in ("dilated", "transit"):  # they do not depend on which pieces are flown
+            if key in self.__dict__:
+                out.__dict__[key] = self.__dict__[key]
+        return out, tuple(p for p, ok in zip(pieces, inside, strict=True) if not ok)
+
     def fixed_wing_airspace(self, launch: Launch | None, turnaround: float,
                             radius: float) -> MultiPolygon:
         """:func:`_fixed_wing_airspace`, once per launch, turnaround and radius."""
@@ -159,15 +192,16 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     :func:`checked`).
     """
     spaces = spaces if spaces is not None else spaces_for(region, settings)
-    free = spaces.free
-    refuse_huge(free, settings)
+    free = spaces.free  # the whole free space: the coverage counts what a skip cost
+    spaces, pockets = spaces.reachable(launch)
+    refuse_huge(spaces.free, settings)
     grid_angle = float(settings.angle) + north if settings.angle is not None else float(
-        fewest_legs_angle(free))
+        fewest_legs_angle(spaces.free))
     # No modulo on the grid angle: a true 0 with north at -0.002 must stay -0.002, not become
     # 179.998, which would sweep the other way up and give another (valid) decomposition.
     angle = round((grid_angle - north) % 180.0, 9) % 180.0
     frame = SweepFrame(grid_angle)
-    start = entry_target(free, entry)
+    start = entry_target(spaces.free, entry)
     if start is None and launch is not None:
         start = np.asarray(launch.home, float)
     # Without a launch point the flight comes back to where it began (and lands there): the
@@ -179,11 +213,11 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     sweep_pace = None if pace is None else (lambda u: pace(frame.from_sweep(u)))
     cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround),
                                        sweep_pace)
-    flown = _assemble(rt, frame, _home_router(spaces, launch, frame,
+    flown = _assemble(rt, frame, spaces, _home_router(spaces, launch, frame,
                                               turn if turn_radius is not None else None))
     if launch is None and turn_radius is None:
         # (A fixed-wing returns to launch: a straight line the flown-track check judges.)
-        flown = _closed(flown, spaces.closing)
+        flown = _closed(flown, spaces)
     if turn_radius is not None and check:  # (an angle search compares unchecked plans)
         flown = _flyable(flown, turn_radius, turn)
     elif check:
@@ -197,6 +231,9 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
         CheckReport(
         False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
     info, warnings, unsafe = _launch_info(spaces, launch, flown, rtl=check)
+    if pockets:
+        info += (("skipped_pockets", tuple(_pocket(region, p) for p in pockets)),)
+        warnings = [pockets_warning(region, pockets), *warnings]
     if turnaround > 0:
         info += (("turnaround_m", turnaround),)
     if turn_radius is not None and check:
@@ -291,7 +328,10 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
     ys = lattice(free_s, d, SNAP * d)
     free_router = Router(free_s)
     turn_space, run = turnaround
-    turn = Router(as_multipolygon(frame.geom_to_sweep(turn_space))) if run > 0 else None
+    # The free space's heights were snapped (by up to NOISE): the legs' ends are on its
+    # edge, so the space they run on into holds it as snapped.
+    turn = Router(as_multipolygon(shapely.union(frame.geom_to_sweep(turn_space), free_s))) \
+        if run > 0 else None
 
     def transit_router() -> Router | None:
         if turn is not None:  # legs end past the free space: hops start and end in this one
@@ -342,7 +382,7 @@ class _Flown:
     flight: tuple[tuple[str, int], ...]
 
 
-def _assemble(rt, frame: SweepFrame, home) -> _Flown:
+def _assemble(rt, frame: SweepFrame, spaces: Spaces, home) -> _Flown:
     """The route back in the local frame, in flight order: legs, pieces (connections, hops,
     home transits when ``home`` = ``(router, home in the sweep frame)``) and one path per
     flight part."""
@@ -360,7 +400,8 @@ def _assemble(rt, frame: SweepFrame, home) -> _Flown:
     def home_leg(a: np.ndarray, b: np.ndarray, what: str) -> None:
         path = home[0].path(a, b)
         if path is None:
-            raise no_route_home(what, to_local(a[None, :])[0], to_local(b[None, :])[0])
+            raise no_route_home(what, to_local(a[None, :])[0], to_local(b[None, :])[0],
+                                spaces.region, spaces.dilated)
         add(PieceKind.HOME_TRANSIT, to_local(path))
 
     visit = {ci: k for k, ci in enumerate(rt.cells)}
@@ -397,10 +438,11 @@ def _assemble(rt, frame: SweepFrame, home) -> _Flown:
     return _Flown(tuple(legs), tuple(pieces), paths, tuple(flight))
 
 
-def _closed(flown: _Flown, router: Router) -> _Flown:
+def _closed(flown: _Flown, spaces: Spaces) -> _Flown:
     """Without a launch point: each flight part flown back to where it took off (its first
-    point) by a planned transit in ``router``'s space, so that the mission ends where it
+    point) by a planned transit in ``spaces.closing``, so that the mission ends where it
     started and no straight return to launch crosses what the self-check has not seen."""
+    router = spaces.closing
     pieces, flight, paths = list(flown.pieces), [], []
 
     def part_of(entry: tuple[str, int]) -> int:
@@ -417,7 +459,8 @@ def _closed(flown: _Flown, router: Router) -> _Flown:
         if math.dist(a, b) > 1e-6:
             back = router.path(a, b)
             if back is None:
-                raise no_route_home("back to where the flight started", a, b)
+                raise no_route_home("back to where the flight started", a, b, spaces.region,
+                                    spaces.dilated)
             back = np.asarray(back, float)
             flight.append(("piece", len(pieces)))
             pieces.append(Piece(PieceKind.HOME_TRANSIT, back, part))
@@ -516,10 +559,38 @@ def _launch_info(spaces: Spaces, launch: Launch | None, flown: _Flown, rtl: bool
     return info, rtl_warnings(share) if rtl else [], tuple(stretches)
 
 
+def _pocket(region: Region, pocket: Polygon) -> dict[str, object]:
+    """A skipped pocket as the report gives it: its area and a point inside it (the input's
+    CRS where the region knows it)."""
+    p = pocket.representative_point()
+    return {"area_m2": round(float(pocket.area), 1), "point": region.at(p.x, p.y)}
+
+
+def pocket_list(skipped) -> str:
+    """The skipped pockets (as in the plan's ``skipped_pockets``) in one line."""
+    return "; ".join(f"{d['area_m2']:.0f} m2 at {d['point']}" for d in skipped)
+
+
+def pockets_warning(region: Region, pockets) -> str:
+    """One line naming every pocket no safe path reaches from the launch point."""
+    where = pocket_list(_pocket(region, p) for p in pockets)
+    many = len(pockets) > 1
+    return (f"skipped {len(pockets)} piece{'s' if many else ''} of free space that no safe "
+            f"path reaches from the launch point (zones' margins close {'them' if many else 'it'}"
+            f" off; the coverage counts {'them' if many else 'it'}): {where}")
+
+
+def no_way_in(region: Region, launch: Launch, pieces) -> str:
+    """The refusal when no piece of free space can be reached from the launch point."""
+    x, y = launch.home
+    return (f"no piece of the free space can be reached from the launch point {region.at(x, y)}"
+            f": every way crosses a zone's margin or leaves the airspace; take off elsewhere")
+
+
 def _warnings(region: Region, report: CheckReport, paths, check: bool) -> list[str]:
     warnings = list(region.warnings)
     if check and report.coverage < 0.99:
-        where = ", ".join(f"{a:.0f} m2 near ({x:.1f}, {y:.1f})" for x, y, a in report.gaps[:3])
+        where = ", ".join(f"{a:.0f} m2 near {region.at(x, y)}" for x, y, a in report.gaps[:3])
         warnings.append(f"the legs (camera on) cover {100 * report.coverage:.2f} % of the free "
                         "space (< 99 %)"
                         + (f"; largest gaps: {where}" if where else ""))

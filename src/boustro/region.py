@@ -414,7 +414,7 @@ def prepare_region(rings: Rings, crs: str = "auto",
                 source=r.coords[:, :2])
         for r in rings.rings
     ]
-    region = build_region(raws, to_input=frame.point_to_source)
+    region = replace(build_region(raws, to_input=frame.point_to_source), place=frame.place)
     if rings.warnings:
         region = replace(region, warnings=tuple(rings.warnings) + region.warnings)
     return region, frame

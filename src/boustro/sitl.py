@@ -38,13 +38,15 @@ GUIDED, AUTO = 4, 3
 @dataclass
 class Flight:
     """What SITL flew: ``t`` seconds of simulated time since boot, ``truth`` and
-    ``estimate`` ``(n, 2)`` (lat, lon) degrees and ``alt`` metres above home (estimate),
-    the mission's upload result and the fence breaches the autopilot reported."""
+    ``estimate`` ``(n, 2)`` (lat, lon) degrees, ``alt`` metres above home and ``amsl``
+    metres above mean sea level (both the estimate), the mission's upload result and the
+    fence breaches the autopilot reported."""
 
     t: np.ndarray
     truth: np.ndarray
     estimate: np.ndarray
     alt: np.ndarray
+    amsl: np.ndarray
     accepted: bool
     items: int
     breaches: int = 0
@@ -240,6 +242,7 @@ class _Log:
         self.truth: list[tuple[float, float]] = []
         self.est: list[tuple[float, float]] = []
         self.alt: list[float] = []
+        self.amsl: list[float] = []
         self.armed = False
         self.mode = -1
         self.acks: dict[int, int] = {}
@@ -257,6 +260,7 @@ class _Log:
                 self.truth.append(self._sim)
                 self.est.append((m.lat / 1e7, m.lon / 1e7))
                 self.alt.append(m.relative_alt / 1000.0)
+                self.amsl.append(m.alt / 1000.0)
         elif kind == "HEARTBEAT" and m.get_srcComponent() == 1:
             self.armed, self.mode = bool(m.base_mode & 128), int(m.custom_mode)
         elif kind == "COMMAND_ACK":
@@ -279,8 +283,8 @@ class _Log:
 
     def flight(self, accepted: bool, items: int) -> Flight:
         return Flight(np.asarray(self.t), np.asarray(self.truth).reshape(-1, 2),
-                      np.asarray(self.est).reshape(-1, 2), np.asarray(self.alt), accepted,
-                      items, self.breaches, self.texts)
+                      np.asarray(self.est).reshape(-1, 2), np.asarray(self.alt),
+                      np.asarray(self.amsl), accepted, items, self.breaches, self.texts)
 
 
 def local_track(flight: Flight, frame, estimate: bool = True, airborne: bool = True):

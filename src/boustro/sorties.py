@@ -35,7 +35,7 @@ from .flight import Launch, home_space, launch_for, no_route_home, rtl_share, rt
 from .frame import SweepFrame
 from .freespace import dilated_zones
 from .geometry import CHECK_TOL, polyline_length, unrepeated
-from .model import Leg, Piece, PieceKind, Plan
+from .model import Leg, Piece, PieceKind, Plan, Region
 from .paths import Router
 from .planner import paths_of, verified
 from .wind import Vehicle, Wind, bend_times, corner_times, path_time, segment_times
@@ -48,14 +48,20 @@ AUTOPILOT_ITEMS: dict[str, int | None] = {"px4": 500, "ardupilot": 718, "ardupil
 #: ArduCopter's WPNAV_ACCEL, WPNAV_JERK, WPNAV_RADIUS, WPNAV_SPEED_UP, WPNAV_SPEED_DN,
 #: LAND_SPEED, LAND_ALT_LOW and WPNAV_ACCEL_Z; PX4's MPC_ACC_HOR, MPC_JERK_AUTO, NAV_ACC_RAD,
 #: MPC_Z_V_AUTO_UP, MPC_Z_V_AUTO_DN, MPC_LAND_SPEED, MPC_LAND_ALT2 and MPC_ACC_UP_MAX. DJI and
-#: "generic" take ArduCopter's (no DJI autopilot flew here).
-ARDUCOPTER = {"accel": 2.5, "jerk": 1.0, "wp_radius": 2.0, "climb_rate": 2.5,
-              "descent_rate": 1.5, "land_speed": 0.5, "slow_alt": 10.0, "climb_accel": 1.0}
+#: "generic" take ArduCopter's (no DJI autopilot flew here). ``jerk_time``: ArduCopter's
+#: jerk ramps last 2 ATC_INPUT_TC (:attr:`boustro.wind.Vehicle.jerk_time`); PX4's are
+#: instant.
+ARDUCOPTER = {"accel": 2.5, "jerk": 1.0, "wp_radius": 2.0, "jerk_time": 0.3, "climb_rate": 2.5,
+              "descent_rate": 1.5, "land_speed": 0.5, "slow_alt": 10.0, "climb_accel": 1.0,
+              "hold": 2.2}
 NAVIGATION: dict[str, dict[str, float]] = {
     "ardupilot": ARDUCOPTER, "ardupilot-sd": ARDUCOPTER, "dji": ARDUCOPTER,
     "generic": ARDUCOPTER,
-    "px4": {"accel": 3.0, "jerk": 4.0, "wp_radius": 2.0, "climb_rate": 3.0,
-            "descent_rate": 1.5, "land_speed": 0.7, "slow_alt": 5.0, "climb_accel": 4.0}}
+    "px4": {"accel": 3.0, "jerk": 4.0, "wp_radius": 2.0, "jerk_time": 0.0, "climb_rate": 3.0,
+            "descent_rate": 1.5, "land_speed": 0.7, "slow_alt": 5.0, "climb_accel": 4.0,
+            "hold": 0.0}}
+#: The navigation parameters that are the :class:`Battery`'s vertical motion.
+VERTICAL = ("climb_rate", "descent_rate", "land_speed", "slow_alt", "climb_accel", "hold")
 #: Lowering the limits and cutting again stops after this many rounds.
 _ROUNDS = 6
 
@@ -65,8 +71,13 @@ class Battery:
     """``endurance`` (minutes of flight one battery gives), the ``reserve`` kept (a fraction),
     and the vertical motion: take-off climbs at ``climb_rate`` (m/s, reached at
     ``climb_accel`` m/s^2), landing descends at ``descent_rate`` to ``slow_alt`` metres and
-    at ``land_speed`` below (:func:`vertical_s`). The defaults are ArduCopter's
-    WPNAV_SPEED_UP, WPNAV_SPEED_DN, LAND_ALT_LOW, LAND_SPEED and WPNAV_ACCEL_Z."""
+    at ``land_speed`` below, with ``hold`` seconds of hovering between (:func:`vertical_s`).
+    The defaults are ArduCopter's WPNAV_SPEED_UP, WPNAV_SPEED_DN, LAND_ALT_LOW, LAND_SPEED
+    and WPNAV_ACCEL_Z, and its hold as flown in SITL.
+
+    ``model_error``: the share by which a sortie's flight may outlast the time model (its
+    largest error against ArduCopter in SITL, docs/benchmarks.md); sorties are cut to
+    :attr:`planned_s`, the usable time less that."""
 
     endurance: float
     reserve: float = 0.2
@@ -75,6 +86,8 @@ class Battery:
     land_speed: float = 0.5
     slow_alt: float = 10.0
     climb_accel: float = 1.0
+    hold: float = 2.2
+    model_error: float = 0.02
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.endurance) and self.endurance > 0):
@@ -87,21 +100,33 @@ class Battery:
                         ("land_speed", self.land_speed), ("climb_accel", self.climb_accel)):
             if not (math.isfinite(v) and v > 0):
                 raise InvalidSettings(name, f"must be a positive number of m/s, got {v!r}")
+        for name, v in (("hold", self.hold), ("model_error", self.model_error)):
+            if not (math.isfinite(v) and v >= 0):
+                raise InvalidSettings(name, f"must be a number >= 0, got {v!r}")
 
     @property
     def usable_s(self) -> float:
         return self.endurance * 60.0 * (1.0 - self.reserve)
 
+    @property
+    def planned_s(self) -> float:
+        """The longest sortie the time model may plan: :attr:`usable_s` less the model's
+        error, so that the flight as the autopilot flies it fits the usable time."""
+        return self.usable_s / (1.0 + self.model_error)
+
     def vertical_s(self, altitude: float) -> float:
         """Seconds of take-off to ``altitude`` metres and of landing from it: the climb at
-        its rate after speeding up to it, the descent at its rate down to ``slow_alt`` and
-        at ``land_speed`` below (ArduCopter's LAND slows down for the last ``slow_alt``
-        metres; in SITL from 40 m: 16.8 s up, 39.6 s down, against 18.5 and 40.0 here)."""
+        its rate after speeding up to it and slowing down, the hold (hovering at the top of
+        the climb before flying off, and over the landing point before descending), the
+        descent after speeding up to its rate, down to ``slow_alt`` and at ``land_speed``
+        below (ArduCopter's LAND slows down for the last ``slow_alt`` metres). In SITL from
+        40 m: 18.0 s up, 0.8 s and 1.4 s of hold, 40.6 s down; 18.5, 2.2 and 40.75 here."""
         if altitude <= 0:
             return 0.0
         up = altitude / self.climb_rate + self.climb_rate / self.climb_accel
         high = max(altitude - self.slow_alt, 0.0)
-        return up + high / self.descent_rate + (altitude - high) / self.land_speed
+        down = high / self.descent_rate + self.descent_rate / (2 * self.climb_accel)
+        return up + self.hold + down + (altitude - high) / self.land_speed
 
 
 @dataclass(frozen=True)
@@ -178,10 +203,10 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
     fl = _flight(plan, wind, vehicle, north, budget.per_leg)
     grown = launch.airspace.buffer(CHECK_TOL, join_style="mitre")
     transits = _Transits(Router(space), np.asarray(launch.home, float), fl, wind, vehicle, north,
-                         (dilated, grown))
+                         (dilated, grown), plan.region)
     transits.fill()
     vertical = battery.vertical_s(altitude) if battery else 0.0
-    usable = battery.usable_s if battery else math.inf
+    usable = battery.planned_s if battery else math.inf
     limit, items_limit = usable, budget.max_items
     for _ in range(_ROUNDS):
         cuts = best_cuts(fl, transits, vertical, limit, items_limit, overlap)
@@ -215,14 +240,14 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
         need = longest_of(fl, transits, vertical, len(cuts) - 1, items_limit)
         if math.isfinite(need):
             info += (("one_sortie_fewer", {"longest_s": round(need, 1), "endurance_min": round(
-                need / 60.0 / (1.0 - battery.reserve), 2)}),)
+                need * (1.0 + battery.model_error) / 60.0 / (1.0 - battery.reserve), 2)}),)
     if battery:
         # However the legs were cut and ordered, no fewer sorties could fly them.
         least = fewest_sorties(plan.legs, np.asarray(launch.home, float), plan.angle + north,
                                usable, vertical, vehicle, wind)
         if least is not None:
             info += (("fewest_possible_sorties", least),)
-    info += (("sorties", [s.as_dict(usable if battery else None, k + 1)
+    info += (("sorties", [s.as_dict(battery.usable_s if battery else None, k + 1)
                           for k, s in enumerate(sorties)]),
              ("estimated_time_s", round(sum(times), 1)), ("launch_point", "given"),
              ("home_transit_m", round(transit, 2)),
@@ -250,7 +275,7 @@ def _launch(plan: Plan) -> tuple[Launch, list[str]]:
     first = plan.legs[0].start
     launch = launch_for(plan.region, plan.settings, first)
     return launch, [f"no launch point given: each sortie takes off and lands at the start of "
-                    f"the first leg ({first[0]:.1f}, {first[1]:.1f}); give --home"]
+                    f"the first leg {plan.region.at(*first)}; give a launch point"]
 
 
 def _flight(plan: Plan, wind: Wind, vehicle: Vehicle, north: float, per_leg: int) -> _Flight:
@@ -313,8 +338,8 @@ class _Transits:
     """Home transits to and from every unit, computed when first asked for."""
 
     def __init__(self, router: Router, home: np.ndarray, fl: _Flight, wind: Wind,
-                 vehicle: Vehicle, north: float, clear: tuple | None = None) -> None:
-        self.router, self.home, self.fl = router, home, fl
+                 vehicle: Vehicle, north: float, clear: tuple, region: Region) -> None:
+        self.router, self.home, self.fl, self.region = router, home, fl, region
         self.wind, self.vehicle, self.north = wind, vehicle, north
         #: ``(obstacles, allowed)``: each transit's corners cleared for the autopilot's
         #: rounding (:mod:`boustro.corners`), the one where it meets its unit too.
@@ -338,7 +363,7 @@ class _Transits:
                 found = found if out or found is None else found[::-1].copy()
             if found is None:
                 raise no_route_home("from the launch point to the survey" if out else
-                                    "back to the launch point", a, b)
+                                    "back to the launch point", a, b, self.region, self.clear[0])
             self._paths[key] = self._cleared(np.asarray(found, float), unit, out)
         return self._paths[key]
 
@@ -348,8 +373,6 @@ class _Transits:
         return self.fl.path[a + 1] if out else self.fl.path[b - 1]
 
     def _cleared(self, path: np.ndarray, unit: int, out: bool) -> np.ndarray:
-        if self.clear is None:
-            return path
         nb = self._beside(unit, out)[None, :]
 
         def rebuild(ps):
@@ -363,8 +386,6 @@ class _Transits:
     def _junction_clear(self, p: np.ndarray, unit: int, out: bool) -> bool:
         """Whether a straight transit meets its unit at ``p`` with a corner the autopilot's
         rounding keeps clear."""
-        if self.clear is None:
-            return True
         nb = self._beside(unit, out)
         tri = np.array([self.home, p, nb]) if out else np.array([nb, p, self.home])
         return bool((breaches(tri, self.clear[0], self.clear[1], self.vehicle) <= 0).all())

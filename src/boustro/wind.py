@@ -77,6 +77,10 @@ class Vehicle:
     #: How far from a waypoint the next segment's start may pull the corner (m;
     #: ArduCopter's WPNAV_RADIUS, PX4's NAV_ACC_RAD).
     wp_radius: float = 2.0
+    #: How long the jerk takes to build up and to die away (s): ArduCopter limits the snap
+    #: to ``jerk pi / (4 ATC_INPUT_TC)``, so its raised-cosine jerk ramps last ``2
+    #: ATC_INPUT_TC`` (0.3 s by default); PX4's constant-jerk profile has none (0).
+    jerk_time: float = 0.3
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.airspeed) and self.airspeed > 0):
@@ -89,6 +93,8 @@ class Vehicle:
             raise InvalidSettings("acceleration", "must be a positive number (m/s^2)")
         if not (math.isfinite(self.jerk) and self.jerk > 0):
             raise InvalidSettings("jerk", "must be a positive number (m/s^3)")
+        if not (math.isfinite(self.jerk_time) and self.jerk_time >= 0):
+            raise InvalidSettings("jerk_time", "must be a number of seconds >= 0")
         if self.turn_radius is not None and not (math.isfinite(self.turn_radius)
                                                  and self.turn_radius > 0):
             raise InvalidSettings("turn_radius", f"must be a positive number (m), got "
@@ -165,27 +171,24 @@ def _turn_angles(pts: np.ndarray) -> np.ndarray:
     return np.arccos(dot)
 
 
-def rest_to_rest(length: np.ndarray, speed: np.ndarray, accel: float,
-                 jerk: float) -> tuple[np.ndarray, np.ndarray]:
+def rest_to_rest(length: np.ndarray, speed: np.ndarray, accel: float, jerk: float,
+                 jerk_time: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Seconds to fly segments of ``length`` metres from rest to rest, at most ``speed``
     (m/s), ``accel`` (m/s^2) and ``jerk`` (m/s^3), and how long each speeds up (= slows
-    down). Speeding up to ``v`` takes ``2 sqrt(v / j)`` while ``v <= a^2 / j`` (the jerk
-    alone), else ``v / a + a / j``, over ``v t / 2`` metres; a segment too short to reach
-    ``speed`` peaks where speeding up and slowing down meet."""
+    down).
+
+    With constant jerk, speeding up to ``v`` takes ``2 sqrt(v / j)`` while ``v <= a^2 / j``
+    (the jerk alone), else ``v / a + a / j``, over ``v t / 2`` metres; a segment too short to
+    reach ``speed`` peaks where speeding up and slowing down meet. ``jerk_time`` ``tj``:
+    every change of jerk takes that long (the snap limit), so a pulse of acceleration of
+    ``D`` seconds peaks at ``j (D - tj)``, and speeding up takes ``2 D`` with ``D^2 - tj D =
+    v / j`` (the jerk alone), else ``v / a + a / j + tj``; still over ``v t / 2`` metres (the
+    profile is symmetric)."""
     length, speed = np.broadcast_arrays(np.asarray(length, float), np.asarray(speed, float))
-    a, j = accel, jerk
-
-    def up(v):
-        return np.where(v <= a * a / j, 2 * np.sqrt(np.maximum(v, 0) / j), v / a + a / j)
-
-    t_full = up(speed)
-    full = speed * t_full <= length  # reaches its speed: 2 * (v t / 2) metres to change it
-    # The peak of a short one: v^1.5 / sqrt(j) = L / 2 (jerk alone), else
-    # v (v / a + a / j) = L.
-    v_jerk = (0.5 * length * math.sqrt(j)) ** (2.0 / 3.0)
-    v_acc = 0.5 * a * (-a / j + np.sqrt((a / j) ** 2 + 4.0 * length / a))
-    peak = np.where(v_jerk <= a * a / j, v_jerk, v_acc)
-    t_short = up(peak)
+    a, j, tj = accel, jerk, jerk_time
+    t_full = _speed_up(speed, a, j, tj)
+    full = speed * t_full <= length  # 2 * (v t / 2) metres to change it
+    t_short = _speed_up(_short_peak(length, a, j, tj), a, j, tj)
     with np.errstate(divide="ignore", invalid="ignore"):
         cruise = np.where(full, (length - speed * t_full) / speed, 0.0)
     total = np.where(full, 2 * t_full + cruise, 2 * t_short)
@@ -194,20 +197,54 @@ def rest_to_rest(length: np.ndarray, speed: np.ndarray, accel: float,
     return np.where(zero, 0.0, total), np.where(zero, 0.0, ramp)
 
 
-def _waypoint_times(pts: np.ndarray, wind: np.ndarray, veh: Vehicle):
+def _speed_up(v: np.ndarray, a: float, j: float, tj: float) -> np.ndarray:
+    """Seconds from rest to ``v`` (see :func:`rest_to_rest`)."""
+    v = np.maximum(v, 0.0)
+    pulse = 0.5 * (tj + np.sqrt(tj * tj + 4.0 * v / j))  # D of the jerk alone
+    return np.where(j * (pulse - tj) <= a, 2 * pulse, v / a + a / j + tj)
+
+
+def _short_peak(length: np.ndarray, a: float, j: float, tj: float) -> np.ndarray:
+    """The peak speed of a rest-to-rest segment of ``length`` metres that never reaches
+    its speed: ``v * speed_up(v) = length``. The jerk alone: ``2 j D^2 (D - tj) = L``
+    (Newton's method on ``D``, from above); else ``v^2 / a + v (a / j + tj) = L``."""
+    length = np.maximum(length, 0.0)
+    d = np.cbrt(length / (2 * j)) + tj
+    for _ in range(8):
+        f = 2 * j * d * d * (d - tj) - length
+        d = d - f / np.maximum(2 * j * d * (3 * d - 2 * tj), 1e-12)
+    v_jerk = j * (d - tj) * d
+    c = a / j + tj
+    v_acc = 0.5 * a * (-c + np.sqrt(c * c + 4.0 * length / a))
+    return np.where(j * (d - tj) <= a, v_jerk, v_acc)
+
+
+def _waypoint_times(pts: np.ndarray, wind: np.ndarray, veh: Vehicle, cap=None,
+                    accel_cap=None):
     """Per segment of ``pts`` (waypoint to waypoint, micrometre steps dropped): its length,
-    its ground speed, its rest-to-rest time and ramp; and per interior waypoint the overlap
-    of the segments on either side."""
+    its ground speed, its rest-to-rest time and its constant-jerk ramp (the shape the
+    corners are drawn with); per interior waypoint the overlap of the segments on either
+    side in that shape, and the same overlap in time. ``veh.jerk_time`` stretches each ramp
+    in time (:func:`rest_to_rest`) over the same distance, so the corner keeps its shape and
+    its overlap lasts longer by the ramps' stretch."""
     d = np.diff(pts, axis=0)
     length = np.hypot(*d.T)
     keep = length > 1e-9
     d, length = d[keep], length[keep]
     if not len(length):
-        return length, length, length, length, length
+        return length, length, length, length, length, length
     vg = ground_speed(d / length[:, None], wind, veh.airspeed)
     vg = np.where(np.isfinite(vg), vg, np.nan)
-    t, ramp = rest_to_rest(length, vg, veh.acceleration, veh.jerk)
-    return length, vg, t, ramp, _overlaps(d / length[:, None], ramp, veh)
+    accel = veh.acceleration
+    if cap is not None:  # limits per segment (m/s, m/s^2; see :func:`profile_time`)
+        vg = np.minimum(vg, np.asarray(cap, float)[keep])
+        accel = np.minimum(accel, np.asarray(accel_cap, float)[keep])
+    t, slow = rest_to_rest(length, vg, accel, veh.jerk, veh.jerk_time)
+    _, ramp = rest_to_rest(length, vg, accel, veh.jerk)
+    overlap = _overlaps(d / length[:, None], ramp, veh)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        stretch = (slow[:-1] + slow[1:]) / (ramp[:-1] + ramp[1:])
+    return length, vg, t, ramp, overlap, overlap * np.where(np.isfinite(stretch), stretch, 1)
 
 
 def _overlaps(u: np.ndarray, ramp: np.ndarray, veh: Vehicle) -> np.ndarray:
@@ -267,7 +304,7 @@ def rounded(pts: np.ndarray, wind: Wind, vehicle: Vehicle, north: float = 0.0,
     keep = np.flatnonzero(np.hypot(*d.T) > 1e-9)
     if len(keep) < 2:
         return pts
-    length, _, _, ramp, overlap = _waypoint_times(pts, wind.vector(north), vehicle)
+    length, _, _, ramp, overlap, _ = _waypoint_times(pts, wind.vector(north), vehicle)
     u = d[keep] / length[:, None]
     verts = pts[keep[1:]]
     t = np.linspace(0.0, 1.0, samples)[None, :] * overlap[:, None]
@@ -282,7 +319,7 @@ def rounded(pts: np.ndarray, wind: Wind, vehicle: Vehicle, north: float = 0.0,
 def _multirotor_corners(pts: np.ndarray, wind: np.ndarray, veh: Vehicle) -> float:
     """Seconds the waypoint navigation adds to flying ``pts`` at speed: every segment's
     rest-to-rest time over its length at speed, less the overlaps at the waypoints."""
-    length, vg, t, _, overlap = _waypoint_times(pts, wind, veh)
+    length, vg, t, _, _, overlap = _waypoint_times(pts, wind, veh)
     if not len(length):
         return 0.0
     return float(np.sum(t - length / vg) - np.sum(overlap))
@@ -296,7 +333,7 @@ def _vertex_costs(pts: np.ndarray, wind: np.ndarray, veh: Vehicle) -> np.ndarray
     keep = np.flatnonzero(d > 1e-9)
     if not len(keep):
         return out
-    length, vg, t, _, overlap = _waypoint_times(pts, wind, veh)
+    length, vg, t, _, _, overlap = _waypoint_times(pts, wind, veh)
     extra = 0.5 * (t - length / vg)
     starts, ends = keep, keep + 1  # the vertices at each kept segment's ends
     np.add.at(out, starts, extra)
@@ -324,6 +361,30 @@ def bend_times(before: np.ndarray, at: np.ndarray, after: np.ndarray, wind: Wind
                 side = tri[:2] if counted == "before" else tri[1:]
                 out[k] -= _vertex_costs(side, w, vehicle)[1 if counted == "before" else 0]
     return out
+
+
+def profile_time(pts: np.ndarray, wind: Wind, vehicle: Vehicle, north: float = 0.0, *,
+                 climb_rate: float, descent_rate: float, climb_accel: float) -> float:
+    """Seconds to fly the ``(n, 3)`` polyline ``pts`` (x, y planning grid metres, z metres)
+    as :func:`path_time` flies its ``(x, y)``, with each segment's ground speed also held to
+    what keeps its climb within ``climb_rate`` and its descent within ``descent_rate`` (m/s),
+    and its acceleration to what keeps the vertical part within ``climb_accel`` (m/s^2):
+    ArduCopter limits the speed and the acceleration along a sloping segment so that
+    neither their horizontal nor their vertical part exceeds its limit (WPNAV_SPEED,
+    WPNAV_SPEED_UP, WPNAV_SPEED_DN, WPNAV_ACCEL and WPNAV_ACCEL_Z). A fixed-wing's time is
+    its path's (:func:`path_time`)."""
+    pts = np.asarray(pts, float)
+    if vehicle.kind != "multirotor" or len(pts) < 2:
+        return path_time(pts[:, :2], wind, vehicle, north)
+    d = np.diff(pts, axis=0)
+    run, dz = np.hypot(d[:, 0], d[:, 1]), d[:, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cap = np.where(dz > 0, climb_rate * run / dz,
+                       np.where(dz < 0, descent_rate * run / -dz, np.inf))
+        accel = np.where(dz != 0, climb_accel * run / np.abs(dz), np.inf)
+    length, _, t, _, _, overlap = _waypoint_times(pts[:, :2], wind.vector(north), vehicle,
+                                                  cap, accel)
+    return float(np.sum(t) - np.sum(overlap)) if len(length) else 0.0
 
 
 def path_time(pts: np.ndarray, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> float:

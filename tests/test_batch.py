@@ -344,3 +344,38 @@ def test_a_repeated_id_gets_a_suffix_and_the_batch_goes_on(tmp_path: Path, capsy
     assert all(r["status"] == "planned" for r in _summary(out))
     err = capsys.readouterr().err
     assert "--id-field 'name' repeats" in err and "feature 1 ('x' -> x-2)" in err
+
+
+def test_a_real_park_with_its_buildings_is_one_field_that_keeps_every_margin(tmp_path: Path):
+    """Kaisaniemen puisto, Helsinki, with the 22 OpenStreetMap buildings in or touching it
+    as ``kind: exclusion`` features (tests/data/osm): one field, its path 5 m from each
+    building (shapely, in TM35FIN metres), each building an exclusion fence of its .plan."""
+    from pyproj import Transformer
+    from shapely.geometry import shape
+
+    doc = json.loads((Path(__file__).parent / "data" / "osm" /
+                      "helsinki_parks.geojson").read_text())
+    feats = [f for f in doc["features"] if "Kaisaniemen puisto" in (
+        f["properties"].get("name"), f["properties"].get("park"))]
+    src = tmp_path / "kaisaniemi.geojson"
+    src.write_text(json.dumps({"type": "FeatureCollection", "features": feats}))
+    out = tmp_path / "out"
+    assert main(["batch", str(src), "-o", str(out), "--id-field", "name", "--formats",
+                 "geojson,plan", "--spacing", "15", "--altitude", "40", "--workers", "1",
+                 "-q"]) == 0
+    (row,) = _summary(out)
+    assert row["id"] == "Kaisaniemen puisto" and row["status"] == "planned"
+    to = Transformer.from_crs("EPSG:4326", "EPSG:3067", always_xy=True).transform
+
+    def tm35(g):
+        return shapely.transform(g, lambda c: np.column_stack(to(*c.T)))
+
+    buildings = [tm35(shape(f["geometry"])) for f in feats
+                 if f["properties"]["kind"] == "exclusion"]
+    plan = json.loads((out / "Kaisaniemen_puisto.geojson").read_text())
+    path = tm35(shapely.union_all([shape(f["geometry"]) for f in plan["features"]
+                                   if f["properties"]["kind"] == "path"]))
+    assert len(buildings) == 22
+    assert min(b.distance(path) for b in buildings) >= 5 - 1e-2
+    fences = json.loads((out / "Kaisaniemen_puisto.plan").read_text())["geoFence"]["polygons"]
+    assert sum(not f["inclusion"] for f in fences) == 22 + 1  # and the park's own hole

@@ -257,7 +257,8 @@ def test_sorties_over_the_hill_are_timed_as_flown_and_fit_the_battery(tmp_path: 
     """Sorties of a_L_2holes over the cone at 4 m spacing: each sortie's time is what its
     .plan file flies over the hill (its waypoints at their AMSL altitudes, timed with the
     climbs held to 2.5 m/s and the descents to 1.5 m/s; the take-off and landing from 60 m),
-    and each fits the 8 min battery's 384 s usable time less 2 % for the model's error."""
+    and each fits the 8 min battery's 384 s usable time less 4 % for the model's error over
+    terrain."""
     from boustro.sorties import Battery
     from boustro.wind import Vehicle, Wind, profile_time
 
@@ -282,4 +283,4 @@ def test_sorties_over_the_hill_are_timed_as_flown_and_fit_the_battery(tmp_path: 
         flown = profile_time(np.array(pts), Wind(), Vehicle(5.0), climb_rate=2.5,
                              descent_rate=1.5, climb_accel=1.0) + Battery(8).vertical_s(60)
         assert sortie["time_s"] == pytest.approx(flown, rel=0.01)
-        assert sortie["time_s"] <= 384 / 1.02 + 0.05
+        assert sortie["time_s"] <= 384 / 1.04 + 0.05  # less 4 % over a DEM

@@ -216,20 +216,25 @@ def test_bend_times_worked_by_hand_and_as_corner_times():
 
 
 def test_sloping_segments_are_flown_within_the_vertical_limits_by_hand():
-    """100 m across rising 66 m (ArduCopter: 2.5 m/s up, 1.5 m/s down, 1 m/s^2 vertically,
-    jerk 1 m/s^3 in 0.3 s ramps): the ground speed is held to 2.5 * 100 / 66 = 3.79 m/s and
-    the acceleration to 100 / 66 = 1.52 m/s^2; speeding up to 3.79 m/s is past a^2 / j (the
-    jerk alone would peak at j (D - tj) = 1.80 > 1.52), so it takes v / a + a / j + tj.
-    Down the same slope: 1.5 * 100 / 66 = 2.27 m/s, the jerk alone (D = (0.3 + sqrt(0.09 +
-    4 * 2.27)) / 2, peaking at 1.37 <= 1.52), 2 D. Level, it is the path's time."""
+    """100 m across rising 66 m, 119.8 m along (ArduCopter: 2.5 m/s up, 1.5 m/s down,
+    1 m/s^2 vertically, jerk 1 m/s^3 in 0.3 s ramps, all along the segment in space): its
+    speed is the least of 5 / cos and 2.5 / sin, its acceleration of 2.5 / cos and 1 / sin
+    (cos = 100 / L, sin = 66 / L). Up: 4.54 m/s and 1.82 m/s^2, past a^2 / j (the jerk alone
+    would peak at j (D - tj) = 1.99 > 1.82), so speeding up takes v / a + a / j + tj. Down:
+    1.5 / sin = 2.72 m/s, the jerk alone (D = (0.3 + sqrt(0.09 + 4 v)) / 2, peaking at 1.55
+    <= 1.82), 2 D. Level, it is the path's time."""
     veh = Vehicle(5.0)
     up = np.array([[0.0, 0, 0], [100, 0, 66]])
     kw = {"climb_rate": 2.5, "descent_rate": 1.5, "climb_accel": 1.0}
-    v, a = 2.5 * 100 / 66, 100 / 66
-    assert profile_time(up, Wind(), veh, **kw) == pytest.approx(100 / v + v / a + a + 0.3)
-    v = 1.5 * 100 / 66
+    length = math.hypot(100, 66)
+    cos, sin = 100 / length, 66 / length
+    v, a = min(5 / cos, 2.5 / sin), min(2.5 / cos, 1 / sin)
+    assert (v, a) == pytest.approx((4.539, 1.8155), abs=1e-3)
+    assert profile_time(up, Wind(), veh, **kw) == pytest.approx(length / v + v / a + a + 0.3)
+    v = 1.5 / sin
     d = (0.3 + math.sqrt(0.09 + 4 * v)) / 2
-    assert profile_time(up[::-1], Wind(), veh, **kw) == pytest.approx(100 / v + 2 * d)
+    assert d - 0.3 <= min(2.5 / cos, 1 / sin)
+    assert profile_time(up[::-1], Wind(), veh, **kw) == pytest.approx(length / v + 2 * d)
     flat = np.array([[0.0, 0, 10], [100, 0, 10], [100, 50, 10]])
     assert profile_time(flat, Wind(), veh, **kw) == pytest.approx(
         path_time(flat[:, :2], Wind(), veh))

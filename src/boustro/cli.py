@@ -41,7 +41,15 @@ from .model import Plan, Settings
 from .planner import check_turnaround, north_of, pocket_list
 from .region import prepare_region
 from .report import summary_table, survey_report
-from .sorties import AUTOPILOT_ITEMS, NAVIGATION, VERTICAL, Battery, Budget, split_sorties
+from .sorties import (
+    AUTOPILOT_ITEMS,
+    NAVIGATION,
+    TERRAIN_MODEL_ERROR,
+    VERTICAL,
+    Battery,
+    Budget,
+    split_sorties,
+)
 from .terrain import Following, check_profile, follow
 from .wind import Vehicle, Wind, path_time, pieces_time, profile_time
 
@@ -586,8 +594,10 @@ def _flown(args: argparse.Namespace, planned: Plan, frame, mission, limits, wind
     With a DEM the times are the terrain profile's (:func:`_terrain_times`); a sortie that
     the climbs take past what the battery allows is cut again, shorter by as much."""
     battery, budget = limits
+    if battery is not None and args.dem:
+        battery = replace(battery, model_error=max(battery.model_error, TERRAIN_MODEL_ERROR))
     cut = battery
-    for _ in range(4):
+    for _ in range(8):
         result = _sorties(args, planned, mission, cut, budget, wind, vehicle, north)
         if result.launch is not None:
             result = replace(result, info=(*result.info, ("home_transit_s", round(pieces_time(
@@ -597,8 +607,9 @@ def _flown(args: argparse.Namespace, planned: Plan, frame, mission, limits, wind
         longest = max((s["time_s"] for s in dict(result.info).get("sorties", ())), default=0.0)
         if battery is None or longest <= battery.planned_s + 0.05:
             return result
-        cut = replace(cut, model_error=(1 + cut.model_error) * longest / battery.planned_s - 1
-                      + 1e-3)
+        # Cut again with the limit lowered by the excess (the climbs of the longest sortie).
+        limit = cut.planned_s - (longest - battery.planned_s) - 0.1
+        cut = replace(cut, model_error=cut.usable_s / limit - 1)
     raise InfeasiblePlan("could not cut sorties that fit the battery over the terrain's climbs "
                          "(give a larger --endurance)")
 

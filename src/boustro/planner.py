@@ -230,14 +230,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
                       airspace, turnaround > 0 or turn_radius is not None, fence) if check else \
         CheckReport(
         False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
-    info, warnings, unsafe = _launch_info(spaces, launch, flown, rtl=check)
-    if pockets:
-        info += (("skipped_pockets", tuple(_pocket(region, p) for p in pockets)),)
-        warnings = [pockets_warning(region, pockets), *warnings]
-    if turnaround > 0:
-        info += (("turnaround_m", turnaround),)
-    if turn_radius is not None and check:
-        info += (("turn_radius_m", turn_radius),)
+    info, warnings, unsafe = _plan_info(spaces, launch, flown, pockets, turnaround,
+                                        turn_radius, check)
     return Plan(region=region, settings=settings, angle=angle, free_space=free,
                 cells=tuple(cells), cells_before_merge=raw_cells, legs=flown.legs,
                 pieces=flown.pieces, parts=flown.paths, check=report,
@@ -543,6 +537,21 @@ def _home_router(spaces: Spaces, launch: Launch | None, frame: SweepFrame, space
         return None
     space = frame.geom_to_sweep(spaces.clear(launch.airspace) if space is None else space)
     return Router(as_multipolygon(space)), frame.to_sweep(np.array([launch.home]))[0]
+
+
+def _plan_info(spaces: Spaces, launch: Launch | None, flown: _Flown, pockets, turnaround,
+               turn_radius, check: bool):
+    """The plan's summary entries, its launch warnings and straight-RTL stretches: the
+    launch's (:func:`_launch_info`), the pockets skipped, the turnaround and turn radius."""
+    info, warnings, unsafe = _launch_info(spaces, launch, flown, rtl=check)
+    if pockets:
+        info += (("skipped_pockets", tuple(_pocket(spaces.region, p) for p in pockets)),)
+        warnings = [pockets_warning(spaces.region, pockets), *warnings]
+    if turnaround > 0:
+        info += (("turnaround_m", turnaround),)
+    if turn_radius is not None and check:
+        info += (("turn_radius_m", turn_radius),)
+    return info, warnings, unsafe
 
 
 def _launch_info(spaces: Spaces, launch: Launch | None, flown: _Flown, rtl: bool = True):

@@ -60,6 +60,9 @@ NAVIGATION: dict[str, dict[str, float]] = {
     "px4": {"accel": 3.0, "jerk": 4.0, "wp_radius": 2.0, "jerk_time": 0.0, "climb_rate": 3.0,
             "descent_rate": 1.5, "land_speed": 0.7, "slow_alt": 5.0, "climb_accel": 4.0,
             "hold": 0.0}}
+#: The time model's error allowed for over a DEM (:attr:`Battery.model_error`): its climbs
+#: and descents are timed less closely than level flight (docs/benchmarks.md).
+TERRAIN_MODEL_ERROR = 0.04
 #: The navigation parameters that are the :class:`Battery`'s vertical motion.
 VERTICAL = ("climb_rate", "descent_rate", "land_speed", "slow_alt", "climb_accel", "hold")
 #: Lowering the limits and cutting again stops after this many rounds.

@@ -219,47 +219,59 @@ def _short_peak(length: np.ndarray, a: float, j: float, tj: float) -> np.ndarray
     return np.where(j * (d - tj) <= a, v_jerk, v_acc)
 
 
-def _waypoint_times(pts: np.ndarray, wind: np.ndarray, veh: Vehicle, cap=None,
-                    accel_cap=None):
+def _waypoint_times(pts: np.ndarray, wind: np.ndarray, veh: Vehicle, vertical=None):
     """Per segment of ``pts`` (waypoint to waypoint, micrometre steps dropped): its length,
-    its ground speed, its rest-to-rest time and its constant-jerk ramp (the shape the
-    corners are drawn with); per interior waypoint the overlap of the segments on either
-    side in that shape, and the same overlap in time. ``veh.jerk_time`` stretches each ramp
-    in time (:func:`rest_to_rest`) over the same distance, so the corner keeps its shape and
-    its overlap lasts longer by the ramps' stretch."""
+    its speed, its rest-to-rest time and its constant-jerk ramp (the shape the corners are
+    drawn with); per interior waypoint the overlap of the segments on either side in that
+    shape, and the same overlap in time. ``veh.jerk_time`` stretches each ramp in time
+    (:func:`rest_to_rest`) over the same distance, so the corner keeps its shape and its
+    overlap lasts longer by the ramps' stretch.
+
+    ``pts`` ``(n, 3)`` with ``vertical`` = ``(climb_rate, descent_rate, vertical accel)``:
+    segments in space, the speed and acceleration along each the most that keeps its
+    horizontal part within the wind triangle's ground speed and the acceleration, and its
+    vertical part within those limits (ArduCopter's kinematic limit along a sloping
+    segment); the corners are corners in space."""
     d = np.diff(pts, axis=0)
-    length = np.hypot(*d.T)
+    length = np.linalg.norm(d, axis=1)
     keep = length > 1e-9
     d, length = d[keep], length[keep]
     if not len(length):
         return length, length, length, length, length, length
-    vg = ground_speed(d / length[:, None], wind, veh.airspeed)
-    vg = np.where(np.isfinite(vg), vg, np.nan)
-    accel = veh.acceleration
-    if cap is not None:  # limits per segment (m/s, m/s^2; see :func:`profile_time`)
-        vg = np.minimum(vg, np.asarray(cap, float)[keep])
-        accel = np.minimum(accel, np.asarray(accel_cap, float)[keep])
-    t, slow = rest_to_rest(length, vg, accel, veh.jerk, veh.jerk_time)
-    _, ramp = rest_to_rest(length, vg, accel, veh.jerk)
-    overlap = _overlaps(d / length[:, None], ramp, veh)
+    u = d / length[:, None]
+    run = np.hypot(u[:, 0], u[:, 1])  # the horizontal share of each metre along it
+    with np.errstate(divide="ignore", invalid="ignore"):
+        vg = ground_speed(u[:, :2] / run[:, None], wind, veh.airspeed)
+        speed = np.where(np.isfinite(vg), vg, np.nan) / run
+        accel = veh.acceleration / run
+        if vertical is not None and u.shape[1] == 3:
+            climb, descent, accel_z = vertical
+            rise = np.abs(u[:, 2])
+            speed = np.minimum(speed, np.where(u[:, 2] > 0, climb, descent) / rise)
+            accel = np.minimum(accel, accel_z / rise)
+    t, slow = rest_to_rest(length, speed, accel, veh.jerk, veh.jerk_time)
+    _, ramp = rest_to_rest(length, speed, accel, veh.jerk)
+    overlap = _overlaps(u, ramp, veh, accel)
     with np.errstate(divide="ignore", invalid="ignore"):
         stretch = (slow[:-1] + slow[1:]) / (ramp[:-1] + ramp[1:])
-    return length, vg, t, ramp, overlap, overlap * np.where(np.isfinite(stretch), stretch, 1)
+    return length, speed, t, ramp, overlap, overlap * np.where(np.isfinite(stretch), stretch, 1)
 
 
-def _overlaps(u: np.ndarray, ramp: np.ndarray, veh: Vehicle) -> np.ndarray:
+def _overlaps(u: np.ndarray, ramp: np.ndarray, veh: Vehicle, accel=None) -> np.ndarray:
     """How long each segment's speeding up overlaps the last one's slowing down: the shorter
     of the two, or less where the corner midway through the overlap would lie farther than
-    ``wp_radius`` from the waypoint (found by bisection)."""
+    ``wp_radius`` from the waypoint (found by bisection). ``accel``: each segment's
+    acceleration limit (default the vehicle's)."""
     hi = np.minimum(ramp[:-1], ramp[1:])
     if not len(hi):
         return hi
+    a = np.broadcast_to(veh.acceleration if accel is None else accel, ramp.shape)
 
     def corner(o):
         half = o / 2
-        back = ramp_distance(half, ramp[:-1], veh.acceleration, veh.jerk)
-        ahead = ramp_distance(half, ramp[1:], veh.acceleration, veh.jerk)
-        return np.hypot(*(u[1:] * ahead[:, None] - u[:-1] * back[:, None]).T)
+        back = ramp_distance(half, ramp[:-1], a[:-1], veh.jerk)
+        ahead = ramp_distance(half, ramp[1:], a[1:], veh.jerk)
+        return np.linalg.norm(u[1:] * ahead[:, None] - u[:-1] * back[:, None], axis=1)
 
     ok = corner(hi) <= veh.wp_radius
     if ok.all():
@@ -366,24 +378,17 @@ def bend_times(before: np.ndarray, at: np.ndarray, after: np.ndarray, wind: Wind
 def profile_time(pts: np.ndarray, wind: Wind, vehicle: Vehicle, north: float = 0.0, *,
                  climb_rate: float, descent_rate: float, climb_accel: float) -> float:
     """Seconds to fly the ``(n, 3)`` polyline ``pts`` (x, y planning grid metres, z metres)
-    as :func:`path_time` flies its ``(x, y)``, with each segment's ground speed also held to
-    what keeps its climb within ``climb_rate`` and its descent within ``descent_rate`` (m/s),
-    and its acceleration to what keeps the vertical part within ``climb_accel`` (m/s^2):
-    ArduCopter limits the speed and the acceleration along a sloping segment so that
-    neither their horizontal nor their vertical part exceeds its limit (WPNAV_SPEED,
-    WPNAV_SPEED_UP, WPNAV_SPEED_DN, WPNAV_ACCEL and WPNAV_ACCEL_Z). A fixed-wing's time is
-    its path's (:func:`path_time`)."""
+    as the waypoint navigation flies it in space (:func:`_waypoint_times`): along each
+    sloping segment at the most that keeps the climb within ``climb_rate``, the descent
+    within ``descent_rate`` (m/s) and the vertical acceleration within ``climb_accel``
+    (m/s^2), as ArduCopter holds WPNAV_SPEED_UP, WPNAV_SPEED_DN and WPNAV_ACCEL_Z, with the
+    corners where the slope changes. A fixed-wing's time is its path's
+    (:func:`path_time`)."""
     pts = np.asarray(pts, float)
     if vehicle.kind != "multirotor" or len(pts) < 2:
         return path_time(pts[:, :2], wind, vehicle, north)
-    d = np.diff(pts, axis=0)
-    run, dz = np.hypot(d[:, 0], d[:, 1]), d[:, 2]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cap = np.where(dz > 0, climb_rate * run / dz,
-                       np.where(dz < 0, descent_rate * run / -dz, np.inf))
-        accel = np.where(dz != 0, climb_accel * run / np.abs(dz), np.inf)
-    length, _, t, _, _, overlap = _waypoint_times(pts[:, :2], wind.vector(north), vehicle,
-                                                  cap, accel)
+    length, _, t, _, _, overlap = _waypoint_times(pts, wind.vector(north), vehicle,
+                                                  (climb_rate, descent_rate, climb_accel))
     return float(np.sum(t) - np.sum(overlap)) if len(length) else 0.0
 
 

@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench fuzz clean web-assets bench-skeleton bench-wind bench-scaling bench-peers \
-	bench-noise bench-sorties bench-batch bench-speed bench-search bench-sitl
+	bench-noise bench-sorties bench-batch bench-speed bench-search bench-sitl bench-photos
 
 LEAFLET := src/boustro/data/leaflet
 # Leaflet-Geoman (MIT), the drawing and editing plugin of the interactive planner.
@@ -94,6 +94,9 @@ bench-speed: $(STAMP)
 
 bench-sitl: $(STAMP)
 	$(BIN)/python bench/sitl.py --markdown
+
+bench-photos: $(STAMP)
+	$(BIN)/python bench/photos.py
 
 bench-noise: $(STAMP)
 	$(BIN)/python bench/noise.py --markdown

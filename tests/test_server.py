@@ -92,7 +92,9 @@ def test_a_fault_of_ours_is_500_with_a_message_the_page_shows(monkeypatch):
 
     monkeypatch.setattr(server, "plan_body", broken)
     region = json.loads(shared("cases", "a_L_2holes.geojson").read_text())
-    r = TestClient(create_app(), raise_server_exceptions=False).post(
+    # The app of the module patched (a test that hides an extra may have imported
+    # boustro.server afresh since this file imported create_app).
+    r = TestClient(server.create_app(), raise_server_exceptions=False).post(
         "/api/plan", json={"region": region, "settings": {"spacing": 10}})
     assert r.status_code == 500
     assert r.json()["error"].startswith("internal error: ValueError: boom (a fault in boustro")

@@ -38,6 +38,7 @@ from .formats import (
 from .geo import LONLAT, transformer
 from .mission import MissionSettings, checked_items, mission_items
 from .model import Plan, Settings
+from .photos import overlap, photo_summary, photos_of
 from .planner import check_turnaround, north_of, pocket_list
 from .region import prepare_region
 from .report import summary_table, survey_report
@@ -50,7 +51,7 @@ from .sorties import (
     Budget,
     split_sorties,
 )
-from .terrain import Following, check_profile, follow
+from .terrain import Following, check_profile, follow, height_above
 from .wind import Vehicle, Wind, path_time, pieces_time, profile_time
 
 DESCRIPTION = """\
@@ -278,6 +279,10 @@ def _terrain_options(pl: argparse.ArgumentParser) -> None:
                          "(default 3)")
     te.add_argument("--terrain-profile", metavar="FILE", default=None,
                     help="write the terrain profile along the path (.png or .svg)")
+    cam = pl.add_argument_group("photos")
+    cam.add_argument("--overlap-map", metavar="FILE", default=None,
+                     help="with a camera: write the field coloured by how many photos see it "
+                          "(.png or .svg)")
 
 
 def _sortie_options(pl: argparse.ArgumentParser) -> None:
@@ -580,6 +585,7 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
     result = _flown(args, result, frame, mission, (battery, budget), wind, vehicle, north)
     if mission is not None:  # the missions as flown, checked before any file is written
         checked_items(result, mission)
+        result = _photos(args, result, mission, frame)
     total = float(dict(result.info)["estimated_time_s"])
     result = _whole_flight(args, result, mission, battery)
     report = survey_report(result, total, mission.trigger_distance if mission else None,
@@ -635,6 +641,30 @@ def _terrain_times(result: Plan, wind: Wind, vehicle: Vehicle, north: float, nav
             {"battery_use": round((s["time_s"] + e) / battery.usable_s, 4)} if battery else {})}
             for s, e in zip(sorties, extra, strict=True)]
     return replace(result, info=tuple((k, new.get(k, v)) for k, v in result.info))
+
+
+def _photos(args: argparse.Namespace, result: Plan, mission: MissionSettings, frame) -> Plan:
+    """The mission's photos on the ground and the field's overlap (:mod:`boustro.photos`);
+    without a camera, a warning that the mission takes none."""
+    cam = _camera(args)
+    if cam is None or not mission.trigger_distance:
+        note = "no camera: the mission takes no photos (--camera, or --sensor/--focal/--image)"
+        return replace(result, info=(*result.info, ("overlap", note)),
+                       warnings=(*result.warnings, note))
+    height = mission.altitude if result.terrain is None else _heights(args, result, frame)
+    shot = photos_of([leg.points for leg in result.legs], mission.trigger_distance,
+                     cam.footprint, cam.gsd, height)
+    field = result.region.survey_area
+    ov = overlap(shot, field)
+    info = photo_summary(shot, ov, result.free_space, result.region.at)
+    return replace(result, info=(*result.info, ("overlap", info)), overlap=tuple(ov.classes()))
+
+
+def _heights(args: argparse.Namespace, result: Plan, frame):
+    """Height above the ground at local points on the flight, over the DEM."""
+    from .formats.dem import read_dem
+
+    return height_above(result.terrain, read_dem(args.dem, frame).ground)
 
 
 def _require_all(args: argparse.Namespace, result: Plan) -> None:
@@ -741,6 +771,18 @@ def _terrain(args: argparse.Namespace, result: Plan, frame, mission) -> Plan:
                    warnings=tuple(warnings))
 
 
+def _overlap_map_ok(args: argparse.Namespace, mission) -> None:
+    """--overlap-map needs a camera (and so a mission) and a .png or .svg name."""
+    path = getattr(args, "overlap_map", None)
+    if path is None:
+        return
+    if Path(path).suffix.lower() not in (".png", ".svg"):
+        raise InputError(f"{path}: an overlap map is .png or .svg (--overlap-map)")
+    if _camera(args) is None or mission is None:
+        raise InvalidSettings("overlap_map", "needs a camera (--camera, or --sensor/--focal/"
+                              "--image) and --altitude or --gsd")
+
+
 def _run_plan(args: argparse.Namespace) -> int:
     _, mission, _ = survey_settings(args)
     outputs = _check_outputs(args, mission)
@@ -749,6 +791,7 @@ def _run_plan(args: argparse.Namespace) -> int:
     if (_following(args, mission) is not None and profile
             and Path(profile).suffix.lower() not in (".png", ".svg")):
         raise InputError(f"{profile}: a terrain profile is .png or .svg")
+    _overlap_map_ok(args, mission)
     rings = read_rings(args.input, args.layer, args.where, args.crs)
     show = sys.stderr.isatty() and not args.quiet
 
@@ -775,6 +818,12 @@ def _run_plan(args: argparse.Namespace) -> int:
 
         write_profile(done.result.terrain, args.terrain_profile)
         written.append(Path(args.terrain_profile))
+    if getattr(args, "overlap_map", None):
+        from .render import write_overlap
+
+        fmt = Path(args.overlap_map).suffix.lower().lstrip(".")
+        atomic_write(args.overlap_map, lambda tmp: write_overlap(done.result, tmp, fmt))
+        written.append(Path(args.overlap_map))
     if args.report:
         import json
 
@@ -798,8 +847,6 @@ def _print_result(args: argparse.Namespace, result: Plan, report: dict, written:
         print(f"boustro: warning: {w}", file=sys.stderr)
     print(f"boustro: planned {args.input}")
     print(summary_table(result.summary()))
-    if "photos" in report:
-        print(f"  {'photos':<23s}  {report['photos']}")
     sorties = report.get("sorties")
     if sorties:
         print(f"  {'sorties':<23s}  {len(sorties)}, one mission file each (time, distance, "

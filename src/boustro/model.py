@@ -265,6 +265,9 @@ class Plan:
     #: The missions' inclusion fence (MultiPolygon): every point flown lies at least
     #: ``settings.fence_margin`` inside it (see :func:`boustro.flight.fence_for`).
     fence: object = None
+    #: The field by how many photos see it (with a camera): ``(photos, MultiPolygon)`` for
+    #: 0 to 4 photos and for 5 or more (:meth:`boustro.photos.Overlap.classes`).
+    overlap: tuple[tuple[int, MultiPolygon], ...] = field(default=())
 
     @property
     def length(self) -> float:

@@ -343,7 +343,9 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
                     list(dec.cells), free_router, turn, run, dec.bridges, straight=True),
                     ends[0], pace) > bound:
                 return None  # its chords alone cost more than the plan to beat
-            cell_legs = connect(list(dec.cells), free_router, turn, run, dec.bridges)
+            cell_legs = connect(list(dec.cells), free_router, turn, run, dec.bridges,
+                                where=lambda p: spaces.region.at(*frame.from_sweep(
+                                    np.asarray(p, float)[None, :])[0]))
             rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
                        closed=True,
                        pace=pace, bound=bound if k == 0 else math.inf)

@@ -672,3 +672,53 @@ def write_profile(profile, path: str | Path) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=100, format=Path(path).suffix.lower().lstrip("."))
     plt.close(fig)
+
+
+#: The overlap picture's colours by photos seeing a place, as Pix4D's quality report draws
+#: its overlap: red for one, through orange and yellow, to green for 5 or more; grey none.
+OVERLAP_COLOURS = {0: "#9e9e9e", 1: "#d7191c", 2: "#fdae61", 3: "#ffffbf", 4: "#a6d96a",
+                   5: "#1a9641"}
+
+
+def write_overlap(plan, path: str | Path, fmt: str | None = None) -> None:
+    """The field coloured by how many photos see it (``plan.overlap``), with the field's
+    boundary, the zones and the legs over it (local metres); ``fmt`` (png, svg) defaults to
+    the name's extension."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch, PathPatch
+    from matplotlib.path import Path as MplPath
+    from shapely.geometry.polygon import orient
+
+    fig, ax = plt.subplots(figsize=(8, 8))
+    for photos, area in plan.overlap:
+        for poly in polygons_of(area):
+            # One path with its holes (the exterior counter-clockwise, holes clockwise), so
+            # a hole shows the class drawn there, not a blank.
+            rings = [np.asarray(r.coords) for r in (orient(poly).exterior,
+                                                    *orient(poly).interiors)]
+            codes = np.concatenate([[MplPath.MOVETO] + [MplPath.LINETO] * (len(r) - 2)
+                                    + [MplPath.CLOSEPOLY] for r in rings])
+            ax.add_patch(PathPatch(MplPath(np.vstack(rings), codes),
+                                   color=OVERLAP_COLOURS[photos], lw=0))
+    for b in plan.region.boundaries:
+        ax.plot(*np.vstack([b.coords, b.coords[:1]]).T, color="black", lw=1.2)
+    for z in plan.region.zones:
+        ax.fill(*np.vstack([z.ring.coords, z.ring.coords[:1]]).T, color="#555555", lw=0)
+    for leg in plan.legs:
+        ax.plot(*np.asarray(leg.points).T, color="#1f3b73", lw=0.6)
+    top = max(OVERLAP_COLOURS)
+    ax.legend(handles=[Patch(color=c, label=f"{k}{'+' if k == top else ''} photos")
+                       for k, c in OVERLAP_COLOURS.items()], loc="upper right", fontsize=8)
+    seen = dict(plan.info).get("overlap")
+    if isinstance(seen, dict):
+        share = 100 * float(seen["field_seen_by"][str(top)])
+        ax.set_title(f"{seen['count']} photos: {share:.1f} % of the field seen by {top} or more",
+                     fontsize=10)
+    ax.set_aspect("equal")
+    ax.set_xlabel("m")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100, format=fmt or Path(path).suffix.lower().lstrip("."))
+    plt.close(fig)

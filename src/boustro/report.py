@@ -100,7 +100,26 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
     add("altitude", "altitude_m", lambda a: f"{float(a):g} m")
     add("ground sampling", "gsd_cm_px", lambda g: f"{float(g):.2f} cm/px")
     add("photo every", "trigger_distance_m", lambda t: f"{float(t):.1f} m")
+    rows += _photo_rows(s.get("overlap"))
     add("safety check", "self_check", str)
+    return rows
+
+
+def _photo_rows(photos) -> list[tuple[str, str]]:
+    """The photos' rows: how many, the share of the field each overlap reaches, and where
+    the field is seen least (or why there are none)."""
+    if isinstance(photos, str):
+        return [("photos", photos)]
+    if not isinstance(photos, dict):
+        return []
+    seen = photos["field_seen_by"]
+    shares = ", ".join(f"{k}+ {100 * float(v):.1f} %" for k, v in sorted(
+        seen.items(), key=lambda kv: -int(kv[0])))
+    rows = [("photos", f"{photos['count']}; the field seen by {shares}")]
+    least = photos.get("least_seen") or []
+    if least:
+        rows.append(("seen least", f"by {least[0]['photos']} at "
+                     + ", ".join(str(p["point"]) for p in least)))
     return rows
 
 
@@ -144,7 +163,7 @@ def survey_report(result: Plan, total_time_s: float, trigger_distance: float | N
     if endurance_min is not None:
         rep["endurance_min"] = endurance_min
         rep["batteries"] = max(1, math.ceil(total_time_s / (endurance_min * 60)))
-    for key in ("whole_flight_s", "navigation"):
+    for key in ("whole_flight_s", "navigation", "overlap"):
         if key in dict(result.info):
             rep[key] = dict(result.info)[key]
     terrain = dict(result.info).get("terrain")

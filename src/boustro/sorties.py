@@ -240,7 +240,9 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
     if battery and len(cuts) > 1 and not overlap:
         # What one battery fewer would take: its longest sortie, and the endurance that
         # leaves that much usable at this reserve (within the same item budget).
-        need = longest_of(fl, transits, vertical, len(cuts) - 1, items_limit)
+        # (Plus what the cut had to keep back when the sorties as assembled came out longer
+        # than the model's cut said: ``usable - limit``.)
+        need = longest_of(fl, transits, vertical, len(cuts) - 1, items_limit) + usable - limit
         if math.isfinite(need):
             info += (("one_sortie_fewer", {"longest_s": round(need, 1), "endurance_min": round(
                 need * (1.0 + battery.model_error) / 60.0 / (1.0 - battery.reserve), 2)}),)

@@ -131,7 +131,7 @@ def _run_from(piece, x0: float, sign: float) -> float:
 
 def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
             turnaround: float = 0.0, bridges: dict | None = None,
-            straight: bool = False) -> list[CellLegs]:
+            straight: bool = False, where=None) -> list[CellLegs]:
     """Legs and both ends' connections for every cell, inside the free space that ``free``
     routes in: the chord where it lies in it, else the shortest path inside the strip that
     links the two legs (the string pulled taut along its wall, :func:`~boustro.paths.along_wall`,
@@ -143,7 +143,8 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
     ``bridges``: the decomposition's legs that step off their row (see
     :attr:`boustro.decompose.Decomposition.bridges`). ``straight``: every connection the
     chord, inside or not (no shorter path joins the two ends: a lower bound of the cells'
-    cost, to compare a plan with another before finding its connections)."""
+    cost, to compare a plan with another before finding its connections). ``where`` names a
+    point of the sweep frame as the user reads it (the input's CRS) in a refusal."""
     ends = (turnaround_ends(cells, turn, turnaround) if turn is not None and turnaround > 0
             else [c.rows[:, 1:3] for c in cells])
     domain = free if turn is None or turnaround <= 0 else turn
@@ -183,9 +184,9 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
         if path is None:
             path = domain.path(a, b)
         if path is None:
+            at = where or (lambda p: f"({p[0]:.2f}, {p[1]:.2f}) in the sweep frame")
             raise InfeasiblePlan(f"no connection inside the free space between the legs at "
-                                 f"({a[0]:.2f}, {a[1]:.2f}) and ({b[0]:.2f}, {b[1]:.2f}) in "
-                                 "the sweep frame")
+                                 f"{at(a)} and {at(b)}")
         conns[(ci, i, side)] = straighten(path, grown)
     out = []
     none = np.zeros((0, 2))

@@ -21,6 +21,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 
 from .errors import InfeasiblePlan, InvalidSettings
 
@@ -175,6 +176,30 @@ def _simplify(dist: np.ndarray, target: np.ndarray, fixed: np.ndarray, tol: floa
             keep[m] = True
             stack += [(a, m), (m, b)]
     return keep
+
+
+def height_above(profile: Profile, ground: Callable[[np.ndarray], np.ndarray]):
+    """``(n, 2)`` local points on the flight -> their height above ``ground`` (m): the
+    profile's flown altitude (AMSL) at the nearest point of its parts, interpolated along
+    the part, less the ground there."""
+    lines = [shapely.LineString(p[:, :2]) for p in profile.parts]
+    along_parts = [np.r_[0.0, np.cumsum(np.hypot(*np.diff(p[:, :2], axis=0).T))]
+                   for p in profile.parts]
+
+    def height(pts: np.ndarray) -> np.ndarray:
+        pts = np.asarray(pts, float)
+        points = shapely.points(pts)
+        flown, best = np.full(len(pts), np.nan), np.full(len(pts), np.inf)
+        for line, p3, cum in zip(lines, profile.parts, along_parts, strict=True):
+            d = shapely.distance(line, points)
+            closer = d < best
+            if closer.any():
+                at = shapely.line_locate_point(line, points[closer])
+                flown[closer] = np.interp(at, cum, p3[:, 2])
+                best[closer] = d[closer]
+        return flown - ground(pts)
+
+    return height
 
 
 def check_profile(profile: Profile) -> list[str]:

@@ -19,6 +19,7 @@ import numpy as np
 from ..errors import InputError, InvalidRegion
 from ..geo import GeoFrame
 from ..model import Plan
+from ..photos import LEVELS
 from ..region import RawRing, Rings
 from ._common import atomic_write
 
@@ -187,7 +188,9 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
     Features carry ``properties.kind``: ``path`` (one LineString per flight part, in flight
     order: from home and back to it when a launch point is given), ``leg``, ``connection``,
     ``transition``/``transit``, ``home_transit``, ``home`` (the launch point), ``rtl_unsafe``
-    (where a straight return to launch crosses a zone's margin), ``cell``, ``free_space``,
+    (where a straight return to launch crosses a zone's margin), ``overlap`` (with a camera:
+    the field by how many ``photos`` see it, ``at_least`` on the top class), ``cell``,
+    ``free_space``,
     ``boundary`` and ``exclusion``; the summary sits under the collection's ``properties``.
     When the survey is cut into sorties, each flight part is one and its features carry
     ``sortie`` (from 1) too.
@@ -215,6 +218,10 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
     for stretch in plan.rtl_unsafe:
         if len(stretch) >= 2:
             feats.append(_feature(_linestring(frame, stretch), kind="rtl_unsafe"))
+    for photos, area in plan.overlap:
+        for poly in area.geoms:
+            feats.append(_feature(_polygon(frame, poly), kind="overlap", photos=photos,
+                                  at_least=photos == max(LEVELS)))
     if plan.launch is not None:
         (x, y), = frame.to_source(np.array([plan.launch.home]))
         feats.append(_feature({"type": "Point", "coordinates": [round(float(x), 9),

@@ -1,0 +1,129 @@
+"""Photos on the ground (boustro.photos): where the camera fires along each leg, what each
+photo sees, and how many photos see each place, worked by hand; the command's overlap
+report, layer and picture."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import shapely
+from shapely.geometry import box, shape
+
+from boustro.cli import main
+from boustro.photos import overlap, photos_of, positions
+from conftest import shared
+
+
+def test_photos_every_trigger_distance_from_each_legs_start_by_hand():
+    # 25 m: at 0, 10 and 20 m. A leg that steps off its line at (10, 0) to (10, 5) (its
+    # segments 10, 5 and 20 m long): at 0 m (0, 0); at 10 m (10, 0), where the step north
+    # begins; at 20 m 5 m into the last segment, (15, 5); at 30 m (25, 5).
+    pts, heads, leg = positions([np.array([[0.0, 0], [25, 0]]),
+                                 np.array([[0.0, 0], [10, 0], [10, 5], [30, 5]])], 10.0)
+    assert np.allclose(pts, [[0, 0], [10, 0], [20, 0], [0, 0], [10, 0], [15, 5], [25, 5]])
+    assert leg.tolist() == [0, 0, 0, 1, 1, 1, 1]
+    # The second leg's photo at 10 m along lies at the end of its first segment: it is
+    # taken heading on along the next one (north), the one at 20 m heading east.
+    assert np.allclose(heads, [[1, 0]] * 4 + [[0, 1], [1, 0], [1, 0]])
+
+
+def _grid_photos():
+    """Legs along x at y = 10, 30, 50 over a 100 x 60 m field, a photo every 10 m (x = 0,
+    10, ..., 100), each 30 m across by 20 m along."""
+    legs = [np.array([[0.0, y], [100.0, y]]) for y in (10, 30, 50)]
+    return photos_of(legs, 10.0, lambda h: (30.0, 20.0), lambda h: 1.5, 40.0)
+
+
+def test_a_grid_of_photos_counted_by_hand():
+    """Cells of 1 m (centres at half metres): a place is seen along a leg by the photos
+    within 10 m of it along (always 2: at x = 50.5, those at 50 and 60), and by the legs
+    within 15 m across: two legs for y in 15-25 and 35-45 (at 20.5: 10 and 30), one
+    elsewhere (at 10.5 only 10, at 30.5 only 30)."""
+    shot = _grid_photos()
+    assert len(shot) == 33
+    ov = overlap(shot, box(0, 0, 100, 60), 1.0)
+    assert ov.count.shape == (60, 100)
+
+    def at(x, y):
+        return int(ov.count[int(y), int(x)])
+
+    assert at(50.5, 20.5) == 4  # 2 along x 2 legs
+    assert at(50.5, 10.5) == 2  # 2 along x 1 leg
+    assert at(0.5, 0.5) == 2  # photos at x = 0 and 10; the leg at y = 10
+    assert at(99.5, 59.5) == 2  # x = 90 and 100; the leg at y = 50
+    assert at(5.5, 40.5) == 4  # x = 0 and 10; legs at 30 and 50
+    assert at(30.5, 30.5) == 2  # 2 along x 1 leg
+    y = np.arange(60) + 0.5
+    two_legs = ((y >= 15) & (y <= 25)) | ((y >= 35) & (y <= 45))
+    assert (ov.count[two_legs] == 4).all() and (ov.count[~two_legs] == 2).all()
+    assert ov.share(3) == pytest.approx(20 / 60)
+    assert ov.share(5) == 0.0
+    # The least seen: 2 photos, at spread places of the edge bands.
+    least = ov.least_seen()
+    assert {n for _, _, n in least} == {2} and len(least) == 3
+
+
+def test_overlap_classes_cover_the_field_once():
+    ov = overlap(_grid_photos(), box(0, 0, 100, 60), 1.0)
+    classes = dict(ov.classes())
+    assert set(classes) == {2, 4}
+    assert classes[2].area == pytest.approx(40 * 100)  # the rows of one leg
+    assert classes[4].area == pytest.approx(20 * 100)
+    assert classes[2].intersection(classes[4]).area == pytest.approx(0.0)
+
+
+def test_a_footprint_turned_with_its_leg():
+    # One photo heading north-east at (50, 50), 20 across by 10 along: it holds (50 + 3.5,
+    # 50 + 3.5) (4.95 m along, 0 across) but not (50 + 4, 50 + 4) (5.66 m along).
+    shot = photos_of([np.array([[50.0, 50.0], [60.0, 60.0]])], 100.0, lambda h: (20.0, 10.0),
+                     lambda h: 1.0, 40.0)
+    ov = overlap(shot, box(0, 0, 100, 100), 0.5)
+    xs, ys = ov.centres()
+    c = ov.count
+    assert c[np.argmin(np.abs(ys - 53.25)), np.argmin(np.abs(xs - 53.25))] == 1
+    assert c[np.argmin(np.abs(ys - 54.25)), np.argmin(np.abs(xs - 54.25))] == 0
+    # Its area on the raster is the footprint's, to a cell's rim.
+    assert c.sum() * 0.25 == pytest.approx(200, rel=0.05)
+
+
+def test_the_command_reports_and_draws_the_overlap(tmp_path: Path, capsys):
+    out, rep, pic = tmp_path / "m.geojson", tmp_path / "r.json", tmp_path / "o.png"
+    assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "--camera",
+                 "dji-phantom-4-pro", "--altitude", "40", "--margin", "5", "-o", str(out),
+                 "--report", str(rep), "--overlap-map", str(pic)]) == 0
+    printed = capsys.readouterr().out
+    report = json.loads(rep.read_text())["overlap"]
+    assert report["count"] == json.loads(rep.read_text())["photos"]
+    assert 0 < report["field_seen_by"]["5"] <= report["field_seen_by"]["3"] \
+        <= report["field_seen_by"]["1"] <= 1
+    assert f"the field seen by 5+ {100 * report['field_seen_by']['5']:.1f} %" in printed
+    doc = json.loads(out.read_text())
+    layer = [f for f in doc["features"] if f["properties"]["kind"] == "overlap"]
+    field = shapely.union_all([shape(f["geometry"]) for f in doc["features"]
+                               if f["properties"]["kind"] == "boundary"])
+    zones = shapely.union_all([shape(f["geometry"]) for f in doc["features"]
+                               if f["properties"]["kind"] == "exclusion"])
+    # The classes tile the field less its zones (in lon/lat, to the raster's cells).
+    tiles = shapely.union_all([shape(f["geometry"]) for f in layer])
+    assert tiles.symmetric_difference(field.difference(zones)).area < 0.02 * field.area
+    five = sum(shape(f["geometry"]).area for f in layer if f["properties"]["at_least"])
+    assert five / field.difference(zones).area == pytest.approx(
+        report["field_seen_by"]["5"], abs=0.01)
+    assert pic.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_without_a_camera_the_mission_takes_no_photos_and_says_so(tmp_path: Path, capsys):
+    out = tmp_path / "m.plan"
+    assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "--spacing", "10",
+                 "--altitude", "40", "-o", str(out)]) == 0
+    err = capsys.readouterr()
+    assert "warning: no camera: the mission takes no photos" in err.err
+    assert "no camera" in err.out  # the summary's photos row
+    code = main(["plan", str(shared("cases", "a_L_2holes.geojson")), "--spacing", "10",
+                 "--altitude", "40", "-o", str(tmp_path / "n.plan"), "--overlap-map",
+                 str(tmp_path / "o.png")])
+    assert code == 2 and not (tmp_path / "n.plan").exists()
+    assert "--overlap-map" in capsys.readouterr().err

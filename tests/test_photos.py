@@ -127,3 +127,59 @@ def test_without_a_camera_the_mission_takes_no_photos_and_says_so(tmp_path: Path
                  str(tmp_path / "o.png")])
     assert code == 2 and not (tmp_path / "n.plan").exists()
     assert "--overlap-map" in capsys.readouterr().err
+
+
+def test_a_crosshatch_flies_a_second_grid_at_right_angles_keeping_every_margin(tmp_path):
+    """A 200 x 200 m field with a 40 m shed in its middle, a camera seeing 36 x 24 m from
+    40 m (spacing 20, a photo every 8 m): the crosshatch's legs run at the first grid's
+    angle and at 90 degrees to it, every leg and flight keeps the shed's margin and the
+    field's, and in the interior each place is seen by both grids' photos: the single
+    grid's count plus the second's, twice the least of the first there (the square turned
+    by 90 degrees is the same square)."""
+    import boustro
+    from boustro.planner import crosshatched
+    from conftest import rect, region
+
+    r = region(rect(0, 0, 200, 200), rect(80, 80, 120, 120)[::-1])
+    s = boustro.Settings(20, margin=5, angle=0)
+    a = boustro.plan(r, s)
+    b = boustro.plan(r, boustro.Settings(20, margin=5, angle=90))
+    both = crosshatched(a, b)
+    assert both.check.ok and len(both.legs) == len(a.legs) + len(b.legs)
+    heads = {round(float(np.degrees(np.arctan2(*(np.subtract(leg.end, leg.start)[::-1])))) % 180)
+             for leg in both.legs}
+    assert heads == {0, 90}
+    shed, field = box(80, 80, 120, 120), box(0, 0, 200, 200)
+    for part in both.parts:
+        line = shapely.LineString(part)
+        assert line.distance(shed) >= 5 - 1e-6 and field.buffer(1e-6).covers(line)
+
+    def count(p):
+        shot = photos_of([leg.points for leg in p.legs], 8.0, lambda h: (36.0, 24.0),
+                         lambda h: 1.0, 40.0)
+        return overlap(shot, field.difference(shed), 1.0)
+
+    one, two, cross = count(a), count(b), count(both)
+    inner = one.mask(box(40, 40, 160, 160).difference(shed.buffer(20)))
+    assert np.array_equal(cross.count[inner], one.count[inner] + two.count[inner])
+    assert cross.count[inner].min() == 2 * one.count[inner].min()
+
+
+def test_the_command_flies_a_crosshatch_from_the_launch_point(tmp_path: Path):
+    rep = tmp_path / "r.json"
+    assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "--camera",
+                 "dji-phantom-4-pro", "--altitude", "40", "--margin", "5", "--pattern",
+                 "crosshatch", "--home", "23.7995,61.4998", "-o", str(tmp_path / "m.plan"),
+                 "-o", str(tmp_path / "m.geojson"), "--report", str(rep), "-q"]) == 0
+    doc = json.loads((tmp_path / "m.geojson").read_text())["properties"]
+    first, second = doc["pattern"]["angles_deg"]
+    assert (second - first) % 180 == pytest.approx(90)
+    # One mission file per flight: each grid from the launch point and back.
+    files = sorted(tmp_path.glob("m-*.plan"))
+    assert len(files) == doc["parts"] >= 2
+    single = tmp_path / "s.json"
+    assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "--camera",
+                 "dji-phantom-4-pro", "--altitude", "40", "--margin", "5", "--home",
+                 "23.7995,61.4998", "-o", str(tmp_path / "s.geojson"), "--report",
+                 str(single), "-q"]) == 0
+    assert json.loads(rep.read_text())["photos"] > json.loads(single.read_text())["photos"]

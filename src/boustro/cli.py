@@ -39,7 +39,7 @@ from .geo import LONLAT, transformer
 from .mission import MissionSettings, checked_items, mission_items
 from .model import Plan, Settings
 from .photos import overlap, photo_summary, photos_of
-from .planner import check_turnaround, north_of, pocket_list
+from .planner import check_turnaround, crosshatched, north_of, plan, pocket_list
 from .region import prepare_region
 from .report import summary_table, survey_report
 from .sorties import (
@@ -52,7 +52,7 @@ from .sorties import (
     split_sorties,
 )
 from .terrain import Following, check_profile, follow, height_above
-from .wind import Vehicle, Wind, path_time, pieces_time, profile_time
+from .wind import Vehicle, Wind, flight_time, path_time, pieces_time, profile_time
 
 DESCRIPTION = """\
 Plan a back-and-forth (boustrophedon) survey flight over a field or site that may be concave
@@ -250,6 +250,9 @@ def _flight_options(pl: argparse.ArgumentParser) -> None:
                          "launch point outside it the convex hull of field and launch point)")
     fl.add_argument("--finish", choices=("land", "rtl"), default="land",
                     help="with a launch point: land there (default) or return to launch")
+    fl.add_argument("--pattern", choices=("single", "crosshatch"), default="single",
+                    help="single: one grid (default); crosshatch: a second grid at the "
+                         "angle plus 90 degrees, flown after the first (for 3D models)")
     fl.add_argument("--require-all", action="store_true",
                     help="refuse the plan (exit 2) where a piece of free space cannot be "
                          "reached from the launch point, instead of skipping it with a "
@@ -573,9 +576,10 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
                           turnaround=turnaround,
                           turn_radius=vehicle.radius if args.vehicle == "fixed-wing" else None,
                           table=args.explain)
-    ft = choice.time
-    result = replace(choice.plan, info=(
-        *choice.plan.info, ("estimated_time_s", round(ft.total, 1)),
+    grids = _crosshatch(args, choice.plan, settings, north, launch, turnaround, vehicle)
+    ft = choice.time if grids is choice.plan else flight_time(grids, wind, vehicle, north)
+    result = replace(grids, info=(
+        *grids.info, ("estimated_time_s", round(ft.total, 1)),
         ("camera_off_s", round(ft.total - ft.legs, 1)),
         ("flight_time", ft.as_dict()),
         ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),
@@ -592,6 +596,20 @@ def plan_request(args: argparse.Namespace, rings, outputs: list[Path],
                            args.endurance)
     return Planned(result, frame, mission, north, report,
                    explain(choice, wind, vehicle) if args.explain else None)
+
+
+def _crosshatch(args: argparse.Namespace, first: Plan, settings: Settings, north: float,
+                launch, turnaround: float, vehicle: Vehicle) -> Plan:
+    """With --pattern crosshatch, ``first`` and a second grid at its angle plus 90 degrees
+    (same launch, settings and turnarounds) as one plan (:func:`boustro.planner.
+    crosshatched`); else ``first``."""
+    if getattr(args, "pattern", "single") != "crosshatch":
+        return first
+    radius = vehicle.radius if vehicle.kind == "fixed-wing" else None
+    second = plan(first.region, replace(settings, angle=(first.angle + 90.0) % 180.0),
+                  north=north, launch=launch, entry=args.entry, turnaround=turnaround,
+                  turn_radius=radius, vehicle=vehicle)
+    return crosshatched(first, second, turnaround > 0 or radius is not None)
 
 
 def _flown(args: argparse.Namespace, planned: Plan, frame, mission, limits, wind: Wind,

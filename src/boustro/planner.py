@@ -280,6 +280,48 @@ def checked(p: Plan, turnaround: float = 0.0, spaces: Spaces | None = None,
                    rtl_unsafe=tuple(stretches))
 
 
+def crosshatched(a: Plan, b: Plan, past_ends: bool = False) -> Plan:
+    """Two grids of one field as one plan (a crosshatch for 3D models): ``a``'s flights,
+    then ``b``'s (``b`` planned at ``a``'s angle plus 90 degrees, with the same launch and
+    settings), each flight part as it was planned and checked: from the launch point and
+    back to it, or closed where it took off. The union is checked again, its coverage that
+    of both grids' legs. The mission files and sorties take the flights in this order."""
+    legs_off, parts_off, pieces_off = len(a.legs), len(a.parts), len(a.pieces)
+    cells = (*a.cells, *(replace(c, index=c.index + len(a.cells) if c.index >= 0 else -1)
+                         for c in b.cells))
+    legs = (*a.legs, *(replace(leg, index=leg.index + legs_off, part=leg.part + parts_off,
+                               cell=leg.cell + len(a.cells)) for leg in b.legs))
+    pieces = (*a.pieces, *(replace(pc, part=pc.part + parts_off) for pc in b.pieces))
+    flight = (*a.flight, *((kind, i + (legs_off if kind == "leg" else pieces_off))
+                           for kind, i in b.flight))
+    report = verified(a.region, a.settings, a.free_space, legs, pieces, (*a.parts, *b.parts),
+                      a.airspace, past_ends, a.fence)
+    parts = (*a.parts, *b.parts)
+    new: dict[str, object] = {}
+    unsafe, rtl = (*a.rtl_unsafe, *b.rtl_unsafe), []
+    if a.launch is not None:
+        share, stretches = rtl_share(parts, a.launch.home, dilated_zones(a.region, a.settings))
+        unsafe, rtl = tuple(stretches), rtl_warnings(share)
+        new = {"straight_rtl_unsafe_share": round(share, 4), "home_transit_m": round(sum(
+            pc.length for pc in pieces if pc.kind == PieceKind.HOME_TRANSIT), 2)}
+    info = (*((k, new.get(k, v)) for k, v in a.info),
+            ("pattern", {"name": "crosshatch", "angles_deg": [round(a.angle, 4),
+                                                               round(b.angle, 4)]}))
+    # The grids' own coverage and straight-RTL warnings are said again of the union; that
+    # the free space falls apart is said once (the first grid's), as each grid's flights
+    # are flights of their own anyway.
+    stale = ("the legs (camera on) cover", "straight return to")
+    kept = [w for w in dict.fromkeys((*a.warnings, *(w for w in b.warnings if "falls apart"
+                                                      not in w))) if not any(t in w for t in stale)]
+    fresh = [w for w in _warnings(a.region, report, parts, True)[len(a.region.warnings):]
+             if "falls apart" not in w]
+    warnings = (*kept, *fresh, *rtl)
+    return replace(a, cells=cells, cells_before_merge=a.cells_before_merge
+                   + b.cells_before_merge, legs=legs, pieces=pieces, parts=parts,
+                   check=report, warnings=warnings, flight=flight, info=info,
+                   rtl_unsafe=unsafe)
+
+
 def verified(region: Region, settings: Settings, free, legs, pieces, parts, airspace,
              past_ends: bool, fence=None) -> CheckReport:
     """The self-check's report (:func:`boustro.check.check_plan`); raises

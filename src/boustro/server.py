@@ -54,7 +54,7 @@ SETTINGS = frozenset({
     "camera", "sensor", "focal", "image", "portrait", "altitude", "gsd", "side_overlap",
     "front_overlap", "speed",
     "wind_speed", "wind_from", "airspeed", "vehicle", "turn_radius",
-    "home", "finish", "require_all", "turnaround", "entry",
+    "home", "finish", "require_all", "pattern", "turnaround", "entry",
     "endurance", "reserve", "climb_rate", "descent_rate", "land_speed", "accel", "jerk",
     "wp_radius", "sortie_overlap", "autopilot",
     "max_items",

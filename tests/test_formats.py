@@ -270,3 +270,23 @@ def test_a_kml_point_named_like_a_launch_point_is_home(tmp_path: Path, point, ho
     src.write_text(KML_FIELD.format(point=point))
     for rings in (parse_kml(src.read_bytes(), src.name), read_rings(src)):  # own, and GDAL's
         assert rings.home == (pytest.approx(home) if home else None)
+
+
+def test_dji_photos_run_from_a_legs_start_to_its_end_past_its_steps(tmp_path: Path):
+    """A leg that steps off its line (a via between its start and end): DJI's photo group
+    starts at the leg's start and ends at the leg's end, two waypoints on, where the
+    .plan turns the trigger off (not at the via, which would stop the photos there)."""
+    from boustro.formats.wpml import _document
+    from boustro.mission import TRIGGER, WAYPOINT, Item
+
+    def wp(x, y, kind):
+        return Item(WAYPOINT, 3, x=x, y=y, altitude=60.0, leg=0, kind=kind)
+
+    items = [wp(0.0, 0.0, "leg_start"), Item(TRIGGER, 2, (12.0, 0.0, 1.0, 0.0)),
+             wp(50.0, 1.0, "leg_via"), wp(100.0, 0.0, "leg_end"),
+             Item(TRIGGER, 2, (0.0, 0.0, 0.0, 0.0)), wp(100.0, 10.0, "connection")]
+    root = ET.fromstring(_document(items, origin_frame(23.8, 61.5), MS, template=False))
+    ns = {"w": "http://www.dji.com/wpmz/1.0.2"}
+    (group,) = root.findall(".//w:actionGroup", ns)
+    assert int(group.findtext("w:actionGroupStartIndex", namespaces=ns)) == 0
+    assert int(group.findtext("w:actionGroupEndIndex", namespaces=ns)) == 2

@@ -183,3 +183,53 @@ def test_the_command_flies_a_crosshatch_from_the_launch_point(tmp_path: Path):
                  "23.7995,61.4998", "-o", str(tmp_path / "s.geojson"), "--report",
                  str(single), "-q"]) == 0
     assert json.loads(rep.read_text())["photos"] > json.loads(single.read_text())["photos"]
+
+
+def test_edge_photos_trigger_where_the_overlap_count_assumes(tmp_path: Path):
+    """--edge-photos: the .plan turns the camera on where each leg's run in starts and off
+    where its run out ends, and those are the first and last points of the stretches the
+    overlap count places photos on (within the files' 1e-7 degrees)."""
+    from boustro.cli import _parser, plan_request
+    from boustro.formats import read_rings
+    from boustro.mission import TRIGGER
+    from boustro.photos import camera_runs
+
+    src = shared("cases", "c_comb3.geojson")
+    out = tmp_path / "m.plan"
+    argv = ["plan", str(src), "--camera", "dji-phantom-4-pro", "--altitude", "80",
+            "--side-overlap", "0.7", "--margin", "5", "--angle", "0", "--edge-photos",
+            "-o", str(out), "-q"]
+    assert main(argv) == 0
+    items = json.loads(out.read_text())["mission"]["items"]
+    on, off, last = [], [], None
+    for it in items:
+        if it["command"] in (16, 22):  # a waypoint, or the take-off where the first run starts
+            last = (it["params"][5], it["params"][4])
+        elif it["command"] == TRIGGER:
+            (on if it["params"][0] > 0 else off).append(last)
+    args = _parser().parse_args(argv)
+    done = plan_request(args, read_rings(str(src)), [out])
+    runs = camera_runs(done.result, turnarounds=True)
+    ends = done.frame.to_source(np.array([[r[0], r[-1]] for r in runs]).reshape(-1, 2))
+    assert len(on) == len(off) == len(runs)
+    assert np.allclose(np.array(on), ends[0::2], atol=2e-7)
+    assert np.allclose(np.array(off), ends[1::2], atol=2e-7)
+    # The runs are longer than the legs: the turnarounds are flown with the camera on.
+    assert sum(shapely.LineString(r).length for r in runs) > sum(
+        leg.length for leg in done.result.legs) + 10
+
+
+def test_edge_photos_see_more_of_the_combs_edges(tmp_path: Path, capsys):
+    def seen(*more):
+        rep = tmp_path / "r.json"
+        assert main(["plan", str(shared("cases", "c_comb3.geojson")), "--camera",
+                     "dji-phantom-4-pro", "--altitude", "80", "--side-overlap", "0.7",
+                     "--margin", "5", "-o", str(tmp_path / "m.geojson"), "--report", str(rep),
+                     *more]) == 0
+        return json.loads(rep.read_text())["overlap"], capsys.readouterr().err
+
+    plain, warned = seen()
+    edges, _ = seen("--edge-photos")
+    assert edges["count"] > plain["count"]
+    assert edges["field_seen_by"]["5"] > plain["field_seen_by"]["5"]
+    assert "seen by fewer than 5 photos" in warned and "--edge-photos takes photos" in warned

@@ -38,7 +38,7 @@ from .formats import (
 from .geo import LONLAT, transformer
 from .mission import MissionSettings, checked_items, mission_items
 from .model import Plan, Settings
-from .photos import overlap, photo_summary, photos_of
+from .photos import camera_runs, overlap, photo_summary, photos_of
 from .planner import check_turnaround, crosshatched, north_of, plan, pocket_list
 from .region import prepare_region
 from .report import summary_table, survey_report
@@ -283,6 +283,12 @@ def _terrain_options(pl: argparse.ArgumentParser) -> None:
     te.add_argument("--terrain-profile", metavar="FILE", default=None,
                     help="write the terrain profile along the path (.png or .svg)")
     cam = pl.add_argument_group("photos")
+    cam.add_argument("--edge-photos", action="store_true",
+                     help="take photos on the turnarounds too, past the legs' ends (the "
+                          "field's edges seen by more photos)")
+    cam.add_argument("--min-overlap", type=int, default=5, metavar="N",
+                     help="photos each place the camera reaches should be seen by; fewer is "
+                          "a warning naming where (default 5)")
     cam.add_argument("--overlap-map", metavar="FILE", default=None,
                      help="with a camera: write the field coloured by how many photos see it "
                           "(.png or .svg)")
@@ -451,7 +457,8 @@ def survey_settings(args: argparse.Namespace) -> tuple[Settings, MissionSettings
         nav = navigation(args)
         mission = MissionSettings(altitude=altitude, speed=args.speed, trigger_distance=trigger,
                                   vehicle=args.vehicle, accel=nav["accel"], jerk=nav["jerk"],
-                                  wp_radius=nav["wp_radius"])
+                                  wp_radius=nav["wp_radius"],
+                                  edge_photos=bool(getattr(args, "edge_photos", False)))
     return settings, mission, info
 
 
@@ -670,12 +677,20 @@ def _photos(args: argparse.Namespace, result: Plan, mission: MissionSettings, fr
         return replace(result, info=(*result.info, ("overlap", note)),
                        warnings=(*result.warnings, note))
     height = mission.altitude if result.terrain is None else _heights(args, result, frame)
-    shot = photos_of([leg.points for leg in result.legs], mission.trigger_distance,
+    shot = photos_of(camera_runs(result, mission.edge_photos), mission.trigger_distance,
                      cam.footprint, cam.gsd, height)
-    field = result.region.survey_area
-    ov = overlap(shot, field)
-    info = photo_summary(shot, ov, result.free_space, result.region.at)
-    return replace(result, info=(*result.info, ("overlap", info)), overlap=tuple(ov.classes()))
+    ov = overlap(shot, result.region.survey_area)
+    info = photo_summary(shot, ov, result.free_space, result.region.at, args.min_overlap)
+    warnings = result.warnings
+    if info["reach_seen_by_min"] < 1.0:
+        where = "; ".join(str(p["point"]) for p in info["least_seen"])
+        warnings = (*warnings, f"{100 * (1 - info['reach_seen_by_min']):.1f} % of the field "
+                    f"the camera reaches is seen by fewer than {args.min_overlap} photos (the "
+                    f"least, {info['least_seen'][0]['photos']}, at {where})"
+                    + ("" if mission.edge_photos else "; --edge-photos takes photos on the "
+                       "turnarounds too"))
+    return replace(result, info=(*result.info, ("overlap", info)), overlap=tuple(ov.classes()),
+                   warnings=warnings)
 
 
 def _heights(args: argparse.Namespace, result: Plan, frame):
@@ -790,7 +805,14 @@ def _terrain(args: argparse.Namespace, result: Plan, frame, mission) -> Plan:
 
 
 def _overlap_map_ok(args: argparse.Namespace, mission) -> None:
-    """--overlap-map needs a camera (and so a mission) and a .png or .svg name."""
+    """The photo options: --min-overlap a whole number >= 1; --edge-photos and
+    --overlap-map need a camera (and so a mission), the map a .png or .svg name."""
+    if args.min_overlap < 1:
+        raise InvalidSettings("min_overlap", f"must be a whole number of photos >= 1, got "
+                              f"{args.min_overlap}")
+    if args.edge_photos and (_camera(args) is None or mission is None):
+        raise InvalidSettings("edge_photos", "needs a camera (--camera, or --sensor/--focal/"
+                              "--image) and --altitude or --gsd")
     path = getattr(args, "overlap_map", None)
     if path is None:
         return

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import InvalidSettings, SafetyCheckFailed
-from .model import Plan
+from .model import PieceKind, Plan
 
 TAKEOFF, WAYPOINT, RTL, LAND, SPEED, TRIGGER = 22, 16, 20, 21, 178, 206
 #: MAVLink frames: 3 = global, altitude relative to home; 0 = global, altitude AMSL (terrain
@@ -44,6 +44,9 @@ class MissionSettings:
     accel: float = 2.5
     jerk: float = 1.0
     wp_radius: float = 2.0
+    #: Photos on the turnarounds too (the camera on from a leg's run in to its run out):
+    #: the field's edges, which the legs stop a margin short of, seen by more photos.
+    edge_photos: bool = False
 
     def __post_init__(self) -> None:
         for opt, v in (("altitude", self.altitude), ("speed", self.speed),
@@ -103,11 +106,12 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
                                         kind="takeoff"))
             current.append(Item(SPEED, FRAME_MISSION, (1.0, ms.speed, -1.0, 0.0), kind="speed"))
         assert current is not None
+        run_in, run_out = (ms.edge_photos and _turnaround(plan, k + d) for d in (-1, 1))
         if what == "leg":
             leg = plan.legs[i]
             heights.between(current, *leg.start)
             current.append(wp(*leg.start, leg=i, kind="leg_start"))
-            if ms.trigger_distance:
+            if ms.trigger_distance and not run_in:
                 current.append(Item(TRIGGER, FRAME_MISSION, (ms.trigger_distance, 0.0, 1.0, 0.0),
                                     leg=i, kind="trigger_on"))
             for x, y in leg.via:  # a step off the line past a wiggle, camera on
@@ -115,7 +119,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
                 current.append(wp(x, y, leg=i, kind="leg_via"))
             heights.between(current, *leg.end)
             current.append(wp(*leg.end, leg=i, kind="leg_end"))
-            if ms.trigger_distance:
+            if ms.trigger_distance and not run_out:
                 current.append(Item(TRIGGER, FRAME_MISSION, (0.0, 0.0, 0.0, 0.0), leg=i,
                                     kind="trigger_off"))
         else:
@@ -123,14 +127,29 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
             # a leg starts there (the leg's own waypoint): a turnaround or a home transit
             # ends at a point no leg marks.
             before_leg = k + 1 < len(plan.flight) and plan.flight[k + 1][0] == "leg"
+            after_leg = k > 0 and plan.flight[k - 1][0] == "leg"
+            edge = ms.trigger_distance and ms.edge_photos and _turnaround(plan, k)
+            if edge and before_leg:  # photos from where the run in starts
+                current.append(Item(TRIGGER, FRAME_MISSION, (ms.trigger_distance, 0.0, 1.0, 0.0),
+                                    kind="trigger_on"))
             coords = plan.pieces[i].coords[1:-1] if before_leg else plan.pieces[i].coords[1:]
             for x, y in coords.tolist():
                 if not _at(current, x, y):
                     heights.between(current, x, y)
                     current.append(wp(x, y, kind=plan.pieces[i].kind))
+            if edge and after_leg:  # to where the run out ends
+                current.append(Item(TRIGGER, FRAME_MISSION, (0.0, 0.0, 0.0, 0.0),
+                                    kind="trigger_off"))
     if current is not None:
         current.extend(_finish(plan, heights, current, ms.vehicle))
     return parts
+
+
+def _turnaround(plan: Plan, k: int) -> bool:
+    """Whether the flight's entry ``k`` is a turnaround (a leg carried on past its end)."""
+    if not 0 <= k < len(plan.flight) or plan.flight[k][0] != "piece":
+        return False
+    return plan.pieces[plan.flight[k][1]].kind == PieceKind.TURNAROUND
 
 
 def flown_track(items: list[Item]) -> np.ndarray:

@@ -87,6 +87,25 @@ def positions(legs, trigger: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     return np.vstack(pts), np.vstack(heads), np.concatenate(which)
 
 
+def camera_runs(plan, turnarounds: bool = False) -> list[np.ndarray]:
+    """The stretches a mission flies with the camera on, in flight order: each leg, and
+    with ``turnarounds`` (``--edge-photos``) the leg carried on past its ends, from its run
+    in's start to its run out's end."""
+    runs = []
+    for k, (what, i) in enumerate(plan.flight):
+        if what != "leg":
+            continue
+        pts = [plan.legs[i].points]
+        if turnarounds:
+            for j, first in ((k - 1, True), (k + 1, False)):
+                if 0 <= j < len(plan.flight) and plan.flight[j][0] == "piece" and \
+                        plan.pieces[plan.flight[j][1]].kind == "turnaround":
+                    c = plan.pieces[plan.flight[j][1]].coords
+                    pts.insert(0, c[:-1]) if first else pts.append(c[1:])
+        runs.append(np.vstack(pts))
+    return runs
+
+
 def photos_of(legs, trigger: float, footprint, gsd, height=None) -> Photos:
     """The photos of ``legs`` (see :func:`positions`): ``footprint(h)`` gives ``(across,
     along)`` metres and ``gsd(h)`` cm/px at ``h`` metres above the ground; ``height(points)``
@@ -202,12 +221,18 @@ def overlap(photos: Photos, area: BaseGeometry, res: float | None = None) -> Ove
     return Overlap(count, shapely.contains_xy(area, gx, gy), x0, y0, res)
 
 
-def photo_summary(photos: Photos, ov: Overlap, free: BaseGeometry, place) -> dict:
-    """The report's ``photos`` entry: the photo count, the shares of the field (the
+def photo_summary(photos: Photos, ov: Overlap, free: BaseGeometry, place,
+                  min_overlap: int = 5) -> dict:
+    """The report's ``overlap`` entry: the photo count, the shares of the field (the
     raster's area) and of the free space seen by at least each of :data:`LEVELS` photos,
-    the least-seen places (``place(x, y)`` names a point for the user) and the GSD range."""
+    the share of the field within the camera's reach (seen by one photo at least) that
+    ``min_overlap`` photos see, the least-seen places (``place(x, y)`` names a point for
+    the user) and the GSD range."""
     within = ov.mask(free)
+    reach = ov.count >= 1
     return {
+        "min_overlap": min_overlap,
+        "reach_seen_by_min": round(ov.share(min_overlap, reach), 4),
         "count": len(photos),
         "cell_m": round(ov.res, 3),
         "field_seen_by": {str(k): round(ov.share(k), 4) for k in LEVELS},
@@ -218,5 +243,6 @@ def photo_summary(photos: Photos, ov: Overlap, free: BaseGeometry, place) -> dic
     }
 
 
-__all__ = ["LEVELS", "Overlap", "Photos", "overlap", "photo_summary", "photos_of", "positions",
+__all__ = ["LEVELS", "Overlap", "Photos", "camera_runs", "overlap", "photo_summary", "photos_of",
+           "positions",
            "resolution"]

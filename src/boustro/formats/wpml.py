@@ -68,14 +68,34 @@ def _mission_config(doc: ET.Element, ms: MissionSettings, items: list[Item],
 
 def _waypoints(items: list[Item]) -> list[tuple[Item, bool]]:
     """Positioned waypoints and whether photos start there (a leg start with a trigger)."""
-    out: list[tuple[Item, bool]] = []
+    return [(it, trigger > 0) for it, trigger in _triggered(items)]
+
+
+def _triggered(items: list[Item]) -> list[tuple[Item, float]]:
+    """Positioned waypoints and the trigger distance set right after each (0: photos stop
+    there, -1: no trigger item follows)."""
+    out: list[tuple[Item, float]] = []
     for k, it in enumerate(items):
         if it.command != WAYPOINT:
             continue
         nxt = items[k + 1] if k + 1 < len(items) else None
-        shoots = nxt is not None and nxt.command == TRIGGER and nxt.params[0] > 0
-        out.append((it, shoots))
+        out.append((it, float(nxt.params[0]) if nxt is not None and nxt.command == TRIGGER
+                     else -1.0))
     return out
+
+
+def _photo_ends(items: list[Item]) -> dict[int, int]:
+    """For each waypoint index where photos start, the index where they stop (the
+    waypoint the trigger is turned off at: a leg's end, past the steps a leg takes off its
+    line)."""
+    flags = [t for _, t in _triggered(items)]
+    ends, start = {}, None
+    for i, t in enumerate(flags):
+        if t > 0:
+            start = i
+        elif t == 0 and start is not None:
+            ends[start], start = i, None
+    return ends
 
 
 def _document(items: list[Item], frame: GeoFrame, ms: MissionSettings, template: bool) -> bytes:
@@ -101,6 +121,7 @@ def _document(items: list[Item], frame: GeoFrame, ms: MissionSettings, template:
         _sub(folder, _w("waylineId"), 0)
         _sub(folder, _w("autoFlightSpeed"), f"{ms.speed:g}")
     wps = _waypoints(items)
+    stops = _photo_ends(items)
     first = next(it for it in items if it.x is not None)
     start = first.altitude - first.agl if first.agl is not None else 0.0  # ground at take-off
     lonlat = frame.to_lonlat(np.array([[it.x, it.y] for it, _ in wps], float).reshape(-1, 2))
@@ -127,7 +148,7 @@ def _document(items: list[Item], frame: GeoFrame, ms: MissionSettings, template:
             group = _sub(pm, _w("actionGroup"))
             _sub(group, _w("actionGroupId"), idx)
             _sub(group, _w("actionGroupStartIndex"), idx)
-            _sub(group, _w("actionGroupEndIndex"), min(idx + 1, len(wps) - 1))
+            _sub(group, _w("actionGroupEndIndex"), stops.get(idx, min(idx + 1, len(wps) - 1)))
             _sub(group, _w("actionGroupMode"), "sequence")
             trig = _sub(group, _w("actionTrigger"))
             _sub(trig, _w("actionTriggerType"), "multipleDistance")

@@ -233,3 +233,29 @@ def test_edge_photos_see_more_of_the_combs_edges(tmp_path: Path, capsys):
     assert edges["count"] > plain["count"]
     assert edges["field_seen_by"]["5"] > plain["field_seen_by"]["5"]
     assert "seen by fewer than 5 photos" in warned and "--edge-photos takes photos" in warned
+
+
+def test_edge_photos_reach_the_dji_wayline_from_its_first_waypoint(tmp_path: Path):
+    """Without a launch point the first run in starts at the take-off point, where the
+    .plan turns the camera on: the DJI wayline (which starts at its first waypoint) takes
+    photos from there, one action group per leg, each ending where the .plan's trigger
+    turns off."""
+    import zipfile
+    from xml.etree import ElementTree as ET
+
+    out = tmp_path / "m.dji.kmz"
+    assert main(["plan", str(shared("cases", "c_comb3.geojson")), "--camera",
+                 "dji-phantom-4-pro", "--altitude", "80", "--side-overlap", "0.7", "--margin",
+                 "5", "--angle", "0", "--edge-photos", "-o", str(out), "-o",
+                 str(tmp_path / "m.geojson"), "-q"]) == 0
+    with zipfile.ZipFile(out) as z:
+        root = ET.fromstring(z.read("wpmz/waylines.wpml"))
+    ns = {"w": "http://www.dji.com/wpmz/1.0.2"}
+    groups = root.findall(".//w:actionGroup", ns)
+    legs = json.loads((tmp_path / "m.geojson").read_text())["properties"]["legs"]
+    assert len(groups) == legs
+    assert int(groups[0].findtext("w:actionGroupStartIndex", namespaces=ns)) == 0
+    spans = [(int(g.findtext("w:actionGroupStartIndex", namespaces=ns)),
+              int(g.findtext("w:actionGroupEndIndex", namespaces=ns))) for g in groups]
+    assert all(a < b for a, b in spans) and all(b1 <= a2 for (_, b1), (a2, _) in
+                                                 zip(spans, spans[1:], strict=False))

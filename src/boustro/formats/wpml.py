@@ -73,15 +73,21 @@ def _waypoints(items: list[Item]) -> list[tuple[Item, bool]]:
 
 def _triggered(items: list[Item]) -> list[tuple[Item, float]]:
     """Positioned waypoints and the trigger distance set right after each (0: photos stop
-    there, -1: no trigger item follows)."""
-    out: list[tuple[Item, float]] = []
+    there, -1: no trigger item follows). A trigger set at the take-off point (photos from
+    where the flight's first run in starts) goes to the first waypoint: a wayline starts
+    there."""
+    out: list[list] = []
+    pending = None
     for k, it in enumerate(items):
-        if it.command != WAYPOINT:
-            continue
-        nxt = items[k + 1] if k + 1 < len(items) else None
-        out.append((it, float(nxt.params[0]) if nxt is not None and nxt.command == TRIGGER
-                     else -1.0))
-    return out
+        if it.command == TRIGGER:
+            if k and items[k - 1].command == WAYPOINT and out:
+                out[-1][1] = float(it.params[0])
+            else:
+                pending = float(it.params[0])
+        elif it.command == WAYPOINT:
+            out.append([it, -1.0 if pending is None else pending])
+            pending = None
+    return [(it, t) for it, t in out]
 
 
 def _photo_ends(items: list[Item]) -> dict[int, int]:

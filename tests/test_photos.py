@@ -4,6 +4,7 @@ report, layer and picture."""
 
 from __future__ import annotations
 
+import itertools
 import json
 from pathlib import Path
 
@@ -257,5 +258,26 @@ def test_edge_photos_reach_the_dji_wayline_from_its_first_waypoint(tmp_path: Pat
     assert int(groups[0].findtext("w:actionGroupStartIndex", namespaces=ns)) == 0
     spans = [(int(g.findtext("w:actionGroupStartIndex", namespaces=ns)),
               int(g.findtext("w:actionGroupEndIndex", namespaces=ns))) for g in groups]
-    assert all(a < b for a, b in spans) and all(b1 <= a2 for (_, b1), (a2, _) in
-                                                 zip(spans, spans[1:], strict=False))
+    assert all(a < b for a, b in spans)
+    assert all(b1 <= a2 for (_, b1), (a2, _) in itertools.pairwise(spans))
+
+
+def test_the_map_page_draws_the_overlap_from_the_plan_and_from_its_geojson(tmp_path: Path):
+    """The map page of a plan with a camera, and the page redrawn from its GeoJSON by
+    `boustro show`, carry one layer per photo count, with the same polygons."""
+    page, doc = tmp_path / "m.html", tmp_path / "m.geojson"
+    assert main(["plan", str(shared("cases", "c_comb3.geojson")), "--camera",
+                 "dji-phantom-4-pro", "--altitude", "80", "--side-overlap", "0.7",
+                 "--margin", "5", "-o", str(page), "-o", str(doc), "-q"]) == 0
+    again = tmp_path / "again.html"
+    assert main(["show", str(doc), "-o", str(again)]) == 0
+
+    def layers(path):
+        text = path.read_text()
+        data = json.loads(text.split("const DATA = ", 1)[1].split(";\nconst STYLES", 1)[0])
+        return {k: len(v["features"]) for k, v in data.items() if k.startswith("overlap_")}
+
+    first = layers(page)
+    assert first == layers(again)
+    assert first["overlap_5"] >= 1 and sum(first.values()) >= 3
+    assert "Seen by 5+ photos" in page.read_text()

@@ -139,3 +139,18 @@ def test_the_straight_rtl_stretches_the_warning_names_are_drawn(page):
     unsafe = [f for f in plan["features"] if f["properties"]["kind"] == "rtl_unsafe"]
     assert unsafe and "rtl_unsafe" in page.inner_text("#messages")
     assert page.locator("path.boustro-rtl_unsafe").count() == len(unsafe)
+
+
+def test_with_a_camera_the_overlap_is_drawn_under_the_legs(page):
+    page.select_option("#camera", "dji-phantom-4-pro")
+    page.fill("#altitude", "40")
+    draw_l_with_zone(page)
+    wait_plan(page)
+    plan = page.evaluate("window.boustro.plan")
+    overlap = [f for f in plan["features"] if f["properties"]["kind"] == "overlap"]
+    assert overlap and page.locator("path.boustro-overlap").count() == len(overlap)
+    assert "the field seen by 5+" in page.inner_text("#summary")
+    # Drawn first: every overlap path comes before the first leg's in the map's SVG.
+    order = page.evaluate("Array.from(document.querySelectorAll('path.boustro-overlap, "
+                          "path.boustro-leg')).map(p => p.classList.contains('boustro-overlap'))")
+    assert order[:len(overlap)] == [True] * len(overlap)

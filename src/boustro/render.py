@@ -46,6 +46,8 @@ class Layers:
     parts: tuple[np.ndarray, ...]
     home_transits: tuple[np.ndarray, ...] = ()
     rtl_unsafe: tuple[np.ndarray, ...] = ()
+    #: The field by how many photos see it: ``(photos, MultiPolygon)`` (with a camera).
+    overlap: tuple[tuple[int, MultiPolygon], ...] = ()
     home: tuple[float, float] | None = None
     summary: dict = field(default_factory=dict)
     wind: tuple[float, float] | None = None  # (speed m/s, from degrees)
@@ -116,6 +118,7 @@ def layers_of(plan, north: float = 0.0, crs: str | None = None) -> Layers:
         parts=plan.parts,
         home_transits=tuple(p.coords for p in plan.pieces if p.kind == "home_transit"),
         rtl_unsafe=plan.rtl_unsafe,
+        overlap=plan.overlap,
         home=None if plan.launch is None else tuple(plan.launch.home),
         summary=s,
         wind=(wind["speed_m_s"], wind["from_deg"]) if isinstance(wind, dict) else None,
@@ -168,6 +171,9 @@ def layers_from_geojson(doc: dict) -> Layers:
         transits=lines("transit"),
         home_transits=lines("home_transit"),
         rtl_unsafe=lines("rtl_unsafe"),
+        overlap=tuple((k, as_multipolygon(MultiPolygon([g for p, g in polys("overlap")
+                                                        if p.get("photos") == k])))
+                      for k in sorted({p.get("photos") for p, _ in polys("overlap")})),
         home=next((tuple(np.asarray(tf(shape(f["geometry"])).coords)[0]) for f in feats
                    if f["properties"].get("kind") == "home"), None),
         parts=lines("path"),
@@ -528,13 +534,24 @@ def _geojson_layers(layers: Layers, to_lonlat) -> dict[str, dict]:
         "rtl_unsafe": fc([("a straight return to launch from here crosses a zone's margin",
                            line(a)) for a in layers.rtl_unsafe if len(a) >= 2]),
         "home": fc([("launch point (home)", Point(layers.home))] if layers.home else []),
+        **{f"overlap_{k}": fc([(f"seen by {k}{'+' if k == max(OVERLAP_COLOURS) else ''} "
+                                f"photos", g)
+                               for n, area in layers.overlap if n == k
+                               for g in polygons_of(area)])
+           for k in OVERLAP_COLOURS},
     }
 
 
+#: The overlap picture's colours by photos seeing a place, as Pix4D's quality report draws
+#: its overlap: red for one, through orange and yellow, to green for 5 or more; grey none.
+OVERLAP_COLOURS = {0: "#9e9e9e", 1: "#d7191c", 2: "#fdae61", 3: "#ffffbf", 4: "#a6d96a",
+                   5: "#1a9641"}
 LEAFLET_STYLES = {
     "boundary": {"color": "#333", "weight": 2, "fillColor": "#f2efe6", "fillOpacity": 0.35},
     "free": {"color": "#3a8f3a", "weight": 1, "dashArray": "4 3", "fill": False},
     "cells": {"color": "#fff", "weight": 0.5, "fillColor": "#80b1d3", "fillOpacity": 0.35},
+    **{f"overlap_{k}": {"weight": 0, "fillColor": c, "fillOpacity": 0.5}
+       for k, c in OVERLAP_COLOURS.items()},
     "zones": {"color": "#8b1e1b", "weight": 1, "fillColor": "#d9534f", "fillOpacity": 0.8},
     "legs": {"color": "#1f5fbf", "weight": 2},
     "connections": {"color": "#6fa8ff", "weight": 1.5},
@@ -547,6 +564,8 @@ LEAFLET_STYLES = {
 SATELLITE_TILES = ("https://server.arcgisonline.com/ArcGIS/rest/services/World_Imagery/"
                    "MapServer/tile/{z}/{y}/{x}")
 LEAFLET_NAMES = {"boundary": "Boundary", "free": "Free space", "cells": "Cells",
+                 **{f"overlap_{k}": f"Seen by {k}{'+' if k == max(OVERLAP_COLOURS) else ''} "
+                    "photos" for k in OVERLAP_COLOURS},
                  "zones": "Exclusion zones", "legs": "Legs", "connections": "Connections",
                  "transitions": "Transitions", "home_transits": "Home transits",
                  "rtl_unsafe": "Straight RTL unsafe", "home": "Launch point"}
@@ -673,11 +692,6 @@ def write_profile(profile, path: str | Path) -> None:
     fig.savefig(path, dpi=100, format=Path(path).suffix.lower().lstrip("."))
     plt.close(fig)
 
-
-#: The overlap picture's colours by photos seeing a place, as Pix4D's quality report draws
-#: its overlap: red for one, through orange and yellow, to green for 5 or more; grey none.
-OVERLAP_COLOURS = {0: "#9e9e9e", 1: "#d7191c", 2: "#fdae61", 3: "#ffffbf", 4: "#a6d96a",
-                   5: "#1a9641"}
 
 
 def write_overlap(plan, path: str | Path, fmt: str | None = None) -> None:

@@ -187,9 +187,9 @@ def test_the_command_flies_a_crosshatch_from_the_launch_point(tmp_path: Path):
 
 
 def test_edge_photos_trigger_where_the_overlap_count_assumes(tmp_path: Path):
-    """--edge-photos: the .plan turns the camera on where each leg's run in starts and off
-    where its run out ends, and those are the first and last points of the stretches the
-    overlap count places photos on (within the files' 1e-7 degrees)."""
+    """--edge-photos: the .plan turns the camera on where a zig-zag's first run in starts
+    and off where its last run out ends, and those are the first and last points of the
+    stretches the overlap count places photos on (within the files' 1e-7 degrees)."""
     from boustro.cli import _parser, plan_request
     from boustro.formats import read_rings
     from boustro.mission import TRIGGER
@@ -210,12 +210,12 @@ def test_edge_photos_trigger_where_the_overlap_count_assumes(tmp_path: Path):
             (on if it["params"][0] > 0 else off).append(last)
     args = _parser().parse_args(argv)
     done = plan_request(args, read_rings(str(src)), [out])
-    runs = camera_runs(done.result, turnarounds=True)
+    runs = camera_runs(done.result, edge_photos=True)
     ends = done.frame.to_source(np.array([[r[0], r[-1]] for r in runs]).reshape(-1, 2))
     assert len(on) == len(off) == len(runs)
     assert np.allclose(np.array(on), ends[0::2], atol=2e-7)
     assert np.allclose(np.array(off), ends[1::2], atol=2e-7)
-    # The runs are longer than the legs: the turnarounds are flown with the camera on.
+    # The runs are longer than the legs: turnarounds and connections fly the camera on.
     assert sum(shapely.LineString(r).length for r in runs) > sum(
         leg.length for leg in done.result.legs) + 10
 
@@ -230,17 +230,20 @@ def test_edge_photos_see_more_of_the_combs_edges(tmp_path: Path, capsys):
         return json.loads(rep.read_text())["overlap"], capsys.readouterr().err
 
     plain, warned = seen()
-    edges, _ = seen("--edge-photos")
+    edges, quiet = seen("--edge-photos")
     assert edges["count"] > plain["count"]
-    assert edges["field_seen_by"]["5"] > plain["field_seen_by"]["5"]
+    # The legs alone leave the bays between the teeth under 5 photos, and say where; the
+    # zig-zags flown with the camera on see 99 % of the field the camera reaches.
+    assert plain["reach_seen_by_min"] < 0.95 <= 0.99 <= edges["reach_seen_by_min"]
     assert "seen by fewer than 5 photos" in warned and "--edge-photos takes photos" in warned
+    assert ("seen by fewer than" in quiet) == (edges["reach_seen_by_min"] < 1.0)
 
 
 def test_edge_photos_reach_the_dji_wayline_from_its_first_waypoint(tmp_path: Path):
     """Without a launch point the first run in starts at the take-off point, where the
     .plan turns the camera on: the DJI wayline (which starts at its first waypoint) takes
-    photos from there, one action group per leg, each ending where the .plan's trigger
-    turns off."""
+    photos from there, one action group for each time the .plan turns the camera on, each
+    ending where it turns it off."""
     import zipfile
     from xml.etree import ElementTree as ET
 
@@ -248,13 +251,14 @@ def test_edge_photos_reach_the_dji_wayline_from_its_first_waypoint(tmp_path: Pat
     assert main(["plan", str(shared("cases", "c_comb3.geojson")), "--camera",
                  "dji-phantom-4-pro", "--altitude", "80", "--side-overlap", "0.7", "--margin",
                  "5", "--angle", "0", "--edge-photos", "-o", str(out), "-o",
-                 str(tmp_path / "m.geojson"), "-q"]) == 0
+                 str(tmp_path / "m.plan"), "-q"]) == 0
     with zipfile.ZipFile(out) as z:
         root = ET.fromstring(z.read("wpmz/waylines.wpml"))
     ns = {"w": "http://www.dji.com/wpmz/1.0.2"}
     groups = root.findall(".//w:actionGroup", ns)
-    legs = json.loads((tmp_path / "m.geojson").read_text())["properties"]["legs"]
-    assert len(groups) == legs
+    ons = [it for it in json.loads((tmp_path / "m.plan").read_text())["mission"]["items"]
+           if it["command"] == 206 and it["params"][0] > 0]
+    assert len(groups) == len(ons) >= 1
     assert int(groups[0].findtext("w:actionGroupStartIndex", namespaces=ns)) == 0
     spans = [(int(g.findtext("w:actionGroupStartIndex", namespaces=ns)),
               int(g.findtext("w:actionGroupEndIndex", namespaces=ns))) for g in groups]

@@ -44,8 +44,9 @@ class MissionSettings:
     accel: float = 2.5
     jerk: float = 1.0
     wp_radius: float = 2.0
-    #: Photos on the turnarounds too (the camera on from a leg's run in to its run out):
-    #: the field's edges, which the legs stop a margin short of, seen by more photos.
+    #: Photos on the turnarounds and connections too (the camera on along each cell's
+    #: zig-zag, from its first run in to its last run out): the field's edges, which the
+    #: legs stop a margin short of, seen by more photos.
     edge_photos: bool = False
 
     def __post_init__(self) -> None:
@@ -93,6 +94,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
     part_of_leg = {i: leg.part for i, leg in enumerate(plan.legs)}
     part_of_piece = {j: pc.part for j, pc in enumerate(plan.pieces)}
     part_no = -1
+    starts, ends = camera_stretches(plan, ms.edge_photos)
     for k, (what, i) in enumerate(plan.flight):
         part = part_of_leg[i] if what == "leg" else part_of_piece[i]
         if part != part_no:
@@ -106,12 +108,11 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
                                         kind="takeoff"))
             current.append(Item(SPEED, FRAME_MISSION, (1.0, ms.speed, -1.0, 0.0), kind="speed"))
         assert current is not None
-        run_in, run_out = (ms.edge_photos and _turnaround(plan, k + d) for d in (-1, 1))
         if what == "leg":
             leg = plan.legs[i]
             heights.between(current, *leg.start)
             current.append(wp(*leg.start, leg=i, kind="leg_start"))
-            if ms.trigger_distance and not run_in:
+            if ms.trigger_distance and starts[k]:
                 current.append(Item(TRIGGER, FRAME_MISSION, (ms.trigger_distance, 0.0, 1.0, 0.0),
                                     leg=i, kind="trigger_on"))
             for x, y in leg.via:  # a step off the line past a wiggle, camera on
@@ -119,7 +120,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
                 current.append(wp(x, y, leg=i, kind="leg_via"))
             heights.between(current, *leg.end)
             current.append(wp(*leg.end, leg=i, kind="leg_end"))
-            if ms.trigger_distance and not run_out:
+            if ms.trigger_distance and ends[k]:
                 current.append(Item(TRIGGER, FRAME_MISSION, (0.0, 0.0, 0.0, 0.0), leg=i,
                                     kind="trigger_off"))
         else:
@@ -127,9 +128,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
             # a leg starts there (the leg's own waypoint): a turnaround or a home transit
             # ends at a point no leg marks.
             before_leg = k + 1 < len(plan.flight) and plan.flight[k + 1][0] == "leg"
-            after_leg = k > 0 and plan.flight[k - 1][0] == "leg"
-            edge = ms.trigger_distance and ms.edge_photos and _turnaround(plan, k)
-            if edge and before_leg:  # photos from where the run in starts
+            if ms.trigger_distance and starts[k]:  # photos from where the piece starts
                 current.append(Item(TRIGGER, FRAME_MISSION, (ms.trigger_distance, 0.0, 1.0, 0.0),
                                     kind="trigger_on"))
             coords = plan.pieces[i].coords[1:-1] if before_leg else plan.pieces[i].coords[1:]
@@ -137,7 +136,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
                 if not _at(current, x, y):
                     heights.between(current, x, y)
                     current.append(wp(x, y, kind=plan.pieces[i].kind))
-            if edge and after_leg:  # to where the run out ends
+            if ms.trigger_distance and ends[k]:  # to where it ends
                 current.append(Item(TRIGGER, FRAME_MISSION, (0.0, 0.0, 0.0, 0.0),
                                     kind="trigger_off"))
     if current is not None:
@@ -145,11 +144,24 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
     return parts
 
 
-def _turnaround(plan: Plan, k: int) -> bool:
-    """Whether the flight's entry ``k`` is a turnaround (a leg carried on past its end)."""
-    if not 0 <= k < len(plan.flight) or plan.flight[k][0] != "piece":
-        return False
-    return plan.pieces[plan.flight[k][1]].kind == PieceKind.TURNAROUND
+def camera_on(plan: Plan, edge_photos: bool = False) -> list[bool]:
+    """Per entry of ``plan.flight``, whether the camera takes photos along it: the legs;
+    with ``edge_photos`` the turnarounds and connections too (each cell's zig-zag)."""
+    kinds = (PieceKind.TURNAROUND, PieceKind.CONNECTION) if edge_photos else ()
+    return [what == "leg" or plan.pieces[i].kind in kinds for what, i in plan.flight]
+
+
+def camera_stretches(plan: Plan, edge_photos: bool = False) -> tuple[list[bool], list[bool]]:
+    """Per flight entry, whether photos start at its start and whether they stop at its end
+    (:func:`camera_on`; a stretch never runs on from one flight part into the next)."""
+    on = camera_on(plan, edge_photos)
+    part = [plan.legs[i].part if what == "leg" else plan.pieces[i].part
+            for what, i in plan.flight]
+    n = len(on)
+    starts = [on[k] and (k == 0 or not on[k - 1] or part[k - 1] != part[k]) for k in range(n)]
+    ends = [on[k] and (k == n - 1 or not on[k + 1] or part[k + 1] != part[k])
+            for k in range(n)]
+    return starts, ends
 
 
 def flown_track(items: list[Item]) -> np.ndarray:

@@ -87,22 +87,22 @@ def positions(legs, trigger: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     return np.vstack(pts), np.vstack(heads), np.concatenate(which)
 
 
-def camera_runs(plan, turnarounds: bool = False) -> list[np.ndarray]:
-    """The stretches a mission flies with the camera on, in flight order: each leg, and
-    with ``turnarounds`` (``--edge-photos``) the leg carried on past its ends, from its run
-    in's start to its run out's end."""
-    runs = []
-    for k, (what, i) in enumerate(plan.flight):
-        if what != "leg":
-            continue
-        pts = [plan.legs[i].points]
-        if turnarounds:
-            for j, first in ((k - 1, True), (k + 1, False)):
-                if 0 <= j < len(plan.flight) and plan.flight[j][0] == "piece" and \
-                        plan.pieces[plan.flight[j][1]].kind == "turnaround":
-                    c = plan.pieces[plan.flight[j][1]].coords
-                    pts.insert(0, c[:-1]) if first else pts.append(c[1:])
-        runs.append(np.vstack(pts))
+def camera_runs(plan, edge_photos: bool = False) -> list[np.ndarray]:
+    """The stretches a mission flies with the camera on, in flight order, as its trigger
+    items start and stop them (:func:`boustro.mission.camera_stretches`): each leg, and with
+    ``edge_photos`` each cell's zig-zag from its first run in to its last run out."""
+    from .mission import camera_stretches
+
+    starts, ends = camera_stretches(plan, edge_photos)
+    runs, current = [], []
+    for (what, i), first, last in zip(plan.flight, starts, ends, strict=True):
+        if first:
+            current = []
+        if first or current:
+            current.append(plan.legs[i].points if what == "leg" else plan.pieces[i].coords)
+        if last and current:
+            runs.append(np.vstack(current))
+            current = []
     return runs
 
 

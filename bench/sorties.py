@@ -37,6 +37,8 @@ import boustro
 from boustro.angle import choose_angle
 from boustro.flight import launch_for
 from boustro.formats import read_rings
+from boustro.freespace import dilated_zones
+from boustro.geometry import CHECK_TOL
 from boustro.paths import Router
 from boustro.region import prepare_region
 from boustro.sorties import (
@@ -71,28 +73,32 @@ def row(name: str, region: boustro.Region, settings: boustro.Settings,
     # At the angle `boustro plan` chooses (the least flight time, home transits included).
     p = choose_angle(region, settings, wind, veh, launch=launch).plan
     battery = Battery(endurance)
-    vertical = ALTITUDE / battery.climb_rate + ALTITUDE / battery.descent_rate
+    vertical = battery.vertical_s(ALTITUDE)
+    usable = battery.planned_s  # what the cut may plan: the usable time less the model's error
     single = path_time(p.parts[0], wind, veh) + vertical
-    bound = math.ceil(single / battery.usable_s)
+    bound = math.ceil(single / usable)
     # Every sortie also climbs, descends, and flies from home to a leg's end and back: at
     # least the nearest leg end's distance each way (straight, at airspeed).
     ends = np.array([pt for leg in p.legs for pt in (leg.start, leg.end)])
     nearest = float(np.min(np.hypot(*(ends - np.asarray(launch.home)).T)))
     overhead = vertical + 2 * nearest / veh.airspeed
     survey = single - vertical
-    tight = math.ceil(survey / (battery.usable_s - overhead))
+    tight = math.ceil(survey / (usable - overhead))
     q = split_sorties(p, wind, veh, battery=battery, altitude=ALTITUDE)
     dp_time = float(dict(q.info)["estimated_time_s"])
     dp_n = len(q.parts)
     least = dict(q.info)["fewest_possible_sorties"]
     fl = _flight(p, wind, veh, 0.0, 2)
     home = _launch(p)[0]
-    tr = _Transits(Router(_space(p)), np.asarray(home.home, float), fl, wind, veh, 0.0)
-    cuts = greedy_cuts(fl, tr, vertical, battery.usable_s)
+    clear = (dilated_zones(p.region, p.settings),
+             home.airspace.buffer(CHECK_TOL, join_style="mitre"))
+    tr = _Transits(Router(_space(p)), np.asarray(home.home, float), fl, wind, veh, 0.0, clear,
+                   p.region)
+    cuts = greedy_cuts(fl, tr, vertical, usable)
     g = _assemble(p, fl, cuts, tr, home)
     g_time = sum(path_time(part, wind, veh) + vertical for part in g.parts)
-    g_over = max(path_time(part, wind, veh) + vertical for part in g.parts) - battery.usable_s
-    fewer = longest_of(fl, tr, vertical, dp_n - 1) / battery.usable_s if dp_n > 1 else 0.0
+    g_over = max(path_time(part, wind, veh) + vertical for part in g.parts) - usable
+    fewer = longest_of(fl, tr, vertical, dp_n - 1) / usable if dp_n > 1 else 0.0
     return (f"| {name} | {endurance:g} | {single / 60:.1f} | {bound} | {tight} | {least} | "
             f"{dp_n} "
             f"({dp_time / 60:.1f} min) | {len(cuts)} ({g_time / 60:.1f} min"

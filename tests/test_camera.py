@@ -37,9 +37,25 @@ def test_portrait_swaps_the_footprint():
 
 
 @pytest.mark.parametrize("bad", [1.0, -0.1, 1.5])
-def test_bad_overlap_names_the_option(bad):
-    with pytest.raises(InvalidSettings, match="--side-overlap"):
+def test_bad_overlap_names_the_parameter(bad):
+    with pytest.raises(InvalidSettings, match="side_overlap"):
         CAM.spacing(100, bad)
+
+
+@pytest.mark.parametrize("argv,flag", [
+    (["--camera", "dji-phantom-4-pro", "--side-overlap", "1.5"], "--side-overlap"),
+    (["--sensor", "0", "8.8", "--focal", "8.8", "--image", "5472", "3648"], "--sensor"),
+    (["--sensor", "13.2", "8.8", "--focal", "8.8", "--image", "5472", "-1"], "--image")])
+def test_the_command_names_the_camera_flag(tmp_path, capsys, argv, flag):
+    from boustro.cli import main
+    from conftest import shared
+
+    out = tmp_path / "m.plan"
+    assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "--altitude", "40",
+                 "-o", str(out), *argv]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"boustro: error: {flag}: ") and "_" not in err.split(":")[2]
+    assert not out.exists()
 
 
 def test_presets_load_and_each_names_its_source():

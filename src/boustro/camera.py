@@ -33,12 +33,13 @@ class Camera:
     name: str = "custom"
 
     def __post_init__(self) -> None:
-        for opt, v in (("--sensor (width)", self.sensor_width),
-                       ("--sensor (height)", self.sensor_height), ("--focal", self.focal),
-                       ("--image (width)", self.image_width),
-                       ("--image (height)", self.image_height)):
+        for opt, what, v in (("sensor_width", "the width", self.sensor_width),
+                             ("sensor_height", "the height", self.sensor_height),
+                             ("focal", "it", self.focal),
+                             ("image_width", "the width", self.image_width),
+                             ("image_height", "the height", self.image_height)):
             if not (isinstance(v, int | float) and math.isfinite(v) and v > 0):
-                raise InvalidSettings(opt, f"must be a positive number, got {v!r}")
+                raise InvalidSettings(opt, f"{what} must be a positive number, got {v!r}")
 
     def gsd(self, altitude: float) -> float:
         """Ground sampling distance in cm/px at ``altitude`` m (across the image width)."""
@@ -58,13 +59,13 @@ class Camera:
 
     def spacing(self, altitude: float, side_overlap: float = DEFAULT_SIDE_OVERLAP) -> float:
         """Distance between neighbouring legs: across-track footprint times (1 - overlap)."""
-        _overlap("--side-overlap", side_overlap)
+        _overlap("side_overlap", side_overlap)
         return self.footprint(altitude)[0] * (1.0 - side_overlap)
 
     def trigger_distance(self, altitude: float,
                          front_overlap: float = DEFAULT_FRONT_OVERLAP) -> float:
         """Distance between photos along a leg: along-track footprint times (1 - overlap)."""
-        _overlap("--front-overlap", front_overlap)
+        _overlap("front_overlap", front_overlap)
         return self.footprint(altitude)[1] * (1.0 - front_overlap)
 
 

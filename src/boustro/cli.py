@@ -953,7 +953,8 @@ def error_message(e: BoustroError, parser: argparse.ArgumentParser) -> str:
 
 #: Library parameters whose command-line flag is not ``--`` + the name with dashes.
 FLAGS = {"kind": "--vehicle", "trigger_distance": "--front-overlap", "crs": "--crs",
-         "overlap": "--sortie-overlap"}
+         "overlap": "--sortie-overlap", "sensor_width": "--sensor", "sensor_height": "--sensor",
+         "image_width": "--image", "image_height": "--image"}
 
 
 def _flag(option: str, parser: argparse.ArgumentParser) -> str:

@@ -143,13 +143,18 @@ def test_the_straight_rtl_stretches_the_warning_names_are_drawn(page):
 
 def test_with_a_camera_the_overlap_is_drawn_under_the_legs(page):
     page.select_option("#camera", "dji-phantom-4-pro")
-    page.fill("#altitude", "40")
+    page.fill("#altitude", "37")
     draw_l_with_zone(page)
     wait_plan(page)
     plan = page.evaluate("window.boustro.plan")
     overlap = [f for f in plan["features"] if f["properties"]["kind"] == "overlap"]
     assert overlap and page.locator("path.boustro-overlap").count() == len(overlap)
-    assert "the field seen by 5+" in page.inner_text("#summary")
+    summary = page.inner_text("#summary")
+    assert "the field seen by 5+" in summary
+    # The camera's spacing, 37 x 13.2 / 8.8 x (1 - 0.8) = 11.1 m, shown to two decimals, not
+    # as the float's 17 digits.
+    spacing = plan["properties"]["spacing_m"]
+    assert f"{round(spacing, 2):g} m" in summary and repr(spacing) not in summary
     # Drawn first: every overlap path comes before the first leg's in the map's SVG.
     order = page.evaluate("Array.from(document.querySelectorAll('path.boustro-overlap, "
                           "path.boustro-leg')).map(p => p.classList.contains('boustro-overlap'))")

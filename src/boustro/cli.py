@@ -284,8 +284,8 @@ def _terrain_options(pl: argparse.ArgumentParser) -> None:
                     help="write the terrain profile along the path (.png or .svg)")
     cam = pl.add_argument_group("photos")
     cam.add_argument("--edge-photos", action="store_true",
-                     help="take photos on the turnarounds too, past the legs' ends (the "
-                          "field's edges seen by more photos)")
+                     help="keep the camera on along each cell's whole zig-zag, turnarounds "
+                          "and connections included (the field's edges seen by more photos)")
     cam.add_argument("--min-overlap", type=int, default=5, metavar="N",
                      help="photos each place the camera reaches should be seen by; fewer is "
                           "a warning naming where (default 5)")
@@ -302,24 +302,9 @@ def _sortie_options(pl: argparse.ArgumentParser) -> None:
                          "sorties that each fit it (multirotor), from home and back")
     so.add_argument("--reserve", type=float, default=0.2, metavar="FRACTION",
                     help="share of each battery kept in reserve (default 0.2)")
-    so.add_argument("--climb-rate", type=float, default=None, metavar="M/S",
-                    help="take-off climb rate to the mission altitude (default by "
-                         "--autopilot: ArduPilot's WPNAV_SPEED_UP 2.5, PX4's MPC_Z_V_AUTO_UP 3)")
-    so.add_argument("--descent-rate", type=float, default=None, metavar="M/S",
-                    help="descent rate to land (default by --autopilot: WPNAV_SPEED_DN 1.5, "
-                         "MPC_Z_V_AUTO_DN 1.5)")
-    so.add_argument("--land-speed", type=float, default=None, metavar="M/S",
-                    help="descent rate of a landing's last metres (default by --autopilot: "
-                         "LAND_SPEED 0.5 below LAND_ALT_LOW 10 m, MPC_LAND_SPEED 0.7 below 5 m)")
-    so.add_argument("--accel", type=float, default=None, metavar="M/S2",
-                    help="horizontal acceleration on the mission (default by --autopilot: "
-                         "WPNAV_ACCEL 2.5, MPC_ACC_HOR 3)")
-    so.add_argument("--jerk", type=float, default=None, metavar="M/S3",
-                    help="horizontal jerk on the mission (default by --autopilot: WPNAV_JERK "
-                         "1, MPC_JERK_AUTO 4)")
-    so.add_argument("--wp-radius", type=float, default=None, metavar="M",
-                    help="how far a corner may be cut from its waypoint (default by "
-                         "--autopilot: WPNAV_RADIUS 2, NAV_ACC_RAD 2)")
+    for flag, metavar, what, defaults in NAVIGATION_OPTIONS:
+        so.add_argument(flag, type=float, default=None, metavar=metavar,
+                        help=f"{what} (default by --autopilot: {defaults})")
     so.add_argument("--sortie-overlap", type=int, default=0, metavar="N",
                     help="fly the last N legs of a sortie again at the start of the next")
     so.add_argument("--autopilot", choices=tuple(AUTOPILOT_ITEMS), default="generic",
@@ -329,11 +314,26 @@ def _sortie_options(pl: argparse.ArgumentParser) -> None:
                     help="mission items per file, overriding --autopilot")
 
 
+#: The navigation options: flag, metavar, what it is, and its defaults by --autopilot as
+#: the autopilots name them (:data:`boustro.sorties.NAVIGATION`).
+NAVIGATION_OPTIONS = (
+    ("--climb-rate", "M/S", "take-off climb rate to the mission altitude",
+     "ArduPilot's WPNAV_SPEED_UP 2.5, PX4's MPC_Z_V_AUTO_UP 3"),
+    ("--descent-rate", "M/S", "descent rate to land", "WPNAV_SPEED_DN 1.5, MPC_Z_V_AUTO_DN 1.5"),
+    ("--land-speed", "M/S", "descent rate of a landing's last metres",
+     "LAND_SPEED 0.5 below LAND_ALT_LOW 10 m, MPC_LAND_SPEED 0.7 below 5 m"),
+    ("--accel", "M/S2", "horizontal acceleration on the mission",
+     "WPNAV_ACCEL 2.5, MPC_ACC_HOR 3"),
+    ("--jerk", "M/S3", "horizontal jerk on the mission", "WPNAV_JERK 1, MPC_JERK_AUTO 4"),
+    ("--wp-radius", "M", "how far a corner may be cut from its waypoint",
+     "WPNAV_RADIUS 2, NAV_ACC_RAD 2"))
+
+
 def navigation(args: argparse.Namespace) -> dict[str, float]:
     """The autopilot's mission navigation: ``--autopilot``'s defaults, each overridden by its
     option where given (:data:`boustro.sorties.NAVIGATION`)."""
     nav = dict(NAVIGATION[args.autopilot])
-    for key in ("accel", "jerk", "wp_radius", "climb_rate", "descent_rate", "land_speed"):
+    for key in (flag[2:].replace("-", "_") for flag, *_ in NAVIGATION_OPTIONS):
         if getattr(args, key, None) is not None:
             nav[key] = float(getattr(args, key))
     return nav
@@ -627,14 +627,14 @@ def _flown(args: argparse.Namespace, planned: Plan, frame, mission, limits, wind
     battery, budget = limits
     if battery is not None and args.dem:
         battery = replace(battery, model_error=max(battery.model_error, TERRAIN_MODEL_ERROR))
-    cut = battery
+    cut, nav = battery, navigation(args)
     for _ in range(8):
         result = _sorties(args, planned, mission, cut, budget, wind, vehicle, north)
         if result.launch is not None:
             result = replace(result, info=(*result.info, ("home_transit_s", round(pieces_time(
                 result, "home_transit", wind, vehicle, north), 1))))
         result = _terrain_times(_terrain(args, result, frame, mission), wind, vehicle, north,
-                                navigation(args), battery)
+                                nav, battery)
         longest = max((s["time_s"] for s in dict(result.info).get("sorties", ())), default=0.0)
         if battery is None or longest <= battery.planned_s + 0.05:
             return result
@@ -687,8 +687,8 @@ def _photos(args: argparse.Namespace, result: Plan, mission: MissionSettings, fr
         warnings = (*warnings, f"{100 * (1 - info['reach_seen_by_min']):.1f} % of the field "
                     f"the camera reaches is seen by fewer than {args.min_overlap} photos (the "
                     f"least, {info['least_seen'][0]['photos']}, at {where})"
-                    + ("" if mission.edge_photos else "; --edge-photos takes photos on the "
-                       "turnarounds too"))
+                    + ("" if mission.edge_photos else "; --edge-photos takes photos along "
+                       "the turnarounds and connections too"))
     return replace(result, info=(*result.info, ("overlap", info)), overlap=tuple(ov.classes()),
                    warnings=warnings)
 
@@ -804,23 +804,20 @@ def _terrain(args: argparse.Namespace, result: Plan, frame, mission) -> Plan:
                    warnings=tuple(warnings))
 
 
-def _overlap_map_ok(args: argparse.Namespace, mission) -> None:
+def _photo_options_ok(args: argparse.Namespace, mission) -> None:
     """The photo options: --min-overlap a whole number >= 1; --edge-photos and
     --overlap-map need a camera (and so a mission), the map a .png or .svg name."""
     if args.min_overlap < 1:
         raise InvalidSettings("min_overlap", f"must be a whole number of photos >= 1, got "
                               f"{args.min_overlap}")
-    if args.edge_photos and (_camera(args) is None or mission is None):
-        raise InvalidSettings("edge_photos", "needs a camera (--camera, or --sensor/--focal/"
-                              "--image) and --altitude or --gsd")
     path = getattr(args, "overlap_map", None)
-    if path is None:
-        return
-    if Path(path).suffix.lower() not in (".png", ".svg"):
+    if path is not None and Path(path).suffix.lower() not in (".png", ".svg"):
         raise InputError(f"{path}: an overlap map is .png or .svg (--overlap-map)")
-    if _camera(args) is None or mission is None:
-        raise InvalidSettings("overlap_map", "needs a camera (--camera, or --sensor/--focal/"
-                              "--image) and --altitude or --gsd")
+    no_camera = _camera(args) is None or mission is None
+    for name, given in (("edge_photos", args.edge_photos), ("overlap_map", path is not None)):
+        if given and no_camera:
+            raise InvalidSettings(name, "needs a camera (--camera, or --sensor/--focal/"
+                                  "--image) and --altitude or --gsd")
 
 
 def _run_plan(args: argparse.Namespace) -> int:
@@ -831,7 +828,7 @@ def _run_plan(args: argparse.Namespace) -> int:
     if (_following(args, mission) is not None and profile
             and Path(profile).suffix.lower() not in (".png", ".svg")):
         raise InputError(f"{profile}: a terrain profile is .png or .svg")
-    _overlap_map_ok(args, mission)
+    _photo_options_ok(args, mission)
     rings = read_rings(args.input, args.layer, args.where, args.crs)
     show = sys.stderr.isatty() and not args.quiet
 

@@ -152,9 +152,7 @@ class Overlap:
 
     def mask(self, geom: BaseGeometry) -> np.ndarray:
         """The cells whose centres lie in ``geom``."""
-        xs, ys = self.centres()
-        gx, gy = np.meshgrid(xs, ys)
-        return shapely.contains_xy(geom, gx, gy)
+        return _inside(geom, *self.centres())
 
     def least_seen(self, k: int = 3) -> list[tuple[float, float, int]]:
         """Up to ``k`` places of the area seen by the fewest photos, as ``(x, y, count)``:
@@ -217,8 +215,13 @@ def overlap(photos: Photos, area: BaseGeometry, res: float | None = None) -> Ove
         across = -dx * u[1] + dy * u[0]
         half = photos.size[k] / 2
         count[r0:r1, c0:c1] += (np.abs(across) <= half[0]) & (np.abs(along) <= half[1])
+    return Overlap(count, _inside(area, xs, ys), x0, y0, res)
+
+
+def _inside(geom: BaseGeometry, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
+    """``(len(ys), len(xs))``: which points of the grid ``xs`` by ``ys`` lie in ``geom``."""
     gx, gy = np.meshgrid(xs, ys)
-    return Overlap(count, shapely.contains_xy(area, gx, gy), x0, y0, res)
+    return shapely.contains_xy(geom, gx, gy)
 
 
 def photo_summary(photos: Photos, ov: Overlap, free: BaseGeometry, place,

@@ -11,10 +11,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 import shapely
-from shapely.geometry import box, shape
+from shapely.geometry import Point, box, shape
 
 from boustro.cli import main
-from boustro.photos import overlap, photos_of, positions
+from boustro.photos import camera_runs, overlap, photos_of, positions
 from conftest import shared
 
 
@@ -147,6 +147,11 @@ def test_a_crosshatch_flies_a_second_grid_at_right_angles_keeping_every_margin(t
     b = boustro.plan(r, boustro.Settings(20, margin=5, angle=90))
     both = crosshatched(a, b)
     assert both.check.ok and len(both.legs) == len(a.legs) + len(b.legs)
+    # One flight: the first grid flies on into the second and the flight comes back to
+    # where it took off, shorter than the two grids flown each on its own.
+    (flight,) = both.parts
+    assert np.allclose(flight[0], flight[-1])
+    assert both.length < a.length + b.length
     heads = {round(float(np.degrees(np.arctan2(*(np.subtract(leg.end, leg.start)[::-1])))) % 180)
              for leg in both.legs}
     assert heads == {0, 90}
@@ -175,9 +180,15 @@ def test_the_command_flies_a_crosshatch_from_the_launch_point(tmp_path: Path):
     doc = json.loads((tmp_path / "m.geojson").read_text())["properties"]
     first, second = doc["pattern"]["angles_deg"]
     assert (second - first) % 180 == pytest.approx(90)
-    # One mission file per flight: each grid from the launch point and back.
-    files = sorted(tmp_path.glob("m-*.plan"))
-    assert len(files) == doc["parts"] >= 2
+    # One flight: out from the launch point, the first grid, a transit into the second,
+    # the second grid, and home; one way out and one way back.
+    assert doc["parts"] == 1 and doc["pattern"]["joined"] is True
+    assert (tmp_path / "m.plan").exists() and not list(tmp_path.glob("m-*.plan"))
+    kinds = [f["properties"].get("kind") for f in json.loads(
+        (tmp_path / "m.geojson").read_text())["features"]]
+    assert kinds.count("home_transit") == 2 and "transit" in kinds
+    items = json.loads((tmp_path / "m.plan").read_text())["mission"]["items"]
+    assert items[0]["command"] == 22 and items[-1]["command"] in (20, 21)
     single = tmp_path / "s.json"
     assert main(["plan", str(shared("cases", "a_L_2holes.geojson")), "--camera",
                  "dji-phantom-4-pro", "--altitude", "40", "--margin", "5", "--home",
@@ -186,14 +197,16 @@ def test_the_command_flies_a_crosshatch_from_the_launch_point(tmp_path: Path):
     assert json.loads(rep.read_text())["photos"] > json.loads(single.read_text())["photos"]
 
 
-def test_edge_photos_trigger_where_the_overlap_count_assumes(tmp_path: Path):
-    """--edge-photos: the .plan turns the camera on where a zig-zag's first run in starts
-    and off where its last run out ends, and those are the first and last points of the
-    stretches the overlap count places photos on (within the files' 1e-7 degrees)."""
+def test_edge_photos_trigger_where_the_overlap_count_assumes(tmp_path: Path, mavsdk_system):
+    """--edge-photos: the .plan, as MAVSDK reads it, turns the camera on where a zig-zag's
+    first run in starts and off where its last run out ends, and those are the first and
+    last points of the stretches the overlap count places photos on (within the files'
+    1e-7 degrees)."""
+    from mavsdk.plugins.mission_raw.mission_raw import MissionRaw
+
     from boustro.cli import _parser, plan_request
     from boustro.formats import read_rings
     from boustro.mission import TRIGGER
-    from boustro.photos import camera_runs
 
     src = shared("cases", "c_comb3.geojson")
     out = tmp_path / "m.plan"
@@ -201,13 +214,13 @@ def test_edge_photos_trigger_where_the_overlap_count_assumes(tmp_path: Path):
             "--side-overlap", "0.7", "--margin", "5", "--angle", "0", "--edge-photos",
             "-o", str(out), "-q"]
     assert main(argv) == 0
-    items = json.loads(out.read_text())["mission"]["items"]
+    items = MissionRaw(mavsdk_system).import_qgroundcontrol_mission(str(out)).mission_items
     on, off, last = [], [], None
     for it in items:
-        if it["command"] in (16, 22):  # a waypoint, or the take-off where the first run starts
-            last = (it["params"][5], it["params"][4])
-        elif it["command"] == TRIGGER:
-            (on if it["params"][0] > 0 else off).append(last)
+        if it.command in (16, 22):  # a waypoint, or the take-off where the first run starts
+            last = (it.y / 1e7, it.x / 1e7)
+        elif it.command == TRIGGER:
+            (on if it.param1 > 0 else off).append(last)
     args = _parser().parse_args(argv)
     done = plan_request(args, read_rings(str(src)), [out])
     runs = camera_runs(done.result, edge_photos=True)
@@ -218,6 +231,40 @@ def test_edge_photos_trigger_where_the_overlap_count_assumes(tmp_path: Path):
     # The runs are longer than the legs: turnarounds and connections fly the camera on.
     assert sum(shapely.LineString(r).length for r in runs) > sum(
         leg.length for leg in done.result.legs) + 10
+
+
+def test_a_zone_on_the_boundary_gets_the_overlap_asked_for_only_with_edge_photos():
+    """A 240 x 200 m field with a 60 x 50 m shed on its south edge, legs east-west at the
+    spacing a camera seeing 36 m across by 24 m along gives at 70 % side overlap (10.8 m),
+    a photo every 4.8 m (80 % forward): the ground along the shed's sides and top, above the
+    corners where it meets the boundary's margin, is seen by 5 photos or more when the
+    zig-zags fly the camera on, and not everywhere when only the legs do. In those corners
+    and in the field's (the flight keeps 5 m from the shed and from the boundary) 5 are out
+    of reach: the least-seen places, which the summary names, are all there."""
+    import boustro
+    from conftest import rect
+
+    r = boustro.build_region([
+        boustro.RawRing(rect(0, 0, 240, 200), "field", kind="boundary", group=0),
+        boustro.RawRing(rect(90, 0, 150, 50), "shed", kind="exclusion", group=1)])
+    p = boustro.plan(r, boustro.Settings(10.8, margin=5, angle=90))
+    assert p.check.ok
+    field, shed = box(0, 0, 240, 200), box(90, 0, 150, 50)
+    area = field.difference(shed)
+    edge = area.intersection(shed.buffer(3)).difference(box(0, 0, 240, 15))
+
+    def least(edge_photos: bool):
+        shot = photos_of(camera_runs(p, edge_photos), 4.8, lambda h: (36.0, 24.0),
+                         lambda h: 1.0, 40.0)
+        ov = overlap(shot, area, 1.0)
+        return ov, int(ov.count[ov.mask(edge)].min())
+
+    legs_only, low = least(False)
+    zigzags, enough = least(True)
+    assert low < 5 <= enough
+    assert zigzags.share(5) > legs_only.share(5)
+    near_boundary = field.difference(box(15, 15, 225, 185))
+    assert all(near_boundary.covers(Point(x, y)) for x, y, _ in zigzags.least_seen())
 
 
 def test_edge_photos_see_more_of_the_combs_edges(tmp_path: Path, capsys):

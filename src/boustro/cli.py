@@ -39,7 +39,14 @@ from .geo import LONLAT, transformer
 from .mission import MissionSettings, checked_items, mission_items
 from .model import Plan, Settings
 from .photos import camera_runs, overlap, photo_summary, photos_of
-from .planner import check_turnaround, crosshatched, north_of, plan, pocket_list
+from .planner import (
+    check_turnaround,
+    crosshatched,
+    north_of,
+    plan,
+    pocket_list,
+    spaces_for,
+)
 from .region import prepare_region
 from .report import summary_table, survey_report
 from .sorties import (
@@ -613,10 +620,12 @@ def _crosshatch(args: argparse.Namespace, first: Plan, settings: Settings, north
     if getattr(args, "pattern", "single") != "crosshatch":
         return first
     radius = vehicle.radius if vehicle.kind == "fixed-wing" else None
+    spaces = spaces_for(first.region, settings)
     second = plan(first.region, replace(settings, angle=(first.angle + 90.0) % 180.0),
-                  north=north, launch=launch, entry=args.entry, turnaround=turnaround,
-                  turn_radius=radius, vehicle=vehicle)
-    return crosshatched(first, second, turnaround > 0 or radius is not None)
+                  north=north, spaces=spaces, launch=launch, entry=args.entry,
+                  turnaround=turnaround, turn_radius=radius, vehicle=vehicle)
+    return crosshatched(first, second, turnaround > 0 or radius is not None, spaces=spaces,
+                        vehicle=vehicle, joined=radius is None)
 
 
 def _flown(args: argparse.Namespace, planned: Plan, frame, mission, limits, wind: Wind,

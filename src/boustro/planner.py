@@ -280,36 +280,36 @@ def checked(p: Plan, turnaround: float = 0.0, spaces: Spaces | None = None,
                    rtl_unsafe=tuple(stretches))
 
 
-def crosshatched(a: Plan, b: Plan, past_ends: bool = False) -> Plan:
+def crosshatched(a: Plan, b: Plan, past_ends: bool = False, *, spaces: Spaces | None = None,
+                 vehicle: Vehicle | None = None, joined: bool = True) -> Plan:
     """Two grids of one field as one plan (a crosshatch for 3D models): ``a``'s flights,
     then ``b``'s (``b`` planned at ``a``'s angle plus 90 degrees, with the same launch and
-    settings), each flight part as it was planned and checked: from the launch point and
-    back to it, or closed where it took off. The union is checked again, its coverage that
-    of both grids' legs. The mission files and sorties take the flights in this order."""
-    legs_off, parts_off, pieces_off = len(a.legs), len(a.parts), len(a.pieces)
+    settings). With ``joined`` (a multirotor's grids) ``a``'s last flight part flies on into
+    ``b``'s first by a transit through the field clear of every zone's margin
+    (:func:`_join_grids`): one flight where each grid alone was one, its corners cleared for
+    ``vehicle`` again; else (a fixed-wing) each part stays as it was planned and checked.
+    The union is checked again, its coverage that of both grids' legs. The mission files and
+    sorties take the flights in this order."""
+    spaces = spaces if spaces is not None else spaces_for(a.region, a.settings)
     cells = (*a.cells, *(replace(c, index=c.index + len(a.cells) if c.index >= 0 else -1)
                          for c in b.cells))
-    legs = (*a.legs, *(replace(leg, index=leg.index + legs_off, part=leg.part + parts_off,
-                               cell=leg.cell + len(a.cells)) for leg in b.legs))
-    pieces = (*a.pieces, *(replace(pc, part=pc.part + parts_off) for pc in b.pieces))
-    flight = (*a.flight, *((kind, i + (legs_off if kind == "leg" else pieces_off))
-                           for kind, i in b.flight))
-    report = verified(a.region, a.settings, a.free_space, legs, pieces, (*a.parts, *b.parts),
-                      a.airspace, past_ends, a.fence)
-    parts = (*a.parts, *b.parts)
+    flown = _join_grids(a, b, spaces, vehicle) if joined else _side_by_side(a, b)
+    report = verified(a.region, a.settings, a.free_space, flown.legs, flown.pieces,
+                      flown.paths, a.airspace, past_ends, a.fence)
+    parts, pieces = flown.paths, flown.pieces
     new: dict[str, object] = {}
     unsafe, rtl = (*a.rtl_unsafe, *b.rtl_unsafe), []
     if a.launch is not None:
-        share, stretches = rtl_share(parts, a.launch.home, dilated_zones(a.region, a.settings))
+        share, stretches = rtl_share(parts, a.launch.home, spaces.dilated)
         unsafe, rtl = tuple(stretches), rtl_warnings(share)
         new = {"straight_rtl_unsafe_share": round(share, 4), "home_transit_m": round(sum(
             pc.length for pc in pieces if pc.kind == PieceKind.HOME_TRANSIT), 2)}
     info = (*((k, new.get(k, v)) for k, v in a.info),
             ("pattern", {"name": "crosshatch", "angles_deg": [round(a.angle, 4),
-                                                               round(b.angle, 4)]}))
+                                                               round(b.angle, 4)],
+                         "joined": joined}))
     # The grids' own coverage and straight-RTL warnings are said again of the union; that
-    # the free space falls apart is said once (the first grid's), as each grid's flights
-    # are flights of their own anyway.
+    # the free space falls apart is said once (the first grid's).
     stale = ("the legs (camera on) cover", "straight return to")
     kept = [w for w in dict.fromkeys((*a.warnings, *(w for w in b.warnings if "falls apart"
                                                       not in w))) if not any(t in w for t in stale)]
@@ -317,9 +317,84 @@ def crosshatched(a: Plan, b: Plan, past_ends: bool = False) -> Plan:
              if "falls apart" not in w]
     warnings = (*kept, *fresh, *rtl)
     return replace(a, cells=cells, cells_before_merge=a.cells_before_merge
-                   + b.cells_before_merge, legs=legs, pieces=pieces, parts=parts,
-                   check=report, warnings=warnings, flight=flight, info=info,
+                   + b.cells_before_merge, legs=flown.legs, pieces=pieces, parts=parts,
+                   check=report, warnings=warnings, flight=flown.flight, info=info,
                    rtl_unsafe=unsafe)
+
+
+def _entries(p: Plan, cells: int = 0, parts: int = 0) -> list[tuple[str, Leg | Piece]]:
+    """``p``'s flight in order as its legs and pieces, their cells and parts shifted by
+    ``cells`` and ``parts``."""
+    out: list[tuple[str, Leg | Piece]] = []
+    for what, i in p.flight:
+        if what == "leg":
+            leg = p.legs[i]
+            out.append((what, replace(leg, part=leg.part + parts, cell=leg.cell + cells)))
+        else:
+            out.append((what, replace(p.pieces[i], part=p.pieces[i].part + parts)))
+    return out
+
+
+def _flown_of(entries: list[tuple[str, Leg | Piece]]) -> _Flown:
+    """Legs, pieces, flight order and one path per part from legs and pieces in flight
+    order (the legs numbered again in that order)."""
+    legs: list[Leg] = []
+    pieces: list[Piece] = []
+    flight: list[tuple[str, int]] = []
+    for what, item in entries:
+        if what == "leg":
+            flight.append(("leg", len(legs)))
+            legs.append(replace(item, index=len(legs)))
+        else:
+            flight.append(("piece", len(pieces)))
+            pieces.append(item)
+    legs_t, pieces_t, flight_t = tuple(legs), tuple(pieces), tuple(flight)
+    return _Flown(legs_t, pieces_t, paths_of(legs_t, pieces_t, flight_t), flight_t)
+
+
+def _side_by_side(a: Plan, b: Plan) -> _Flown:
+    """``a``'s flight parts, then ``b``'s, each as it was."""
+    return _flown_of([*_entries(a), *_entries(b, len(a.cells), len(a.parts))])
+
+
+def _join_grids(a: Plan, b: Plan, spaces: Spaces, vehicle: Vehicle | None) -> _Flown:
+    """``a``'s flight parts and ``b``'s with ``a``'s last part flown on into ``b``'s first:
+    ``a``'s way home (to the launch point, or back to where it took off) and ``b``'s way out
+    from the launch point give way to one transit between the grids, in the field clear of
+    every zone's margin (:attr:`Spaces.closing`); without a launch point the joined part is
+    closed again (:func:`_closed`). Corners are cleared again for ``vehicle``."""
+    last = len(a.parts) - 1
+    first = _entries(a)
+    second = _entries(b, len(a.cells), last)
+    home = PieceKind.HOME_TRANSIT
+    if first and first[-1][0] == "piece" and first[-1][1].kind == home:
+        first.pop()  # a's last way home (or back to where it took off)
+    head = [e for e in second if e[1].part == last]
+    tail = [e for e in second if e[1].part != last]
+    if head and head[0][0] == "piece" and head[0][1].kind == home:
+        head.pop(0)  # b's way out from the launch point
+    if a.launch is None and head and head[-1][0] == "piece" and head[-1][1].kind == home:
+        head.pop()  # b's way back to where its first part took off: closed again below
+    end = _end_of(first[-1][1])
+    start = _start_of(head[0][1])
+    if math.dist(end, start) > 1e-6:
+        way = spaces.closing.path(end, start)
+        if way is None:
+            raise no_route_home("from the first grid to the second", end, start,
+                                spaces.region, spaces.dilated)
+        first.append(("piece", Piece(PieceKind.TRANSIT, np.asarray(way, float), last)))
+    flown = _flown_of([*first, *head, *tail])
+    if a.launch is None:
+        flown = _closed(flown, spaces)
+    return _corners_cleared(flown, spaces, a.airspace, vehicle)
+
+
+def _end_of(item: Leg | Piece) -> np.ndarray:
+    return np.asarray(item.end if isinstance(item, Leg) else item.coords[-1], float)
+
+
+def _start_of(item: Leg | Piece) -> np.ndarray:
+    return np.asarray(item.start if isinstance(item, Leg) else item.coords[0], float)
 
 
 def verified(region: Region, settings: Settings, free, legs, pieces, parts, airspace,

@@ -16,7 +16,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from boustro.cli import main
+from boustro.main import main
 from fieldgen import write
 
 

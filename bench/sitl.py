@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
 from boustro import sitl  # noqa: E402
-from boustro.cli import main  # noqa: E402
+from boustro.main import main  # noqa: E402
 
 CASES = ROOT / "tests" / "data" / "cases"
 #: The fence the autopilot enforces: polygons (FENCE_TYPE bit 2), report only (the flight

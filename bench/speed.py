@@ -163,7 +163,7 @@ def rows(repeat: int, peer: bool, base_src: Path):
     ms, base = paired(lambda src: process_ms([py, "-c", "import boustro"], repeat, src), base_src)
     out.append(("python -c 'import boustro'", "", ms, base, ("import", ""), None))
     with tempfile.TemporaryDirectory() as tmp:
-        cli = [py, "-m", "boustro.cli", "plan", str(CASES / "a_L_2holes.geojson"), "-o",
+        cli = [py, "-m", "boustro", "plan", str(CASES / "a_L_2holes.geojson"), "-o",
                str(Path(tmp) / "x.geojson"), "--spacing", "10", "-q"]
         ms, base = paired(lambda src: process_ms(cli, max(3, repeat // 3), src), base_src)
         out.append(("boustro plan to .geojson", "a_L_2holes", ms, base, ("cli", "a_L_2holes"),

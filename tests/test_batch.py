@@ -17,7 +17,7 @@ import pytest
 import shapely
 from shapely.geometry import Point, Polygon
 
-from boustro.cli import main
+from boustro.main import main
 from fieldgen import UTM34, fields, write
 
 pyogrio_raw = pytest.importorskip("pyogrio.raw")
@@ -224,16 +224,17 @@ def test_flatgeobuf_and_geojsonseq(tmp_path: Path, ext, driver):
 
 
 def test_a_fault_of_ours_in_one_field_is_its_row_not_the_batchs_end(tmp_path: Path, monkeypatch):
-    import boustro.cli as cli
+    import boustro.app as app
+    from boustro.app import SurveyOptions
     from boustro.batch import plan_one
 
     def broken(*a, **k):
         raise ValueError("boom")
 
-    monkeypatch.setattr(cli, "plan_request", broken)
+    monkeypatch.setattr(app, "plan_survey", broken)
     field = {"type": "Feature", "properties": {"name": "f"}, "geometry": {
         "type": "Polygon", "coordinates": [[[0, 0], [100, 0], [100, 80], [0, 80], [0, 0]]]}}
-    row = plan_one(("f", 3, json.dumps(field), ["--crs", "local", "--spacing", "20"],
+    row = plan_one(("f", 3, json.dumps(field), SurveyOptions(crs="local", spacing=20),
                     str(tmp_path), ["geojson"]))
     assert row["status"] == "error"
     assert row["error"].startswith("internal error: ValueError: boom (a fault in boustro")

@@ -47,7 +47,7 @@ def test_bad_overlap_names_the_parameter(bad):
     (["--sensor", "0", "8.8", "--focal", "8.8", "--image", "5472", "3648"], "--sensor"),
     (["--sensor", "13.2", "8.8", "--focal", "8.8", "--image", "5472", "-1"], "--image")])
 def test_the_command_names_the_camera_flag(tmp_path, capsys, argv, flag):
-    from boustro.cli import main
+    from boustro.main import main
     from conftest import shared
 
     out = tmp_path / "m.plan"

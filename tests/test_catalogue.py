@@ -12,7 +12,7 @@ import pytest
 
 import boustro
 from boustro import errors
-from boustro.cli import main
+from boustro.main import main
 from boustro.formats import read_rings
 from boustro.planner import north_of
 from boustro.region import prepare_region

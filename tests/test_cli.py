@@ -9,12 +9,12 @@ from pathlib import Path
 
 import pytest
 
-from boustro.cli import main
+from boustro.main import main
 from conftest import shared
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "boustro.cli", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "boustro", *args], capture_output=True,
                           text=True, check=False)
 
 
@@ -128,7 +128,7 @@ def test_a_fault_of_ours_is_one_line_exit_1_and_writes_nothing(tmp_path: Path, m
     def broken(*a, **k):
         raise ValueError("boom")
 
-    monkeypatch.setattr(cli, "plan_request", broken)
+    monkeypatch.setattr(cli, "plan_survey", broken)
     out = tmp_path / "plan.geojson"
     args = ["plan", str(shared("cases", "a_L_2holes.geojson")), "-o", str(out), "--spacing",
             "10"]

@@ -16,7 +16,7 @@ from pyproj import Transformer
 from shapely.geometry import LineString, MultiLineString, Point, Polygon, box, shape
 
 import boustro
-from boustro.cli import main
+from boustro.main import main
 from boustro.errors import InvalidSettings
 from boustro.flight import launch_for, rtl_share
 from conftest import rect, region, shared, tightest_radius

@@ -12,7 +12,7 @@ import pytest
 import shapely
 from shapely.geometry import shape
 
-from boustro.cli import main
+from boustro.main import main
 from conftest import shared
 
 pyogrio_raw = pytest.importorskip("pyogrio.raw")

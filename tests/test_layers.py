@@ -1,5 +1,8 @@
 """Dependencies point one way: the core (geometry and stages, planner) never imports the I/O
-layer or the front ends, even lazily inside a function."""
+layer or the front ends, even lazily inside a function; the application layer (app, and argv
+for the front ends that read argv) sits under the front ends (cli, batch, server), which never
+import each other; only the program (main) imports them; nothing imports in a circle. Library
+messages name options by their Python names (`` `name` ``), never by a flag."""
 
 from __future__ import annotations
 
@@ -13,16 +16,41 @@ CORE = ["region", "geo", "geometry", "skeleton", "freespace", "frame", "decompos
         "paths", "route", "turns", "wind", "camera", "flight", "check", "planner", "model",
         "trim", "sorties", "angle", "terrain", "corners",
         "errors"]
-IO = ("formats", "render", "mission", "cli", "report", "server", "web", "batch", "sitl")
+IO = ("formats", "render", "mission", "cli", "report", "server", "web", "batch", "sitl", "app",
+      "argv", "main", "files")
+#: The front ends, the program over them, and the layer under them that reads argv.
+FRONT_ENDS = ("cli", "batch", "server")
+ABOVE_APP = (*FRONT_ENDS, "main", "argv", "web", "__main__")
+
+
+def modules() -> list[str]:
+    """The package's modules by their top-level name (a subpackage is one module)."""
+    return sorted({f.relative_to(PACKAGE).parts[0].removesuffix(".py")
+                   for f in PACKAGE.rglob("*.py")})
 
 
 def imported(module: str) -> set[str]:
-    """Every boustro module ``module`` imports, at the top or inside a function."""
-    tree = ast.parse((PACKAGE / f"{module}.py").read_text())
+    """Every boustro module ``module`` (a file, or every file of a subpackage) imports, at the
+    top or inside a function, by top-level name (itself left out)."""
+    files = [PACKAGE / f"{module}.py"] if (PACKAGE / f"{module}.py").exists() else sorted(
+        (PACKAGE / module).rglob("*.py"))
+    out: set[str] = set()
+    for f in files:
+        inner = f.parent != PACKAGE
+        out |= _imports(ast.parse(f.read_text()), inner)
+    return out - {module}
+
+
+def _imports(tree: ast.AST, inner: bool) -> set[str]:
     out: set[str] = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom) and node.level:
-            out.add((node.module or "").split(".")[0])
+            # ``from . import x`` / ``from .x import y``; in a subpackage, ``from ..x``.
+            top = node.level == 2 or (node.level == 1 and not inner)
+            if not top:
+                continue
+            name = (node.module or "").split(".")[0]
+            out |= {name} if name else {a.name for a in node.names}
         elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("boustro."):
             out.add(node.module.split(".")[1])
         elif isinstance(node, ast.Import):
@@ -33,6 +61,48 @@ def imported(module: str) -> set[str]:
 @pytest.mark.parametrize("module", CORE)
 def test_core_module_imports_no_io(module):
     assert not imported(module) & set(IO), module
+
+
+@pytest.mark.parametrize("module", FRONT_ENDS)
+def test_no_front_end_imports_another_or_the_program(module):
+    assert not imported(module) & {*FRONT_ENDS, "main"}, module
+
+
+def test_only_the_front_end_layer_imports_app_and_nothing_below_imports_it():
+    users = {m for m in modules() if "app" in imported(m)}
+    assert users and users <= set(ABOVE_APP), users
+    below = [m for m in modules() if m not in ABOVE_APP]
+    assert {m: imported(m) & set(ABOVE_APP) for m in below
+            if imported(m) & set(ABOVE_APP)} == {}
+
+
+def test_the_program_alone_imports_the_front_ends():
+    importers = {m for m in modules() for f in FRONT_ENDS if f in imported(m)}
+    assert importers == {"main"}
+
+
+def test_no_import_circle():
+    graph = {m: imported(m) for m in modules()}
+
+    def reach(start: str) -> set[str]:
+        seen, todo = set(), [start]
+        while todo:
+            for nxt in graph.get(todo.pop(), ()):
+                if nxt not in seen:
+                    seen.add(nxt)
+                    todo.append(nxt)
+        return seen
+
+    assert [m for m in graph if m in reach(m)] == []
+    # The pictures are one of the formats' writers: formats -> render, never back.
+    assert "render" in graph["formats"] and "formats" not in graph["render"]
+
+
+def test_the_checker_sees_a_subpackages_imports_of_the_package():
+    tree = ast.parse("from ..render import x\nfrom .kml import y\nfrom . import wkt\n")
+    assert _imports(tree, inner=True) == {"render"}
+    assert _imports(ast.parse("from . import cli\nfrom .app import z\n"), False) == {
+        "cli", "app"}
 
 
 def test_the_checker_sees_a_lazy_import(tmp_path, monkeypatch):

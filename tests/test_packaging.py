@@ -79,7 +79,7 @@ def wheel_server(built, tmp_path_factory):
     env = {"PYTHONPATH": f"{root}:{site}", "PATH": "/usr/bin:/bin", "HOME": str(root)}
     proc = subprocess.Popen([sys.executable, "-S", "-c", "import boustro, sys; "
                              "assert boustro.__file__.startswith(sys.argv[1]), boustro.__file__;"
-                             " from boustro.cli import main; "
+                             " from boustro.main import main; "
                              "sys.exit(main(['serve', '--port', sys.argv[2]]))",
                              str(root), str(port)], env=env, cwd=root,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)

@@ -13,7 +13,7 @@ import pytest
 import shapely
 from shapely.geometry import Point, box, shape
 
-from boustro.cli import main
+from boustro.main import main
 from boustro.photos import camera_runs, overlap, photos_of, positions
 from conftest import shared
 
@@ -204,8 +204,10 @@ def test_edge_photos_trigger_where_the_overlap_count_assumes(tmp_path: Path, mav
     1e-7 degrees)."""
     from mavsdk.plugins.mission_raw.mission_raw import MissionRaw
 
-    from boustro.cli import _parser, plan_request
+    from boustro.app import plan_survey
+    from boustro.cli import request_of
     from boustro.formats import read_rings
+    from boustro.main import parser
     from boustro.mission import TRIGGER
 
     src = shared("cases", "c_comb3.geojson")
@@ -221,16 +223,15 @@ def test_edge_photos_trigger_where_the_overlap_count_assumes(tmp_path: Path, mav
             last = (it.y / 1e7, it.x / 1e7)
         elif it.command == TRIGGER:
             (on if it.param1 > 0 else off).append(last)
-    args = _parser().parse_args(argv)
-    done = plan_request(args, read_rings(str(src)), [out])
-    runs = camera_runs(done.result, edge_photos=True)
+    done = plan_survey(request_of(parser().parse_args(argv), read_rings(str(src))))
+    runs = camera_runs(done.plan, edge_photos=True)
     ends = done.frame.to_source(np.array([[r[0], r[-1]] for r in runs]).reshape(-1, 2))
     assert len(on) == len(off) == len(runs)
     assert np.allclose(np.array(on), ends[0::2], atol=2e-7)
     assert np.allclose(np.array(off), ends[1::2], atol=2e-7)
     # The runs are longer than the legs: turnarounds and connections fly the camera on.
     assert sum(shapely.LineString(r).length for r in runs) > sum(
-        leg.length for leg in done.result.legs) + 10
+        leg.length for leg in done.plan.legs) + 10
 
 
 def test_a_zone_on_the_boundary_gets_the_overlap_asked_for_only_with_edge_photos():

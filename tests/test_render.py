@@ -13,7 +13,7 @@ from xml.etree import ElementTree as ET
 import pytest
 
 import boustro
-from boustro.cli import main
+from boustro.main import main
 from boustro.formats import read_rings
 from boustro.planner import north_of
 from boustro.region import prepare_region

@@ -13,7 +13,7 @@ import pytest
 pytest.importorskip("starlette")
 from starlette.testclient import TestClient
 
-from boustro.cli import main
+from boustro.main import main
 from boustro.server import MAX_BODY, create_app
 from browser import chromium, draw_l_with_zone, open_page
 from conftest import shared
@@ -115,7 +115,7 @@ def test_oversize_bodies_are_refused(client):
     ({"spacing": 10, "sensor": [13.2]}, "sensor: must be a list of 2 numbers"),
     ({"spacing": 10, "portrait": "yes"}, "portrait: must be true or false"),
     ({"spacing": 10, "crs": "+proj=utm +zone=35 +init=/etc/x:1"}, "crs: a CRS that names"),
-    ({"spacing": 10, "reserve": 2, "endurance": 8}, "--reserve"),
+    ({"spacing": 10, "reserve": 2, "endurance": 8}, "reserve: must be a fraction"),
     ("spacing=10", "settings")])
 def test_bad_settings_are_named(client, settings, match):
     region = json.loads(shared("cases", "b_convex.geojson").read_text())

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from boustro import sitl
-from boustro.cli import main
+from boustro.main import main
 
 pytest.importorskip("pymavlink")
 EXE = sitl.binary()

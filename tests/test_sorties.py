@@ -19,7 +19,7 @@ from hypothesis import HealthCheck, given, settings
 from shapely.geometry import LineString, MultiLineString
 
 import boustro
-from boustro.cli import main
+from boustro.main import main
 from boustro.errors import InfeasiblePlan, InvalidSettings
 from boustro.flight import launch_for
 from boustro.sorties import Battery, Budget, fewest_sorties, split_sorties

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from pyproj import Transformer
 
-from boustro.cli import main
+from boustro.main import main
 from boustro.errors import InfeasiblePlan, InvalidSettings
 from boustro.terrain import Following, Terrain, follow
 from conftest import shared

@@ -26,10 +26,13 @@ import re
 import sys
 from collections.abc import Iterator
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
+from .app import SurveyOptions, SurveyRequest, check_request
+from .argv import add_plan_options, error_message, internal_message, options_of
 from .errors import BoustroError, InputError, MissingExtra
 
 COLUMNS = ("id", "status", "error", "area_m2", "path_length_m", "estimated_time_s",
@@ -178,53 +181,33 @@ def zone_features(spec: str, crs: str | None) -> list[dict]:
     return out
 
 
-def _without_zones(argv: list[str]) -> tuple[list[str], str | None]:
-    """``plan``'s options without ``--zones FILE`` (the batch gives each field its zones), and
-    that file."""
-    out, spec, it = [], None, iter(argv)
-    for a in it:
-        if a == "--zones":
-            spec = next(it, None)
-        elif a.startswith("--zones="):
-            spec = a.split("=", 1)[1]
-        else:
-            out.append(a)
-    return out, spec
-
-
 def safe_name(fid: str) -> str:
     """A field id as a file name."""
     return re.sub(r"[^A-Za-z0-9._-]+", "_", fid).strip("._") or "field"
 
 
-def plan_one(task: tuple[str, int, str, list[str], str, list[str]]) -> dict:
+def plan_one(task: tuple[str, int, str, SurveyOptions, str, list[str]]) -> dict:
     """Plan one field (in a worker): its row of the summary."""
-    fid, index, text, argv, outdir, formats = task
-    from . import cli
-    from .formats import write_output
+    fid, index, text, options, outdir, formats = task
+    from .app import SurveyRequest, plan_survey, write_survey
     from .formats.geojson import parse_geojson
 
     row: dict = {"id": fid, "status": "error", "error": ""}
-    parser = cli._parser()
     try:
         name = safe_name(fid)
-        outs = [Path(outdir) / f"{name}{EXTENSIONS[f]}" for f in formats]
-        args = parser.parse_args(["plan", f"{name}.geojson", "-o", str(outs[0]), *argv])
-        done = cli.plan_request(args, parse_geojson(text, f"field {fid}"), outs)
-        for out in outs:
-            write_output(out, done.result, done.frame, done.mission, None, done.north)
+        outs = tuple(Path(outdir) / f"{name}{EXTENSIONS[f]}" for f in formats)
+        request = SurveyRequest(parse_geojson(text, f"field {fid}"), options, outs)
+        done = plan_survey(request)
+        write_survey(done, request)
     except BoustroError as e:
         # The field was read on its own: its messages say "feature 0"; the file's index is k.
-        row["error"] = cli.error_message(e, parser).replace("feature 0", f"feature {index}", 1)
-        return row
-    except SystemExit:
-        row["error"] = "bad options"
+        row["error"] = error_message(e).replace("feature 0", f"feature {index}", 1)
         return row
     except Exception as e:  # one field's fault of ours must not stop the others
-        row["error"] = "internal error: " + cli.internal_message(
+        row["error"] = "internal error: " + internal_message(
             e, "boustro plan --debug on the field alone shows where it happened")
         return row
-    s = done.result.summary()
+    s = done.plan.summary()
     row.update(status="planned", area_m2=s["region_area_m2"], path_length_m=s["path_length_m"],
                estimated_time_s=s.get("estimated_time_s"), coverage=s["coverage"],
                sorties=len(s["sorties"]) if "sorties" in s else 1)
@@ -263,9 +246,46 @@ def _done(outdir: Path) -> dict[str, dict]:
         return {r["id"]: r for r in csv.DictReader(f) if r["status"] == "planned"}
 
 
-def batch(args: argparse.Namespace, plan_argv: list[str]) -> int:
+def add_command(sub) -> None:
+    """The ``batch`` command's own options (``plan``'s survey options apply to each field)."""
+    ba = sub.add_parser("batch", help="plan every feature of a file (any option of 'plan' "
+                        "applies to each field)")
+    ba.add_argument("input", metavar="INPUT", help="GeoJSON FeatureCollection or GIS file")
+    ba.add_argument("-o", "--output", metavar="OUTDIR", required=True,
+                    help="folder for each field's files and summary.csv")
+    ba.add_argument("--formats", default="geojson", metavar="LIST",
+                    help="per field, comma-separated: geojson, plan, waypoints, kml, csv, "
+                         "dji, png, svg, html (default geojson)")
+    ba.add_argument("--id-field", default=None, metavar="NAME",
+                    help="attribute that names each field (default: its index)")
+    ba.add_argument("--layer", default=None, metavar="NAME")
+    ba.add_argument("--where", default=None, metavar="SQL")
+    ba.add_argument("--workers", type=int, default=None, metavar="N",
+                    help="processes (default: every core)")
+    ba.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="run on a Dask cluster, e.g. tcp://host:8786 (needs boustro[dask])")
+    ba.add_argument("--resume", action="store_true",
+                    help="keep the fields an earlier summary.csv says are planned")
+    ba.add_argument("-q", "--quiet", action="store_true")
+
+
+def command(args: argparse.Namespace, rest: list[str], parser: argparse.ArgumentParser) -> int:
+    """``boustro batch``: its own options ``args``; ``rest`` are the survey options for every
+    field, parsed and checked once before any work (an unknown one is an error naming it)."""
+    options = argparse.ArgumentParser(prog="boustro batch", add_help=False)
+    options.error = parser.error  # type: ignore[method-assign]  # one line, exit code 2
+    add_plan_options(options)
+    parsed, unknown = options.parse_known_args(rest)
+    if unknown:
+        parser.error(f"unrecognized arguments: {' '.join(unknown)}")
+    survey = options_of(parsed)
+    check_request(SurveyRequest(None, replace(survey, zones=None)))
+    return batch(args, survey)
+
+
+def batch(args: argparse.Namespace, options: SurveyOptions) -> int:
     """The ``batch`` command: plan, write per-field files and the summary; exit 0 if any
-    field planned, 1 if none did."""
+    field planned, 1 if none did. ``options.zones`` are given to the fields they touch."""
     src, outdir = Path(args.input), Path(args.output)
     if not src.exists():
         raise InputError(f"{src}: no such file")
@@ -274,7 +294,7 @@ def batch(args: argparse.Namespace, plan_argv: list[str]) -> int:
     if unknown or not formats:
         raise InputError(f"--formats: unknown {', '.join(unknown) or '(none)'} (use "
                          f"{', '.join(EXTENSIONS)})")
-    plan_argv, zones_spec = _without_zones(plan_argv)
+    zones_spec, options = options.zones, replace(options, zones=None)
     crs_of = None
     warnings: list[str] = []
     if zones_spec is not None:
@@ -286,7 +306,7 @@ def batch(args: argparse.Namespace, plan_argv: list[str]) -> int:
         print(f"boustro: warning: {w}", file=sys.stderr)
     kept = _done(outdir) if args.resume else {}
     todo = [k for k, (fid, _) in enumerate(fields) if fid not in kept]
-    tasks = ((fields[k][0], k, fields[k][1], plan_argv, str(outdir), formats) for k in todo)
+    tasks = ((fields[k][0], k, fields[k][1], options, str(outdir), formats) for k in todo)
     show = sys.stderr.isatty() and not args.quiet
 
     def progress(done: int, total: int) -> None:

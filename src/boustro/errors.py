@@ -6,6 +6,19 @@ turns each into one line on stderr (exit code 2, or 3 for a failed safety check)
 
 from __future__ import annotations
 
+import re
+from collections.abc import Callable
+
+#: How a message names an option: its Python name in backticks (`` `endurance` ``), which
+#: each front end spells its own way (:func:`naming`).
+OPTION = re.compile(r"`([a-z][a-z0-9_]*)`")
+
+
+def naming(text: str, spell: Callable[[str], str]) -> str:
+    """``text`` with every option it names (`` `name` ``) spelled by ``spell``: the command
+    gives its flag (``--endurance``), the web API its key."""
+    return OPTION.sub(lambda m: spell(m.group(1)), text)
+
 
 class BoustroError(Exception):
     """Base class of every error boustro raises on purpose."""
@@ -27,8 +40,9 @@ class MissingExtra(InputError):
 
 
 class InvalidSettings(BoustroError, ValueError):
-    """A survey setting out of range; the message names the parameter by its Python name
-    (``spacing``, ``boundary_margin``); the CLI shows the matching flag instead."""
+    """A survey setting out of range; ``option`` is the parameter's Python name (``spacing``,
+    ``boundary_margin``), and ``problem`` names other options as `` `name` ``; the command
+    shows the matching flags instead (:func:`naming`)."""
 
     def __init__(self, option: str, problem: str) -> None:
         self.option = option
@@ -78,3 +92,10 @@ class SafetyCheckFailed(BoustroError):
     """
 
     exit_code = 3
+
+
+def internal_message(e: Exception, where: str) -> str:
+    """What to say of an error that is no fault of the input: what it was, that it is ours,
+    and ``where`` to see more (each front end says how)."""
+    return (f"{type(e).__name__}: {e} (a fault in boustro, not in the input: please report it "
+            f"with the input and the options; {where})")

@@ -425,7 +425,7 @@ def refuse_huge(free: MultiPolygon, settings: Settings) -> None:
         raise InfeasiblePlan(
             f"the survey would be over {bound / 1000:,.0f} km of legs (free area "
             f"{free.area / 1e6:,.1f} km2 at {settings.spacing:g} m spacing; boustro plans up to "
-            f"{MAX_SURVEY_LENGTH / 1000:,.0f} km): check --spacing and the input's CRS (metres "
+            f"{MAX_SURVEY_LENGTH / 1000:,.0f} km): check `spacing` and the input's CRS (metres "
             "read as degrees?)")
 
 

@@ -636,7 +636,7 @@ if (all && all.isValid()) map.fitBounds(all.pad(0.05));
 
 
 def write_html(layers: Layers, path: str | Path, to_lonlat=None) -> None:
-    from .formats._common import atomic_write
+    from .files import atomic_write
 
     text = leaflet_page(layers, to_lonlat) or html_page(layers)
     atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
@@ -646,7 +646,7 @@ def write_picture(layers: Layers, path: str | Path, to_lonlat=None,
                   background: Background | None = None) -> None:
     """PNG, SVG or HTML by extension, written atomically; ``to_lonlat`` maps local metres to
     lon/lat for the map page's satellite background, ``background`` goes under a picture."""
-    from .formats._common import atomic_write
+    from .files import atomic_write
 
     p = Path(path)
     if p.suffix.lower() == ".html":

@@ -23,12 +23,12 @@ API (JSON), the options of ``boustro plan`` that name no file, with underscores 
 
 from __future__ import annotations
 
-import argparse
 import io
 import json
 import re
 import tempfile
 import zipfile
+from dataclasses import fields
 from pathlib import Path
 
 from starlette.applications import Starlette
@@ -37,17 +37,17 @@ from starlette.requests import Request
 from starlette.responses import HTMLResponse, JSONResponse, Response
 from starlette.routing import Route
 
-from . import cli
-from .errors import BoustroError, MissingExtra
+from .app import SurveyOptions, SurveyRequest, SurveyResult, plan_survey, survey_settings
+from .errors import BoustroError, InvalidSettings, MissingExtra, internal_message, naming
 from .formats import FORMATS, write_output
 from .formats.geojson import parse_geojson, plan_to_geojson
 from .region import EXCLUSION_KINDS
 
 #: Largest request body (bytes): a drawn field with a few thousand vertices is far below.
 MAX_BODY = 2_000_000
-#: The settings the API takes: the command's options (underscores for dashes) that name no file
-#: on the server and print nothing. An allow-list, matched exactly: any other name, an
-#: abbreviation or a ``key=value`` key included, is refused with a 400 naming it.
+#: The settings the API takes: the survey options (:class:`boustro.app.SurveyOptions`) that
+#: name no file on the server and print nothing. An allow-list, matched exactly: any other
+#: name, an abbreviation or a ``key=value`` key included, is refused with a 400 naming it.
 SETTINGS = frozenset({
     "spacing", "margin", "boundary_margin", "fence_margin", "tracking", "angle", "crs",
     "origin",
@@ -86,92 +86,94 @@ class ApiError(Exception):
         self.message, self.status = message, status
 
 
-def request_args(settings: object, fmt: str) -> argparse.Namespace:
-    """The command's options for a plan written as ``fmt``, from the API's ``settings``: the
-    command's defaults, with each allowed setting (:data:`SETTINGS`) converted as the
-    command converts its flag. Never argv: nothing is parsed, so nothing is abbreviated."""
+def request_options(settings: object) -> SurveyOptions:
+    """The survey options of the API's ``settings``: the defaults, with each allowed setting
+    (:data:`SETTINGS`) checked against the option's type (a number, a whole number, true or
+    false, a string, a pair). Never argv: nothing is parsed, so nothing is abbreviated."""
     if not isinstance(settings, dict):
-        raise ApiError("\"settings\" must be an object of the command's options")
-    parser = cli._parser()
-    plan = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
-    actions = {a.dest: a for a in plan.choices["plan"]._actions}
-    args = argparse.Namespace(**{dest: a.default for dest, a in actions.items()
-                                 if dest != "help"})
-    args.command, args.input, args.output, args.format = ("plan", "drawing.geojson",
-                                                          [f"plan{EXTENSIONS[fmt]}"], fmt)
-    args.quiet = True
+        raise ApiError("\"settings\" must be an object of the survey options")
+    types = {f.name: str(f.type) for f in fields(SurveyOptions)}
+    given: dict[str, object] = {}
     for key, value in settings.items():
         if not isinstance(key, str) or key not in SETTINGS:
             raise ApiError(f"{key!r}: not a setting of the API (its settings are the "
                            "command's options with underscores, exactly, and none that "
                            "names a file)")
         if value is not None:
-            setattr(args, key, _setting(actions[key], key, value))
-    if names_file(args.crs):
+            given[key] = _setting(types[key], key, value)
+    if names_file(given.get("crs", "")):
         raise ApiError("crs: a CRS that names a file (init=, grids) is not available here")
-    return args
+    try:
+        return SurveyOptions(**given)
+    except InvalidSettings as e:
+        raise ApiError(api_message(e)) from None
 
 
-def _setting(action: argparse.Action, key: str, value: object) -> object:
-    """``value`` as the command's option ``action`` would hold it; a 400 naming ``key``."""
-    if isinstance(action, argparse._StoreTrueAction):
+def _setting(kind: str, key: str, value: object) -> object:
+    """``value`` as the option of type ``kind`` (its annotation) holds it; a 400 naming
+    ``key``."""
+    if kind == "bool":
         if not isinstance(value, bool):
             raise ApiError(f"{key}: must be true or false, got {value!r}")
         return value
-    if key == "home":  # the command's X,Y text
-        if isinstance(value, list | tuple):
-            value = ",".join(str(v) for v in value)
-        if not isinstance(value, str):
-            raise ApiError(f"{key}: must be [x, y] or \"x,y\", got {value!r}")
-        return value
-    if action.nargs is not None:
-        if not isinstance(value, list | tuple) or len(value) != action.nargs:
-            raise ApiError(f"{key}: must be a list of {action.nargs} numbers, got {value!r}")
-        return [_scalar(action, key, v) for v in value]
-    return _scalar(action, key, value)
+    if kind.startswith("tuple["):
+        if key == "home" and isinstance(value, str):  # the command's X,Y text
+            value = value.split(",")
+        item = "int" if kind.startswith("tuple[int") else "float"
+        if not isinstance(value, list | tuple) or len(value) != 2:
+            raise ApiError(f"{key}: must be a list of 2 numbers, got {value!r}")
+        return tuple(_scalar(item, key, v) for v in value)
+    if kind == "str | float":  # the angle: degrees, or a mode's name
+        return value if isinstance(value, str) else _scalar("float", key, value)
+    return _scalar(kind.split(" | ")[0], key, value)
 
 
-def _scalar(action: argparse.Action, key: str, value: object) -> object:
+def _scalar(kind: str, key: str, value: object) -> object:
     if isinstance(value, bool) or not isinstance(value, str | int | float):
         raise ApiError(f"{key}: must be a number or a string, got {value!r}")
+    convert = {"float": float, "int": int}.get(kind, str)
     try:
-        out = action.type(str(value)) if action.type is not None else str(value)
+        return convert(value) if convert is not int or not isinstance(value, float) else \
+            int(str(value))
     except ValueError:
-        what = {float: "a number", int: "a whole number"}.get(action.type, "valid")
+        what = {"float": "a number", "int": "a whole number"}.get(kind, "valid")
         raise ApiError(f"{key}: must be {what}, got {value!r}") from None
-    if action.choices is not None and out not in action.choices:
-        raise ApiError(f"{key}: must be one of {', '.join(map(str, action.choices))}, got "
-                       f"{value!r}")
-    return out
 
 
-def plan_body(body: object, fmt: str = "geojson") -> cli.Planned:
+def api_message(e: BoustroError) -> str:
+    """An error's message as the API says it: options named by their keys."""
+    if isinstance(e, InvalidSettings):
+        return f"{e.option}: {naming(e.problem, str)}"
+    return naming(str(e), str)
+
+
+def plan_body(body: object, fmt: str = "geojson") -> SurveyResult:
     """Plan a request body as ``boustro plan`` would, for an output of format ``fmt``."""
     if not isinstance(body, dict) or not isinstance(body.get("region"), dict):
         raise ApiError("the body must be {\"region\": <GeoJSON>, \"settings\": {...}}")
-    args = request_args(body.get("settings", {}), fmt)
+    options = request_options(body.get("settings", {}))
     region = body["region"]
     for member in ("crs_proj4", "crs"):
         if names_file(region.get(member, "")):
             raise ApiError(f"region: a {member} that names a file (init=, grids) is not "
                            "available here")
-    ext = EXTENSIONS[fmt]
     try:
         rings = parse_geojson(json.dumps(region), "drawing")
-        _, mission, _ = cli.survey_settings(args)
-        if fmt in ("qgc-plan", "waypoints", "csv", "dji-wpml") and mission is None:
+        request = SurveyRequest(rings, options, (Path(f"plan{EXTENSIONS[fmt]}"),), fmt)
+        if fmt in ("qgc-plan", "waypoints", "csv", "dji-wpml") and survey_settings(
+                options)[1] is None:
             raise ApiError("altitude: a mission file needs an altitude (or a camera with a "
                            "GSD)")
-        return cli.plan_request(args, rings, [Path(f"plan{ext}")])
+        return plan_survey(request)
     except BoustroError as e:
-        raise ApiError(cli.error_message(e, cli._parser())) from None
+        raise ApiError(api_message(e)) from None
 
 
-def export(done: cli.Planned, fmt: str) -> tuple[bytes, str]:
+def export(done: SurveyResult, fmt: str) -> tuple[bytes, str]:
     """The file of format ``fmt`` (bytes and name), written by the command's writer."""
     with tempfile.TemporaryDirectory(prefix="boustro-") as tmp:
         target = Path(tmp) / f"plan{EXTENSIONS[fmt]}"
-        paths = write_output(target, done.result, done.frame, done.mission, fmt, done.north)
+        paths = write_output(target, done.plan, done.frame, done.mission, fmt, done.north)
         if len(paths) == 1:
             return paths[0].read_bytes(), paths[0].name
         buf = io.BytesIO()
@@ -211,7 +213,7 @@ async def api_plan(request: Request) -> Response:
         done = await run_in_threadpool(plan_body, body)
     except ApiError as e:
         return JSONResponse({"error": e.message}, e.status)
-    return JSONResponse(plan_to_geojson(done.result, done.frame))
+    return JSONResponse(plan_to_geojson(done.plan, done.frame))
 
 
 async def api_export(request: Request) -> Response:
@@ -223,7 +225,7 @@ async def api_export(request: Request) -> Response:
     except ApiError as e:
         return JSONResponse({"error": e.message}, e.status)
     except BoustroError as e:
-        return JSONResponse({"error": str(e)}, 400)
+        return JSONResponse({"error": api_message(e)}, 400)
     return Response(data, media_type="application/octet-stream",
                     headers={"Content-Disposition": f'attachment; filename="{name}"'})
 
@@ -305,7 +307,7 @@ async def api_read(request: Request) -> Response:
     except ApiError as e:
         return JSONResponse({"error": e.message}, e.status)
     except BoustroError as e:
-        return JSONResponse({"error": str(e)}, 400)
+        return JSONResponse({"error": api_message(e)}, 400)
 
 
 async def page(request: Request) -> Response:
@@ -316,7 +318,7 @@ async def page(request: Request) -> Response:
 
 async def _fault(request: Request, exc: Exception) -> Response:
     """A fault of ours, as the page shows errors (the server still logs its traceback)."""
-    return JSONResponse({"error": "internal error: " + cli.internal_message(
+    return JSONResponse({"error": "internal error: " + internal_message(
         exc, "the server's log shows where it happened")}, 500)
 
 

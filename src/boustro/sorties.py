@@ -485,13 +485,13 @@ def best_cuts(fl: _Flight, transits: _Transits, vertical: float, limit: float,
         if best[e] is None and (need := _sortie_time(fl, transits, e, e, vertical)) > limit:
             raise InfeasiblePlan(f"leg {e} with its transits needs {need / 60:.1f} min, more "
                                  f"than one battery gives ({limit / 60:.1f} min usable): "
-                                 "raise --endurance or lower --reserve")
+                                 "raise `endurance` or lower `reserve`")
     if best[n - 1] is None:
-        why = ["the mission-item budget (raise --max-items)"] if max_items else []
+        why = ["the mission-item budget (raise `max_items`)"] if max_items else []
         if overlap:
             why.append(f"the battery once each sortie flies {overlap} "
                        f"leg{'s' if overlap > 1 else ''} of the one before again (lower "
-                       "--sortie-overlap)")
+                       "`sortie_overlap`)")
         raise InfeasiblePlan("no cut of the survey into sorties fits " + (
             " or ".join(why) if why else "the battery"))
     cuts, e = [], n - 1

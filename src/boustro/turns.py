@@ -419,4 +419,4 @@ def _no_turn(a, b, r):
     return InfeasiblePlan(f"no fixed-wing turn of radius {r:g} m fits between ({a[0]:.1f}, "
                           f"{a[1]:.1f}) and ({b[0]:.1f}, {b[1]:.1f}) clear of every zone's "
                           "margin and inside the airspace: widen the airspace or the margins' "
-                          "gaps, or use a smaller --turn-radius")
+                          "gaps, or use a smaller `turn_radius`")

@@ -10,8 +10,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import InputError
+from ..files import atomic_write
 from ..region import Rings
-from ._common import atomic_write
 
 READERS = {".geojson": "geojson", ".json": "geojson", ".wkt": "wkt", ".txt": "blocks",
            ".kml": "kml", ".kmz": "kmz"}
@@ -31,7 +31,7 @@ def format_of(path: str | Path, fmt: str | None = None) -> str:
     DJI WPML mission, a plain ``.kmz`` zipped KML)."""
     if fmt:
         if fmt not in FORMATS:
-            raise InputError(f"--format: unknown format {fmt!r} (use {', '.join(FORMATS)})")
+            raise InputError(f"`format`: unknown format {fmt!r} (use {', '.join(FORMATS)})")
         return fmt
     name = Path(path).name.lower()
     if name.endswith(".dji.kmz") or name.endswith(".wpml.kmz"):
@@ -39,7 +39,7 @@ def format_of(path: str | Path, fmt: str | None = None) -> str:
     kind = WRITERS.get(Path(path).suffix.lower())
     if kind is None:
         raise InputError(f"{path}: unknown output extension {Path(path).suffix!r} (use "
-                         f"{', '.join(sorted(WRITERS))}, .dji.kmz, or --format)")
+                         f"{', '.join(sorted(WRITERS))}, .dji.kmz, or `format`)")
     return kind
 
 
@@ -141,7 +141,7 @@ def read_rings(path: str | Path, layer: str | None = None, where: str | None = N
     if p.suffix.lower() in GDAL_EXTENSIONS or (p.is_dir() and p.suffix.lower() == ".gdb"):
         return read_gdal(p, layer, where, crs)
     if layer is not None or where is not None:
-        raise InputError(f"{p}: --layer and --where are for GIS files (.shp, .gpkg, ...)")
+        raise InputError(f"{p}: `layer` and `where` are for GIS files (.shp, .gpkg, ...)")
     if p.is_dir():
         raise InputError(f"{p}: is a folder, not a region file")
     kind = READERS.get(p.suffix.lower())

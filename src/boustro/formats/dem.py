@@ -28,11 +28,11 @@ def read_dem(path: str | Path, frame) -> Terrain:
         raise MissingExtra(f"{path}: reading a DEM", "terrain") from None
     p = Path(path)
     if not p.is_file():
-        raise InputError(f"{p}: no such file (--dem)")
+        raise InputError(f"{p}: no such file (`dem`)")
     try:
         with rasterio.open(p) as src:
             if src.crs is None:
-                raise InputError(f"{p}: the DEM has no CRS (--dem): georeference it first")
+                raise InputError(f"{p}: the DEM has no CRS (`dem`): georeference it first")
             band = src.read(1, masked=True).astype(float).filled(np.nan)
             inverse = ~src.transform
             crs = src.crs.to_string()
@@ -40,7 +40,7 @@ def read_dem(path: str | Path, frame) -> Terrain:
             geographic = src.crs.is_geographic
             lat = min(abs(src.bounds.bottom), abs(src.bounds.top))
     except rasterio.errors.RasterioError as e:
-        raise InputError(f"{p}: cannot be read as a raster ({e}) (--dem)") from None
+        raise InputError(f"{p}: cannot be read as a raster ({e}) (`dem`)") from None
     to_dem = transformer(LONLAT, crs)
 
     def ground(pts: np.ndarray) -> np.ndarray:

@@ -132,16 +132,16 @@ def layer_features(path: str | Path, layer: str | None = None, where: str | None
     except Exception as e:  # GDAL's errors carry their own message
         raise InputError(f"{p}: GDAL cannot open it ({e})") from None
     if layer is not None and layer not in layers:
-        raise InputError(f"{p}: no layer {layer!r} (layers: {', '.join(layers)}) (--layer)")
+        raise InputError(f"{p}: no layer {layer!r} (layers: {', '.join(layers)}) (`layer`)")
     try:
         meta, _, geoms, values = pyogrio.raw.read(p, layer=layer, where=where)
     except Exception as e:
-        what = f" with --where {where!r}" if where else ""
+        what = f" with `where` {where!r}" if where else ""
         raise InputError(f"{p}: GDAL cannot read it{what} ({e})") from None
     layer_crs = meta.get("crs")
     if layer_crs is None and crs in (None, "auto"):
         raise InputError(f"{p}: the layer has no CRS (a Shapefile without its .prj?): say "
-                         "what it is with --crs EPSG:...")
+                         "what it is with `crs` EPSG:...")
     fields = [str(f) for f in meta["fields"]]
     features = []
     for k, wkb in enumerate(geoms):

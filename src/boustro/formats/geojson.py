@@ -17,11 +17,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError, InvalidRegion
+from ..files import atomic_write
 from ..geo import GeoFrame
 from ..model import Plan
 from ..photos import LEVELS
 from ..region import RawRing, Rings
-from ._common import atomic_write
 
 
 def _coords(value: Any, where: str) -> np.ndarray:

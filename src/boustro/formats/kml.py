@@ -13,10 +13,10 @@ import numpy as np
 import simplekml
 
 from ..errors import InputError, InvalidRegion
+from ..files import atomic_write
 from ..geo import GeoFrame
 from ..model import Plan
 from ..region import EXCLUSION_KINDS, RawRing, Rings
-from ._common import atomic_write
 
 NS = {"k": "http://www.opengis.net/kml/2.2"}
 

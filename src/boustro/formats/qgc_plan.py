@@ -18,11 +18,11 @@ from pathlib import Path
 
 import numpy as np
 
+from ..files import atomic_write
 from ..flight import airspace_polygons
 from ..geo import GeoFrame
 from ..mission import FRAME_GLOBAL, FRAME_RELATIVE, Item, MissionSettings
 from ..model import Plan
-from ._common import atomic_write
 
 FIRMWARE = {"px4": 12, "ardupilot": 3, "generic": 0}
 VEHICLE = {"multirotor": 2, "fixed-wing": 1}

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ..files import atomic_write
 from ..geo import GeoFrame
 from ..mission import Item
-from ._common import atomic_write
 
 
 def csv_text(items: list[Item], frame: GeoFrame) -> str:

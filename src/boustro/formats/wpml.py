@@ -20,9 +20,9 @@ from xml.etree import ElementTree as ET
 
 import numpy as np
 
+from ..files import atomic_write
 from ..geo import GeoFrame
 from ..mission import TRIGGER, WAYPOINT, Item, MissionSettings
-from ._common import atomic_write
 
 KML = "http://www.opengis.net/kml/2.2"
 WPML = "http://www.dji.com/wpmz/1.0.2"

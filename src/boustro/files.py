@@ -1,4 +1,5 @@
-"""Shared pieces of the format modules."""
+"""Files written safely, for every writer (the formats, the pictures, the reports): a file
+appears whole or not at all."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-from ..errors import InputError
+from .errors import InputError
 
 
 def atomic_write(path: str | Path, write: Callable[[Path], None]) -> None:
@@ -31,3 +32,6 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> None:
     except BaseException:
         tmp_path.unlink(missing_ok=True)
         raise
+
+
+__all__ = ["atomic_write"]

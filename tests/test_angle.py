@@ -101,10 +101,11 @@ class _StubPool:
 @pytest.mark.parametrize(("took", "started"), [((0.05, 0.01), False), ((0.05, 0.06), True),
                                                ((0.05, 0.06, 0.03), False)])
 def test_the_processes_start_once_every_plan_so_far_was_slow(took, started):
-    from boustro.angle import SLOW_PLAN_S, _Candidates
+    from boustro.angle import SLOW_PLAN_S, _Candidates, _Survey
 
     assert 0.01 < SLOW_PLAN_S <= 0.05  # the premise of the cases: 10 ms quick, 50 ms slow
-    cands = _Candidates({"wind": Wind(0, 0), "vehicle": Vehicle(), "north": 0.0}, None, 8)
+    survey = _Survey(None, None, None, 0.0, None, "auto", 0.0, None, Wind(0, 0), Vehicle())
+    cands = _Candidates(survey, None, 8)
     cands.took = list(took)
     pool = _StubPool()
     cands.prefetcher(pool)([10.0, 20.0])

@@ -42,8 +42,14 @@ def imported(module: str) -> set[str]:
 
 
 def _imports(tree: ast.AST, inner: bool) -> set[str]:
+    # Imports under ``if TYPE_CHECKING:`` name types for annotations and never run.
+    typing_only = {id(n) for block in ast.walk(tree) if isinstance(block, ast.If)
+                   and isinstance(block.test, ast.Name) and block.test.id == "TYPE_CHECKING"
+                   for stmt in block.body for n in ast.walk(stmt)}
     out: set[str] = set()
     for node in ast.walk(tree):
+        if id(node) in typing_only:
+            continue
         if isinstance(node, ast.ImportFrom) and node.level:
             # ``from . import x`` / ``from .x import y``; in a subpackage, ``from ..x``.
             top = node.level == 2 or (node.level == 1 and not inner)
@@ -103,6 +109,8 @@ def test_the_checker_sees_a_subpackages_imports_of_the_package():
     assert _imports(tree, inner=True) == {"render"}
     assert _imports(ast.parse("from . import cli\nfrom .app import z\n"), False) == {
         "cli", "app"}
+    typed = "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from .flight import L\n"
+    assert _imports(ast.parse(typed), False) == set()
 
 
 def test_the_checker_sees_a_lazy_import(tmp_path, monkeypatch):

@@ -16,14 +16,17 @@ from __future__ import annotations
 import math
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from .decompose import lattice, row_intervals
 from .errors import InvalidSettings
+from .flight import Launch
 from .frame import SweepFrame, fewest_legs_angle
-from .planner import SNAP, checked, plan, refuse_huge, spaces_for
+from .model import Plan, Region, Settings
+from .planner import SNAP, Spaces, checked, plan, refuse_huge, spaces_for
 from .wind import FlightTime, Vehicle, Wind, flight_time, pace, u_turn_length
 
 #: Candidates planned in full after scoring: the best few of the coarse grid, then of each
@@ -137,8 +140,10 @@ def _end_shifts(rows: list[np.ndarray]) -> np.ndarray:
                     0.0)
 
 
-def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float = 0.0,
-                 mode: str = "auto", coarse: float = 10.0, progress=None, launch=None,
+def choose_angle(region: Region, settings: Settings, wind: Wind, vehicle: Vehicle, *,
+                 north: float = 0.0, mode: str = "auto", coarse: float = 10.0,
+                 progress: Callable[[int, int], None] | None = None,
+                 launch: Launch | None = None,
                  entry: str = "auto", turnaround: float = 0.0,
                  turn_radius: float | None = None, table: bool = False,
                  exhaustive: bool = False, workers: int | None = None) -> AngleChoice:
@@ -156,9 +161,8 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
     save)."""
     spaces = spaces_for(region, settings)
     refuse_huge(spaces.free, settings)  # before any lattice is laid over it
-    context = {"region": region, "settings": settings, "spaces": spaces, "north": north,
-               "launch": launch, "entry": entry, "turnaround": turnaround,
-               "turn_radius": turn_radius, "wind": wind, "vehicle": vehicle}
+    context = _Survey(region, settings, spaces, north, launch, entry, turnaround, turn_radius,
+                      wind, vehicle)
     cands = _Candidates(context, progress,
                         {"auto": 8, "thorough": 12}.get(mode, 1) if not exhaustive
                         else int(180 / coarse) + 16)
@@ -197,17 +201,45 @@ def choose_angle(region, settings, wind: Wind, vehicle: Vehicle, *, north: float
     return AngleChoice(final, ft, tuple(out), len(cands.cache), len(cands.scores))
 
 
+@dataclass(frozen=True, eq=False)
+class _Survey:
+    """What every candidate angle is planned with (local metres, degrees; see
+    :func:`choose_angle`), in this process or in a worker."""
+
+    region: Region
+    settings: Settings
+    spaces: Spaces
+    north: float
+    launch: Launch | None
+    entry: str
+    turnaround: float
+    turn_radius: float | None
+    wind: Wind
+    vehicle: Vehicle
+
+    def pace(self):
+        """The wind's pace for the entry corners and the order, or ``None`` in calm air."""
+        return pace(self.wind, self.vehicle, self.north) if self.wind.speed > 0 else None
+
+    def plan_at(self, angle: float, checked: bool = False, quick=None) -> tuple[Plan, float]:
+        """The plan at ``angle`` (checked or not) and its estimated flight time (s)."""
+        p = plan(self.region, replace(self.settings, angle=angle), north=self.north,
+                 spaces=self.spaces, check=checked, launch=self.launch, entry=self.entry,
+                 turnaround=self.turnaround, turn_radius=self.turn_radius, pace=quick,
+                 vehicle=self.vehicle)
+        return p, flight_time(p, self.wind, self.vehicle, self.north).total
+
+
 class _Candidates:
     """The angles tried: full plans (``cache``: plan and flight time, unchecked) and lattice
     scores, by angle rounded to a microdegree."""
 
-    def __init__(self, context: dict, progress, expected: int) -> None:
+    def __init__(self, context: _Survey, progress, expected: int) -> None:
         self.c, self.progress, self.expected = context, progress, expected
-        self.cache: dict[float, tuple[object, float]] = {}
+        self.cache: dict[float, tuple[Plan, float]] = {}
         self.scores: dict[float, float] = {}
         self.took: list[float] = []  # seconds each plan made here took
-        wind, vehicle, north = context["wind"], context["vehicle"], context["north"]
-        self.quick = pace(wind, vehicle, north) if wind.speed > 0 else None
+        self.quick = context.pace()
 
     def _done(self) -> None:
         if self.progress is not None:
@@ -217,13 +249,8 @@ class _Candidates:
         a = round(angle % 180.0, 6)
         if a in self.cache and not checked:
             return self.cache[a]
-        c = self.c
         start = time.perf_counter()
-        p = plan(c["region"], replace(c["settings"], angle=a), north=c["north"],
-                 spaces=c["spaces"], check=checked, launch=c["launch"], entry=c["entry"],
-                 turnaround=c["turnaround"], turn_radius=c["turn_radius"], pace=self.quick,
-                 vehicle=c["vehicle"])
-        t = flight_time(p, c["wind"], c["vehicle"], c["north"]).total
+        p, t = self.c.plan_at(a, checked, self.quick)
         self.took.append(time.perf_counter() - start)
         self._done()
         if not checked:
@@ -234,10 +261,9 @@ class _Candidates:
         a = round(angle % 180.0, 6)
         if a not in self.scores:
             c = self.c
-            frame = SweepFrame(a + c["north"])
-            self.scores[a] = estimate(frame.geom_to_sweep(c["spaces"].free),
-                                      c["settings"].spacing, frame, c["wind"], c["vehicle"],
-                                      c["north"])
+            frame = SweepFrame(a + c.north)
+            self.scores[a] = estimate(frame.geom_to_sweep(c.spaces.free), c.settings.spacing,
+                                      frame, c.wind, c.vehicle, c.north)
         return self.scores[a]
 
     def prefetcher(self, pool: _Pool):
@@ -338,28 +364,25 @@ def _workers(workers: int | None, free) -> tuple[int, bool]:
     return (cores, True) if lazy else (1, False)
 
 
-_CONTEXT: dict = {}
+#: The survey a worker process plans candidates of (set once, as it starts).
+_WORKER: list[_Survey] = []
 
 
-def _init(context: dict) -> None:
-    _CONTEXT.clear()
-    _CONTEXT.update(context)
+def _init(context: _Survey) -> None:
+    _WORKER[:] = [context]
 
 
 def _plan_angle(angle: float):
     """One candidate planned in full (unchecked), in a worker process."""
-    c = _CONTEXT
-    quick = pace(c["wind"], c["vehicle"], c["north"]) if c["wind"].speed > 0 else None
-    p = plan(c["region"], replace(c["settings"], angle=angle), north=c["north"],
-             spaces=c["spaces"], check=False, launch=c["launch"], entry=c["entry"],
-             turnaround=c["turnaround"], turn_radius=c["turn_radius"], pace=quick)
-    return angle, p, flight_time(p, c["wind"], c["vehicle"], c["north"]).total
+    c = _WORKER[0]
+    p, t = c.plan_at(angle, quick=c.pace())
+    return angle, p, t
 
 
 class _Pool:
     """Processes for the candidates' full plans, or none (``parallel`` False)."""
 
-    def __init__(self, context: dict, workers: tuple[int, bool]) -> None:
+    def __init__(self, context: _Survey, workers: tuple[int, bool]) -> None:
         self.context, (self.workers, self.lazy), self.pool = context, workers, None
 
     @property

@@ -11,6 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
 from shapely.geometry import LineString, MultiPolygon, Polygon
@@ -18,6 +19,10 @@ from shapely.ops import unary_union
 
 from .errors import InvalidSettings
 from .geometry import polyline_length
+
+if TYPE_CHECKING:  # (types only: the stages that make them import this module)
+    from .flight import Launch
+    from .terrain import Profile
 
 
 @dataclass(frozen=True, eq=False)
@@ -253,21 +258,25 @@ class Plan:
     #: More summary entries from later stages (estimated time, wind, camera), JSON-ready.
     info: tuple[tuple[str, object], ...] = field(default=())
     #: The launch (:class:`boustro.flight.Launch`) when a home was given, else ``None``.
-    launch: object = None
+    launch: Launch | None = None
     #: Stretches of the path from which a straight return to launch crosses a zone's margin.
     rtl_unsafe: tuple[np.ndarray, ...] = field(default=())
     #: Where the aircraft may fly when that is more than the field (a launch point, or a
     #: fixed-wing's room to turn): the missions' inclusion fence. ``None``: the field.
-    airspace: object = None
+    airspace: MultiPolygon | None = None
     #: The terrain-following profile (:class:`boustro.terrain.Profile`) with a DEM, else
     #: ``None`` (altitudes relative to the launch point, flat ground assumed).
-    terrain: object = None
+    terrain: Profile | None = None
     #: The missions' inclusion fence (MultiPolygon): every point flown lies at least
     #: ``settings.fence_margin`` inside it (see :func:`boustro.flight.fence_for`).
-    fence: object = None
+    fence: MultiPolygon | None = None
     #: The field by how many photos see it (with a camera): ``(photos, MultiPolygon)`` for
     #: 0 to 4 photos and for 5 or more (:meth:`boustro.photos.Overlap.classes`).
     overlap: tuple[tuple[int, MultiPolygon], ...] = field(default=())
+    #: Every zone grown by its margin (local metres), as the planner kept out of it: the later
+    #: stages (sorties, a crosshatch's join) route and check against the same. ``None``: a
+    #: plan made by hand, whose stages compute it (:func:`boustro.freespace.dilated_zones`).
+    dilated: MultiPolygon | None = None
 
     @property
     def length(self) -> float:

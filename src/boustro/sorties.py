@@ -200,7 +200,8 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
     if overlap < 0:
         raise InvalidSettings("overlap", f"must be a whole number of legs >= 0, got {overlap}")
     launch, warnings = _launch(plan)
-    dilated = dilated_zones(plan.region, plan.settings)
+    dilated = plan.dilated if plan.dilated is not None else dilated_zones(plan.region,
+                                                                          plan.settings)
     space = (home_space(launch.airspace, dilated, plan.free_space) if plan.region.zones
              else launch.airspace)
     fl = _flight(plan, wind, vehicle, north, budget.per_leg)

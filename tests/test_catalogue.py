@@ -12,8 +12,8 @@ import pytest
 
 import boustro
 from boustro import errors
-from boustro.main import main
 from boustro.formats import read_rings
+from boustro.main import main
 from boustro.planner import north_of
 from boustro.region import prepare_region
 

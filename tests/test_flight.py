@@ -16,9 +16,9 @@ from pyproj import Transformer
 from shapely.geometry import LineString, MultiLineString, Point, Polygon, box, shape
 
 import boustro
-from boustro.main import main
 from boustro.errors import InvalidSettings
 from boustro.flight import launch_for, rtl_share
+from boustro.main import main
 from conftest import rect, region, shared, tightest_radius
 
 

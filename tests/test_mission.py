@@ -18,8 +18,8 @@ from shapely.geometry import LineString, MultiPolygon, Polygon, box, shape
 
 import boustro
 from boustro.check import check_track
-from boustro.main import main
 from boustro.geo import origin_frame
+from boustro.main import main
 from boustro.mission import LAND, RTL, TAKEOFF, WAYPOINT, Item, flown_track
 from conftest import rect, region, shared
 

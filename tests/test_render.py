@@ -13,8 +13,8 @@ from xml.etree import ElementTree as ET
 import pytest
 
 import boustro
-from boustro.main import main
 from boustro.formats import read_rings
+from boustro.main import main
 from boustro.planner import north_of
 from boustro.region import prepare_region
 from boustro.render import html_page, layers_from_geojson, layers_of, leaflet_page, write_picture

@@ -19,9 +19,9 @@ from hypothesis import HealthCheck, given, settings
 from shapely.geometry import LineString, MultiLineString
 
 import boustro
-from boustro.main import main
 from boustro.errors import InfeasiblePlan, InvalidSettings
 from boustro.flight import launch_for
+from boustro.main import main
 from boustro.sorties import Battery, Budget, fewest_sorties, split_sorties
 from boustro.wind import Vehicle, Wind
 from conftest import shared

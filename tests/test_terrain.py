@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 from pyproj import Transformer
 
-from boustro.main import main
 from boustro.errors import InfeasiblePlan, InvalidSettings
+from boustro.main import main
 from boustro.terrain import Following, Terrain, follow
 from conftest import shared
 

@@ -122,7 +122,7 @@ def _end_shifts(rows: list[np.ndarray]) -> np.ndarray:
     if not len(lower):
         return np.zeros(0)
     # Search row k + 1 alone: offset every row's ends by a span per row so the rows' x ranges
-    # never mix (as decompose._united does), then one searchsorted over all of them.
+    # never mix (as decompose.intervals._united does), then one searchsorted over all of them.
     span = float(np.ptp(iv)) + 1.0 if len(iv) else 1.0
     shift = row * span
     x0, x1 = iv[:, 0] + shift, iv[:, 1] + shift

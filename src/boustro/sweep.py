@@ -38,7 +38,7 @@ class CellLegs:
     #: turnaround (``None``: at the leg's ends).
     ends: np.ndarray | None = None
     #: Per row, the ``(m, 2)`` points a leg flies between its ends, left to right, where it
-    #: steps off its row past a wiggle (see :func:`boustro.decompose._bridged`); else none.
+    #: steps off its row past a wiggle (see :func:`boustro.decompose.settle._bridged`); else none.
     vias: tuple[np.ndarray, ...] = ()
 
 

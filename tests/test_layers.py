@@ -121,13 +121,51 @@ def test_the_checker_sees_a_lazy_import(tmp_path, monkeypatch):
 
 
 def test_units_stay_small():
-    """No function over 80 lines, no class over 200 (a unit that outgrows a screen has a
-    seam)."""
+    """No function over 80 lines of code, no class over 200 (a unit that outgrows a screen
+    has a seam); a docstring's lines (its contract and examples) are not code."""
     big = []
     for f in sorted(PACKAGE.rglob("*.py")):
         for node in ast.walk(ast.parse(f.read_text())):
             if isinstance(node, ast.FunctionDef | ast.ClassDef):
                 limit = 200 if isinstance(node, ast.ClassDef) else 80
-                if node.end_lineno - node.lineno + 1 > limit:
+                first = node.body[0]
+                doc = (first.end_lineno - first.lineno + 1 if isinstance(first, ast.Expr)
+                       and isinstance(first.value, ast.Constant)
+                       and isinstance(first.value.value, str) else 0)
+                if node.end_lineno - node.lineno + 1 - doc > limit:
                     big.append(f"{f.name}:{node.name}")
     assert big == []
+
+
+def test_every_module_declares_its_public_names():
+    """``__all__`` in every module: each name in it is defined there (or imported to be
+    re-exported), and every public function, class and constant defined there is in it."""
+    wrong = {}
+    for f in sorted(PACKAGE.rglob("*.py")):
+        if f.name == "__main__.py":
+            continue
+        tree = ast.parse(f.read_text())
+        declared = None
+        defined, imported_names = set(), set()
+        for node in tree.body:
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef):
+                defined.add(node.name)
+            elif isinstance(node, ast.Assign | ast.AnnAssign):
+                targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                for t in targets:
+                    names = [t] if isinstance(t, ast.Name) else getattr(t, "elts", [])
+                    for n in names:
+                        if isinstance(n, ast.Name) and n.id == "__all__":
+                            declared = set(ast.literal_eval(node.value))
+                        elif isinstance(n, ast.Name):
+                            defined.add(n.id)
+            elif isinstance(node, ast.ImportFrom):
+                imported_names |= {a.asname or a.name for a in node.names}
+        public = {n for n in defined if not n.startswith("_")}
+        if "__getattr__" in defined:  # names made on first use (the package's lazy ones)
+            imported_names |= declared or set()
+        if declared is None or declared - defined - imported_names or public - declared:
+            wrong[str(f.relative_to(PACKAGE))] = (None if declared is None else sorted(
+                (declared - defined - imported_names) | (public - declared)))
+    assert wrong == {}, wrong
+

@@ -158,7 +158,38 @@ def choose_angle(region: Region, settings: Settings, wind: Wind, vehicle: Vehicl
     ``workers``: processes for the full plans of each round (default: two on a big free space,
     see :data:`BIG`; on a smaller one, two once its first two plans each took
     :data:`SLOW_PLAN_S` or more, else one: starting a pool costs more than quick plans
-    save)."""
+    save).
+
+    Parameters
+    ----------
+    region : Region
+        The field, local metres.
+    settings : Settings
+        Spacing and margins; its angle is not used (``mode`` says it).
+    wind : Wind
+        The wind (m/s, degrees it blows from).
+    vehicle : Vehicle
+        How the aircraft flies (airspeed, limits).
+
+    Returns
+    -------
+    AngleChoice
+        The checked plan at the chosen angle, its flight time and the candidates compared.
+
+    Raises
+    ------
+    InvalidSettings
+        A ``mode`` that is no mode and no number of degrees (``angle``).
+
+    Examples
+    --------
+    >>> import boustro
+    >>> from boustro.wind import Vehicle, Wind
+    >>> field = boustro.region_from_polygon([(0, 0), (200, 0), (200, 120), (0, 120)])
+    >>> c = choose_angle(field, boustro.Settings(spacing=20), Wind(0, 0), Vehicle(5.0))
+    >>> c.plan.angle, c.plan.check.ok
+    (90.0, True)
+    """
     spaces = spaces_for(region, settings)
     refuse_huge(spaces.free, settings)  # before any lattice is laid over it
     context = _Survey(region, settings, spaces, north, launch, entry, turnaround, turn_radius,
@@ -419,3 +450,18 @@ class _Pool:
         if self.pool is not None:
             self.pool.shutdown()
 
+
+__all__ = [
+    "BIG",
+    "FULL_COARSE",
+    "FULL_FINE",
+    "MODES",
+    "SLOW_PLAN_S",
+    "THOROUGH_FINE",
+    "AngleChoice",
+    "Candidate",
+    "choose_angle",
+    "estimate",
+    "explain",
+    "perpendicular_to_wind",
+]

@@ -207,7 +207,44 @@ def check_request(request: SurveyRequest) -> MissionSettings | None:
 def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> SurveyResult:
     """Plan ``request`` (checked first, :func:`check_request`): the region from its rings,
     the launch point, the sweep angle, a crosshatch's second grid, sorties, terrain, the
-    missions as flown checked before any file is written, the photos and the report."""
+    missions as flown checked before any file is written, the photos and the report.
+
+    Parameters
+    ----------
+    request : SurveyRequest
+        The rings read from the input, the options and the files to write.
+    progress : callable, optional
+        ``progress(done, total)`` after each candidate angle planned.
+
+    Returns
+    -------
+    SurveyResult
+        The checked plan, the frame back to the input's CRS and the report.
+
+    Raises
+    ------
+    InvalidSettings
+        An option out of range (naming it by its Python name).
+    InputError
+        A file that cannot be read.
+    InfeasiblePlan
+        No safe survey exists under these margins.
+    SafetyCheckFailed
+        A mission as flown would break a margin (nothing is written).
+
+    Examples
+    --------
+    A 200 x 120 m field in local metres, legs east-west 20 m apart:
+
+    >>> import numpy as np
+    >>> from boustro.region import RawRing, Rings
+    >>> field = Rings((RawRing(np.array([(0, 0), (200, 0), (200, 120), (0, 120.0)]),
+    ...                        "field"),), crs="local")
+    >>> done = plan_survey(SurveyRequest(field, SurveyOptions(spacing=20, angle=90,
+    ...                                                       crs="local")))
+    >>> len(done.plan.legs), done.report["coverage_of_free_space"] > 0.99
+    (6, True)
+    """
     check_request(request)
     o, rings = request.options, request.rings
     settings, mission, info = survey_settings(o)
@@ -673,7 +710,7 @@ def _photo_options_ok(o: SurveyOptions, mission, overlap_map: Path | None) -> No
                                   "`image`) and `altitude` or `gsd`")
 
 
-__all__ = ["CHOICES", "FILE_OPTIONS", "NAVIGATION_KEYS", "SurveyOptions", "SurveyRequest",
-           "SurveyResult", "camera_of", "check_request", "navigation", "option_names",
-           "plan_survey", "sortie_settings", "survey_settings", "vehicle_of", "with_zones",
-           "write_survey"]
+__all__ = ["CHOICES", "FILE_OPTIONS", "NAVIGATION_KEYS", "Progress", "SurveyOptions",
+           "SurveyRequest", "SurveyResult", "camera_of", "check_request", "navigation",
+           "option_names", "plan_survey", "sortie_settings", "survey_settings", "vehicle_of",
+           "with_zones", "write_survey"]

@@ -398,3 +398,7 @@ def _write_gpkg(outdir: Path, fields: list[tuple[str, str]], rows: dict, crs) ->
                       [np.array(cols[c], dtype=object) for c in COLUMNS], list(COLUMNS),
                       layer="summary", driver="GPKG", geometry_type="Unknown",
                       crs=crs or "EPSG:4326")
+
+
+__all__ = ["COLUMNS", "EXTENSIONS", "add_command", "batch", "command", "features", "plan_one",
+           "run", "safe_name", "zone_features"]

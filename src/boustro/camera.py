@@ -94,3 +94,6 @@ def preset(name: str, portrait: bool = False) -> Camera:
     cam = table[name][0]
     return Camera(cam.sensor_width, cam.sensor_height, cam.focal, cam.image_width,
                   cam.image_height, portrait, cam.name)
+
+
+__all__ = ["DEFAULT_FRONT_OVERLAP", "DEFAULT_SIDE_OVERLAP", "Camera", "preset", "presets"]

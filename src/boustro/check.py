@@ -237,3 +237,6 @@ def _coverage(free: MultiPolygon, parts, settings: Settings):
         c = g.representative_point()
         gaps.append((c.x, c.y, float(g.area)))
     return covered, gaps
+
+
+__all__ = ["ROUNDED_TOL", "check_plan", "check_track"]

@@ -208,4 +208,4 @@ def _print_result(args: argparse.Namespace, parser: argparse.ArgumentParser, res
         print(f"  wrote {out}")
 
 
-__all__ = ["DESCRIPTION", "add_commands", "request_of", "run"]
+__all__ = ["DESCRIPTION", "PLAN_EPILOG", "add_commands", "request_of", "run"]

@@ -207,3 +207,6 @@ def _clear(line: LineString, kind: str, room: dict) -> bool:
     free = room["free"]
     return free is None or kind not in (PieceKind.CONNECTION, PieceKind.TRANSITION) or \
         free.covers(line)
+
+
+__all__ = ["BRAKE_AT", "MOVABLE", "ROUNDS", "SLACK", "breaches", "clear_corners"]

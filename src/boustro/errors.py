@@ -99,3 +99,17 @@ def internal_message(e: Exception, where: str) -> str:
     and ``where`` to see more (each front end says how)."""
     return (f"{type(e).__name__}: {e} (a fault in boustro, not in the input: please report it "
             f"with the input and the options; {where})")
+
+
+__all__ = [
+    "OPTION",
+    "BoustroError",
+    "InfeasiblePlan",
+    "InputError",
+    "InvalidRegion",
+    "InvalidSettings",
+    "MissingExtra",
+    "SafetyCheckFailed",
+    "internal_message",
+    "naming",
+]

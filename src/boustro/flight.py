@@ -64,7 +64,42 @@ def launch_for(region: Region, settings: Settings, home: tuple[float, float],
 
     A given ``airspace`` is the inclusion fence, never flown outside: the aircraft flies in it
     shrunk by ``settings.fence_margin``, which must hold home. By default the airspace is
-    the field's outline, with the convex hull of outline and home when home is outside it."""
+    the field's outline, with the convex hull of outline and home when home is outside it.
+
+    Parameters
+    ----------
+    region : Region
+        The field, local metres.
+    settings : Settings
+        Its margins (the fence margin among them).
+    home : tuple of float
+        The launch point, local metres.
+    airspace : shapely geometry, optional
+        Where the aircraft may fly (local metres); default as above.
+    finish : {"land", "rtl"}
+        Land at home, or return to launch.
+
+    Returns
+    -------
+    Launch
+
+    Raises
+    ------
+    InvalidSettings
+        Home not finite, in a zone's margin, or outside the airspace (``home``), or an
+        airspace that does not hold the field (``airspace``).
+
+    Examples
+    --------
+    From 20 m west of the field's south-west corner, to there and back:
+
+    >>> import boustro
+    >>> field = boustro.region_from_polygon([(0, 0), (200, 0), (200, 120), (0, 120)])
+    >>> s = boustro.Settings(spacing=20, margin=5, angle=90)
+    >>> p = boustro.plan(field, s, launch=launch_for(field, s, (-20.0, 0.0)))
+    >>> p.parts[0][0].tolist(), p.parts[0][-1].tolist()
+    ([-20.0, 0.0], [-20.0, 0.0])
+    """
     x, y = (float(v) for v in home)
     if not (math.isfinite(x) and math.isfinite(y)):
         raise InvalidSettings("home", f"must be two finite coordinates, got {home!r}")
@@ -227,3 +262,22 @@ def wider_helps(region: Region, dilated: BaseGeometry, a: np.ndarray, b: np.ndar
         if part.distance(pa) < 1e-6:
             return part.distance(pb) < 1e-6
     return False
+
+
+__all__ = [
+    "ENTRIES",
+    "FINISHES",
+    "MAX_HOME_DISTANCE",
+    "RTL_MAX_SAMPLES",
+    "RTL_STEP",
+    "Launch",
+    "airspace_polygons",
+    "entry_target",
+    "fence_for",
+    "home_space",
+    "launch_for",
+    "no_route_home",
+    "rtl_share",
+    "rtl_warnings",
+    "wider_helps",
+]

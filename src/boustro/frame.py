@@ -65,3 +65,6 @@ def fewest_legs_angle(geom: BaseGeometry) -> float:
         if best == math.inf or width < best - 1e-9 * max(best, 1.0):
             best, best_dir = width, u
     return heading_of(best_dir)
+
+
+__all__ = ["SweepFrame", "fewest_legs_angle", "heading_of"]

@@ -246,3 +246,16 @@ def frame_for(rings: list[tuple[str, np.ndarray]], declared: str | None, crs: st
     lon, lat = transformer(src.to_wkt(), LONLAT).transform(pts[:, 0], pts[:, 1])
     f = lonlat_frame(np.column_stack([lon, lat]))
     return GeoFrame(choice, f.local, f.lon_shift)
+
+
+__all__ = [
+    "LONLAT",
+    "GeoFrame",
+    "NotPlaced",
+    "check_lonlat",
+    "frame_for",
+    "local_frame",
+    "lonlat_frame",
+    "origin_frame",
+    "transformer",
+]

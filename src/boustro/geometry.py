@@ -305,3 +305,10 @@ def _sampled_coverage(
     squares = shapely.box(gx[miss] - h / 2, gy[miss] - h / 2, gx[miss] + h / 2, gy[miss] + h / 2)
     gaps = shapely.intersection(shapely.union_all(squares), area)
     return share * area.area, polygons_of(gaps)
+
+
+__all__ = ["CHECK_TOL", "EXACT_COVERAGE_SEGMENTS", "MAX_SAMPLES", "NOISE", "REL_EPS",
+           "SWATH_NUDGE", "as_multipolygon", "as_ring", "coverage", "drop_degenerate", "extent",
+           "lines_of", "linework_distance", "oriented", "points_in_ring", "polygons_of",
+           "polyline_length", "rotation", "segments_of", "signed_area", "swath", "turn_cross",
+           "unrepeated"]

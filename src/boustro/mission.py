@@ -260,3 +260,22 @@ class _Heights:
             items.append(Item(WAYPOINT, FRAME_GLOBAL, (0.0, 0.0, 0.0, 0.0), px, py, pz,
                               kind="terrain", agl=self.altitude))
 
+
+__all__ = [
+    "FRAME_GLOBAL",
+    "FRAME_MISSION",
+    "FRAME_RELATIVE",
+    "LAND",
+    "RTL",
+    "SPEED",
+    "TAKEOFF",
+    "TRIGGER",
+    "WAYPOINT",
+    "Item",
+    "MissionSettings",
+    "camera_on",
+    "camera_stretches",
+    "checked_items",
+    "flown_track",
+    "mission_items",
+]

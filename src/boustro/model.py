@@ -328,3 +328,7 @@ class Plan:
             "warnings": list(self.warnings),
             **dict(self.info),
         }
+
+
+__all__ = ["Cell", "CheckReport", "Leg", "Piece", "PieceKind", "Plan", "Region", "Ring",
+           "Settings", "Zone"]

@@ -430,3 +430,16 @@ def _taut(chain: np.ndarray, side: float) -> np.ndarray:
             out.pop()
         out.append(p)
     return np.array(out)
+
+
+__all__ = [
+    "CROWD",
+    "DENSE",
+    "SLACK",
+    "SMOOTH",
+    "PathTree",
+    "Router",
+    "along_wall",
+    "path_length",
+    "segments_inside",
+]

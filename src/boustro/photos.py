@@ -246,6 +246,5 @@ def photo_summary(photos: Photos, ov: Overlap, free: BaseGeometry, place,
     }
 
 
-__all__ = ["LEVELS", "Overlap", "Photos", "camera_runs", "overlap", "photo_summary", "photos_of",
-           "positions",
-           "resolution"]
+__all__ = ["LEVELS", "MAX_CELLS", "Overlap", "Photos", "camera_runs", "overlap", "photo_summary",
+           "photos_of", "positions", "resolution"]

@@ -190,6 +190,40 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     ``check=False`` skips the self-check (for comparing candidate angles only: such a plan
     says it is unchecked, no writer accepts it, and its straight-RTL share is ``None`` until
     :func:`checked`).
+
+    Parameters
+    ----------
+    region : Region
+        The field and its zones, local metres (:func:`boustro.region.build_region`).
+    settings : Settings
+        Spacing, margins (metres) and the sweep angle (degrees from north; ``None``: the
+        fewest legs).
+    north, spaces, check, launch, entry, turnaround, turn_radius, pace, vehicle
+        As above.
+
+    Returns
+    -------
+    Plan
+        Legs, pieces and flight parts in local metres, with the self-check's report.
+
+    Raises
+    ------
+    InfeasiblePlan
+        The margins leave no free space, or no safe way joins home and the survey.
+    SafetyCheckFailed
+        The independent check found a broken invariant (never expected).
+
+    Examples
+    --------
+    A 200 x 120 m field with a 40 m shed in it, legs east-west 20 m apart:
+
+    >>> import boustro
+    >>> field = [(0, 0), (200, 0), (200, 120), (0, 120)]
+    >>> shed = [(80, 40), (120, 40), (120, 80), (80, 80)]
+    >>> p = plan(boustro.region_from_polygon(field, [shed]),
+    ...          boustro.Settings(spacing=20, margin=5, angle=90))
+    >>> len(p.legs), len(p.cells), p.check.ok, round(p.check.min_zone_clearance, 2)
+    (8, 2, True, 5.0)
     """
     spaces = spaces if spaces is not None else spaces_for(region, settings)
     free = spaces.free  # the whole free space: the coverage counts what a skip cost
@@ -791,3 +825,8 @@ def north_of(region: Region, frame: GeoFrame) -> float:
     """Bearing of true north in the planning grid at the region's centre (degrees)."""
     c = region.outline.centroid
     return frame.grid_north(c.x, c.y)
+
+
+__all__ = ["COVERAGE_GOAL", "GAP_AREA", "GAP_ROUNDS", "MAX_SURVEY_LENGTH", "SNAP", "Spaces",
+           "check_turnaround", "checked", "crosshatched", "no_way_in", "north_of", "paths_of",
+           "plan", "pocket_list", "pockets_warning", "refuse_huge", "spaces_for", "verified"]

@@ -418,3 +418,7 @@ def prepare_region(rings: Rings, crs: str = "auto",
     if rings.warnings:
         region = replace(region, warnings=tuple(rings.warnings) + region.warnings)
     return region, frame
+
+
+__all__ = ["BOUNDARY_KINDS", "EXCLUSION_KINDS", "MAX_RINGS", "MAX_VERTICES", "PointMap",
+           "RawRing", "Rings", "build_region", "clean_ring", "prepare_region"]

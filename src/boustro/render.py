@@ -656,8 +656,10 @@ def write_picture(layers: Layers, path: str | Path, to_lonlat=None,
                                      background=background))
 
 
-__all__ = ["Background", "Layers", "draw", "html_page", "layers_from_geojson", "layers_of",
-           "leaflet_page", "load_background", "write_picture"]
+__all__ = ["CELL_COLOURS", "FLIGHT_COLOURS", "LEAFLET_NAMES", "LEAFLET_STYLES", "OVERLAP_COLOURS",
+           "SATELLITE_TILES", "Background", "Layers", "draw", "html_page", "layers_from_geojson",
+           "layers_of", "leaflet_page", "load_background", "write_html", "write_overlap",
+           "write_picture", "write_profile"]
 
 
 def write_profile(profile, path: str | Path) -> None:

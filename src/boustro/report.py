@@ -184,3 +184,6 @@ def survey_report(result: Plan, total_time_s: float, trigger_distance: float | N
                 s["photos"] = int(sum(int(leg.length // trigger_distance) + 1
                                       for leg in result.legs if leg.part == s["sortie"] - 1))
     return rep
+
+
+__all__ = ["summary_rows", "summary_table", "survey_report"]

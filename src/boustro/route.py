@@ -261,3 +261,6 @@ def _hop(a: np.ndarray, b: np.ndarray, free: Router, transit, made: dict) -> Hop
             if p is not None:
                 return Hop(HopKind.TRANSIT, p)
     return Hop(HopKind.BREAK, None)
+
+
+__all__ = ["FEW_CELLS", "Hop", "HopKind", "Route", "cost_bound", "route"]

@@ -346,3 +346,8 @@ def serve(host: str = "127.0.0.1", port: int = 8765, open_browser: bool = False)
     print(f"boustro: serving the planner at http://{host}:{port}/ (Ctrl-C to stop)")
     uvicorn.run(create_app(), host=host, port=port, log_level="warning")
     return 0
+
+
+__all__ = ["ALIASES", "EXTENSIONS", "MAX_BODY", "SETTINGS", "ApiError", "api_export",
+           "api_message", "api_plan", "api_read", "create_app", "drawing_of", "export",
+           "names_file", "page", "plan_body", "request_options", "serve"]

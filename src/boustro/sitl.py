@@ -352,3 +352,18 @@ def judge(plan: dict, flight: Flight) -> Judgement:
         None if zones is None else float(shapely.distance(zones, truth).min()),
         float(outside.max()), float(np.where(outside > 0, 0.0, room).min()), flight.breaches,
         flight.accepted)
+
+
+__all__ = [
+    "AUTO",
+    "FENCE_EXCLUSION",
+    "FENCE_INCLUSION",
+    "GUIDED",
+    "Flight",
+    "Judgement",
+    "binary",
+    "fly",
+    "judge",
+    "local_track",
+    "plan_items",
+]

@@ -194,9 +194,49 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
     ``budget``; ``overlap`` legs at the end of a sortie are flown again at the start of the
     next. The result's flight parts are the sorties, its info carries the ``sorties`` table.
 
-    Raises :class:`~boustro.errors.InfeasiblePlan` when a single leg with its transits does
-    not fit one battery, and :class:`~boustro.errors.SafetyCheckFailed` when the check of the
-    result fails."""
+    Parameters
+    ----------
+    plan : Plan
+        A checked plan, best with a launch point (local metres).
+    wind, vehicle
+        The time model's wind and aircraft (:func:`boustro.wind.flight_time`).
+    battery : Battery or None
+        Endurance (minutes), reserve and vertical speeds; ``None``: cut by ``budget`` only.
+    budget : Budget
+        Mission items per file.
+    altitude : float
+        Metres above home, for the climbs and descents.
+
+    Returns
+    -------
+    Plan
+        One flight part per sortie, each from home and back; ``info["sorties"]`` their
+        times (s), lengths and legs.
+
+    Raises
+    ------
+    InfeasiblePlan
+        A single leg with its transits does not fit one battery.
+    SafetyCheckFailed
+        The check of the result fails.
+
+    Examples
+    --------
+    A 200 x 120 m field from a launch point west of it, on 5-minute batteries:
+
+    >>> import boustro
+    >>> from boustro.flight import launch_for
+    >>> from boustro.wind import Vehicle, Wind
+    >>> field = boustro.region_from_polygon([(0, 0), (200, 0), (200, 120), (0, 120)],
+    ...                                     [[(80, 40), (120, 40), (120, 80), (80, 80)]])
+    >>> s = boustro.Settings(spacing=20, margin=5, angle=90)
+    >>> p = boustro.plan(field, s, launch=launch_for(field, s, (-20.0, 0.0)))
+    >>> cut = split_sorties(p, Wind(0, 0), Vehicle(5.0), battery=Battery(5.0, 0.2))
+    >>> [s["legs"] for s in dict(cut.info)["sorties"]]
+    [2, 4, 2]
+    >>> all(s["time_s"] <= Battery(5.0, 0.2).planned_s for s in dict(cut.info)["sorties"])
+    True
+    """
     if overlap < 0:
         raise InvalidSettings("overlap", f"must be a whole number of legs >= 0, got {overlap}")
     launch, warnings = _launch(plan)
@@ -626,3 +666,20 @@ def _assemble(plan: Plan, fl: _Flight, cuts: list[tuple[int, int]], transits: _T
         parts.append(unrepeated(np.vstack(chunks), 1e-9))
     return replace(plan, legs=tuple(legs), pieces=tuple(pieces), flight=tuple(flight),
                    parts=tuple(parts), launch=launch)
+
+
+__all__ = [
+    "ARDUCOPTER",
+    "AUTOPILOT_ITEMS",
+    "NAVIGATION",
+    "TERRAIN_MODEL_ERROR",
+    "VERTICAL",
+    "Battery",
+    "Budget",
+    "Sortie",
+    "best_cuts",
+    "fewest_sorties",
+    "greedy_cuts",
+    "longest_of",
+    "split_sorties",
+]

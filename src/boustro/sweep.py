@@ -249,3 +249,7 @@ def zigzag(cl: CellLegs, from_bottom: bool, from_left: bool) -> Zigzag | None:
         prev = i
     return Zigzag(unrepeated(np.array(pts, float)), tuple(legs), tuple(conns), tuple(turns),
                   tuple(vias))
+
+
+__all__ = ["COLLINEAR", "CellLegs", "Zigzag", "connect", "flown_back", "straighten",
+           "turnaround_ends", "zigzag"]

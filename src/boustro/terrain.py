@@ -210,3 +210,6 @@ def check_profile(profile: Profile) -> list[str]:
     if low < need - 1e-6:
         return [f"the path comes {low:.1f} m above the ground (minimum clearance {need:g} m)"]
     return []
+
+
+__all__ = ["Following", "Profile", "Terrain", "check_profile", "follow", "height_above"]

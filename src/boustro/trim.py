@@ -105,3 +105,6 @@ def _round(pts: np.ndarray, prv: np.ndarray, nxt: np.ndarray, alive: np.ndarray,
     blocked = np.zeros(len(cand), bool)
     blocked[hits_t[~own]] = True
     return cand[~blocked]
+
+
+__all__ = ["trim_teeth", "width"]

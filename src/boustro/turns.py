@@ -420,3 +420,6 @@ def _no_turn(a, b, r):
                           f"{a[1]:.1f}) and ({b[0]:.1f}, {b[1]:.1f}) clear of every zone's "
                           "margin and inside the airspace: widen the airspace or the margins' "
                           "gaps, or use a smaller `turn_radius`")
+
+
+__all__ = ["STEP", "dubins_paths", "fly_turns", "heading", "turn"]

@@ -38,3 +38,6 @@ def page_html() -> str:
             .replace("/*LEAFLET_JS*/", script("leaflet", "leaflet.js"))
             .replace("/*GEOMAN_JS*/", script("geoman", "leaflet-geoman.js"))
             .replace("/*CAMERAS*/[]", json.dumps(sorted(presets()))))
+
+
+__all__ = ["page_html"]

@@ -455,7 +455,42 @@ def pieces_time(plan, kind: str, wind: Wind, vehicle: Vehicle, north: float = 0.
 
 
 def flight_time(plan, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> FlightTime:
-    """Estimated flight time of a :class:`~boustro.model.Plan` (see the module docstring)."""
+    """Estimated flight time of a :class:`~boustro.model.Plan` (see the module docstring).
+
+    Parameters
+    ----------
+    plan : Plan
+        The plan (local metres).
+    wind : Wind
+        Wind speed (m/s) and the direction it blows from (degrees clockwise from north).
+    vehicle : Vehicle
+        Airspeed (m/s) and the autopilot's limits.
+    north : float
+        The bearing of true north in the planning grid (degrees).
+
+    Returns
+    -------
+    FlightTime
+        Seconds in all and by kind (legs, connections, transitions, corners).
+
+    Raises
+    ------
+    InvalidSettings
+        A wind too strong for the airspeed to hold a track (``wind_speed``).
+
+    Examples
+    --------
+    Eight legs of a 200 x 120 m field, in calm air and in a 3 m/s northerly:
+
+    >>> import boustro
+    >>> p = boustro.plan(boustro.region_from_polygon([(0, 0), (200, 0), (200, 120), (0, 120)],
+    ...                  [[(80, 40), (120, 40), (120, 80), (80, 80)]]),
+    ...                  boustro.Settings(spacing=20, margin=5, angle=90))
+    >>> calm = flight_time(p, Wind(0, 0), Vehicle(5.0))
+    >>> windy = flight_time(p, Wind(3, 0), Vehicle(5.0))
+    >>> round(calm.total), round(windy.total) > round(calm.total)
+    (304, True)
+    """
     w = wind.vector(north)
     v = vehicle.airspeed
     t_legs = t_conn = t_trans = t_corner = 0.0
@@ -515,3 +550,8 @@ def _fixed_wing_corners(plan, part: int, veh: Vehicle) -> float:
     corners = theta[~on_conn[1:-1]] if len(on_conn) > 2 else theta
     cost = float(np.sum(r * corners**2 / math.pi))
     return cost / veh.airspeed
+
+
+__all__ = ["FlightTime", "G", "Vehicle", "Wind", "bend_times", "corner_times", "flight_time",
+           "ground_speed", "pace", "path_time", "pieces_time", "profile_time", "ramp_distance",
+           "rest_to_rest", "rounded", "segment_times", "u_turn_length"]

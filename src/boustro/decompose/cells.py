@@ -77,3 +77,6 @@ class Decomposition:
     strips: tuple[Strip, ...]
     #: As :attr:`RowGraph.bridges`.
     bridges: dict = field(default_factory=dict)
+
+
+__all__ = ["MIN_LEG", "SLIVER", "Decomposition", "Strip", "SweepCell"]

@@ -130,3 +130,6 @@ def _overlap(a: np.ndarray, b: np.ndarray) -> float:
         hi = np.minimum(b[:, 1], a1)
         total += float(np.clip(hi - lo, 0, None).sum())
     return total
+
+
+__all__ = ["band", "row_intervals", "row_widths"]

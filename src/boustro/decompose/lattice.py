@@ -114,3 +114,6 @@ def snap_heights(space: BaseGeometry, tol: float) -> BaseGeometry:
     if not snapped.is_valid:
         snapped = shapely.make_valid(snapped)
     return snapped
+
+
+__all__ = ["TIP_WIDTH", "intervals_at", "lattice", "snap_heights", "swath_cover"]

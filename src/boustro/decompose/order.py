@@ -207,3 +207,6 @@ def _merge(cells: list[SweepCell], adj: dict[tuple[int, int], Polygon]) -> list[
         parts = [(cells[g[0]], None)] + [(cells[b], adj[(a, b)]) for a, b in pairwise(g)]
         merged.append(SweepCell(*_stacked(parts)))
     return merged
+
+
+__all__ = ["decompose"]

@@ -106,3 +106,6 @@ def _link(pieces: list[tuple[int, Polygon]], ys: np.ndarray, row_of: np.ndarray,
                 above[s].append(i)
     return [Strip(p, tuple(sorted(b)), tuple(sorted(a)), k)
             for (k, p), b, a in zip(pieces, below, above, strict=True)]
+
+
+__all__ = ["RowGraph", "row_graphs", "rows_of"]

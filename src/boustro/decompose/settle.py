@@ -181,3 +181,6 @@ def settled_or_bridged(space: BaseGeometry, ys: np.ndarray, spacing: float,
         out.append(best[0])
         bridges.update(best[1])
     return rows, out, bridges
+
+
+__all__ = ["BRIDGE", "SETTLE", "SHALLOWER", "settled_or_bridged"]

@@ -127,3 +127,6 @@ def _whole_row(piece: Polygon, caps: list[Polygon], y_one: float, y_many: float,
             return np.array([y, iv[0, 0], iv[0, 1]])
         return None  # farther on, more is lost
     return None
+
+
+__all__ = ["CAP_LOSS", "SPLINTER"]

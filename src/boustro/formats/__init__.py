@@ -183,5 +183,5 @@ def read_rings(path: str | Path, layer: str | None = None, where: str | None = N
     return parse_blocks(text, str(p))
 
 
-__all__ = ["FORMATS", "MISSION_FORMATS", "Rings", "atomic_write", "format_of", "part_paths",
-           "read_rings", "write_output"]
+__all__ = ["FORMATS", "MISSION_FORMATS", "READERS", "WRITERS", "Rings", "atomic_write",
+           "format_of", "part_paths", "read_rings", "stale_parts", "write_output"]

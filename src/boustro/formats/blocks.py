@@ -34,3 +34,6 @@ def parse_blocks(text: str, name: str) -> Rings:
         for i, b in enumerate(blocks[1:], start=2)
     ]
     return Rings(tuple(rings), "local")
+
+
+__all__ = ["parse_blocks"]

@@ -70,3 +70,6 @@ def _bilinear(band: np.ndarray, r: np.ndarray, c: np.ndarray) -> np.ndarray:
     z = (band[r0, c0] * (1 - fr) * (1 - fc) + band[r0, c1] * (1 - fr) * fc
          + band[r1, c0] * fr * (1 - fc) + band[r1, c1] * fr * fc)
     return np.where(inside, z, np.nan)
+
+
+__all__ = ["read_dem"]

@@ -178,3 +178,7 @@ def _lonlat(crs: str) -> bool:
     # EPSG:4326's datum is "World Geodetic System 1984 ensemble", CRS84's "WGS 84".
     return c.to_epsg() == 4326 or (c.ellipsoid is not None and any(
         k in (c.datum.name or "") for k in ("WGS 84", "World Geodetic System 1984")))
+
+
+__all__ = ["GDAL_EXTENSIONS", "available", "layer_features", "read_gdal", "read_geojson",
+           "read_kml"]

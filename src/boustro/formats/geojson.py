@@ -248,3 +248,6 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
 def write_geojson(path: str | Path, plan: Plan, frame: GeoFrame) -> None:
     doc = plan_to_geojson(plan, frame)
     atomic_write(path, lambda tmp: tmp.write_text(json.dumps(doc, indent=1), encoding="utf-8"))
+
+
+__all__ = ["parse_geojson", "plan_to_geojson", "write_geojson"]

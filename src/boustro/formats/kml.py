@@ -169,3 +169,7 @@ def read_kmz(data: bytes, name: str) -> Rings:
             return parse_kml(z.read(main), name)
     except zipfile.BadZipFile:
         raise InputError(f"{name}: not a valid KMZ (zip) file") from None
+
+
+__all__ = ["HOME_WORDS", "NS", "is_home", "kind_of", "parse_kml", "plan_kml", "read_kmz",
+           "write_kml"]

@@ -96,3 +96,6 @@ def write_plan(path: str | Path, plan: Plan, items: list[Item], frame: GeoFrame,
                ms: MissionSettings) -> None:
     doc = plan_document(plan, items, frame, ms)
     atomic_write(path, lambda tmp: tmp.write_text(json.dumps(doc, indent=4), encoding="utf-8"))
+
+
+__all__ = ["FIRMWARE", "VEHICLE", "home_altitude", "plan_document", "write_plan"]

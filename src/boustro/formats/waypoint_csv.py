@@ -31,3 +31,6 @@ def csv_text(items: list[Item], frame: GeoFrame) -> str:
 def write_csv(path: str | Path, items: list[Item], frame: GeoFrame) -> None:
     text = csv_text(items, frame)
     atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+
+
+__all__ = ["csv_text", "write_csv"]

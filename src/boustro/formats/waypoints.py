@@ -38,3 +38,6 @@ def waypoints_text(items: list[Item], frame: GeoFrame) -> str:
 def write_waypoints(path: str | Path, items: list[Item], frame: GeoFrame) -> None:
     text = waypoints_text(items, frame)
     atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+
+
+__all__ = ["waypoints_text", "write_waypoints"]

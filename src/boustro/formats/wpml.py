@@ -178,3 +178,6 @@ def write_wpml(path: str | Path, items: list[Item], frame: GeoFrame,
             z.writestr("wpmz/waylines.wpml", waylines)
 
     atomic_write(path, write)
+
+
+__all__ = ["KML", "WPML", "write_wpml"]

@@ -112,3 +112,6 @@ class Skeleton:
             if len(ring) >= 3:
                 rings.append(np.asarray(ring))
         return rings
+
+
+__all__ = ["Arc", "Skeleton"]

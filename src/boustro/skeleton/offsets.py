@@ -101,6 +101,32 @@ def offset(area: BaseGeometry, d: float, skeleton: Skeleton | None = None,
     The result is checked before it is returned (valid, inside the area, at least ``d`` from
     its boundary: :func:`keeps_distance`); if the check fails the unlimited-mitre offset is
     returned, which is a subset of the skeleton offset and so still keeps the distance.
+
+    Parameters
+    ----------
+    area : shapely geometry
+        Polygons with holes, metres.
+    d : float
+        The offset distance, metres.
+    skeleton : Skeleton, optional
+        One computed before (:func:`straight_skeleton`) to read the offset off.
+    bevel : bool
+        Bevel the reflex vertices with edges shorter than ``d``.
+
+    Returns
+    -------
+    MultiPolygon
+        Every point at least ``d`` from the area's boundary, corners kept sharp.
+
+    Examples
+    --------
+    An L with arms 10 m wide, 3 m in: the arms 4 m wide, the inner corner still square.
+
+    >>> from shapely.geometry import Polygon
+    >>> L = Polygon([(0, 0), (20, 0), (20, 10), (10, 10), (10, 30), (0, 30)])
+    >>> inner = offset(L, 3.0)
+    >>> inner.area, (7.0, 7.0) in inner.geoms[0].exterior.coords
+    (136.0, True)
     """
     if d <= 0:
         return MultiPolygon(polygons_of(area))
@@ -209,3 +235,7 @@ def _convex_outward(area: BaseGeometry, d: float, bevel: bool) -> MultiPolygon |
         return None
     grown = ring + d * (n_in + n_out) / (1.0 + dot)[:, None]
     return MultiPolygon([Polygon(grown)])
+
+
+__all__ = ["MITRE_CONFIRM_VERTICES", "UNLIMITED_MITRE", "keeps_distance", "mitre_offset",
+           "offset", "outward", "wavefront_area"]

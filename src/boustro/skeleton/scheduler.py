@@ -226,3 +226,6 @@ class _Scheduler:
     def _schedule_vertex(self, v: _V, t: float) -> None:
         self._schedule_edge(v, t)
         self._schedule_split(v, t)
+
+
+__all__: list[str] = []

@@ -157,3 +157,6 @@ class _Topology:
             out.append(u)
             u = u.next
         return out
+
+
+__all__: list[str] = []

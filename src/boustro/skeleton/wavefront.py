@@ -236,3 +236,6 @@ def straight_skeleton(area: BaseGeometry, until: float = math.inf,
     wf = _Wavefront(rings, scale, bevel, until, cull)
     wf.run(until)
     return wf.result()
+
+
+__all__ = ["TRIM_DEPTH", "straight_skeleton"]

@@ -60,4 +60,6 @@ def main_(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main_())
+    from report import written
+
+    sys.exit(written("batch", "Batch: fields per minute", main_))

@@ -103,4 +103,6 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    from report import written
+
+    sys.exit(written("noise", "Digitised boundaries against clean ones", main))

@@ -10,7 +10,8 @@ eroded by the margin, a round erosion), metres inside zones, metres closer than 
 metres outside the boundary, planning time (median of 5), and the lower bound
 free area / spacing with each path's ratio to it.
 
-Run: ``make bench-peers`` (network only for the package installs). Writes docs/benchmarks.md.
+Run: ``make bench-peers`` (network only for the package installs). Writes its section of
+docs/benchmarks.md.
 """
 
 from __future__ import annotations
@@ -317,14 +318,14 @@ def main(argv: list[str] | None = None) -> int:
     pictures = draw_side_by_side(drawn, Path(args.markdown).parent)
     notes = "\n".join(f"- {k}: {v}" for k, v in NOT_RUN.items())
     lead = where_peers_lead(rows)
-    Path(args.markdown).parent.mkdir(exist_ok=True)
-    Path(args.markdown).write_text(
-        "# Benchmark against the other planners\n\n"
-        f"Written by `bench/peers.py` (spacing {SPACING:g} m, margin {MARGIN:g} m, sweep angle "
-        f"{ANGLE:g} degrees; metrics computed the same way for every planner, see the "
-        "script's docstring).\n\n" + table + "\n\n## Where a peer beats boustro\n\n" + lead
-        + "\n\nNot run:\n\n" + notes + "\n\n"
-        + "".join(f"![{name}]({pic})\n\n" for name, pic in pictures))
+    from report import put, section
+
+    text = section("peers", "Against the other planners", (
+        f"Spacing {SPACING:g} m, margin {MARGIN:g} m, sweep angle {ANGLE:g} degrees; metrics "
+        "computed the same way for every planner (see the script's docstring).\n\n" + table
+        + "\n\n### Where a peer beats boustro\n\n" + lead + "\n\nNot run:\n\n" + notes
+        + "\n\n" + "".join(f"![{name}]({pic})\n\n" for name, pic in pictures)))
+    put("peers", text, Path(args.markdown))
     return 0
 
 

@@ -67,4 +67,6 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from report import written
+
+    sys.exit(written("photos", "The overlap count's speed", main))

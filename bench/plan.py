@@ -99,4 +99,6 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from report import written
+
+    sys.exit(written("plan", "The planner on the shared cases", main))

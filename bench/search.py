@@ -81,4 +81,6 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from report import written
+
+    sys.exit(written("search", "The angle search against the exhaustive search", main))

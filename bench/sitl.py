@@ -165,4 +165,6 @@ def main_() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main_())
+    from report import written
+
+    sys.exit(written("sitl", "Flown in ArduPilot SITL", main_))

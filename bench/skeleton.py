@@ -138,4 +138,6 @@ def _timed(run) -> float:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from report import written
+
+    sys.exit(written("skeleton", "Straight skeleton against CGAL and GEOS", main))

@@ -131,4 +131,6 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from report import written
+
+    sys.exit(written("sorties", "Sorties against the lower bound", main))

@@ -206,4 +206,6 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from report import written
+
+    sys.exit(written("speed", "Speed targets", main))

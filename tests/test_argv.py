@@ -118,3 +118,11 @@ def test_the_flags_give_the_options_by_their_types():
     o = options_of(args)
     assert o.sensor == (13.2, 8.8) and o.image == (5472, 3648) and o.home == (23.5, 61.25)
     assert o.edge_photos is True and o.altitude == 80.0 and o.margin == 5.0
+
+
+def test_the_navigation_flags_are_the_options_the_model_takes():
+    from boustro.app import NAVIGATION_KEYS
+    from boustro.argv import NAVIGATION_OPTIONS
+
+    assert tuple(flag[2:].replace("-", "_") for flag, *_ in NAVIGATION_OPTIONS) == \
+        NAVIGATION_KEYS

@@ -39,9 +39,9 @@ def test_every_link_reaches_a_file_and_a_heading(page):
             continue  # a web address
         path, _, anchor = target.partition("#")
         dest = (page.parent / path) if path else page
-        if not dest.exists():
-            broken.append(target)
-        elif anchor and dest.suffix == ".md" and anchor not in anchors(dest):
+        missing_heading = anchor and dest.suffix == ".md" and dest.exists() and (
+            anchor not in anchors(dest))
+        if not dest.exists() or missing_heading:
             broken.append(target)
     assert broken == []
 

@@ -150,7 +150,6 @@ def _photo_options(pl: argparse.ArgumentParser) -> None:
                           "a warning naming where (default 5)")
 
 
-
 def _sortie_options(pl: argparse.ArgumentParser) -> None:
     """Battery-sized sorties and mission-item budgets."""
     so = pl.add_argument_group("sorties and mission size")
@@ -184,23 +183,6 @@ NAVIGATION_OPTIONS = (
     ("--jerk", "M/S3", "horizontal jerk on the mission", "WPNAV_JERK 1, MPC_JERK_AUTO 4"),
     ("--wp-radius", "M", "how far a corner may be cut from its waypoint",
      "WPNAV_RADIUS 2, NAV_ACC_RAD 2"))
-
-
-#: The navigation options: flag, metavar, what it is, and its defaults by --autopilot as
-#: the autopilots name them (:data:`boustro.sorties.NAVIGATION`).
-NAVIGATION_OPTIONS = (
-    ("--climb-rate", "M/S", "take-off climb rate to the mission altitude",
-     "ArduPilot's WPNAV_SPEED_UP 2.5, PX4's MPC_Z_V_AUTO_UP 3"),
-    ("--descent-rate", "M/S", "descent rate to land", "WPNAV_SPEED_DN 1.5, MPC_Z_V_AUTO_DN 1.5"),
-    ("--land-speed", "M/S", "descent rate of a landing's last metres",
-     "LAND_SPEED 0.5 below LAND_ALT_LOW 10 m, MPC_LAND_SPEED 0.7 below 5 m"),
-    ("--accel", "M/S2", "horizontal acceleration on the mission",
-     "WPNAV_ACCEL 2.5, MPC_ACC_HOR 3"),
-    ("--jerk", "M/S3", "horizontal jerk on the mission", "WPNAV_JERK 1, MPC_JERK_AUTO 4"),
-    ("--wp-radius", "M", "how far a corner may be cut from its waypoint",
-     "WPNAV_RADIUS 2, NAV_ACC_RAD 2"))
-
-
 
 
 def options_of(args: argparse.Namespace) -> SurveyOptions:

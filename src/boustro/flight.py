@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import shapely
@@ -23,38 +22,17 @@ from shapely.geometry.base import BaseGeometry
 
 from .errors import InfeasiblePlan, InvalidSettings
 from .geometry import CHECK_TOL, as_multipolygon, polygons_of, polyline_length
-from .model import Region, Settings
+from .model import FINISHES, Launch, Region, Settings
 
 #: Compass directions ``--entry`` takes, as unit vectors (x east, y north).
 ENTRIES = {name: (math.sin(math.radians(b)), math.cos(math.radians(b))) for name, b in (
     ("N", 0), ("NE", 45), ("E", 90), ("SE", 135), ("S", 180), ("SW", 225), ("W", 270),
     ("NW", 315))}
-FINISHES = ("land", "rtl")
 #: Farthest a launch point may be from the field (metres): farther is a coordinate mistake.
 MAX_HOME_DISTANCE = 10_000.0
 #: Path samples per metre at most, and at least, for the straight-RTL share.
 RTL_STEP = 1.0
 RTL_MAX_SAMPLES = 20_000
-
-
-@dataclass(frozen=True, eq=False)
-class Launch:
-    """Where the flight starts and ends: ``home`` (local metres), the ``airspace`` it may fly
-    in, and how it ends (``finish``: ``"land"`` at home, or ``"rtl"``)."""
-
-    home: tuple[float, float]
-    airspace: MultiPolygon
-    finish: str = "land"
-    #: Whether the airspace was given (``--airspace``), not derived from field and home.
-    given: bool = False
-    #: With a given airspace, that airspace: the missions' inclusion fence, ``airspace``
-    #: being it shrunk by the fence margin (where the aircraft flies). ``None``: the fence
-    #: is ``airspace`` grown by the margin (:func:`fence_for`).
-    fence: MultiPolygon | None = None
-
-    def __post_init__(self) -> None:
-        if self.finish not in FINISHES:
-            raise InvalidSettings("finish", f"must be land or rtl, got {self.finish!r}")
 
 
 def launch_for(region: Region, settings: Settings, home: tuple[float, float],

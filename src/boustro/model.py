@@ -20,8 +20,7 @@ from shapely.ops import unary_union
 from .errors import InvalidSettings
 from .geometry import polyline_length
 
-if TYPE_CHECKING:  # (types only: the stages that make them import this module)
-    from .flight import Launch
+if TYPE_CHECKING:  # (types only: the stage that makes it imports this module)
     from .terrain import Profile
 
 
@@ -221,6 +220,30 @@ class Piece:
         return polyline_length(self.coords)
 
 
+#: How a flight from a launch point ends: landing at home, or a return to launch.
+FINISHES = ("land", "rtl")
+
+
+@dataclass(frozen=True, eq=False)
+class Launch:
+    """Where the flight starts and ends: ``home`` (local metres), the ``airspace`` it may fly
+    in, and how it ends (``finish``: ``"land"`` at home, or ``"rtl"``)."""
+
+    home: tuple[float, float]
+    airspace: MultiPolygon
+    finish: str = "land"
+    #: Whether the airspace was given (``--airspace``), not derived from field and home.
+    given: bool = False
+    #: With a given airspace, that airspace: the missions' inclusion fence, ``airspace``
+    #: being it shrunk by the fence margin (where the aircraft flies). ``None``: the fence
+    #: is ``airspace`` grown by the margin (:func:`fence_for`).
+    fence: MultiPolygon | None = None
+
+    def __post_init__(self) -> None:
+        if self.finish not in FINISHES:
+            raise InvalidSettings("finish", f"must be land or rtl, got {self.finish!r}")
+
+
 @dataclass(frozen=True, eq=False)
 class CheckReport:
     """What the independent self-check measured (metres, fractions)."""
@@ -330,5 +353,5 @@ class Plan:
         }
 
 
-__all__ = ["Cell", "CheckReport", "Leg", "Piece", "PieceKind", "Plan", "Region", "Ring",
-           "Settings", "Zone"]
+__all__ = ["FINISHES", "Cell", "CheckReport", "Launch", "Leg", "Piece", "PieceKind", "Plan",
+           "Region", "Ring", "Settings", "Zone"]

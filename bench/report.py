@@ -25,6 +25,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "benchmarks.md"
+#: Lines a library prints while it waits, no part of a result (pymavlink's reconnecting).
+CHATTER = re.compile(r"^\[Errno \d+\] .* sleeping$")
 
 
 def stamp() -> str:
@@ -39,15 +41,19 @@ def stamp() -> str:
     return f"{datetime.datetime.now(datetime.UTC):%Y-%m-%d} at {commit}{dirty}"
 
 
-def section(script: str, title: str, output: str, argv: list[str] | None = None) -> str:
-    """The section's text: its heading, who wrote it when, and ``output``."""
+def section(script: str, title: str, output: str, argv: list[str] | None = None,
+            when: str | None = None) -> str:
+    """The section's text: its heading, who wrote it ``when`` (default now, :func:`stamp`),
+    and ``output`` (without library chatter)."""
     argv = sys.argv[1:] if argv is None else argv
     command = " ".join(["python", f"bench/{script}.py", *argv])
-    body = output.strip("\n")
+    body = "\n".join(line for line in output.strip("\n").splitlines()
+                     if not CHATTER.match(line))
     if not re.search(r"^\|.*\|\s*$", body, re.MULTILINE):
         body = f"```\n{body}\n```"
     return (f"<!-- bench/{script}.py -->\n## {title}\n\n"
-            f"Written by `{command}` on {stamp()}.\n\n{body}\n<!-- /bench/{script}.py -->\n")
+            f"Written by `{command}` on {when or stamp()}.\n\n{body}\n"
+            f"<!-- /bench/{script}.py -->\n")
 
 
 def put(script: str, text: str, doc: Path = DOC) -> None:
@@ -78,9 +84,10 @@ class _Tee(io.TextIOBase):
 def written(script: str, title: str, main: Callable[[], int | None]) -> int:
     """Run ``main``, printing as it prints; when it succeeds, its output becomes the
     script's section of docs/benchmarks.md. Returns its exit code."""
+    when = stamp()  # the code that runs, not the tree when it ends
     tee = _Tee(sys.stdout)
     with contextlib.redirect_stdout(tee):
         code = main() or 0
     if code == 0 and os.environ.get("BOUSTRO_BENCH_DOC", "1") != "0":
-        put(script, section(script, title, tee.buf.getvalue()))
+        put(script, section(script, title, tee.buf.getvalue(), when=when))
     return code

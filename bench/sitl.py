@@ -96,9 +96,10 @@ def above_ground(flight: sitl.Flight, altitude: float = 60.0) -> tuple[float, fl
 
 
 def row(label: str, planned: float, j: sitl.Judgement, margin: float = 5.0) -> str:
-    zone = "-" if j.closest_zone_m is None else f"{j.closest_zone_m:.2f}"
+    zone = "- (no zones)" if j.closest_zone_m is None else (
+        f"{j.closest_zone_m:.2f} (margin {margin:g})")
     return (f"| {label} | {'yes' if j.accepted else 'NO'} | {planned:.1f} | {j.flown_s:.1f} | "
-            f"{100 * (j.flown_s - planned) / planned:+.1f} % | {zone} (margin {margin:g}) | "
+            f"{100 * (j.flown_s - planned) / planned:+.1f} % | {zone} | "
             f"{j.outside_fence_m:.2f} | {j.fence_room_m:.2f} | {j.breaches} |")
 
 

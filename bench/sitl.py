@@ -17,9 +17,7 @@ above the ground, ``--terrain-tolerance 5``), as one flight and cut into sorties
 from __future__ import annotations
 
 import argparse
-import datetime
 import json
-import subprocess
 import sys
 import tempfile
 import time
@@ -112,7 +110,7 @@ def run(binary, speedup: float) -> list[str]:
         for name in ("a_L_2holes", "b_convex", "c_comb3", "d_5holes"):
             (path,), rep = plan_case(name, out, [])
             lines.append(row(name, rep["whole_flight_s"], fly(path, binary, speedup)))
-            print(lines[-1], flush=True)
+            print(lines[-1], file=sys.stderr, flush=True)
         sortie_dir = out / "sorties"
         sortie_dir.mkdir()
         files, rep = plan_case("a_L_2holes", sortie_dir, ["--spacing", "4", "--endurance", "8"])
@@ -121,7 +119,7 @@ def run(binary, speedup: float) -> list[str]:
             j = fly(path, binary, speedup)
             lines.append(row(f"a_L_2holes sortie {s['sortie']} (usable {usable:.0f} s)",
                              s["time_s"], j))
-            print(lines[-1], flush=True)
+            print(lines[-1], file=sys.stderr, flush=True)
         hill = out / "hill"
         hill.mkdir()
         (path,), rep = plan_terrain(hill)
@@ -141,7 +139,7 @@ def _over_the_hill(label: str, path: Path, planned: float, binary, speedup: floa
     low, high = above_ground(flight)
     line = row(f"{label} (60 m above ground: flown {low:.1f}-{high:.1f})", planned,
                sitl.judge(doc, flight))
-    print(line, flush=True)
+    print(line, file=sys.stderr, flush=True)
     return line
 
 
@@ -149,7 +147,8 @@ def main_() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--binary", default=None)
     ap.add_argument("--speedup", type=float, default=20.0)
-    ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--markdown", action="store_true",
+                    help="(the table is always printed; kept for make bench-sitl)")
     a = ap.parse_args()
     exe = sitl.binary(a.binary)
     if exe is None:
@@ -157,12 +156,22 @@ def main_() -> int:
         return 2
     start = time.monotonic()
     lines = run(exe, a.speedup)
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT,
-                            capture_output=True, text=True).stdout.strip()
-    print(f"\n{datetime.date.today()} at {commit}, {time.monotonic() - start:.0f} s wall")
-    if a.markdown:
-        print("\n".join(lines))
+    print(SETUP + f" {time.monotonic() - start:.0f} s of wall time:\n")
+    print("\n".join(lines))
     return 0
+
+
+#: What was flown, and how it was measured: the lines before the table.
+SETUP = """ArduCopter in software-in-the-loop (the program given, its default parameters),
+speed-up 20 by default, the fence enforced (`FENCE_ENABLE 1`, polygons, report only so that
+a breach is counted). Each shared case from a launch point 30 m off its south-west corner at
+`--spacing 10 --margin 5 --altitude 40` (5 m/s, `--tracking 0.5`, `--fence-margin 3`);
+a_L_2holes at `--spacing 4 --endurance 8`, each sortie flown; and a_L_2holes over the 80 m
+cone hill of `examples/hill.tif` (`--dem`, 60 m above the ground, `--terrain-tolerance 5`),
+as one flight and at `--spacing 4 --endurance 8`. "Closest to a zone" and "outside the
+fence" are the autopilot's position estimate (GLOBAL_POSITION_INT) against the `.plan`'s own
+fence polygons, while airborne; the height above the ground is the estimate's AMSL altitude
+less the DEM, from the top of the take-off to the start of the landing."""
 
 
 if __name__ == "__main__":

@@ -14,7 +14,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "boustro"
 CORE = ["region", "geo", "geometry", "skeleton", "freespace", "frame", "decompose", "sweep",
         "paths", "route", "turns", "wind", "camera", "flight", "check", "planner", "model",
-        "trim", "sorties", "angle", "terrain", "corners",
+        "trim", "sorties", "angle", "terrain", "corners", "directions",
         "errors"]
 IO = ("formats", "render", "mission", "cli", "report", "server", "web", "batch", "sitl", "app",
       "argv", "main", "files")

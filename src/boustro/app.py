@@ -55,14 +55,15 @@ from .sorties import (
     split_sorties,
 )
 from .terrain import Following, check_profile, follow, height_above
-from .wind import Vehicle, Wind, flight_time, path_time, pieces_time, profile_time
+from .wind import Vehicle, Wind, flight_time, pace, path_time, pieces_time, profile_time
 
 #: The autopilot's navigation parameters an option may override (:data:`boustro.sorties.
 #: NAVIGATION`), by their option names.
 NAVIGATION_KEYS = ("climb_rate", "descent_rate", "land_speed", "accel", "jerk", "wp_radius")
 #: Each option with a fixed set of values, and the values.
 CHOICES = {"vehicle": ("multirotor", "fixed-wing"), "finish": ("land", "rtl"),
-           "pattern": ("single", "crosshatch"), "autopilot": tuple(AUTOPILOT_ITEMS)}
+           "pattern": ("single", "crosshatch"), "autopilot": tuple(AUTOPILOT_ITEMS),
+           "directions": ("each-cell", "one")}
 #: Options that name a file to read (the web API takes none of them).
 FILE_OPTIONS = frozenset({"zones", "airspace", "dem"})
 
@@ -80,6 +81,7 @@ class SurveyOptions:
     fence_margin: float = 3.0
     tracking: float = 0.5
     angle: str | float = "auto"
+    directions: str = "each-cell"
     crs: str = "auto"
     origin: tuple[float, float] | None = None
     # camera and altitude
@@ -267,8 +269,10 @@ def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> Sur
                           turnaround=turnaround,
                           turn_radius=vehicle.radius if o.vehicle == "fixed-wing" else None,
                           table=o.explain)
-    grids = _crosshatch(o, choice.plan, settings, north, launch, turnaround, vehicle)
-    ft = choice.time if grids is choice.plan else flight_time(grids, wind, vehicle, north)
+    chosen, ft = _each_cell(o, choice.plan, choice.time, settings, north, launch, turnaround,
+                            wind, vehicle)
+    grids = _crosshatch(o, chosen, settings, north, launch, turnaround, vehicle)
+    ft = ft if grids is chosen else flight_time(grids, wind, vehicle, north)
     result = replace(grids, info=(
         *grids.info, ("estimated_time_s", round(ft.total, 1)),
         ("camera_off_s", round(ft.total - ft.legs, 1)),
@@ -492,6 +496,24 @@ def _turnaround(o: SurveyOptions) -> float:
 def _needs_place(outputs, fmt: str | None) -> bool:
     """Whether an output must say where on Earth the plan is (missions, KML, the map)."""
     return any(format_of(o, fmt) in (*MISSION_FORMATS, "kml", "kmz") for o in outputs)
+
+
+def _each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: float,
+               launch, turnaround: float, wind: Wind, vehicle: Vehicle):
+    """With ``directions`` each-cell (a multirotor's single grid): the plan at the chosen
+    angle with each cell, or run of its rows, swept in a direction of its own where quicker
+    (:mod:`boustro.directions`), kept where it flies faster than ``single`` by the flight-time
+    model; else ``single``. The plan kept, and its flight time."""
+    if o.directions != "each-cell" or o.pattern != "single" or vehicle.kind != "multirotor":
+        return single, time
+    quick = pace(wind, vehicle, north) if wind.speed > 0 else None
+    other = plan(single.region, replace(settings, angle=single.angle), north=north,
+                 launch=launch, entry=o.entry, turnaround=turnaround, pace=quick,
+                 vehicle=vehicle, cell_angles=True)
+    if dict(other.info).get("cell_angles_deg") is None:
+        return single, time
+    t = flight_time(other, wind, vehicle, north)
+    return (other, t) if t.total < time.total - 1e-6 else (single, time)
 
 
 def _crosshatch(o: SurveyOptions, first: Plan, settings: Settings, north: float,

@@ -40,6 +40,11 @@ def add_plan_options(pl: argparse.ArgumentParser) -> None:
                          "given wind (calm air if none); 'thorough': as auto, with more "
                          "candidate angles planned in full (about half as long again, and "
                          "closer to the quickest)")
+    pl.add_argument("--directions", choices=("each-cell", "one"), default="each-cell",
+                    help="each-cell (default): a cell, or an arm of one, swept along its own "
+                         "direction where that flies faster (the plan in one direction is "
+                         "kept where it is quicker); one: every leg at the one angle (a "
+                         "uniform footprint)")
     _wind_options(pl)
     pl.add_argument("--crs", default="auto",
                     help="CRS of the input: auto (default: the file's metric CRS if it "

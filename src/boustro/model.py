@@ -182,6 +182,9 @@ class Cell:
     leg_count: int
     source: object = field(repr=False)
     to_local: object = field(repr=False)
+    #: The heading of its legs (degrees from true north) where it is swept in a direction of
+    #: its own (:mod:`boustro.directions`); ``None``: the plan's angle.
+    angle: float | None = None
 
     @cached_property
     def polygon(self) -> Polygon:

@@ -23,6 +23,7 @@ from .decompose import (
     snap_heights,
     swath_cover,
 )
+from .directions import units
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
 from .flight import (
     Launch,
@@ -164,7 +165,8 @@ def spaces_for(region: Region, settings: Settings) -> Spaces:
 def plan(region: Region, settings: Settings, *, north: float = 0.0,
          spaces: Spaces | None = None, check: bool = True, launch: Launch | None = None,
          entry: str = "auto", turnaround: float = 0.0,
-         turn_radius: float | None = None, pace=None, vehicle: Vehicle | None = None) -> Plan:
+         turn_radius: float | None = None, pace=None, vehicle: Vehicle | None = None,
+         cell_angles: bool = False) -> Plan:
     """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
 
     ``north`` is the bearing of true north in the planning grid (degrees, see
@@ -184,7 +186,9 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
 
     ``vehicle`` (a multirotor; default 5 m/s with ArduCopter's limits) is how the corners
     are flown: vertices whose rounding would enter a margin are moved out of their bends
-    (:mod:`boustro.corners`).
+    (:mod:`boustro.corners`). ``cell_angles`` (a multirotor): each cell, or run of its rows,
+    swept in a direction of its own where its zig-zag flies quicker that way
+    (:mod:`boustro.directions`); the caller keeps whichever plan flies faster.
 
     ``spaces`` reuses free and transit spaces computed earlier (:func:`spaces_for`);
     ``check=False`` skips the self-check (for comparing candidate angles only: such a plan
@@ -245,8 +249,9 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     check_turnaround(turnaround)
     airspace, turn = _turn_spaces(spaces, launch, turnaround, turn_radius)
     sweep_pace = None if pace is None else (lambda u: pace(frame.from_sweep(u)))
-    cell_legs, rt, raw_cells = _survey(frame, spaces, settings, ends, (turn, turnaround),
-                                       sweep_pace)
+    per_cell = (vehicle or Vehicle(5.0)) if cell_angles and turn_radius is None else None
+    cell_legs, rt, raw_cells, unit_list = _survey(frame, spaces, settings, ends,
+                                              (turn, turnaround), sweep_pace, per_cell)
     flown = _assemble(rt, frame, spaces, _home_router(spaces, launch, frame,
                                               turn if turn_radius is not None else None))
     if launch is None and turn_radius is None:
@@ -256,7 +261,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
         flown = _flyable(flown, turn_radius, turn)
     elif check:
         flown = _corners_cleared(flown, spaces, airspace, vehicle)
-    cells = _cells(cell_legs, rt, frame)
+    cells = _cells(cell_legs, rt, frame, unit_list, angle)
     if not flown.legs:
         raise InfeasiblePlan("the free space is too small for a single leg")
     fence = fence_for(region.outline, launch, airspace, settings.fence_margin)
@@ -266,6 +271,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
         False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
     info, warnings, unsafe = _plan_info(spaces, launch, flown, pockets, turnaround,
                                         turn_radius, check)
+    if unit_list is not None:
+        info += (("cell_angles_deg", [c.angle for c in cells if c.index >= 0]),)
     return Plan(region=region, settings=settings, angle=angle, free_space=free,
                 cells=tuple(cells), cells_before_merge=raw_cells, legs=flown.legs,
                 pieces=flown.pieces, parts=flown.paths, check=report,
@@ -466,10 +473,12 @@ def refuse_huge(free: MultiPolygon, settings: Settings) -> None:
 
 
 def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaround,
-            pace=None):
+            pace=None, per_cell: Vehicle | None = None):
     """Decompose, place legs, route; then add legs where coverage shows gaps, and route again
     (in the sweep frame). ``ends``: where the flight starts and ends, if known;
-    ``turnaround``: ``(space, metres)`` legs may be carried on in past their ends."""
+    ``turnaround``: ``(space, metres)`` legs may be carried on in past their ends.
+    ``per_cell`` (the vehicle): then the cells' groups swept in directions of their own where
+    quicker, and routed again (:func:`boustro.directions.units`); the units, else ``None``."""
     free_s = as_multipolygon(snap_heights(frame.geom_to_sweep(spaces.free), NOISE))
     d = settings.spacing
     ys = lattice(free_s, d, SNAP * d)
@@ -520,7 +529,18 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
         other = rounds(graph, math.inf if best is None else best[1].cost + 1e-9)
         if other is not None and (best is None or other[1].cost <= best[1].cost + 1e-9):
             best = other
-    return best
+    cell_legs, rt, raw = best
+    if per_cell is None:
+        return cell_legs, rt, raw, None
+    order = [i for i, cl in enumerate(cell_legs) if len(cl.rows)]
+    found = units(cell_legs, order, free_s, d, per_cell, pace,
+                  frame.geom_to_sweep(turn_space) if run > 0 else None, run)
+    if found is None:
+        return cell_legs, rt, raw, None
+    rt = route(None, free_router, transit_router, start=ends[0], end=ends[1], closed=True,
+               pace=pace, options=(list(range(len(found))),
+                                   {k: list(u.options) for k, u in enumerate(found)}))
+    return cell_legs, rt, raw, found
 
 
 @dataclass(frozen=True, eq=False)
@@ -677,10 +697,18 @@ def _flyable(flown: _Flown, radius: float, space) -> _Flown:
                   tuple(flight))
 
 
-def _cells(cell_legs, rt, frame: SweepFrame) -> list[Cell]:
+def _cells(cell_legs, rt, frame: SweepFrame, units=None, angle: float = 0.0) -> list[Cell]:
+    """The plan's cells in visiting order (those without legs last); with ``units`` (cells
+    and groups in directions of their own) one per unit, each with its legs' heading."""
     visit = {ci: k for k, ci in enumerate(rt.cells)}
-    cells = [Cell(visit.get(ci, -1), len(cl.rows), cl.cell, frame.geom_from_sweep)
-             for ci, cl in enumerate(cell_legs)]
+    if units is None:
+        cells = [Cell(visit.get(ci, -1), len(cl.rows), cl.cell, frame.geom_from_sweep)
+                 for ci, cl in enumerate(cell_legs)]
+    else:
+        cells = [Cell(visit.get(k, -1), u.legs, u, frame.geom_from_sweep,
+                      round((angle - u.phi) % 180.0, 4)) for k, u in enumerate(units)]
+        cells += [Cell(-1, 0, cl.cell, frame.geom_from_sweep) for cl in cell_legs
+                  if not len(cl.rows)]
     cells.sort(key=lambda c: (c.index < 0, c.index))
     return cells
 

@@ -95,6 +95,8 @@ def summary_rows(s: dict) -> list[tuple[str, str]]:
     elif isinstance(terrain, str):
         rows.append(("terrain", terrain))
     add("sweep angle", "angle_deg", lambda a: f"{float(a):.1f}° (legs' heading from north)")
+    add("cells' directions", "cell_angles_deg", lambda a: ", ".join(
+        f"{float(x):.0f}°" for x in a) + " (each cell in visiting order, its legs' heading)")
     add("line spacing", "spacing_m", lambda d: f"{float(d):g} m")
     add("camera", "camera", str)
     add("altitude", "altitude_m", lambda a: f"{float(a):g} m")

@@ -126,10 +126,11 @@ def _corners(options: list[list[Zigzag]], start: np.ndarray | None,
 FEW_CELLS = 16
 
 
-def route(cell_legs: list[CellLegs], free: Router,
+def route(cell_legs: list[CellLegs] | None, free: Router,
           transit: Callable[[], Router | None] | None = None,
           start: np.ndarray | None = None, end: np.ndarray | None = None,
-          pace=None, bound: float = math.inf, closed: bool = False) -> Route:
+          pace=None, bound: float = math.inf, closed: bool = False,
+          options: tuple[list[int], dict[int, list[Zigzag]]] | None = None) -> Route:
     """Choose each cell's entry corner (first or last leg, left or right end) so the hops
     between cells, from ``start`` and back to ``end`` when given, are shortest (see
     :func:`_corners`), then find each hop as a shortest path. Cells are flown in the order
@@ -137,12 +138,14 @@ def route(cell_legs: list[CellLegs], free: Router,
     nearest-first order competes too, on routed lengths. With ``pace`` (seconds per metre by
     direction, in the sweep frame) "shorter" means quicker in the wind. ``closed`` (no
     ``start`` or ``end``): the corners are chosen for a flight that comes back to where it
-    began (a flight without a launch point, which lands where it took off).
+    began (a flight without a launch point, which lands where it took off). ``options``:
+    the order and each unit's zig-zags, given (cells swept in directions of their own,
+    :mod:`boustro.directions`) instead of made from ``cell_legs``.
 
     A route whose cost (legs and hops, without ``start`` and ``end``) cannot come under
     ``bound`` by straight hops, in any order it would try, is not routed: it comes back
     empty with an infinite cost."""
-    order, options = _options(cell_legs)
+    order, options = _options(cell_legs) if options is None else options
     if not order:
         return Route((), (), ())
     costs = _option_costs(options, pace)

@@ -49,7 +49,8 @@ MAX_BODY = 2_000_000
 #: name no file on the server and print nothing. An allow-list, matched exactly: any other
 #: name, an abbreviation or a ``key=value`` key included, is refused with a 400 naming it.
 SETTINGS = frozenset({
-    "spacing", "margin", "boundary_margin", "fence_margin", "tracking", "angle", "crs",
+    "spacing", "margin", "boundary_margin", "fence_margin", "tracking", "angle", "directions",
+    "crs",
     "origin",
     "camera", "sensor", "focal", "image", "portrait", "altitude", "gsd", "side_overlap",
     "front_overlap", "speed",

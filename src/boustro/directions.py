@@ -1,0 +1,259 @@
+"""Each cell its own sweep direction: a cell, or a run of its rows, flown along another
+heading where that is quicker (an arm of an L swept lengthwise instead of across).
+
+In the sweep frame of the plan's angle (legs along +x, metres). A cell's rows are split into
+*groups* where the row width jumps (the corner of an L or a T, where the rows go from crossing
+the bar to crossing the stem); each group's *territory* is what its legs cover (their strips,
+and the free space within half a spacing of them). A territory is swept again at each
+candidate direction (its fewest-legs direction, its longest edges' directions), on its own
+lattice, decomposed, connected and zig-zagged as a cell is; a direction counts only if its
+legs are one cell there (the territory is monotone that way) and cover the territory as well
+as the plan's own legs did. Each group takes the direction whose zig-zag is quickest (length
+or, in the wind, time by ``pace``, plus each corner's stop as the vehicle flies it); groups
+that keep the plan's direction stay rows of their cell. The result is the *units* the route
+orders: whole cells, and groups with their four zig-zags (entry corners) in another
+direction.
+
+The planner's caller keeps the plan with one direction where it flies faster
+(:func:`boustro.app.plan_survey`): nothing here is judged by the whole flight's time.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+import shapely
+from shapely.geometry import MultiPolygon, Polygon
+
+from .decompose import SweepCell, decompose, lattice
+from .geometry import as_multipolygon, polygons_of, rotation
+from .paths import Router
+from .sweep import CellLegs, Zigzag, connect, flown_back, zigzag
+from .wind import Vehicle, Wind, corner_times
+
+#: Rows whose widths differ by more than this many spacings start a new group.
+JUMP = 2.0
+#: A direction this close (degrees) to the plan's is the plan's.
+SAME = 5.0
+#: A territory swept in another direction must cover at least its share covered by the plan's
+#: own legs, less this share of its area.
+COVER_SLACK = 0.005
+#: Snap of the territory's lattice (fraction of the spacing), as the planner's.
+SNAP = 1e-3
+
+
+@dataclass(frozen=True, eq=False)
+class Unit:
+    """What the route orders: a cell of the plan (``cell`` its index, ``rows`` ``None``) or a
+    group of its rows swept ``phi`` degrees counter-clockwise from the plan's legs
+    (``options``: its four zig-zags, ``territory`` what they cover, sweep frame)."""
+
+    cell: int
+    options: tuple[Zigzag, ...]
+    territory: Polygon | MultiPolygon
+    phi: float = 0.0
+    legs: int = 0
+
+    @property
+    def polygon(self) -> Polygon:  # the cell a picture draws (a Cell's ``source``)
+        parts = polygons_of(self.territory)
+        return max(parts, key=lambda p: p.area) if parts else Polygon()
+
+
+def groups(rows: np.ndarray, spacing: float) -> list[range]:
+    """Runs of consecutive rows (``(y, x_left, x_right)``) without a jump in width or a
+    shift that leaves two rows overlapping by less than half the narrower one."""
+    out, start = [], 0
+    for i in range(1, len(rows)):
+        a, b = rows[i - 1], rows[i]
+        wa, wb = a[2] - a[1], b[2] - b[1]
+        overlap = min(a[2], b[2]) - max(a[1], b[1])
+        if abs(wa - wb) > JUMP * spacing or overlap < 0.5 * min(wa, wb):
+            out.append(range(start, i))
+            start = i
+    out.append(range(start, len(rows)))
+    return out
+
+
+def sub_legs(cl: CellLegs, rows: range) -> CellLegs:
+    """The cell's legs ``rows`` (consecutive) with the connections and strips between them."""
+    i, j = rows.start, rows.stop
+    cell = SweepCell(cl.cell.rows[i:j], tuple(cl.cell.links[i:j - 1]))
+    return CellLegs(cell, cl.rows[i:j], cl.left[i:j - 1], cl.right[i:j - 1],
+                    None if cl.ends is None else cl.ends[i:j],
+                    cl.vias[i:j] if cl.vias else ())
+
+
+def four(cl: CellLegs) -> list[Zigzag]:
+    """A cell's four zig-zags: from the bottom leg's left and right ends, and those flown
+    back (from the top leg), as the route takes them."""
+    left, right = zigzag(cl, True, True), zigzag(cl, True, False)
+    top_left, top_right = (right, left) if len(cl.rows) % 2 == 1 else (left, right)
+    return [left, right, flown_back(top_left), flown_back(top_right)]
+
+
+def territory(cl: CellLegs, free_s, spacing: float):
+    """What the legs of ``cl`` cover: their strips and the free space within half a spacing
+    of them (flat ends), in the free space."""
+    legs = [np.array([(r[1], r[0]), (r[2], r[0])]) for r in cl.rows.tolist()]
+    swath = shapely.buffer(shapely.linestrings(legs), spacing / 2, cap_style="flat")
+    links = list(cl.cell.links[: max(len(cl.rows) - 1, 0)]) if len(cl.rows) > 1 else []
+    area = shapely.union_all([*swath, *links])
+    return as_multipolygon(shapely.intersection(area, free_s))
+
+
+def candidates(area, spacing: float) -> list[float]:
+    """Directions to try (degrees counter-clockwise from the plan's legs, in (-90, 90]):
+    the fewest-legs direction (legs along the hull's edge of least width) and the two
+    longest edges' of the territory's outline, none within :data:`SAME` of 0."""
+    hull = area.convex_hull
+    out: list[float] = []
+    if hull.geom_type == "Polygon":
+        pts = np.asarray(hull.exterior.coords)[:-1]
+        best, best_phi = math.inf, 0.0
+        for i in range(len(pts)):
+            e = pts[(i + 1) % len(pts)] - pts[i]
+            n = math.hypot(*e)
+            if n == 0:
+                continue
+            u = e / n
+            rel = pts - pts[i]
+            width = float(np.max(np.abs(rel[:, 0] * u[1] - rel[:, 1] * u[0])))
+            if width < best - 1e-9:
+                best, best_phi = width, math.degrees(math.atan2(u[1], u[0]))
+        out.append(best_phi)
+    outline = shapely.simplify(area, spacing / 4)
+    edges = []
+    for poly in polygons_of(outline):
+        c = np.asarray(poly.exterior.coords)
+        d = np.diff(c, axis=0)
+        edges += [(math.hypot(*e), math.degrees(math.atan2(e[1], e[0]))) for e in d]
+    out += [phi for _, phi in sorted(edges, reverse=True)[:2]]
+    norm = []
+    for phi in out:
+        phi = (phi + 90.0) % 180.0 - 90.0
+        if abs(phi) > SAME and all(abs(phi - q) > 1.0 for q in norm):
+            norm.append(phi)
+    return norm
+
+
+def _turned(z: Zigzag, back) -> Zigzag:
+    """``z`` with every point taken by ``back`` (an ``(n, 2) -> (n, 2)`` rotation)."""
+    def pts(a):
+        return None if a is None else back(np.asarray(a, float))
+
+    legs = tuple((tuple(p[0]), tuple(p[1])) for p in
+                 (back(np.array(leg, float)) for leg in z.legs))
+    return replace(z, points=back(z.points), legs=legs,
+                   connections=tuple(back(c) for c in z.connections),
+                   turnarounds=tuple((pts(a), pts(b)) for a, b in z.turnarounds),
+                   vias=tuple(back(v) if len(v) else v for v in z.vias))
+
+
+def swept(area, phi: float, spacing: float, turn_space=None, run: float = 0.0):
+    """The four zig-zags of ``area`` swept ``phi`` degrees from the plan's legs (in the
+    plan's sweep frame), or ``None`` where its legs are not one cell that way."""
+    rot = rotation(math.radians(-phi))
+    to_sub = lambda p: np.asarray(p, float) @ rot.T  # noqa: E731
+    back = lambda p: np.asarray(p, float) @ rot  # noqa: E731  (the inverse rotation)
+    sub = as_multipolygon(shapely.transform(area, to_sub))
+    ys = lattice(sub, spacing, SNAP * spacing)
+    if not len(ys):
+        return None
+    dec = decompose(sub, ys, spacing)
+    cells = [c for c in dec.cells if len(c.rows)]
+    if len(cells) != 1:
+        return None
+    turn = (Router(as_multipolygon(shapely.union(shapely.transform(turn_space, to_sub), sub)))
+            if turn_space is not None and run > 0 else None)
+    try:
+        (cl,) = connect([cells[0]], Router(sub), turn, run, dec.bridges)
+    except Exception:  # no connection inside the territory that way: not this direction
+        return None
+    return [_turned(z, back) for z in four(cl)]
+
+
+def covered(options: list[Zigzag], area, spacing: float) -> float:
+    """The share of ``area`` within half a spacing of the legs of ``options[0]``."""
+    legs = [np.array(leg, float) for leg in options[0].legs]
+    swath = shapely.union_all(shapely.buffer(shapely.linestrings(legs), spacing / 2,
+                                             cap_style="flat"))
+    return float(shapely.intersection(area, swath).area / max(area.area, 1e-12))
+
+
+def cost(z: Zigzag, vehicle: Vehicle, pace=None) -> float:
+    """A zig-zag's cost as the route counts it (metres, or seconds with ``pace``) plus its
+    corners' stops (:func:`boustro.wind.corner_times` in calm air, as metres at the
+    airspeed without ``pace``)."""
+    d = np.diff(z.points, axis=0)
+    n = np.hypot(*d.T)
+    keep = n > 1e-12
+    if pace is None:
+        straight = float(n.sum())
+    else:
+        straight = float((n[keep] * pace(d[keep] / n[keep, None])).sum())
+    stops = float(np.sum(corner_times(z.points, Wind(0.0, 0.0), vehicle)))
+    return straight + (stops if pace is not None else stops * vehicle.airspeed)
+
+
+def units(cell_legs: list[CellLegs], order: list[int], free_s, spacing: float,
+          vehicle: Vehicle, pace=None, turn_space=None, run: float = 0.0) -> list[Unit] | None:
+    """The route's units in ``order`` (cells with legs): each cell whole, or its groups, each
+    in the direction that flies it quickest; ``None`` when every cell keeps the plan's
+    direction."""
+    out: list[Unit] = []
+    moved = False
+    for ci in order:
+        cl = cell_legs[ci]
+        pieces = []
+        for rows in groups(cl.rows, spacing):
+            part = sub_legs(cl, rows)
+            own = four(part)
+            area = territory(part, free_s, spacing)
+            best = (min(cost(z, vehicle, pace) for z in own), 0.0, own)
+            need = covered(own, area, spacing) - COVER_SLACK
+            for phi in candidates(area, spacing):
+                opts = swept(area, phi, spacing, turn_space, run)
+                if opts is None or covered(opts, area, spacing) < need:
+                    continue
+                c = min(cost(z, vehicle, pace) for z in opts)
+                if c < best[0] - 1e-6:
+                    best = (c, phi, opts)
+            pieces.append((rows, best[1], best[2], area))
+        if all(phi == 0.0 for _, phi, _, _ in pieces):
+            out.append(Unit(ci, tuple(four(cl)), territory(cl, free_s, spacing), 0.0,
+                            len(cl.rows)))
+            continue
+        moved = True
+        out += _merged(cl, ci, pieces, free_s, spacing)
+    return out if moved else None
+
+
+def _merged(cl: CellLegs, ci: int, pieces, free_s, spacing: float) -> list[Unit]:
+    """A cell's groups as units, consecutive groups that keep the plan's direction flown as
+    one run of the cell's rows."""
+    out: list[Unit] = []
+    run: list[range] = []
+
+    def flush() -> None:
+        if run:
+            rows = range(run[0].start, run[-1].stop)
+            part = sub_legs(cl, rows)
+            out.append(Unit(ci, tuple(four(part)), territory(part, free_s, spacing), 0.0,
+                            len(rows)))
+            run.clear()
+
+    for rows, phi, opts, area in pieces:
+        if phi == 0.0:
+            run.append(rows)
+            continue
+        flush()
+        out.append(Unit(ci, tuple(opts), area, phi, len(opts[0].legs)))
+    flush()
+    return out
+
+
+__all__ = ["COVER_SLACK", "JUMP", "SAME", "SNAP", "Unit", "candidates", "cost", "covered",
+           "four", "groups", "sub_legs", "swept", "territory", "units"]

@@ -270,7 +270,7 @@ def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> Sur
                           turn_radius=vehicle.radius if o.vehicle == "fixed-wing" else None,
                           table=o.explain)
     chosen, ft = _each_cell(o, choice.plan, choice.time, settings, north, launch, turnaround,
-                            wind, vehicle)
+                            (wind, vehicle), mission)
     grids = _crosshatch(o, chosen, settings, north, launch, turnaround, vehicle)
     ft = ft if grids is chosen else flight_time(grids, wind, vehicle, north)
     result = replace(grids, info=(
@@ -499,11 +499,14 @@ def _needs_place(outputs, fmt: str | None) -> bool:
 
 
 def _each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: float,
-               launch, turnaround: float, wind: Wind, vehicle: Vehicle):
+               launch, turnaround: float, flying, mission: MissionSettings | None):
     """With ``directions`` each-cell (a multirotor's single grid): the plan at the chosen
     angle with each cell, or run of its rows, swept in a direction of its own where quicker
     (:mod:`boustro.directions`), kept where it flies faster than ``single`` by the flight-time
-    model; else ``single``. The plan kept, and its flight time."""
+    model and, with a camera, sees as much of the field with ``min_overlap`` photos
+    (:func:`_seen`); else ``single``. ``flying``: the wind and the vehicle. The plan kept, and
+    its flight time."""
+    wind, vehicle = flying
     if o.directions != "each-cell" or o.pattern != "single" or vehicle.kind != "multirotor":
         return single, time
     quick = pace(wind, vehicle, north) if wind.speed > 0 else None
@@ -513,7 +516,22 @@ def _each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: 
     if dict(other.info).get("cell_angles_deg") is None:
         return single, time
     t = flight_time(other, wind, vehicle, north)
-    return (other, t) if t.total < time.total - 1e-6 else (single, time)
+    if t.total >= time.total - 1e-6:
+        return single, time
+    if _seen(o, other, mission) < _seen(o, single, mission) - 1e-3:
+        return single, time  # quicker, but the photos see less of the field
+    return other, t
+
+
+def _seen(o: SurveyOptions, p: Plan, mission: MissionSettings | None) -> float:
+    """The share of the field ``min_overlap`` photos see (flat ground at the altitude); 1
+    without a camera."""
+    cam = camera_of(o)
+    if cam is None or mission is None or not mission.trigger_distance:
+        return 1.0
+    shot = photos_of(camera_runs(p, mission.edge_photos), mission.trigger_distance,
+                     cam.footprint, cam.gsd, mission.altitude)
+    return overlap(shot, p.region.survey_area).share(o.min_overlap)
 
 
 def _crosshatch(o: SurveyOptions, first: Plan, settings: Settings, north: float,

@@ -503,8 +503,8 @@ def _each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: 
     """With ``directions`` each-cell (a multirotor's single grid): the plan at the chosen
     angle with each cell, or run of its rows, swept in a direction of its own where quicker
     (:mod:`boustro.directions`), kept where it flies faster than ``single`` by the flight-time
-    model and, with a camera, sees as much of the field with ``min_overlap`` photos
-    (:func:`_seen`); else ``single``. ``flying``: the wind and the vehicle. The plan kept, and
+    model, its legs cover as much of the free space, and, with a camera, its photos see as
+    much of the field with ``min_overlap`` (:func:`_seen`); else ``single``. ``flying``: the wind and the vehicle. The plan kept, and
     its flight time."""
     wind, vehicle = flying
     if o.directions != "each-cell" or o.pattern != "single" or vehicle.kind != "multirotor":
@@ -516,7 +516,7 @@ def _each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: 
     if dict(other.info).get("cell_angles_deg") is None:
         return single, time
     t = flight_time(other, wind, vehicle, north)
-    if t.total >= time.total - 1e-6:
+    if t.total >= time.total - 1e-6 or other.check.coverage < single.check.coverage - 2e-3:
         return single, time
     if _seen(o, other, mission) < _seen(o, single, mission) - 1e-3:
         return single, time  # quicker, but the photos see less of the field

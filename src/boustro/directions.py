@@ -35,11 +35,14 @@ from .wind import Vehicle, Wind, corner_times
 
 #: Rows whose widths differ by more than this many spacings start a new group.
 JUMP = 2.0
-#: A direction this close (degrees) to the plan's is the plan's.
-SAME = 5.0
+#: A direction this close (degrees) to the plan's is the plan's (a degree off matters: a 14 m wide
+#: arm 280 m long swept 1 degree off its axis cuts every leg short by 5 m of drift).
+SAME = 0.05
 #: A territory swept in another direction must cover at least its share covered by the plan's
 #: own legs, less this share of its area.
 COVER_SLACK = 0.005
+#: Unseen ground thinner than this (metres) is the swaths' edges, not a gap.
+SLIVER = 0.5
 #: Snap of the territory's lattice (fraction of the spacing), as the planner's.
 SNAP = 1e-3
 
@@ -95,12 +98,20 @@ def four(cl: CellLegs) -> list[Zigzag]:
 
 
 def territory(cl: CellLegs, free_s, spacing: float):
-    """What the legs of ``cl`` cover: their strips and the free space within half a spacing
-    of them (flat ends), in the free space."""
+    """What the legs of ``cl`` are for: their strips, the free space within half a spacing
+    of them, and the free space in the band their rows span (half a spacing beyond the
+    first and last, across their whole length), where it is one with the legs: an arm's
+    whole width and length even where the rows run across it a degree off its axis."""
     legs = [np.array([(r[1], r[0]), (r[2], r[0])]) for r in cl.rows.tolist()]
-    swath = shapely.buffer(shapely.linestrings(legs), spacing / 2, cap_style="flat")
+    lines = shapely.linestrings(legs)
+    swath = shapely.buffer(lines, spacing / 2, cap_style="flat")
     links = list(cl.cell.links[: max(len(cl.rows) - 1, 0)]) if len(cl.rows) > 1 else []
-    area = shapely.union_all([*swath, *links])
+    y, xl, xr = cl.rows[:, 0], cl.rows[:, 1], cl.rows[:, 2]
+    band = shapely.box(float(xl.min()) - spacing / 2, float(y.min()) - spacing / 2,
+                       float(xr.max()) + spacing / 2, float(y.max()) + spacing / 2)
+    near = [g for g in polygons_of(shapely.intersection(band, free_s))
+            if shapely.intersects(g, lines).any()]
+    area = shapely.union_all([*swath, *links, *near])
     return as_multipolygon(shapely.intersection(area, free_s))
 
 
@@ -154,7 +165,15 @@ def _turned(z: Zigzag, back) -> Zigzag:
 
 def swept(area, phi: float, spacing: float, turn_space=None, run: float = 0.0):
     """The four zig-zags of ``area`` swept ``phi`` degrees from the plan's legs (in the
-    plan's sweep frame), or ``None`` where its legs are not one cell that way."""
+    plan's sweep frame), or ``None`` where its legs are not one cell that way (or GEOS
+    cannot node the turned geometry: that direction is not tried)."""
+    try:
+        return _swept(area, phi, spacing, turn_space, run)
+    except shapely.errors.GEOSException:
+        return None
+
+
+def _swept(area, phi: float, spacing: float, turn_space, run: float):
     rot = rotation(math.radians(-phi))
     to_sub = lambda p: np.asarray(p, float) @ rot.T  # noqa: E731
     back = lambda p: np.asarray(p, float) @ rot  # noqa: E731  (the inverse rotation)
@@ -166,8 +185,11 @@ def swept(area, phi: float, spacing: float, turn_space=None, run: float = 0.0):
     cells = [c for c in dec.cells if len(c.rows)]
     if len(cells) != 1:
         return None
-    turn = (Router(as_multipolygon(shapely.union(shapely.transform(turn_space, to_sub), sub)))
-            if turn_space is not None and run > 0 else None)
+    turn = None
+    if turn_space is not None and run > 0:
+        # (only round the territory: the legs run on no farther than the turnaround)
+        near = shapely.intersection(turn_space, area.buffer(run + spacing, join_style="mitre"))
+        turn = Router(as_multipolygon(shapely.union(shapely.transform(near, to_sub), sub)))
     try:
         (cl,) = connect([cells[0]], Router(sub), turn, run, dec.bridges)
     except Exception:  # no connection inside the territory that way: not this direction
@@ -175,12 +197,24 @@ def swept(area, phi: float, spacing: float, turn_space=None, run: float = 0.0):
     return [_turned(z, back) for z in four(cl)]
 
 
+def _swath(options: list[Zigzag], spacing: float):
+    legs = [np.array(leg, float) for leg in options[0].legs]
+    return shapely.union_all(shapely.buffer(shapely.linestrings(legs), spacing / 2,
+                                            cap_style="flat"))
+
+
 def covered(options: list[Zigzag], area, spacing: float) -> float:
     """The share of ``area`` within half a spacing of the legs of ``options[0]``."""
-    legs = [np.array(leg, float) for leg in options[0].legs]
-    swath = shapely.union_all(shapely.buffer(shapely.linestrings(legs), spacing / 2,
-                                             cap_style="flat"))
-    return float(shapely.intersection(area, swath).area / max(area.area, 1e-12))
+    return float(shapely.intersection(area, _swath(options, spacing)).area
+                 / max(area.area, 1e-12))
+
+
+def unseen(options: list[Zigzag], area, spacing: float):
+    """What of ``area`` no leg of ``options[0]`` sees (within half a spacing), slivers
+    thinner than :data:`SLIVER` left out (the swaths' own edges)."""
+    gap = shapely.difference(area, _swath(options, spacing))
+    return shapely.buffer(shapely.buffer(gap, -SLIVER / 2, join_style="mitre"), SLIVER / 2,
+                          join_style="mitre")
 
 
 def cost(z: Zigzag, vehicle: Vehicle, pace=None) -> float:
@@ -201,34 +235,70 @@ def cost(z: Zigzag, vehicle: Vehicle, pace=None) -> float:
 def units(cell_legs: list[CellLegs], order: list[int], free_s, spacing: float,
           vehicle: Vehicle, pace=None, turn_space=None, run: float = 0.0) -> list[Unit] | None:
     """The route's units in ``order`` (cells with legs): each cell whole, or its groups, each
-    in the direction that flies it quickest; ``None`` when every cell keeps the plan's
-    direction."""
+    in the direction that flies it quickest; neighbouring groups flown as one where that is
+    quicker than the two apart (two rows a degree off an arm's axis, which alone fly no
+    better turned). ``None`` when every cell keeps the plan's direction."""
     out: list[Unit] = []
     moved = False
     for ci in order:
         cl = cell_legs[ci]
-        pieces = []
-        for rows in groups(cl.rows, spacing):
-            part = sub_legs(cl, rows)
-            own = four(part)
-            area = territory(part, free_s, spacing)
-            best = (min(cost(z, vehicle, pace) for z in own), 0.0, own)
-            need = covered(own, area, spacing) - COVER_SLACK
-            for phi in candidates(area, spacing):
-                opts = swept(area, phi, spacing, turn_space, run)
-                if opts is None or covered(opts, area, spacing) < need:
-                    continue
-                c = min(cost(z, vehicle, pace) for z in opts)
-                if c < best[0] - 1e-6:
-                    best = (c, phi, opts)
-            pieces.append((rows, best[1], best[2], area))
-        if all(phi == 0.0 for _, phi, _, _ in pieces):
+
+        def best(rows: range, cl: CellLegs = cl):
+            return _best(cl, rows, free_s, spacing, vehicle, pace, turn_space, run)
+
+        pieces = [best(rows) for rows in groups(cl.rows, spacing)]
+        i = 0
+        while i < len(pieces) - 1:
+            both = best(range(pieces[i][0].start, pieces[i + 1][0].stop))
+            # Two groups apart are joined by a hop: as dear at least as the connection that
+            # joins them in the plan's direction (their cost together less theirs apart).
+            hop = max(both[5] - pieces[i][5] - pieces[i + 1][5], 0.0)
+            if both[4] < pieces[i][4] + pieces[i + 1][4] + hop - 1e-6:
+                pieces[i:i + 2] = [both]
+                i = max(i - 1, 0)
+            else:
+                i += 1
+        if all(p[1] == 0.0 for p in pieces):
             out.append(Unit(ci, tuple(four(cl)), territory(cl, free_s, spacing), 0.0,
                             len(cl.rows)))
             continue
         moved = True
-        out += _merged(cl, ci, pieces, free_s, spacing)
+        out += _merged(cl, ci, [p[:4] for p in pieces], free_s, spacing)
     return out if moved else None
+
+
+def _best(cl: CellLegs, rows: range, free_s, spacing: float, vehicle: Vehicle, pace,
+          turn_space, run: float):
+    """``(rows, phi, options, territory, cost, own)``: the quickest direction for the cell's
+    legs ``rows`` (``phi`` 0: the plan's), its four zig-zags, what they cover, their cost
+    and the cost of the rows' own zig-zag in the plan's direction (without the unseen)."""
+    part = sub_legs(cl, rows)
+    own = four(part)
+    area = territory(part, free_s, spacing)
+
+    def price(opts: list[Zigzag]) -> float:
+        # The zig-zag's cost, and the legs the ground it leaves unseen would need (at least
+        # its area over the spacing, and along a sliver its length), at the airspeed: a
+        # sweep a degree off an arm's axis flies less but leaves long slivers unseen.
+        gap = unseen(opts, area, spacing)
+        need = max(gap.area / spacing, gap.length / 2)
+        return min(cost(z, vehicle, pace) for z in opts) + (
+            need / vehicle.airspeed if pace is not None else need)
+
+    seen = covered(own, area, spacing)
+    plain = min(cost(z, vehicle, pace) for z in own)
+    found = (rows, 0.0, own, area, price(own), plain)
+    for phi in candidates(area, spacing):
+        opts = swept(area, phi, spacing, turn_space, run)
+        if opts is None:
+            continue
+        other = covered(opts, area, spacing)
+        if other < seen - COVER_SLACK:
+            continue
+        c = price(opts)
+        if c < found[4] - 1e-6:
+            found = (rows, phi, opts, area, c, plain)
+    return found
 
 
 def _merged(cl: CellLegs, ci: int, pieces, free_s, spacing: float) -> list[Unit]:
@@ -255,5 +325,5 @@ def _merged(cl: CellLegs, ci: int, pieces, free_s, spacing: float) -> list[Unit]
     return out
 
 
-__all__ = ["COVER_SLACK", "JUMP", "SAME", "SNAP", "Unit", "candidates", "cost", "covered",
-           "four", "groups", "sub_legs", "swept", "territory", "units"]
+__all__ = ["COVER_SLACK", "JUMP", "SAME", "SLIVER", "SNAP", "Unit", "candidates", "cost", "covered",
+           "four", "groups", "sub_legs", "swept", "territory", "units", "unseen"]

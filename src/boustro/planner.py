@@ -706,7 +706,7 @@ def _cells(cell_legs, rt, frame: SweepFrame, units=None, angle: float = 0.0) -> 
                  for ci, cl in enumerate(cell_legs)]
     else:
         cells = [Cell(visit.get(k, -1), u.legs, u, frame.geom_from_sweep,
-                      round((angle - u.phi) % 180.0, 4)) for k, u in enumerate(units)]
+                      round((angle - u.phi) % 180.0, 4) % 180.0) for k, u in enumerate(units)]
         cells += [Cell(-1, 0, cl.cell, frame.geom_from_sweep) for cl in cell_legs
                   if not len(cl.rows)]
     cells.sort(key=lambda c: (c.index < 0, c.index))

@@ -53,6 +53,8 @@ class Layers:
     wind: tuple[float, float] | None = None  # (speed m/s, from degrees)
     north: float = 0.0  # bearing of true north in the grid (degrees)
     crs: str | None = None  # the local frame's CRS, for a background image
+    #: Cells swept in a direction of their own: visiting index -> their legs' heading.
+    cell_angles: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -110,6 +112,7 @@ def layers_of(plan, north: float = 0.0, crs: str | None = None) -> Layers:
         zones=tuple(z.polygon for z in plan.region.zones),
         free=plan.free_space,
         cells=tuple((c.index, c.polygon) for c in plan.cells if not c.polygon.is_empty),
+        cell_angles={c.index: c.angle for c in plan.cells if c.angle is not None},
         legs=tuple(leg.points for leg in plan.legs),
         connections=tuple(p.coords for p in plan.pieces
                           if p.kind in ("connection", "turnaround")),
@@ -165,6 +168,8 @@ def layers_from_geojson(doc: dict) -> Layers:
         free=as_multipolygon(MultiPolygon([g for _, g in polys("free_space")])),
         cells=tuple(sorted(((p.get("index", -1), g) for p, g in polys("cell")),
                            key=lambda t: t[0])),
+        cell_angles={p["index"]: p["angle_deg"] for p, _ in polys("cell")
+                     if p.get("angle_deg") is not None},
         legs=lines("leg"),
         connections=lines("connection") + lines("turnaround"),
         transitions=lines("transition"),
@@ -257,7 +262,9 @@ def draw(layers: Layers, path: str | Path, title: str | None = None,
                                alpha=0.35, zorder=3))
         if not many and idx >= 0:
             c = poly.representative_point()
-            ax.text(c.x, c.y, str(idx + 1), ha="center", va="center", fontsize=8,
+            heading = layers.cell_angles.get(idx)
+            label = str(idx + 1) if heading is None else f"{idx + 1}: {heading:.0f}°"
+            ax.text(c.x, c.y, label, ha="center", va="center", fontsize=8,
                     color="#222222", zorder=8,
                     bbox={"boxstyle": "circle,pad=0.2", "fc": "white", "ec": "#888", "lw": 0.5})
     for z in layers.zones:

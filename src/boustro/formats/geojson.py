@@ -214,7 +214,8 @@ def plan_to_geojson(plan: Plan, frame: GeoFrame) -> dict:
         if cell.polygon.is_empty:
             continue
         feats.append(_feature(_polygon(frame, cell.polygon), kind="cell", index=cell.index,
-                              legs=cell.leg_count))
+                              legs=cell.leg_count, **({} if cell.angle is None else {
+                                  "angle_deg": cell.angle})))
     for stretch in plan.rtl_unsafe:
         if len(stretch) >= 2:
             feats.append(_feature(_linestring(frame, stretch), kind="rtl_unsafe"))

@@ -504,8 +504,8 @@ def _each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: 
     angle with each cell, or run of its rows, swept in a direction of its own where quicker
     (:mod:`boustro.directions`), kept where it flies faster than ``single`` by the flight-time
     model, its legs cover as much of the free space, and, with a camera, its photos see as
-    much of the field with ``min_overlap`` (:func:`_seen`); else ``single``. ``flying``: the wind and the vehicle. The plan kept, and
-    its flight time."""
+    much of the field with ``min_overlap`` (:func:`_seen`); else ``single``. ``flying``: the
+    wind and the vehicle. The plan kept, and its flight time."""
     wind, vehicle = flying
     if o.directions != "each-cell" or o.pattern != "single" or vehicle.kind != "multirotor":
         return single, time

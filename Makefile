@@ -5,7 +5,8 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench fuzz clean web-assets bench-skeleton bench-wind bench-scaling bench-peers \
-	bench-noise bench-sorties bench-batch bench-speed bench-search bench-sitl bench-photos
+	bench-noise bench-sorties bench-batch bench-speed bench-search bench-sitl bench-photos \
+	bench-percell
 
 LEAFLET := src/boustro/data/leaflet
 # Leaflet-Geoman (MIT), the drawing and editing plugin of the interactive planner.
@@ -94,6 +95,9 @@ bench-speed: $(STAMP)
 
 bench-sitl: $(STAMP)
 	$(BIN)/python bench/sitl.py --markdown
+
+bench-percell: $(STAMP)
+	$(BIN)/python bench/percell.py
 
 bench-photos: $(STAMP)
 	$(BIN)/python bench/photos.py

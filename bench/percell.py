@@ -35,10 +35,9 @@ sys.path.insert(0, str(ROOT / "src"))
 
 import boustro  # noqa: E402
 from boustro.angle import choose_angle  # noqa: E402
-from boustro.app import SurveyOptions, SurveyRequest, plan_survey  # noqa: E402
-from boustro.planner import plan  # noqa: E402
+from boustro.app import SurveyOptions, SurveyRequest, each_cell, plan_survey  # noqa: E402
 from boustro.region import RawRing, Rings  # noqa: E402
-from boustro.wind import Vehicle, Wind, flight_time, pace  # noqa: E402
+from boustro.wind import Vehicle, Wind  # noqa: E402
 
 SHARED = ROOT.parent / "shared"
 WINDS = (Wind(0.0, 0.0), Wind(6.0, 300.0))
@@ -118,13 +117,11 @@ def compare(name: str, outer, holes, spacing: float, margin: float, wind: Wind) 
                           Vehicle(SPEED), north=done.north, turnaround=10.0, exhaustive=True)
     info = dict(done.plan.info)
     each = float(info["estimated_time_s"])
-    # Each cell at the best single angle: the directions' own effect, the search's aside.
-    at_best = plan(region, boustro.Settings(spacing, margin=margin, angle=single.plan.angle),
-                   north=done.north, turnaround=10.0, vehicle=Vehicle(SPEED),
-                   pace=pace(wind, Vehicle(SPEED), done.north) if wind.speed > 0 else None,
-                   cell_angles=True)
-    at_best_s = min(flight_time(at_best, wind, Vehicle(SPEED), done.north).total,
-                    single.time.total)
+    # Each cell at the best single angle: the directions' own effect, the search's aside,
+    # kept or not by the command's own rule.
+    _, t = each_cell(options, single.plan, single.time, boustro.Settings(spacing,
+                        margin=margin), done.north, None, 10.0, (wind, Vehicle(SPEED)), None)
+    at_best_s = t.total
     return {"name": name, "wind": wind, "single_s": single.time.total,
             "single_deg": single.plan.angle, "single": single.plan, "each_s": each,
             "each": done.plan, "angles": info.get("cell_angles_deg"), "at_best_s": at_best_s}

@@ -64,6 +64,9 @@ NAVIGATION_KEYS = ("climb_rate", "descent_rate", "land_speed", "accel", "jerk", 
 CHOICES = {"vehicle": ("multirotor", "fixed-wing"), "finish": ("land", "rtl"),
            "pattern": ("single", "crosshatch"), "autopilot": tuple(AUTOPILOT_ITEMS),
            "directions": ("each-cell", "one")}
+#: How much less of the free space (a share) a plan with cells in directions of their own may
+#: cover than the plan in one direction and still be kept (the self-check asks for 99 %).
+COVERAGE_SLACK = 0.005
 #: Options that name a file to read (the web API takes none of them).
 FILE_OPTIONS = frozenset({"zones", "airspace", "dem"})
 
@@ -269,7 +272,7 @@ def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> Sur
                           turnaround=turnaround,
                           turn_radius=vehicle.radius if o.vehicle == "fixed-wing" else None,
                           table=o.explain)
-    chosen, ft = _each_cell(o, choice.plan, choice.time, settings, north, launch, turnaround,
+    chosen, ft = each_cell(o, choice.plan, choice.time, settings, north, launch, turnaround,
                             (wind, vehicle), mission)
     grids = _crosshatch(o, chosen, settings, north, launch, turnaround, vehicle)
     ft = ft if grids is chosen else flight_time(grids, wind, vehicle, north)
@@ -498,7 +501,7 @@ def _needs_place(outputs, fmt: str | None) -> bool:
     return any(format_of(o, fmt) in (*MISSION_FORMATS, "kml", "kmz") for o in outputs)
 
 
-def _each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: float,
+def each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: float,
                launch, turnaround: float, flying, mission: MissionSettings | None):
     """With ``directions`` each-cell (a multirotor's single grid): the plan at the chosen
     angle with each cell, or run of its rows, swept in a direction of its own where quicker
@@ -516,7 +519,8 @@ def _each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: 
     if dict(other.info).get("cell_angles_deg") is None:
         return single, time
     t = flight_time(other, wind, vehicle, north)
-    if t.total >= time.total - 1e-6 or other.check.coverage < single.check.coverage - 2e-3:
+    less = other.check.coverage < single.check.coverage - COVERAGE_SLACK
+    if t.total >= time.total - 1e-6 or less:
         return single, time
     if _seen(o, other, mission) < _seen(o, single, mission) - 1e-3:
         return single, time  # quicker, but the photos see less of the field
@@ -750,7 +754,7 @@ def _photo_options_ok(o: SurveyOptions, mission, overlap_map: Path | None) -> No
                                   "`image`) and `altitude` or `gsd`")
 
 
-__all__ = ["CHOICES", "FILE_OPTIONS", "NAVIGATION_KEYS", "Progress", "SurveyOptions",
-           "SurveyRequest", "SurveyResult", "camera_of", "check_request", "navigation",
-           "option_names", "plan_survey", "sortie_settings", "survey_settings", "vehicle_of",
-           "with_zones", "write_survey"]
+__all__ = ["CHOICES", "COVERAGE_SLACK", "FILE_OPTIONS", "NAVIGATION_KEYS", "Progress",
+           "SurveyOptions", "SurveyRequest", "SurveyResult", "camera_of", "check_request",
+           "each_cell", "navigation", "option_names", "plan_survey", "sortie_settings",
+           "survey_settings", "vehicle_of", "with_zones", "write_survey"]

@@ -164,8 +164,9 @@ def main() -> int:
             others.append(r)
             print(row(r), flush=True)
     gain = [1 - r["each_s"] / r["single_s"] for r in own]
-    worse = [r for r in own + others if r["each_s"] > r["single_s"] + 1e-6]
-    own_worse = [r for r in own + others if r["at_best_s"] > r["single_s"] + 1e-6]
+    # (the command's estimate is rounded to a tenth of a second)
+    worse = [r for r in own + others if r["each_s"] > r["single_s"] + 0.05]
+    own_worse = [r for r in own + others if r["at_best_s"] > r["single_s"] + 0.05]
     print(f"\nOur shapes: each cell {100 * statistics.mean(gain):.1f} % quicker than the best "
           f"single angle on average ({100 * min(gain):.1f} to {100 * max(gain):.1f} %).")
     print(f"Slower than the best single angle: {len(worse)} of {len(own) + len(others)} "

@@ -159,3 +159,142 @@ def test_with_a_camera_the_overlap_is_drawn_under_the_legs(page):
     order = page.evaluate("Array.from(document.querySelectorAll('path.boustro-overlap, "
                           "path.boustro-leg')).map(p => p.classList.contains('boustro-overlap'))")
     assert order[:len(overlap)] == [True] * len(overlap)
+
+
+def change(page, selector: str, value: str) -> None:
+    """Set a control as a pilot would and let the page plan again."""
+    n = page.evaluate("window.boustro.plans")
+    if page.locator(selector).evaluate("e => e.tagName") == "SELECT":
+        page.select_option(selector, value)
+    else:
+        page.fill(selector, value)
+        page.dispatch_event(selector, "change")
+    wait_plan(page, n + 1)
+
+
+def test_the_summary_gives_a_pilots_figures(page):
+    """With a camera: the area in ha, the GSD, footprint and photo interval, the photos and
+    the mission's items against the chosen autopilot's limit, as the API computed them."""
+    page.select_option("#camera", "dji-phantom-4-pro")
+    page.fill("#altitude", "40")
+    draw_l_with_zone(page)
+    change(page, "#autopilot", "px4")
+    s = page.evaluate("window.boustro.plan.properties")
+    text = page.inner_text("#summary")
+    assert f"{s['region_area_m2'] / 10000:.2f} ha" in text
+    assert f"{s['gsd_cm_px']:.2f} cm/px" in text and f"{s['trigger_distance_m']:.1f} m" in text
+    assert " x ".join(f"{v:.0f}" for v in s["footprint_m"]) + " m" in text
+    assert f"{s['mission_items'][0]} of 500 the autopilot holds" in text
+    assert "take-off to touchdown" in text and f"{s['overlap']['count']};" in text
+
+
+def test_without_a_camera_the_page_warns_that_no_photos_are_taken(page):
+    draw_l_with_zone(page)
+    assert "no camera: the mission takes no photos" in page.inner_text("#messages")
+
+
+def test_endurance_cuts_sorties_on_the_page_and_in_the_download(page, tmp_path: Path):
+    import json
+    import zipfile
+
+    draw_l_with_zone(page)
+    change(page, "#endurance", "4")
+    sorties = page.evaluate("window.boustro.plan.properties.sorties")
+    assert len(sorties) >= 2
+    assert f"sorties\t{len(sorties)}:" in page.inner_text("#summary")
+    assert "% battery" in page.inner_text("#summary")
+    page.fill("#name", "north field")
+    with page.expect_download() as dl:
+        page.click("button[data-format=plan]")
+    got = tmp_path / dl.value.suggested_filename
+    dl.value.save_as(got)
+    assert got.name.startswith("north_field") and got.suffix == ".zip"
+    with zipfile.ZipFile(got) as z:
+        plans = [n for n in z.namelist() if n.endswith(".plan")]
+        assert len(plans) == len(sorties)
+        assert all(json.loads(z.read(n))["mission"]["items"] for n in plans)
+
+
+def test_finish_and_turnaround_reach_the_mission(page, tmp_path: Path):
+    import json
+
+    draw_l_with_zone(page)
+    change(page, "#finish", "rtl")
+    change(page, "#turnaround", "0")
+    kinds = {f["properties"]["kind"] for f in page.evaluate("window.boustro.plan.features")}
+    assert "turnaround" not in kinds
+    with page.expect_download() as dl:
+        page.click("button[data-format=plan]")
+    got = tmp_path / "m.plan"
+    dl.value.save_as(got)
+    assert json.loads(got.read_text())["mission"]["items"][-1]["command"] == 20  # RTL
+
+
+def test_one_direction_is_a_control(page):
+    draw_l_with_zone(page)
+    change(page, "#directions", "one")
+    assert page.evaluate("window.boustro.body.settings.directions") == "one"
+    assert page.evaluate("window.boustro.plan.properties.cell_angles_deg") is None
+    assert "cells' directions" not in page.inner_text("#summary")
+
+
+def test_undo_and_redo_and_clear_asks_first(page):
+    draw_l_with_zone(page, home=False)
+    drawn = len(kinds(page))
+    page.click("#place-home")
+    clicks(page, [(-60, 540)])
+    wait_plan(page, 2)
+    assert "home" in kinds(page)
+    page.click("#undo")
+    page.wait_for_function("!window.boustro.busy")
+    assert "home" not in kinds(page) and len(kinds(page)) == drawn
+    page.click("#redo")
+    page.wait_for_function("!window.boustro.busy")
+    assert "home" in kinds(page)
+    page.once("dialog", lambda d: d.dismiss())  # Clear asks; "no" keeps the drawing
+    page.click("#clear")
+    assert page.evaluate("window.boustro.drawing().length") == drawn + 1
+    page.once("dialog", lambda d: d.accept())
+    page.click("#clear")
+    page.wait_for_function("window.boustro.drawing().length === 0")
+    page.click("#undo")
+    page.wait_for_function("window.boustro.drawing().length > 0")
+
+
+def test_the_last_drawing_comes_back_and_the_map_has_a_legend_and_scale(page):
+    assert "Draw or open a field" in page.inner_text("#hint")
+    assert page.locator(".leaflet-control-scale").count() == 1
+    assert "start" in page.inner_text(".legend") and "zone" in page.inner_text(".legend")
+    draw_l_with_zone(page)
+    assert page.locator(".boustro-start").count() >= 2  # the legend's and the flight's
+    assert page.locator(".boustro-end").count() >= 2
+    n = len(kinds(page))
+    page.reload()
+    page.wait_for_function(f"window.boustro.drawing().length === {n} && window.boustro.plans > 0"
+                           " && !window.boustro.busy")
+    assert page.inner_text("#hint") == ""
+
+
+def test_a_tablet_keeps_most_of_the_width_for_the_map_and_the_panel_folds(pw, server_url):
+    errors: list[str] = []
+    browser, page = open_page(pw, server_url, errors, width=768, height=1024)
+    try:
+        assert page.locator("#map").bounding_box()["width"] >= 0.6 * 768
+        page.click("#fold")
+        assert page.locator("#side").is_hidden()
+        assert page.locator("#map").bounding_box()["width"] >= 760
+        page.click("#fold")
+        assert page.locator("#side").is_visible()
+    finally:
+        browser.close()
+
+
+def test_the_downloads_are_in_view_at_1280_by_720(pw, server_url):
+    errors: list[str] = []
+    browser, page = open_page(pw, server_url, errors, width=1280, height=720)
+    try:
+        for fmt in ("plan", "waypoints", "geojson"):
+            box = page.locator(f"button[data-format={fmt}]").bounding_box()
+            assert box["y"] + box["height"] <= 720
+    finally:
+        browser.close()

@@ -287,7 +287,9 @@ def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> Sur
     _require_all(o, result)
     result = _flown(o, result, frame, mission, (battery, budget), wind, vehicle, north)
     if mission is not None:  # the missions as flown, checked before any file is written
-        checked_items(result, mission)
+        items = checked_items(result, mission)
+        result = replace(result, info=(*result.info, ("mission_items", [len(i) for i in items]),
+                                       ("item_limit", budget)))
         result = _photos(o, result, mission, frame)
     total = float(dict(result.info)["estimated_time_s"])
     result = _whole_flight(o, result, mission, battery)

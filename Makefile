@@ -6,7 +6,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench fuzz clean web-assets bench-skeleton bench-wind bench-scaling bench-peers \
 	bench-noise bench-sorties bench-batch bench-speed bench-search bench-sitl bench-photos \
-	bench-percell
+	bench-percell bench-web
 
 LEAFLET := src/boustro/data/leaflet
 # Leaflet-Geoman (MIT), the drawing and editing plugin of the interactive planner.
@@ -95,6 +95,9 @@ bench-speed: $(STAMP)
 
 bench-sitl: $(STAMP)
 	$(BIN)/python bench/sitl.py --markdown
+
+bench-web: $(STAMP)
+	$(BIN)/python bench/web.py
 
 bench-percell: $(STAMP)
 	$(BIN)/python bench/percell.py

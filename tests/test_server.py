@@ -25,7 +25,7 @@ BAD = [e for e in ENTRIES if not e.get("plan") and "output" not in e]
 
 @pytest.fixture(scope="module")
 def client() -> TestClient:
-    return TestClient(create_app())
+    return TestClient(create_app(workers=0))  # in this process: the tests patch what it runs
 
 
 def _settings(options: list[str]) -> dict:
@@ -94,7 +94,7 @@ def test_a_fault_of_ours_is_500_with_a_message_the_page_shows(monkeypatch):
     region = json.loads(shared("cases", "a_L_2holes.geojson").read_text())
     # The app of the module patched (a test that hides an extra may have imported
     # boustro.server afresh since this file imported create_app).
-    r = TestClient(server.create_app(), raise_server_exceptions=False).post(
+    r = TestClient(server.create_app(workers=0), raise_server_exceptions=False).post(
         "/api/plan", json={"region": region, "settings": {"spacing": 10}})
     assert r.status_code == 500
     assert r.json()["error"].startswith("internal error: ValueError: boom (a fault in boustro")

@@ -41,7 +41,7 @@ FULL_COARSE, FULL_FINE = 3, 2
 #: the exhaustive search's by over 0.5 % in 5 (21 with two), for four more plans a search.
 THOROUGH_FINE = 4
 #: The searches ``choose_angle`` knows by name (else ``mode`` is degrees).
-MODES = ("auto", "thorough", "wind")
+MODES = ("auto", "thorough", "wind", "fewest")
 
 
 @dataclass(frozen=True)
@@ -150,7 +150,8 @@ def choose_angle(region: Region, settings: Settings, wind: Wind, vehicle: Vehicl
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time over 0-180
     degrees, coarse to fine: see the module docstring), ``"thorough"`` (the same, with every
     angle of each refinement planned in full: :data:`THOROUGH_FINE`), ``"wind"`` (legs across
-    the wind) or a number of degrees. ``table``: also plan the method's rule, legs along the
+    the wind), ``"fewest"`` (the fewest-legs angle, one plan: the web planner's quick first
+    plan) or a number of degrees. ``table``: also plan the method's rule, legs along the
     wind, the fewest-legs angle and 0 degrees, for :func:`explain`. ``progress(done, total)``
     is called after each candidate planned. ``launch``, ``entry`` and ``turnaround`` go to
     every plan (:func:`boustro.planner.plan`), so the home transits and turnarounds count in
@@ -208,11 +209,13 @@ def choose_angle(region: Region, settings: Settings, wind: Wind, vehicle: Vehicl
                              fine=THOROUGH_FINE if mode == "thorough" else FULL_FINE)
     elif mode == "wind":
         chosen = perpendicular_to_wind(wind)
+    elif mode == "fewest":  # one plan, no search: the hull's minimum-width direction
+        chosen = fewest
     else:
         try:
             chosen = float(mode) % 180.0
         except ValueError:
-            raise InvalidSettings("angle", f"must be auto, thorough, wind or degrees, got "
+            raise InvalidSettings("angle", f"must be auto, thorough, wind, fewest or degrees, got "
                                   f"{mode!r}") from None
     key = round(chosen % 180.0, 6)
     if turn_radius is None and key in cands.cache:

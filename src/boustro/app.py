@@ -451,7 +451,7 @@ def _angle(angle: str | float) -> float | None:
     try:
         return float(angle)
     except (TypeError, ValueError):
-        raise InvalidSettings("angle", f"must be degrees, auto, thorough or wind, got "
+        raise InvalidSettings("angle", f"must be degrees, auto, thorough, wind or fewest, got "
                               f"{angle!r}") from None
 
 

@@ -33,9 +33,10 @@ def add_plan_options(pl: argparse.ArgumentParser) -> None:
                     help="room for the autopilot's tracking error, metres (default 0.5, as "
                          "ArduCopter swings off its track past a corner in SITL): the plan "
                          "keeps every zone's margin and this more; 0 plans to the margin")
-    pl.add_argument("--angle", default="auto", metavar="DEG|auto|thorough|wind",
+    pl.add_argument("--angle", default="auto", metavar="DEG|auto|thorough|wind|fewest",
                     help="heading of the legs, degrees clockwise from north (0 = north-south "
-                         "legs, 90 = east-west); 'wind': legs across the wind; 'auto' "
+                         "legs, 90 = east-west); 'wind': legs across the wind; 'fewest': the "
+                         "fewest legs, no search; 'auto' "
                          "(default): the angle with the least estimated flight time in the "
                          "given wind (calm air if none); 'thorough': as auto, with more "
                          "candidate angles planned in full (about half as long again, and "

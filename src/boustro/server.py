@@ -23,8 +23,11 @@ API (JSON), the options of ``boustro plan`` that name no file, with underscores 
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
 import io
 import json
+import os
 import re
 import tempfile
 import zipfile
@@ -208,25 +211,86 @@ def _format(request: Request) -> str:
     return fmt
 
 
+def plan_json(body: object) -> dict:
+    """The plan of a request body as the command's GeoJSON (what a worker returns)."""
+    done = plan_body(body)
+    return plan_to_geojson(done.plan, done.frame)
+
+
+def export_file(body: object, fmt: str) -> tuple[bytes, str]:
+    """The file of a request body in format ``fmt`` (what a worker returns)."""
+    try:
+        return export(plan_body(body, fmt), fmt)
+    except BoustroError as e:
+        raise ApiError(api_message(e)) from None
+
+
+def _ready() -> bool:
+    """A worker's first task: load what planning needs."""
+    import boustro.app  # noqa: F401
+
+    return True
+
+
+class Planner:
+    """Where the plans are made: ``workers`` processes (default one per core; spawned, not
+    forked: a server runs threads, and a forked child can inherit a lock one of them held;
+    started when the app starts, so the first edit waits for no import), or with
+    ``workers=0`` this process's thread pool. A request whose client goes away before its
+    plan starts (the page cancels a stale edit's request) is dropped from the queue."""
+
+    def __init__(self, workers: int | None = None) -> None:
+        self.workers = (os.cpu_count() or 1) if workers is None else workers
+        self._pool = None
+
+    def pool(self):
+        if self._pool is None and self.workers > 0:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor
+
+            self._pool = ProcessPoolExecutor(self.workers, multiprocessing.get_context("spawn"))
+        return self._pool
+
+    def start(self) -> None:
+        """Start the workers and have each import the planner."""
+        pool = self.pool()
+        if pool is not None:
+            for f in [pool.submit(_ready) for _ in range(self.workers)]:
+                f.result()
+
+    async def run(self, request: Request, fn, *args):
+        pool = self.pool()
+        if pool is None:
+            return await run_in_threadpool(fn, *args)
+        future = pool.submit(fn, *args)
+        while not future.done():
+            if await request.is_disconnected() and future.cancel():
+                raise ApiError("the request was cancelled", 499)
+            await asyncio.sleep(0.02)
+        return future.result()
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(cancel_futures=True)
+            self._pool = None
+
+
 async def api_plan(request: Request) -> Response:
     try:
         body = await _body(request)
-        done = await run_in_threadpool(plan_body, body)
+        plan = await request.app.state.planner.run(request, plan_json, body)
     except ApiError as e:
         return JSONResponse({"error": e.message}, e.status)
-    return JSONResponse(plan_to_geojson(done.plan, done.frame))
+    return JSONResponse(plan)
 
 
 async def api_export(request: Request) -> Response:
     try:
         fmt = _format(request)
         body = await _body(request)
-        done = await run_in_threadpool(plan_body, body, fmt)
-        data, name = await run_in_threadpool(export, done, fmt)
+        data, name = await request.app.state.planner.run(request, export_file, body, fmt)
     except ApiError as e:
         return JSONResponse({"error": e.message}, e.status)
-    except BoustroError as e:
-        return JSONResponse({"error": api_message(e)}, 400)
     return Response(data, media_type="application/octet-stream",
                     headers={"Content-Disposition": f'attachment; filename="{name}"'})
 
@@ -323,13 +387,23 @@ async def _fault(request: Request, exc: Exception) -> Response:
         exc, "the server's log shows where it happened")}, 500)
 
 
-def create_app() -> Starlette:
-    """The web app: the page at ``/``, the API under ``/api``."""
-    return Starlette(routes=[Route("/", page), Route("/api/plan", api_plan, methods=["POST"]),
-                             Route("/api/export", api_export, methods=["POST"]),
-                             Route("/api/read", api_read, methods=["POST"]),
-                             Route("/favicon.ico", lambda request: Response(status_code=204))],
-                     exception_handlers={Exception: _fault})
+def create_app(workers: int | None = None) -> Starlette:
+    """The web app: the page at ``/``, the API under ``/api``; plans made by ``workers``
+    processes (:class:`Planner`; default one per core, 0: this process's threads)."""
+    planner = Planner(workers)
+    @contextlib.asynccontextmanager
+    async def lifespan(app):
+        await run_in_threadpool(planner.start)
+        yield
+        planner.close()
+
+    routes = [Route("/", page), Route("/api/plan", api_plan, methods=["POST"]),
+              Route("/api/export", api_export, methods=["POST"]),
+              Route("/api/read", api_read, methods=["POST"]),
+              Route("/favicon.ico", lambda request: Response(status_code=204))]
+    app = Starlette(routes=routes, lifespan=lifespan, exception_handlers={Exception: _fault})
+    app.state.planner = planner
+    return app
 
 
 def serve(host: str = "127.0.0.1", port: int = 8765, open_browser: bool = False) -> int:

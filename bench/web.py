@@ -1,0 +1,133 @@
+"""The web planner's latency, as a pilot sees it: in headless Chromium (Playwright), a field of
+about 300 m with two zones and a launch point drawn with the mouse, then 20 edits (the zone
+margin changed back and forth); for each, the time from the edit to the first plan on screen
+(the quick plan: one plan at the last angle) and to the searched plan replacing it. Then 20
+concurrent ``POST /api/plan`` requests of the same field (threads, each its own connection):
+their times, median and worst. The server is ``boustro serve`` (one worker process per
+core), started here.
+
+Run: ``make bench-web`` (``python bench/web.py``; needs Chromium and the web extra).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import socket
+import statistics
+import subprocess
+import sys
+import time
+import urllib.request
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+
+from browser import chromium, clicks, open_page  # noqa: E402
+
+#: At zoom 17 (0.58 m a pixel at 61.5 degrees north): a 520 px square is about 300 m.
+FIELD = [(0, 0), (520, 0), (520, 520), (0, 520), (0, 0)]
+ZONES = [[(80, 80), (200, 80), (200, 180), (80, 180), (80, 80)],
+         [(300, 300), (420, 300), (420, 400), (300, 400), (300, 300)]]
+HOME = [(-40, 560)]
+
+
+def serve() -> tuple[subprocess.Popen, str]:
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    exe = ROOT / ".venv" / "bin" / "boustro"
+    proc = subprocess.Popen([str(exe) if exe.exists() else "boustro", "serve", "--port",
+                             str(port)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    url = f"http://127.0.0.1:{port}/"
+    deadline = time.monotonic() + 60
+    while True:
+        try:
+            urllib.request.urlopen(url, timeout=1).read()
+            return proc, url
+        except OSError:
+            if time.monotonic() > deadline:
+                proc.kill()
+                raise
+            time.sleep(0.2)
+
+
+def draw(page) -> None:
+    page.evaluate("window.boustro.map.setZoom(17)")
+    page.click("#draw-boundary")
+    clicks(page, FIELD, origin=(60, 60))
+    for z in ZONES:
+        page.click("#draw-zone")
+        clicks(page, z, origin=(60, 60))
+    page.click("#place-home")
+    clicks(page, HOME, origin=(60, 60))
+    page.wait_for_function("window.boustro.plans > 0 && !window.boustro.busy", timeout=60000)
+
+
+def edits(page, n: int = 20) -> tuple[list[float], list[float]]:
+    first, searched = [], []
+    for k in range(n):
+        plans = page.evaluate("window.boustro.plans")
+        page.fill("#margin", "5.5" if k % 2 == 0 else "5")
+        page.dispatch_event("#margin", "change")
+        page.wait_for_function(f"window.boustro.plans > {plans} && !window.boustro.busy",
+                               timeout=60000)
+        first.append(page.evaluate("window.boustro.latency"))
+        searched.append(page.evaluate("window.boustro.searched"))
+    return first, searched
+
+
+def concurrent(url: str, body: dict, n: int = 20) -> list[float]:
+    data = json.dumps(body).encode()
+
+    def one(_):
+        t = time.perf_counter()
+        req = urllib.request.Request(url + "api/plan", data=data,
+                                     headers={"Content-Type": "application/json"})
+        urllib.request.urlopen(req, timeout=300).read()
+        return time.perf_counter() - t
+
+    with ThreadPoolExecutor(n) as ex:
+        return list(ex.map(one, range(n)))
+
+
+def main() -> int:
+    from playwright.sync_api import sync_playwright
+
+    if chromium() is None:
+        print("no Chromium", file=sys.stderr)
+        return 2
+    proc, url = serve()
+    try:
+        with sync_playwright() as pw:
+            errors: list[str] = []
+            browser, page = open_page(pw, url, errors, width=1280, height=900)
+            draw(page)
+            area = page.evaluate("window.boustro.plan.properties.region_area_m2")
+            first, searched = edits(page)
+            body = page.evaluate("window.boustro.body")
+            browser.close()
+        times = concurrent(url, body)
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)
+    print(f"A field of {area / 10000:.2f} ha, two zones and a launch point; {os.cpu_count()} "
+          "cores, one worker process each.\n")
+    print("| measure | median | worst |")
+    print("|---|---|---|")
+    print(f"| edit to the first plan on screen (ms) | {statistics.median(first):.0f} | "
+          f"{max(first):.0f} |")
+    print(f"| edit to the searched plan on screen (ms) | {statistics.median(searched):.0f} | "
+          f"{max(searched):.0f} |")
+    print(f"| 20 concurrent /api/plan requests (s) | {statistics.median(times):.2f} | "
+          f"{max(times):.2f} |")
+    return 0
+
+
+if __name__ == "__main__":
+    from report import written
+
+    sys.exit(written("web", "The web planner's latency", main))

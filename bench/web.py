@@ -56,7 +56,9 @@ def serve() -> tuple[subprocess.Popen, str]:
 
 
 def draw(page) -> None:
-    page.evaluate("window.boustro.map.setZoom(17)")
+    page.wait_for_timeout(500)  # (the page's own zoom to 18 animates first)
+    page.evaluate("window.boustro.map.setView([61.5, 23.8], 17, {animate: false})")
+    page.wait_for_function("window.boustro.map.getZoom() === 17")
     page.click("#draw-boundary")
     clicks(page, FIELD, origin=(60, 60))
     for z in ZONES:

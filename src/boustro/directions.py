@@ -219,8 +219,9 @@ def unseen(options: list[Zigzag], area, spacing: float):
 
 def cost(z: Zigzag, vehicle: Vehicle, pace=None) -> float:
     """A zig-zag's cost as the route counts it (metres, or seconds with ``pace``) plus its
-    corners' stops (:func:`boustro.wind.corner_times` in calm air, as metres at the
-    airspeed without ``pace``)."""
+    corners' stops (:func:`boustro.wind.corner_times` in calm air, as metres at the airspeed
+    without ``pace``). A group's directions are ranked by one zig-zag each, the first: its
+    four differ by their ends, which the route chooses later."""
     d = np.diff(z.points, axis=0)
     n = np.hypot(*d.T)
     keep = n > 1e-12
@@ -282,11 +283,11 @@ def _best(cl: CellLegs, rows: range, free_s, spacing: float, vehicle: Vehicle, p
         # sweep a degree off an arm's axis flies less but leaves long slivers unseen.
         gap = unseen(opts, area, spacing)
         need = max(gap.area / spacing, gap.length / 2)
-        return min(cost(z, vehicle, pace) for z in opts) + (
+        return cost(opts[0], vehicle, pace) + (
             need / vehicle.airspeed if pace is not None else need)
 
     seen = covered(own, area, spacing)
-    plain = min(cost(z, vehicle, pace) for z in own)
+    plain = cost(own[0], vehicle, pace)
     found = (rows, 0.0, own, area, price(own), plain)
     for phi in candidates(area, spacing):
         opts = swept(area, phi, spacing, turn_space, run)

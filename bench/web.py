@@ -6,7 +6,8 @@ concurrent ``POST /api/plan`` requests of the same field (threads, each its own 
 their times, median and worst. The server is ``boustro serve`` (one worker process per
 core), started here.
 
-Run: ``make bench-web`` (``python bench/web.py``; needs Chromium and the web extra).
+Run: ``make bench-web`` (``python bench/web.py [--screenshot docs/planner.png]``; needs
+Chromium and the web extra).
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ from browser import chromium, clicks, open_page  # noqa: E402
 
 #: At zoom 17 (0.58 m a pixel at 61.5 degrees north): a 520 px square is about 300 m.
 FIELD = [(0, 0), (520, 0), (520, 520), (0, 520), (0, 0)]
-ZONES = [[(80, 80), (200, 80), (200, 180), (80, 180), (80, 80)],
+ZONES = [[(80, 300), (200, 300), (200, 400), (80, 400), (80, 300)],
          [(300, 300), (420, 300), (420, 400), (300, 400), (300, 300)]]
 HOME = [(-40, 560)]
 
@@ -62,11 +63,17 @@ def draw(page) -> None:
     page.click("#draw-boundary")
     clicks(page, FIELD, origin=(60, 60))
     for z in ZONES:
+        # (the polygon before closed, adopted and planned before the next is begun)
+        page.wait_for_function("window.boustro.plans > 0 && !window.boustro.busy",
+                               timeout=60000)
         page.click("#draw-zone")
         clicks(page, z, origin=(60, 60))
     page.click("#place-home")
     clicks(page, HOME, origin=(60, 60))
     page.wait_for_function("window.boustro.plans > 0 && !window.boustro.busy", timeout=60000)
+    zones = page.evaluate("window.boustro.body.region.features.filter("
+                          "f => f.properties.kind === 'exclusion').length")
+    assert zones == len(ZONES), f"{zones} zones drawn"
 
 
 def edits(page, n: int = 20) -> tuple[list[float], list[float]]:
@@ -111,6 +118,15 @@ def main() -> int:
             area = page.evaluate("window.boustro.plan.properties.region_area_m2")
             first, searched = edits(page)
             body = page.evaluate("window.boustro.body")
+            if "--screenshot" in sys.argv:  # the README's picture: a camera and batteries
+                page.select_option("#camera", "dji-phantom-4-pro")
+                page.fill("#altitude", "60")
+                page.fill("#endurance", "6")
+                page.select_option("#autopilot", "px4")
+                page.dispatch_event("#endurance", "change")
+                page.wait_for_function("window.boustro.plan && window.boustro.plan.properties"
+                                       ".sorties && !window.boustro.busy", timeout=60000)
+                page.screenshot(path=sys.argv[sys.argv.index("--screenshot") + 1])
             browser.close()
         times = concurrent(url, body)
     finally:

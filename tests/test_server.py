@@ -253,3 +253,28 @@ def test_draw_plan_download_and_drag_in_chromium(server_url, tmp_path: Path, mav
         browser.close()
     assert errors == []
     print(f"latency from the last edit to the plan on screen: {latency:.0f} ms")
+
+
+def test_a_preview_is_the_route_without_a_mission_and_is_never_a_mission_file(client):
+    region = json.loads(shared("cases", "a_L_2holes.geojson").read_text())
+    settings = {"spacing": 10, "altitude": 50, "angle": 30, "preview": True}
+    r = client.post("/api/plan", json={"region": region, "settings": settings})
+    assert r.status_code == 200
+    s = r.json()["properties"]
+    assert s["preview"] is True and s["self_check"] == "passed" and "mission_items" not in s
+    full = client.post("/api/plan", json={"region": region, "settings": {
+        **settings, "preview": False}}).json()["properties"]
+    assert full["mission_items"] and "preview" not in full
+    r = client.post("/api/export?format=plan", json={"region": region, "settings": settings})
+    assert r.status_code == 400 and "preview" in r.json()["error"]
+
+
+def test_plans_are_made_in_worker_processes():
+    import os
+
+    with TestClient(create_app(workers=1), raise_server_exceptions=False) as c:
+        region = json.loads(shared("cases", "a_L_2holes.geojson").read_text())
+        r = c.post("/api/plan", json={"region": region, "settings": {"spacing": 10}})
+        assert r.status_code == 200 and r.json()["features"]
+        pool = c.app.state.planner.pool()
+        assert pool is not None and pool.submit(os.getpid).result() != os.getpid()

@@ -146,7 +146,8 @@ def choose_angle(region: Region, settings: Settings, wind: Wind, vehicle: Vehicl
                  launch: Launch | None = None,
                  entry: str = "auto", turnaround: float = 0.0,
                  turn_radius: float | None = None, table: bool = False,
-                 exhaustive: bool = False, workers: int | None = None) -> AngleChoice:
+                 exhaustive: bool = False, workers: int | None = None,
+                 rounded: bool = True) -> AngleChoice:
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time over 0-180
     degrees, coarse to fine: see the module docstring), ``"thorough"`` (the same, with every
     angle of each refinement planned in full: :data:`THOROUGH_FINE`), ``"wind"`` (legs across
@@ -194,7 +195,7 @@ def choose_angle(region: Region, settings: Settings, wind: Wind, vehicle: Vehicl
     spaces = spaces_for(region, settings)
     refuse_huge(spaces.free, settings)  # before any lattice is laid over it
     context = _Survey(region, settings, spaces, north, launch, entry, turnaround, turn_radius,
-                      wind, vehicle)
+                      wind, vehicle, rounded)
     cands = _Candidates(context, progress,
                         {"auto": 8, "thorough": 12}.get(mode, 1) if not exhaustive
                         else int(180 / coarse) + 16)
@@ -250,6 +251,8 @@ class _Survey:
     turn_radius: float | None
     wind: Wind
     vehicle: Vehicle
+    #: Corners cleared of the autopilot's rounding in the checked plan (False: a preview).
+    rounded: bool = True
 
     def pace(self):
         """The wind's pace for the entry corners and the order, or ``None`` in calm air."""
@@ -260,7 +263,7 @@ class _Survey:
         p = plan(self.region, replace(self.settings, angle=angle), north=self.north,
                  spaces=self.spaces, check=checked, launch=self.launch, entry=self.entry,
                  turnaround=self.turnaround, turn_radius=self.turn_radius, pace=quick,
-                 vehicle=self.vehicle)
+                 vehicle=self.vehicle, rounded=self.rounded)
         return p, flight_time(p, self.wind, self.vehicle, self.north).total
 
 

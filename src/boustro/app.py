@@ -133,6 +133,9 @@ class SurveyOptions:
     max_climb_rate: float = 3.0
     edge_photos: bool = False
     min_overlap: int = 5
+    #: A preview (the web planner's quick first plan): the legs and the route, checked, but
+    #: no mission items, sorties, terrain or photos; never written as a mission.
+    preview: bool = False
 
     def __post_init__(self) -> None:
         for name, allowed in CHOICES.items():
@@ -254,6 +257,11 @@ def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> Sur
     o, rings = request.options, request.rings
     settings, mission, info = survey_settings(o)
     battery, budget = sortie_settings(o)
+    if o.preview:
+        if request.outputs and any(format_of(p, request.fmt) in MISSION_FORMATS
+                                   for p in request.outputs):
+            raise InvalidSettings("preview", "a preview writes no mission file")
+        mission, battery, budget, o = None, None, None, replace(o, directions="one", dem=None)
     turnaround = _turnaround(o)
     if o.zones:
         rings = with_zones(rings, o.zones)
@@ -271,7 +279,7 @@ def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> Sur
                           progress=progress, launch=launch, entry=o.entry,
                           turnaround=turnaround,
                           turn_radius=vehicle.radius if o.vehicle == "fixed-wing" else None,
-                          table=o.explain)
+                          table=o.explain, rounded=not o.preview)
     chosen, ft = each_cell(o, choice.plan, choice.time, settings, north, launch, turnaround,
                             (wind, vehicle), mission)
     grids = _crosshatch(o, chosen, settings, north, launch, turnaround, vehicle)
@@ -283,7 +291,7 @@ def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> Sur
         ("wind", {"speed_m_s": wind.speed, "from_deg": wind.from_deg}),
         ("vehicle", {"kind": vehicle.kind, "airspeed_m_s": vehicle.airspeed}),
         ("angle_mode", o.angle if o.angle in ANGLE_MODES else f"{settings.angle:g}"),
-        *info.items()))
+        *info.items(), *((("preview", True),) if o.preview else ())))
     _require_all(o, result)
     result = _flown(o, result, frame, mission, (battery, budget), wind, vehicle, north)
     if mission is not None:  # the missions as flown, checked before any file is written

@@ -166,7 +166,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
          spaces: Spaces | None = None, check: bool = True, launch: Launch | None = None,
          entry: str = "auto", turnaround: float = 0.0,
          turn_radius: float | None = None, pace=None, vehicle: Vehicle | None = None,
-         cell_angles: bool = False) -> Plan:
+         cell_angles: bool = False, rounded: bool = True) -> Plan:
     """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
 
     ``north`` is the bearing of true north in the planning grid (degrees, see
@@ -189,6 +189,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     (:mod:`boustro.corners`). ``cell_angles`` (a multirotor): each cell, or run of its rows,
     swept in a direction of its own where its zig-zag flies quicker that way
     (:mod:`boustro.directions`); the caller keeps whichever plan flies faster.
+    ``rounded=False`` leaves the corners as planned, not cleared of the autopilot's rounding
+    (a preview that is drawn, never flown).
 
     ``spaces`` reuses free and transit spaces computed earlier (:func:`spaces_for`);
     ``check=False`` skips the self-check (for comparing candidate angles only: such a plan
@@ -259,7 +261,7 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
         flown = _closed(flown, spaces)
     if turn_radius is not None and check:  # (an angle search compares unchecked plans)
         flown = _flyable(flown, turn_radius, turn)
-    elif check:
+    elif check and rounded:
         flown = _corners_cleared(flown, spaces, airspace, vehicle)
     cells = _cells(cell_legs, rt, frame, unit_list, angle)
     if not flown.legs:

@@ -62,7 +62,7 @@ SETTINGS = frozenset({
     "entry",
     "endurance", "reserve", "climb_rate", "descent_rate", "land_speed", "accel", "jerk",
     "wp_radius", "sortie_overlap", "autopilot",
-    "max_items",
+    "max_items", "preview",
 })
 #: PROJ and WKT parameters that name a file (init files, grids): a CRS that holds one could
 #: make the server read from its disk, so the API refuses it.

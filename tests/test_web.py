@@ -298,3 +298,16 @@ def test_the_downloads_are_in_view_at_1280_by_720(pw, server_url):
             assert box["y"] + box["height"] <= 720
     finally:
         browser.close()
+
+
+def test_each_leg_shows_its_direction_and_each_sortie_its_colour(page):
+    draw_l_with_zone(page)
+    legs = [f for f in page.evaluate("window.boustro.plan.features")
+            if f["properties"]["kind"] == "leg"]
+    # One arrow per leg (and the legend's one).
+    assert page.locator(".leaflet-marker-pane .boustro-arrow").count() == len(legs)
+    change(page, "#endurance", "4")
+    n = len(page.evaluate("window.boustro.plan.properties.sorties"))
+    strokes = set(page.evaluate("Array.from(document.querySelectorAll('path.boustro-path'))"
+                                ".map(p => p.getAttribute('stroke'))"))
+    assert n >= 2 and len(strokes) == n

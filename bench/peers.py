@@ -29,8 +29,9 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, MultiLineString, Polygon
 
+from regions import shared_regions
+
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared"
 PEERS_DIR = ROOT / ".peers"
 SPACING, MARGIN, ANGLE = 10.0, 5.0, 0.0
 
@@ -116,29 +117,6 @@ NOT_RUN = {
     "fields2cover": "PyPI has only a source distribution (a C++ build with its native "
                     "dependencies); not attempted",
 }
-
-
-def regions() -> list[tuple[str, list, list]]:
-    out = []
-    for p in sorted((ROOT / "tests" / "data" / "cases").glob("*.local.geojson")):
-        geom = json.loads(p.read_text())["features"][0]["geometry"]["coordinates"]
-        out.append((p.name.split(".")[0], geom[0][:-1], [h[:-1] for h in geom[1:]]))
-    for p in sorted((SHARED / "reference" / "regions").glob("*.txt")):
-        blocks, cur = [], []
-        for line in p.read_text().splitlines():
-            s = line.split("#")[0].split()
-            if not s:
-                if cur:
-                    blocks.append(cur)
-                cur = []
-                continue
-            cur.append([float(s[0]), float(s[1])])
-        if cur:
-            blocks.append(cur)
-        size = np.ptp(np.array(blocks[0]), axis=0).max()
-        if size >= 60:
-            out.append((p.stem.replace("example_", ""), blocks[0], blocks[1:]))
-    return out
 
 
 def ensure_peer(name: str, packages: str) -> Path:
@@ -282,7 +260,7 @@ def main(argv: list[str] | None = None) -> int:
             NOT_RUN[name] = f"install failed: {e}"
     rows = []
     drawn: dict[str, list] = {}
-    for rname, outer, holes in regions():
+    for rname, outer, holes in shared_regions():
         try:
             paths, t, bare = run_boustro(outer, holes, args.repeat)
             rows.append((rname, "boustro", {**metrics(paths, outer, holes, t), "bare_s": bare}))

@@ -21,7 +21,6 @@ Run: ``make bench-percell`` (``python bench/percell.py``; a few minutes).
 
 from __future__ import annotations
 
-import json
 import statistics
 import sys
 from pathlib import Path
@@ -38,8 +37,8 @@ from boustro.angle import choose_angle  # noqa: E402
 from boustro.app import SurveyOptions, SurveyRequest, each_cell, plan_survey  # noqa: E402
 from boustro.region import RawRing, Rings  # noqa: E402
 from boustro.wind import Vehicle, Wind  # noqa: E402
+from regions import shared_regions  # noqa: E402
 
-SHARED = ROOT.parent / "shared"
 WINDS = (Wind(0.0, 0.0), Wind(6.0, 300.0))
 SPEED = 10.0
 
@@ -77,28 +76,6 @@ def shapes() -> list[tuple[str, Polygon, list[Polygon], float, float]]:
         ("corridor 50 m, a kiosk", corridor(50, [(0, 0), (150, 0), (150, 250)]),
          [shapely.affinity.translate(pylon, 150, 120)], 10.0, 3.0),
     ]
-
-
-def shared_regions() -> list[tuple[str, list, list]]:
-    out = []
-    for p in sorted((ROOT / "tests" / "data" / "cases").glob("*.local.geojson")):
-        geom = json.loads(p.read_text())["features"][0]["geometry"]["coordinates"]
-        out.append((p.name.split(".")[0], geom[0][:-1], [h[:-1] for h in geom[1:]]))
-    for p in sorted((SHARED / "reference" / "regions").glob("*.txt")):
-        blocks, cur = [], []
-        for line in p.read_text().splitlines():
-            s = line.split("#")[0].split()
-            if not s:
-                if cur:
-                    blocks.append(cur)
-                cur = []
-                continue
-            cur.append([float(s[0]), float(s[1])])
-        if cur:
-            blocks.append(cur)
-        if np.ptp(np.array(blocks[0]), axis=0).max() >= 60:
-            out.append((p.stem.replace("example_", ""), blocks[0], blocks[1:]))
-    return out
 
 
 def rings_of(outer, holes) -> Rings:

@@ -28,6 +28,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Polygon
 
 from .decompose import SweepCell, decompose, lattice
+from .frame import min_width_direction
 from .geometry import as_multipolygon, polygons_of, rotation
 from .paths import Router
 from .sweep import CellLegs, Zigzag, connect, flown_back, zigzag
@@ -119,22 +120,10 @@ def candidates(area, spacing: float) -> list[float]:
     """Directions to try (degrees counter-clockwise from the plan's legs, in (-90, 90]):
     the fewest-legs direction (legs along the hull's edge of least width) and the two
     longest edges' of the territory's outline, none within :data:`SAME` of 0."""
-    hull = area.convex_hull
     out: list[float] = []
-    if hull.geom_type == "Polygon":
-        pts = np.asarray(hull.exterior.coords)[:-1]
-        best, best_phi = math.inf, 0.0
-        for i in range(len(pts)):
-            e = pts[(i + 1) % len(pts)] - pts[i]
-            n = math.hypot(*e)
-            if n == 0:
-                continue
-            u = e / n
-            rel = pts - pts[i]
-            width = float(np.max(np.abs(rel[:, 0] * u[1] - rel[:, 1] * u[0])))
-            if width < best - 1e-9:
-                best, best_phi = width, math.degrees(math.atan2(u[1], u[0]))
-        out.append(best_phi)
+    u = min_width_direction(area)
+    if u is not None:
+        out.append(math.degrees(math.atan2(u[1], u[0])))
     outline = shapely.simplify(area, spacing / 4)
     edges = []
     for poly in polygons_of(outline):

@@ -49,9 +49,16 @@ def heading_of(direction: np.ndarray) -> float:
 def fewest_legs_angle(geom: BaseGeometry) -> float:
     """The sweep angle whose sweep advances across the convex hull's minimum width: legs run
     parallel to the hull edge of least width (rotating calipers over the hull's edges)."""
+    u = min_width_direction(geom)
+    return 0.0 if u is None else heading_of(u)
+
+
+def min_width_direction(geom: BaseGeometry) -> np.ndarray | None:
+    """The unit direction of the convex hull's edge across which the hull is narrowest
+    (legs along it are the fewest), in ``geom``'s frame; ``None`` for a hull of no area."""
     hull = geom.convex_hull
     if hull.geom_type != "Polygon":
-        return 0.0
+        return None
     pts = np.asarray(hull.exterior.coords)[:-1]
     best, best_dir = math.inf, np.array([0.0, 1.0])
     for i in range(len(pts)):
@@ -64,7 +71,7 @@ def fewest_legs_angle(geom: BaseGeometry) -> float:
         width = float(np.max(np.abs(rel[:, 0] * u[1] - rel[:, 1] * u[0])))
         if best == math.inf or width < best - 1e-9 * max(best, 1.0):
             best, best_dir = width, u
-    return heading_of(best_dir)
+    return best_dir
 
 
-__all__ = ["SweepFrame", "fewest_legs_angle", "heading_of"]
+__all__ = ["SweepFrame", "fewest_legs_angle", "heading_of", "min_width_direction"]

@@ -423,6 +423,25 @@ def serve(host: str = "127.0.0.1", port: int = 8765, open_browser: bool = False)
     return 0
 
 
-__all__ = ["ALIASES", "EXTENSIONS", "MAX_BODY", "SETTINGS", "ApiError", "api_export",
-           "api_message", "api_plan", "api_read", "create_app", "drawing_of", "export",
-           "names_file", "page", "plan_body", "request_options", "serve"]
+__all__ = [
+    "ALIASES",
+    "EXTENSIONS",
+    "MAX_BODY",
+    "SETTINGS",
+    "ApiError",
+    "Planner",
+    "api_export",
+    "api_message",
+    "api_plan",
+    "api_read",
+    "create_app",
+    "drawing_of",
+    "export",
+    "export_file",
+    "names_file",
+    "page",
+    "plan_body",
+    "plan_json",
+    "request_options",
+    "serve",
+]

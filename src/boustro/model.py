@@ -310,7 +310,10 @@ class Plan:
 
     @property
     def turns(self) -> int:
-        """Vertices of the flight path where the heading changes (more than 1 degree)."""
+        """Vertices of the flight path where the heading changes (more than 1 degree); a
+        fixed-wing's arc (its turns drawn as flown: consecutive vertices turning the same way)
+        counts once."""
+        arcs = any(k == "turn_radius_m" for k, _ in self.info)
         n = 0
         for p in self.parts:
             d = np.diff(p, axis=0)
@@ -318,8 +321,14 @@ class Plan:
             if len(d) < 2:
                 continue
             a = np.arctan2(d[:, 1], d[:, 0])
-            turn = np.abs((np.diff(a) + np.pi) % (2 * np.pi) - np.pi)
-            n += int(np.count_nonzero(turn > math.radians(1.0)))
+            turn = (np.diff(a) + np.pi) % (2 * np.pi) - np.pi
+            turning = np.abs(turn) > math.radians(1.0)
+            if not arcs:
+                n += int(np.count_nonzero(turning))
+                continue
+            side = np.sign(turn) * turning  # -1, 0 or 1 at each vertex
+            starts = turning & np.r_[True, side[1:] != side[:-1]]
+            n += int(np.count_nonzero(starts))
         return n
 
     def summary(self) -> dict[str, object]:

@@ -306,8 +306,10 @@ def test_each_leg_shows_its_direction_and_each_sortie_its_colour(page):
             if f["properties"]["kind"] == "leg"]
     # One arrow per leg (and the legend's one).
     assert page.locator(".leaflet-marker-pane .boustro-arrow").count() == len(legs)
-    change(page, "#endurance", "4")
+    change(page, "#endurance", "6")
     n = len(page.evaluate("window.boustro.plan.properties.sorties"))
-    strokes = set(page.evaluate("Array.from(document.querySelectorAll('path.boustro-path'))"
-                                ".map(p => p.getAttribute('stroke'))"))
-    assert n >= 2 and len(strokes) == n
+    palette = page.evaluate("FLIGHT_COLOURS")
+    strokes = [p for p in page.evaluate("Array.from(document.querySelectorAll("
+                                        "'path.boustro-path')).map(p => p.getAttribute('stroke'))")]
+    # Sortie k in the palette's colour k (the palette cycles past its length).
+    assert n >= 2 and strokes == [palette[k % len(palette)] for k in range(n)]

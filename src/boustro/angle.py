@@ -147,7 +147,7 @@ def choose_angle(region: Region, settings: Settings, wind: Wind, vehicle: Vehicl
                  entry: str = "auto", turnaround: float = 0.0,
                  turn_radius: float | None = None, table: bool = False,
                  exhaustive: bool = False, workers: int | None = None,
-                 rounded: bool = True) -> AngleChoice:
+                 rounded: bool = True, spaces: Spaces | None = None) -> AngleChoice:
     """Plan at the angle ``mode`` asks for: ``"auto"`` (least estimated flight time over 0-180
     degrees, coarse to fine: see the module docstring), ``"thorough"`` (the same, with every
     angle of each refinement planned in full: :data:`THOROUGH_FINE`), ``"wind"`` (legs across
@@ -157,6 +157,8 @@ def choose_angle(region: Region, settings: Settings, wind: Wind, vehicle: Vehicl
     is called after each candidate planned. ``launch``, ``entry`` and ``turnaround`` go to
     every plan (:func:`boustro.planner.plan`), so the home transits and turnarounds count in
     the time.
+    ``spaces``: the free and transit spaces of these margins, computed before
+    (:func:`boustro.planner.spaces_for`), else here.
     ``workers``: processes for the full plans of each round (default: two on a big free space,
     see :data:`BIG`; on a smaller one, two once its first two plans each took
     :data:`SLOW_PLAN_S` or more, else one: starting a pool costs more than quick plans
@@ -192,7 +194,7 @@ def choose_angle(region: Region, settings: Settings, wind: Wind, vehicle: Vehicl
     >>> c.plan.angle, c.plan.check.ok
     (90.0, True)
     """
-    spaces = spaces_for(region, settings)
+    spaces = spaces if spaces is not None else spaces_for(region, settings)
     refuse_huge(spaces.free, settings)  # before any lattice is laid over it
     context = _Survey(region, settings, spaces, north, launch, entry, turnaround, turn_radius,
                       wind, vehicle, rounded)

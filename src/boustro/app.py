@@ -42,7 +42,15 @@ from .geo import LONLAT, GeoFrame, transformer
 from .mission import MissionSettings, checked_items, mission_items
 from .model import Plan, Settings
 from .photos import camera_runs, overlap, photo_summary, photos_of
-from .planner import check_turnaround, crosshatched, north_of, plan, pocket_list, spaces_for
+from .planner import (
+    Spaces,
+    check_turnaround,
+    crosshatched,
+    north_of,
+    plan,
+    pocket_list,
+    spaces_for,
+)
 from .region import prepare_region
 from .report import survey_report
 from .sorties import (
@@ -275,14 +283,15 @@ def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> Sur
     wind = Wind(o.wind_speed, o.wind_from)
     vehicle = vehicle_of(o)
     mode = o.angle if o.angle in ANGLE_MODES else str(settings.angle)
+    spaces = spaces_for(region, settings)  # (the margins' spaces, for every plan below)
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
                           progress=progress, launch=launch, entry=o.entry,
                           turnaround=turnaround,
                           turn_radius=vehicle.radius if o.vehicle == "fixed-wing" else None,
-                          table=o.explain, rounded=not o.preview)
+                          table=o.explain, rounded=not o.preview, spaces=spaces)
     chosen, ft = each_cell(o, choice.plan, choice.time, settings, north, launch, turnaround,
-                            (wind, vehicle), mission)
-    grids = _crosshatch(o, chosen, settings, north, launch, turnaround, vehicle)
+                            (wind, vehicle), mission, spaces)
+    grids = _crosshatch(o, chosen, settings, north, launch, turnaround, vehicle, spaces)
     ft = ft if grids is chosen else flight_time(grids, wind, vehicle, north)
     result = replace(grids, info=(
         *grids.info, ("estimated_time_s", round(ft.total, 1)),
@@ -512,18 +521,21 @@ def _needs_place(outputs, fmt: str | None) -> bool:
 
 
 def each_cell(o: SurveyOptions, single: Plan, time, settings: Settings, north: float,
-               launch, turnaround: float, flying, mission: MissionSettings | None):
+               launch, turnaround: float, flying, mission: MissionSettings | None,
+               spaces: Spaces | None = None):
     """With ``directions`` each-cell (a multirotor's single grid): the plan at the chosen
     angle with each cell, or run of its rows, swept in a direction of its own where quicker
     (:mod:`boustro.directions`), kept where it flies faster than ``single`` by the flight-time
     model, its legs cover as much of the free space, and, with a camera, its photos see as
     much of the field with ``min_overlap`` (:func:`_seen`); else ``single``. ``flying``: the
-    wind and the vehicle. The plan kept, and its flight time."""
+    wind and the vehicle; ``spaces``: the margins' spaces, computed before. The plan kept, and
+    its flight time."""
     wind, vehicle = flying
     if o.directions != "each-cell" or o.pattern != "single" or vehicle.kind != "multirotor":
         return single, time
     quick = pace(wind, vehicle, north) if wind.speed > 0 else None
     other = plan(single.region, replace(settings, angle=single.angle), north=north,
+                 spaces=spaces,
                  launch=launch, entry=o.entry, turnaround=turnaround, pace=quick,
                  vehicle=vehicle, cell_angles=True)
     if dict(other.info).get("cell_angles_deg") is None:
@@ -549,14 +561,13 @@ def _seen(o: SurveyOptions, p: Plan, mission: MissionSettings | None) -> float:
 
 
 def _crosshatch(o: SurveyOptions, first: Plan, settings: Settings, north: float,
-                launch, turnaround: float, vehicle: Vehicle) -> Plan:
+                launch, turnaround: float, vehicle: Vehicle, spaces: Spaces) -> Plan:
     """With the crosshatch pattern, ``first`` and a second grid at its angle plus 90 degrees
     (same launch, settings and turnarounds) as one plan (:func:`boustro.planner.
     crosshatched`); else ``first``."""
     if o.pattern != "crosshatch":
         return first
     radius = vehicle.radius if vehicle.kind == "fixed-wing" else None
-    spaces = spaces_for(first.region, settings)
     second = plan(first.region, replace(settings, angle=(first.angle + 90.0) % 180.0),
                   north=north, spaces=spaces, launch=launch, entry=o.entry,
                   turnaround=turnaround, turn_radius=radius, vehicle=vehicle)

@@ -334,8 +334,6 @@ def crosshatched(a: Plan, b: Plan, past_ends: bool = False, *, spaces: Spaces | 
     The union is checked again, its coverage that of both grids' legs. The mission files and
     sorties take the flights in this order."""
     spaces = spaces if spaces is not None else spaces_for(a.region, a.settings)
-    if a.dilated is not None and "dilated" not in spaces.__dict__:
-        spaces.__dict__["dilated"] = a.dilated  # the planner's, not computed again
     cells = (*a.cells, *(replace(c, index=c.index + len(a.cells) if c.index >= 0 else -1)
                          for c in b.cells))
     flown = _join_grids(a, b, spaces, vehicle) if joined else _side_by_side(a, b)

@@ -239,29 +239,42 @@ def units(cell_legs: list[CellLegs], order: list[int], free_s, spacing: float,
         pieces = [best(rows) for rows in groups(cl.rows, spacing)]
         i = 0
         while i < len(pieces) - 1:
-            both = best(range(pieces[i][0].start, pieces[i + 1][0].stop))
+            a, b = pieces[i], pieces[i + 1]
+            both = best(range(a.rows.start, b.rows.stop))
             # Two groups apart are joined by a hop: as dear at least as the connection that
             # joins them in the plan's direction (their cost together less theirs apart).
-            hop = max(both[5] - pieces[i][5] - pieces[i + 1][5], 0.0)
-            if both[4] < pieces[i][4] + pieces[i + 1][4] + hop - 1e-6:
+            hop = max(both.plain - a.plain - b.plain, 0.0)
+            if both.price < a.price + b.price + hop - 1e-6:
                 pieces[i:i + 2] = [both]
                 i = max(i - 1, 0)
             else:
                 i += 1
-        if all(p[1] == 0.0 for p in pieces):
+        if all(p.phi == 0.0 for p in pieces):
             out.append(Unit(ci, tuple(four(cl)), territory(cl, free_s, spacing), 0.0,
                             len(cl.rows)))
             continue
         moved = True
-        out += _merged(cl, ci, [p[:4] for p in pieces], free_s, spacing)
+        out += _merged(cl, ci, pieces, free_s, spacing)
     return out if moved else None
+
+
+@dataclass(frozen=True, eq=False)
+class _Choice:
+    """A group's quickest direction: its ``rows``, ``phi`` (0: the plan's), its four
+    zig-zags, the territory they cover, their ``price`` (cost and unseen ground) and the
+    ``plain`` cost of the rows' own zig-zag in the plan's direction."""
+
+    rows: range
+    phi: float
+    options: list
+    area: object
+    price: float
+    plain: float
 
 
 def _best(cl: CellLegs, rows: range, free_s, spacing: float, vehicle: Vehicle, pace,
           turn_space, run: float):
-    """``(rows, phi, options, territory, cost, own)``: the quickest direction for the cell's
-    legs ``rows`` (``phi`` 0: the plan's), its four zig-zags, what they cover, their cost
-    and the cost of the rows' own zig-zag in the plan's direction (without the unseen)."""
+    """The quickest direction for the cell's legs ``rows`` (:class:`_Choice`)."""
     part = sub_legs(cl, rows)
     own = four(part)
     area = territory(part, free_s, spacing)
@@ -277,7 +290,7 @@ def _best(cl: CellLegs, rows: range, free_s, spacing: float, vehicle: Vehicle, p
 
     seen = covered(own, area, spacing)
     plain = cost(own[0], vehicle, pace)
-    found = (rows, 0.0, own, area, price(own), plain)
+    found = _Choice(rows, 0.0, own, area, price(own), plain)
     for phi in candidates(area, spacing):
         opts = swept(area, phi, spacing, turn_space, run)
         if opts is None:
@@ -286,12 +299,13 @@ def _best(cl: CellLegs, rows: range, free_s, spacing: float, vehicle: Vehicle, p
         if other < seen - COVER_SLACK:
             continue
         c = price(opts)
-        if c < found[4] - 1e-6:
-            found = (rows, phi, opts, area, c, plain)
+        if c < found.price - 1e-6:
+            found = _Choice(rows, phi, opts, area, c, plain)
     return found
 
 
-def _merged(cl: CellLegs, ci: int, pieces, free_s, spacing: float) -> list[Unit]:
+def _merged(cl: CellLegs, ci: int, pieces: list[_Choice], free_s,
+            spacing: float) -> list[Unit]:
     """A cell's groups as units, consecutive groups that keep the plan's direction flown as
     one run of the cell's rows."""
     out: list[Unit] = []
@@ -305,12 +319,12 @@ def _merged(cl: CellLegs, ci: int, pieces, free_s, spacing: float) -> list[Unit]
                             len(rows)))
             run.clear()
 
-    for rows, phi, opts, area in pieces:
-        if phi == 0.0:
-            run.append(rows)
+    for p in pieces:
+        if p.phi == 0.0:
+            run.append(p.rows)
             continue
         flush()
-        out.append(Unit(ci, tuple(opts), area, phi, len(opts[0].legs)))
+        out.append(Unit(ci, tuple(p.options), p.area, p.phi, len(p.options[0].legs)))
     flush()
     return out
 

@@ -6,7 +6,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: demo test lint bench fuzz clean web-assets bench-skeleton bench-wind bench-scaling bench-peers \
 	bench-noise bench-sorties bench-batch bench-speed bench-search bench-sitl bench-photos \
-	bench-percell bench-web
+	bench-percell bench-web bench-fixedwing
 
 LEAFLET := src/boustro/data/leaflet
 # Leaflet-Geoman (MIT), the drawing and editing plugin of the interactive planner.
@@ -104,6 +104,9 @@ bench-percell: $(STAMP)
 
 bench-photos: $(STAMP)
 	$(BIN)/python bench/photos.py
+
+bench-fixedwing: $(STAMP)
+	$(BIN)/python bench/fixedwing.py
 
 bench-noise: $(STAMP)
 	$(BIN)/python bench/noise.py --markdown

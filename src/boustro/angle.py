@@ -25,6 +25,7 @@ from .decompose import lattice, row_intervals
 from .errors import InvalidSettings
 from .flight import Launch
 from .frame import SweepFrame, fewest_legs_angle
+from .geometry import coverage
 from .model import Plan, Region, Settings
 from .planner import SNAP, Spaces, checked, plan, refuse_huge, spaces_for
 from .wind import FlightTime, Vehicle, Wind, flight_time, pace, u_turn_length
@@ -42,6 +43,9 @@ FULL_COARSE, FULL_FINE = 3, 2
 THOROUGH_FINE = 4
 #: The searches ``choose_angle`` knows by name (else ``mode`` is degrees).
 MODES = ("auto", "thorough", "wind", "fewest")
+#: How much more a second of unseen ground weighs than a second flown, where an angle's
+#: fixed-wing lines leave some (see :meth:`_Survey.unseen`).
+UNSEEN_WEIGHT = 3.0
 
 
 @dataclass(frozen=True)
@@ -265,8 +269,20 @@ class _Survey:
         p = plan(self.region, replace(self.settings, angle=angle), north=self.north,
                  spaces=self.spaces, check=checked, launch=self.launch, entry=self.entry,
                  turnaround=self.turnaround, turn_radius=self.turn_radius, pace=quick,
-                 vehicle=self.vehicle, rounded=self.rounded)
-        return p, flight_time(p, self.wind, self.vehicle, self.north).total
+                 vehicle=self.vehicle, rounded=self.rounded,
+                 into_wind=self.wind.from_deg if self.wind.speed > 0 else None)
+        return p, flight_time(p, self.wind, self.vehicle, self.north).total + self.unseen(p)
+
+    def unseen(self, p: Plan) -> float:
+        """A fixed-wing's lines may leave ground unseen (they stop a turn short of zones),
+        and how much depends on the angle: the seconds flying that ground would take, times
+        :data:`UNSEEN_WEIGHT`, are added to the time compared. 0 for a multirotor."""
+        if self.turn_radius is None:
+            return 0.0
+        free = self.spaces.free
+        seen, _ = coverage(free, [leg.points for leg in p.legs], self.settings.spacing / 2)
+        speed = self.vehicle.airspeed
+        return UNSEEN_WEIGHT * max(free.area - seen, 0.0) / (self.settings.spacing * speed)
 
 
 class _Candidates:
@@ -466,6 +482,7 @@ __all__ = [
     "MODES",
     "SLOW_PLAN_S",
     "THOROUGH_FINE",
+    "UNSEEN_WEIGHT",
     "AngleChoice",
     "Candidate",
     "choose_angle",

@@ -69,7 +69,7 @@ from .wind import Vehicle, Wind, flight_time, pace, path_time, pieces_time, prof
 #: NAVIGATION`), by their option names.
 NAVIGATION_KEYS = ("climb_rate", "descent_rate", "land_speed", "accel", "jerk", "wp_radius")
 #: Each option with a fixed set of values, and the values.
-CHOICES = {"vehicle": ("multirotor", "fixed-wing"), "finish": ("land", "rtl"),
+CHOICES = {"vehicle": ("multirotor", "fixed-wing", "vtol"), "finish": ("land", "rtl"),
            "pattern": ("single", "crosshatch"), "autopilot": tuple(AUTOPILOT_ITEMS),
            "directions": ("each-cell", "one")}
 #: How much less of the free space (a share) a plan with cells in directions of their own may
@@ -112,6 +112,8 @@ class SurveyOptions:
     airspeed: float | None = None
     vehicle: str = "multirotor"
     turn_radius: float | None = None
+    approach: float = 200.0
+    approach_altitude: float = 20.0
     explain: bool = False
     # the whole flight
     home: tuple[float, float] | None = None
@@ -287,7 +289,7 @@ def plan_survey(request: SurveyRequest, progress: Progress | None = None) -> Sur
     choice = choose_angle(region, settings, wind, vehicle, north=north, mode=mode,
                           progress=progress, launch=launch, entry=o.entry,
                           turnaround=turnaround,
-                          turn_radius=vehicle.radius if o.vehicle == "fixed-wing" else None,
+                          turn_radius=vehicle.radius if winged(o) else None,
                           table=o.explain, rounded=not o.preview, spaces=spaces)
     chosen, ft = each_cell(o, choice.plan, choice.time, settings, north, launch, turnaround,
                             (wind, vehicle), mission, spaces)
@@ -356,12 +358,24 @@ def navigation(o: SurveyOptions) -> dict[str, float]:
     return nav
 
 
+def winged(o: SurveyOptions) -> bool:
+    """Whether the survey is flown on wings (a fixed-wing, or a VTOL between its vertical
+    take-off and landing): straight lines and turns of a radius."""
+    return o.vehicle in ("fixed-wing", "vtol")
+
+
 def vehicle_of(o: SurveyOptions) -> Vehicle:
-    """The vehicle the options describe, with the autopilot's navigation limits."""
+    """The vehicle the options describe, with the autopilot's navigation limits (a VTOL
+    surveys as a fixed-wing)."""
     nav = navigation(o)
-    return Vehicle(o.airspeed if o.airspeed is not None else o.speed, o.vehicle,
+    if not (math.isfinite(o.approach) and o.approach >= 0):
+        raise InvalidSettings("approach", f"must be a number of metres >= 0, got "
+                              f"{o.approach!r}")
+    return Vehicle(o.airspeed if o.airspeed is not None else o.speed,
+                   "fixed-wing" if winged(o) else "multirotor",
                    turn_radius=o.turn_radius, acceleration=nav["accel"], jerk=nav["jerk"],
-                   wp_radius=nav["wp_radius"], jerk_time=nav["jerk_time"])
+                   wp_radius=nav["wp_radius"], jerk_time=nav["jerk_time"],
+                   approach=o.approach if winged(o) else 0.0)
 
 
 def sortie_settings(o: SurveyOptions) -> tuple[Battery | None, int | None]:
@@ -457,7 +471,8 @@ def survey_settings(o: SurveyOptions) -> tuple[Settings, MissionSettings | None,
         nav = navigation(o)
         mission = MissionSettings(altitude=altitude, speed=o.speed, trigger_distance=trigger,
                                   vehicle=o.vehicle, accel=nav["accel"], jerk=nav["jerk"],
-                                  wp_radius=nav["wp_radius"], edge_photos=o.edge_photos)
+                                  wp_radius=nav["wp_radius"], edge_photos=o.edge_photos,
+                                  approach_altitude=o.approach_altitude)
     return settings, mission, info
 
 
@@ -511,7 +526,7 @@ def _launch(o: SurveyOptions, rings, region, frame, settings) -> Launch | None:
 
 def _turnaround(o: SurveyOptions) -> float:
     if o.turnaround is None:
-        return 30.0 if o.vehicle == "fixed-wing" else 10.0
+        return 30.0 if winged(o) else 10.0
     return check_turnaround(o.turnaround)
 
 
@@ -570,7 +585,8 @@ def _crosshatch(o: SurveyOptions, first: Plan, settings: Settings, north: float,
     radius = vehicle.radius if vehicle.kind == "fixed-wing" else None
     second = plan(first.region, replace(settings, angle=(first.angle + 90.0) % 180.0),
                   north=north, spaces=spaces, launch=launch, entry=o.entry,
-                  turnaround=turnaround, turn_radius=radius, vehicle=vehicle)
+                  turnaround=turnaround, turn_radius=radius, vehicle=vehicle,
+                  into_wind=o.wind_from if o.wind_speed > 0 else None)
     return crosshatched(first, second, turnaround > 0 or radius is not None, spaces=spaces,
                         vehicle=vehicle, joined=radius is None)
 

@@ -95,9 +95,18 @@ def _wind_options(pl: argparse.ArgumentParser) -> None:
                     help="direction the wind blows from, degrees clockwise from north")
     wd.add_argument("--airspeed", type=float, default=None, metavar="M/S",
                     help="cruise airspeed, m/s (default: --speed)")
-    wd.add_argument("--vehicle", choices=("multirotor", "fixed-wing"), default="multirotor")
+    wd.add_argument("--vehicle", choices=("multirotor", "fixed-wing", "vtol"),
+                    default="multirotor",
+                    help="vtol: takes off and lands vertically, surveys as a fixed-wing")
     wd.add_argument("--turn-radius", type=float, default=None, metavar="M",
                     help="fixed-wing minimum turn radius, m (default: from a 30 degree bank)")
+    wd.add_argument("--approach", type=float, default=200.0, metavar="M",
+                    help="fixed-wing climb-out and final approach, straight out of and into "
+                         "home, into the wind where one is given; a VTOL's transition "
+                         "distance (default 200 m)")
+    wd.add_argument("--approach-altitude", type=float, default=20.0, metavar="M",
+                    help="fixed-wing height at the final approach's start, m above home "
+                         "(default 20: a 5.7 degree glide over 200 m)")
     wd.add_argument("--explain", action="store_true",
                     help="print how the chosen angle compares with the others")
 

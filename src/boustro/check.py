@@ -20,6 +20,8 @@ Tolerance: :data:`boustro.geometry.CHECK_TOL` (1 mm).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import shapely
 from shapely.geometry import LineString, MultiLineString, MultiPolygon
@@ -48,14 +50,19 @@ def check_plan(
     airspace: MultiPolygon | None = None,
     turnarounds: bool = False,
     fence: MultiPolygon | None = None,
+    turn_radius: float | None = None,
 ) -> CheckReport:
     """Measure the plan against the safety invariants; ``ok`` is False with the reasons in
     ``failures`` when any is broken. ``airspace`` (when a launch point is given) is where the
     whole path must stay; the survey itself (legs, and connections and transitions unless
     ``turnarounds`` carry the flight past the legs' ends, into the boundary margin, or a
     fixed-wing turns there) stays in the free space. ``fence``: the inclusion fence, which
-    every point keeps ``settings.fence_margin`` from."""
+    every point keeps ``settings.fence_margin`` from. ``turn_radius`` (a fixed-wing): every
+    stretch of each part turns by no more than its length over the radius and one
+    discretisation step (:func:`sharpest_stretch`)."""
     failures: list[str] = []
+    if turn_radius is not None:
+        failures += _curvature(region, parts, turn_radius)
     lines = [LineString(p) for p in parts if len(p) >= 2]
     path = MultiLineString(lines)
     if lines:
@@ -88,6 +95,52 @@ def check_plan(
         gaps=tuple(gaps),
         min_fence_clearance=min_fence,
     )
+
+
+#: The turning a polyline of arcs cut into :data:`boustro.turns.STEP` pieces may show beyond
+#: length / radius over a stretch (radians): one vertex's turn.
+CURVATURE_ALLOWANCE = math.radians(10.0) + 1e-6
+#: A chord of such an arc is shorter than the arc by this factor: the radius the check
+#: judges a polyline of arcs of radius R by is R times it.
+CHORD = math.sin(math.radians(5.0)) / math.radians(5.0)
+
+
+def sharpest_stretch(pts: np.ndarray, radius: float) -> tuple[float, int, int]:
+    """The most a stretch of the polyline ``pts`` (metres) turns beyond what an aircraft
+    turning at ``radius`` can over its length: ``max over i <= j`` of the turning at
+    vertices ``i..j`` less the length from ``i`` to ``j`` over ``radius`` (radians), and
+    that ``(i, j)``. Vertices on arcs of radius ``radius / CHORD`` (or more) cut into pieces
+    turning at most ``STEP`` each score at most one ``STEP``. Linear in the vertices (a
+    running minimum)."""
+    pts = np.asarray(pts, float)
+    if len(pts) < 3:
+        return 0.0, 0, 0
+    d = np.diff(pts, axis=0)
+    seg = np.hypot(d[:, 0], d[:, 1])
+    keep = seg > 1e-9
+    d, seg = d[keep], seg[keep]
+    if len(d) < 2:
+        return 0.0, 0, 0
+    h = np.arctan2(d[:, 1], d[:, 0])
+    turn = np.abs((np.diff(h) + math.pi) % (2 * math.pi) - math.pi)  # at vertices 1..n-2
+    s = np.concatenate([[0.0], np.cumsum(seg)])[1:-1]  # arc length at those vertices
+    total = np.concatenate([[0.0], np.cumsum(turn)])  # total[k]: turning before vertex k
+    f = total[1:] - s / radius  # through vertex j
+    g = total[:-1] - s / radius  # before vertex i
+    low = np.minimum.accumulate(g)
+    j = int(np.argmax(f - low))
+    return float(f[j] - low[j]), int(np.argmin(g[:j + 1])), j
+
+
+def _curvature(region: Region, parts, radius: float) -> list[str]:
+    out = []
+    for k, p in enumerate(parts):
+        excess, i, _ = sharpest_stretch(p, radius * CHORD)
+        if excess > CURVATURE_ALLOWANCE:
+            x, y = np.asarray(p, float)[i + 1]
+            out.append(f"flight {k + 1} turns tighter than a {radius:g} m radius allows near "
+                       f"{region.at(x, y)} ({math.degrees(excess):.0f} degrees too much)")
+    return out
 
 
 #: Slack for a track whose corners are rounded as the autopilot flies them (metres): the
@@ -239,4 +292,11 @@ def _coverage(free: MultiPolygon, parts, settings: Settings):
     return covered, gaps
 
 
-__all__ = ["ROUNDED_TOL", "check_plan", "check_track"]
+__all__ = [
+    "CHORD",
+    "CURVATURE_ALLOWANCE",
+    "ROUNDED_TOL",
+    "check_plan",
+    "check_track",
+    "sharpest_stretch",
+]

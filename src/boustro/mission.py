@@ -25,6 +25,11 @@ from .errors import InvalidSettings, SafetyCheckFailed
 from .model import PieceKind, Plan
 
 TAKEOFF, WAYPOINT, RTL, LAND, SPEED, TRIGGER = 22, 16, 20, 21, 178, 206
+#: A landing sequence's start (ArduPilot and PX4 jump there on RTL), and a VTOL's vertical
+#: take-off and landing.
+LAND_START, VTOL_TAKEOFF, VTOL_LAND = 189, 84, 85
+#: A fixed-wing's climb angle on take-off (degrees; NAV_TAKEOFF's param 1).
+TAKEOFF_PITCH = 15.0
 #: MAVLink frames: 3 = global, altitude relative to home; 0 = global, altitude AMSL (terrain
 #: following from a DEM); 2 = mission (no position).
 FRAME_RELATIVE, FRAME_GLOBAL, FRAME_MISSION = 3, 0, 2
@@ -48,18 +53,22 @@ class MissionSettings:
     #: zig-zag, from its first run in to its last run out): the field's edges, which the
     #: legs stop a margin short of, seen by more photos.
     edge_photos: bool = False
+    #: A fixed-wing's height at the start of its final approach (m above home): the glide
+    #: from there to the landing point.
+    approach_altitude: float = 20.0
 
     def __post_init__(self) -> None:
         for opt, v in (("altitude", self.altitude), ("speed", self.speed),
-                       ("hover_speed", self.hover_speed)):
+                       ("hover_speed", self.hover_speed),
+                       ("approach_altitude", self.approach_altitude)):
             if not (math.isfinite(v) and v > 0):
                 raise InvalidSettings(opt, f"must be a positive number, got {v!r}")
         if self.trigger_distance is not None and not (
                 math.isfinite(self.trigger_distance) and self.trigger_distance > 0):
             raise InvalidSettings("trigger_distance",
                                   f"must be a positive number, got {self.trigger_distance!r}")
-        if self.vehicle not in ("multirotor", "fixed-wing"):
-            raise InvalidSettings("vehicle", f"must be multirotor or fixed-wing, "
+        if self.vehicle not in ("multirotor", "fixed-wing", "vtol"):
+            raise InvalidSettings("vehicle", f"must be multirotor, fixed-wing or vtol, "
                                   f"got {self.vehicle!r}")
 
 
@@ -85,7 +94,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
     """The items of each flight part, in order."""
     parts: list[list[Item]] = []
     alt = ms.altitude
-    heights = _Heights(plan.terrain, alt)
+    heights = _Heights(plan.terrain, alt, ms.approach_altitude)
 
     def wp(x: float, y: float, leg: int | None = None, kind: str = "waypoint") -> Item:
         return heights.item(WAYPOINT, float(x), float(y), leg, kind)
@@ -104,8 +113,7 @@ def mission_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
             current = []
             parts.append(current)
             start = plan.legs[i].start if what == "leg" else tuple(plan.pieces[i].coords[0])
-            current.append(heights.item(TAKEOFF, float(start[0]), float(start[1]),
-                                        kind="takeoff"))
+            current.append(_takeoff(heights, float(start[0]), float(start[1]), ms.vehicle))
             current.append(Item(SPEED, FRAME_MISSION, (1.0, ms.speed, -1.0, 0.0), kind="speed"))
         assert current is not None
         if what == "leg":
@@ -184,7 +192,8 @@ def checked_items(plan: Plan, ms: MissionSettings) -> list[list[Item]]:
 
     parts = mission_items(plan, ms)
     allowed = plan.airspace if plan.airspace is not None else plan.region.outline
-    vehicle = Vehicle(ms.speed, ms.vehicle, acceleration=ms.accel, jerk=ms.jerk,
+    kind = "multirotor" if ms.vehicle == "multirotor" else "fixed-wing"  # (a VTOL's wings)
+    vehicle = Vehicle(ms.speed, kind, acceleration=ms.accel, jerk=ms.jerk,
                       wp_radius=ms.wp_radius)
     failures, _ = check_track(plan.region, plan.settings, [flown_track(p) for p in parts],
                               allowed, plan.fence, lambda t: rounded(t, Wind(), vehicle))
@@ -204,11 +213,9 @@ def _finish(plan: Plan, heights: _Heights, items: list[Item],
             vehicle: str = "multirotor") -> list[Item]:
     """How a flight part ends: the planned transit has brought the aircraft over home (the
     launch point; without one, where the part took off), where it lands (21), or with
-    ``finish="rtl"`` returns to launch (20) from directly above. A fixed-wing without a launch
-    point returns to launch from its last waypoint (a straight line, in the flown track)."""
+    ``finish="rtl"`` returns to launch (20) from directly above. A fixed-wing or VTOL lands
+    after the final approach its way home ends with (:func:`_wing_landing`)."""
     launch = plan.launch
-    if launch is None and vehicle == "fixed-wing":
-        return [Item(RTL, FRAME_MISSION, kind="rtl")]
     if launch is None:
         x, y = float(items[0].x), float(items[0].y)  # type: ignore[arg-type]
         finish = "land"
@@ -219,10 +226,40 @@ def _finish(plan: Plan, heights: _Heights, items: list[Item],
     if not _at(items, x, y):
         heights.between(items, x, y)
         over = [heights.item(WAYPOINT, x, y, kind="home_transit")]
+    if finish == "land" and vehicle != "multirotor":
+        return _wing_landing(items, over, x, y, vehicle, heights.altitude_at)
     if finish == "land":
         return [*over, Item(LAND, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, 0.0,
                             kind="land")]
     return [*over, Item(RTL, FRAME_MISSION, kind="rtl")]
+
+
+def _takeoff(heights: _Heights, x: float, y: float, vehicle: str) -> Item:
+    """The take-off item at (x, y): a multirotor's (22), a fixed-wing's (22, climbing at
+    :data:`TAKEOFF_PITCH`) or a VTOL's vertical one (84)."""
+    it = heights.item(VTOL_TAKEOFF if vehicle == "vtol" else TAKEOFF, x, y, kind="takeoff")
+    if vehicle == "fixed-wing":
+        it = Item(it.command, it.frame, (TAKEOFF_PITCH, 0.0, 0.0, 0.0), it.x, it.y,
+                  it.altitude, it.leg, it.kind, it.agl)
+    return it
+
+
+def _wing_landing(items: list[Item], over: list[Item], x: float, y: float,
+                  vehicle: str, lowered=None) -> list[Item]:
+    """A fixed-wing's (or VTOL's) landing at home (x, y): the landing sequence's start
+    (189) before the last waypoint, the final approach's start (the plan's way home ends
+    with that straight), then NAV_LAND (21) or NAV_VTOL_LAND (85) at home. The waypoint at
+    home itself is dropped: the aircraft lands there."""
+    if not over and items and items[-1].x is not None and len(items) > 2:
+        items.pop()  # the way home's last point: home, where the landing item goes
+    at = next((k for k in range(len(items) - 1, -1, -1) if items[k].x is not None
+               and items[k].kind != "takeoff"), None)
+    if at is not None:
+        if lowered is not None and vehicle == "fixed-wing":
+            items[at] = lowered(items[at])
+        items.insert(at, Item(LAND_START, FRAME_MISSION, kind="land_start"))
+    land = VTOL_LAND if vehicle == "vtol" else LAND
+    return [*over, Item(land, FRAME_RELATIVE, (0.0, 0.0, 0.0, 0.0), x, y, 0.0, kind="land")]
 
 
 class _Heights:
@@ -230,8 +267,9 @@ class _Heights:
     terrain profile the profile's AMSL altitude at each vertex (frame 0), with the points the
     profile inserted between two vertices as waypoints of their own."""
 
-    def __init__(self, profile, altitude: float) -> None:
+    def __init__(self, profile, altitude: float, approach: float | None = None) -> None:
         self.altitude = altitude
+        self.approach = approach
         self.alt, self.inserts = profile.lookup() if profile is not None else ({}, {})
         self.terrain = profile is not None
 
@@ -247,6 +285,15 @@ class _Heights:
             z = self.alt[tuple(keys[k])]
         return Item(command, FRAME_GLOBAL, (0.0, 0.0, 0.0, 0.0), x, y, z, leg, kind,
                     self.altitude)
+
+    def altitude_at(self, it: Item) -> Item:
+        """``it`` at the final approach's height above home (relative altitudes only: over
+        a DEM the item keeps its height above the ground)."""
+        if self.terrain or self.approach is None or it.frame != FRAME_RELATIVE:
+            return it
+        return Item(it.command, it.frame, it.params, it.x, it.y, min(self.approach,
+                    it.altitude if it.altitude is not None else self.approach), it.leg,
+                    "approach")
 
     def between(self, items: list[Item], x: float, y: float) -> None:
         """Append the points inserted between the last positioned item and ``(x, y)``."""
@@ -266,10 +313,14 @@ __all__ = [
     "FRAME_MISSION",
     "FRAME_RELATIVE",
     "LAND",
+    "LAND_START",
     "RTL",
     "SPEED",
     "TAKEOFF",
+    "TAKEOFF_PITCH",
     "TRIGGER",
+    "VTOL_LAND",
+    "VTOL_TAKEOFF",
     "WAYPOINT",
     "Item",
     "MissionSettings",

@@ -25,6 +25,7 @@ from .decompose import (
 )
 from .directions import units
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
+from .fixedwing import candidate_lines, chosen_lines, ordered_lines
 from .flight import (
     Launch,
     entry_target,
@@ -37,7 +38,7 @@ from .flight import (
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import dilated_zones, free_space, transit_space
 from .geo import GeoFrame
-from .geometry import NOISE, as_multipolygon, coverage, unrepeated
+from .geometry import NOISE, as_multipolygon, coverage, swath, unrepeated
 from .model import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
 from .paths import Router
 from .route import HopKind, cost_bound, route
@@ -166,7 +167,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
          spaces: Spaces | None = None, check: bool = True, launch: Launch | None = None,
          entry: str = "auto", turnaround: float = 0.0,
          turn_radius: float | None = None, pace=None, vehicle: Vehicle | None = None,
-         cell_angles: bool = False, rounded: bool = True) -> Plan:
+         cell_angles: bool = False, rounded: bool = True,
+         into_wind: float | None = None) -> Plan:
     """Plan a boustrophedon survey of ``region`` (local metres) with ``settings``.
 
     ``north`` is the bearing of true north in the planning grid (degrees, see
@@ -190,7 +192,9 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     swept in a direction of its own where its zig-zag flies quicker that way
     (:mod:`boustro.directions`); the caller keeps whichever plan flies faster.
     ``rounded=False`` leaves the corners as planned, not cleared of the autopilot's rounding
-    (a preview that is drawn, never flown).
+    (a preview that is drawn, never flown). A fixed-wing (``turn_radius``) takes off and
+    lands ``vehicle.approach`` metres straight, toward ``into_wind`` (the true bearing the
+    wind blows from, degrees) where that fits.
 
     ``spaces`` reuses free and transit spaces computed earlier (:func:`spaces_for`);
     ``check=False`` skips the self-check (for comparing candidate angles only: such a plan
@@ -252,23 +256,30 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     airspace, turn = _turn_spaces(spaces, launch, turnaround, turn_radius)
     sweep_pace = None if pace is None else (lambda u: pace(frame.from_sweep(u)))
     per_cell = (vehicle or Vehicle(5.0)) if cell_angles and turn_radius is None else None
-    cell_legs, rt, raw_cells, unit_list = _survey(frame, spaces, settings, ends,
-                                              (turn, turnaround), sweep_pace, per_cell)
-    flown = _assemble(rt, frame, spaces, _home_router(spaces, launch, frame,
-                                              turn if turn_radius is not None else None))
-    if launch is None and turn_radius is None:
-        # (A fixed-wing returns to launch: a straight line the flown-track check judges.)
-        flown = _closed(flown, spaces)
-    if turn_radius is not None and check:  # (an angle search compares unchecked plans)
-        flown = _flyable(flown, turn_radius, turn)
-    elif check and rounded:
-        flown = _corners_cleared(flown, spaces, airspace, vehicle)
-    cells = _cells(cell_legs, rt, frame, unit_list, angle)
+    unit_list = None
+    if turn_radius is not None:  # straight lines and turns outside them (a fixed-wing)
+        flown, cells = _fixed_wing_lines(spaces, settings, (grid_angle, angle), launch,
+                                         turnaround, turn_radius, turn)
+        raw_cells = len(cells)
+        if check:  # (an angle search compares unchecked plans)
+            toward = None if into_wind is None else math.radians(90.0 - (into_wind + north))
+            flown = _flyable(flown, turn_radius, turn,
+                             vehicle.approach if vehicle is not None else 0.0, toward)
+    else:
+        cell_legs, rt, raw_cells, unit_list = _survey(frame, spaces, settings, ends,
+                                                  (turn, turnaround), sweep_pace, per_cell)
+        flown = _assemble(rt, frame, spaces, _home_router(spaces, launch, frame))
+        if launch is None:
+            flown = _closed(flown, spaces)
+        if check and rounded:
+            flown = _corners_cleared(flown, spaces, airspace, vehicle)
+        cells = _cells(cell_legs, rt, frame, unit_list, angle)
     if not flown.legs:
         raise InfeasiblePlan("the free space is too small for a single leg")
     fence = fence_for(region.outline, launch, airspace, settings.fence_margin)
     report = verified(region, settings, free, flown.legs, flown.pieces, flown.paths,
-                      airspace, turnaround > 0 or turn_radius is not None, fence) if check else \
+                      airspace, turnaround > 0 or turn_radius is not None, fence,
+                      turn_radius) if check else \
         CheckReport(
         False, ("not checked",), None, None, 0.0, free.area, 0.0, checked=False)
     info, warnings, unsafe = _plan_info(spaces, launch, flown, pockets, turnaround,
@@ -441,11 +452,11 @@ def _start_of(item: Leg | Piece) -> np.ndarray:
 
 
 def verified(region: Region, settings: Settings, free, legs, pieces, parts, airspace,
-             past_ends: bool, fence=None) -> CheckReport:
+             past_ends: bool, fence=None, turn_radius: float | None = None) -> CheckReport:
     """The self-check's report (:func:`boustro.check.check_plan`); raises
     :class:`~boustro.errors.SafetyCheckFailed` with its failures if it did not pass."""
     report = check_plan(region, settings, free, legs, pieces, parts, airspace, past_ends,
-                        fence)
+                        fence, turn_radius)
     if not report.ok:
         raise SafetyCheckFailed("safety check failed: " + "; ".join(report.failures))
     return report
@@ -675,8 +686,11 @@ def _fixed_wing_airspace(region: Region, launch: Launch | None, turnaround: floa
     return as_multipolygon(room if launch is None else room.union(launch.airspace))
 
 
-def _flyable(flown: _Flown, radius: float, space) -> _Flown:
-    """The flight with its turns flown as arcs of ``radius`` inside ``space`` (local metres)."""
+def _flyable(flown: _Flown, radius: float, space, approach: float = 0.0,
+             toward: float | None = None) -> _Flown:
+    """The flight with its turns flown as arcs of ``radius`` inside ``space`` (local metres),
+    the take-off and landing ``approach`` metres straight (heading ``toward``, radians in
+    the planning frame, where it fits: see :func:`boustro.turns.fly_turns`)."""
     grown = space.buffer(1e-5, join_style="mitre")
     shapely.prepare(grown)
     wide = as_multipolygon(space.buffer(-radius))
@@ -692,9 +706,87 @@ def _flyable(flown: _Flown, radius: float, space) -> _Flown:
         return router.path(*ends)
 
     legs_out, pieces, flight = fly_turns(flown.legs, flown.pieces, flown.flight, radius, grown,
-                                         detour)
+                                         detour, approach, toward)
     return _Flown(tuple(legs_out), tuple(pieces), paths_of(legs_out, pieces, flight),
                   tuple(flight))
+
+
+@dataclass(frozen=True, eq=False)
+class _Swaths:
+    """The ground a family of fixed-wing lines sees (local metres): a cell's source."""
+
+    polygon: Polygon | MultiPolygon
+
+
+def _same(g):
+    """The cell's geometry as it is (a fixed-wing cell is in local metres already)."""
+    return g
+
+
+def _fixed_wing_lines(spaces: Spaces, settings: Settings, angles: tuple[float, float],
+                      launch: Launch | None, turnaround: float, radius: float,
+                      space: MultiPolygon) -> tuple[_Flown, list[Cell]]:
+    """A fixed-wing's straight lines (:mod:`boustro.fixedwing`: along and across the sweep,
+    ``angles`` its heading in the planning grid and from true north; chosen and ordered) as
+    a flight in local metres: the run past each open
+    end as a turnaround, a straight connection between consecutive lines (where the turn
+    will be fitted, :func:`_flyable`), home transits from and back to the launch point in
+    ``space`` (the airspace less the zones' margins); without a launch point the flight
+    comes back to where it took off (the first line's run-in). One cell per family of
+    lines: the ground its lines see."""
+    grid_angle, angle = angles
+    grown = space.buffer(1e-5, join_style="mitre")
+    shapely.prepare(grown)
+    found = candidate_lines(spaces.free, grown, spaces.dilated, grid_angle, settings.spacing,
+                            radius, turnaround)
+    chosen = chosen_lines(found, spaces.free, settings.spacing, radius, turnaround)
+    if not chosen:
+        raise InfeasiblePlan(f"no straight line of the free space leaves a fixed-wing of "
+                             f"turn radius {radius:g} m room to turn: use a smaller "
+                             "`turn_radius` or `spacing`")
+    home = None if launch is None else np.asarray(launch.home, float)
+    order = ordered_lines(chosen, radius, turnaround, home, grown)
+    legs: list[Leg] = []
+    pieces: list[Piece] = []
+    flight: list[tuple[str, int]] = []
+    router = Router(as_multipolygon(space))
+
+    def add(kind: str, coords) -> None:
+        flight.append(("piece", len(pieces)))
+        pieces.append(Piece(kind, np.asarray(coords, float), 0))
+
+    def transit(a, b, what: str) -> None:
+        path = router.path(np.asarray(a, float), np.asarray(b, float))
+        if path is None:
+            raise no_route_home(what, a, b, spaces.region, spaces.dilated)
+        add(PieceKind.HOME_TRANSIT, path)
+
+    runs = [line.runs(turnaround) for line in order]
+    for k, (line, (a, b)) in enumerate(zip(order, runs, strict=True)):
+        if k == 0 and home is not None:
+            transit(home, a, "from the launch point to the survey")
+        elif k:
+            add(PieceKind.CONNECTION, [runs[k - 1][1], a])
+        if line.open_start:
+            add(PieceKind.TURNAROUND, [a, line.start])
+        flight.append(("leg", len(legs)))
+        legs.append(Leg(line.start, line.end, line.family, len(legs), 0))
+        if line.open_end:
+            add(PieceKind.TURNAROUND, [line.end, b])
+    transit(runs[-1][1], home if home is not None else runs[0][0], "back to the launch point")
+    cells: list[Cell] = []
+    index: dict[int, int] = {}
+    for family in (0, 1, 2):  # along the sweep, across it, along the zones' sides
+        mine = [np.array([leg.start, leg.end]) for leg in legs if leg.cell == family]
+        if mine:
+            seen = swath(mine, settings.spacing / 2).intersection(spaces.free)
+            index[family] = len(cells)
+            cells.append(Cell(len(cells), len(mine), _Swaths(seen), _same,
+                              round((angle + 90.0 * family) % 180.0, 4) if family < 2
+                              else None))
+    legs = [replace(leg, cell=index[leg.cell]) for leg in legs]
+    return _Flown(tuple(legs), tuple(pieces), paths_of(legs, pieces, flight),
+                  tuple(flight)), cells
 
 
 def _cells(cell_legs, rt, frame: SweepFrame, units=None, angle: float = 0.0) -> list[Cell]:
@@ -713,12 +805,12 @@ def _cells(cell_legs, rt, frame: SweepFrame, units=None, angle: float = 0.0) -> 
     return cells
 
 
-def _home_router(spaces: Spaces, launch: Launch | None, frame: SweepFrame, space=None):
-    """The router of the home transits (in ``space``, default the launch's home space,
-    :meth:`Spaces.clear`) and home in the sweep frame."""
+def _home_router(spaces: Spaces, launch: Launch | None, frame: SweepFrame):
+    """The router of the home transits (in the launch's home space, :meth:`Spaces.clear`)
+    and home in the sweep frame."""
     if launch is None:
         return None
-    space = frame.geom_to_sweep(spaces.clear(launch.airspace) if space is None else space)
+    space = frame.geom_to_sweep(spaces.clear(launch.airspace))
     return Router(as_multipolygon(space)), frame.to_sweep(np.array([launch.home]))[0]
 
 

@@ -25,6 +25,8 @@ from .model import Piece
 
 #: Largest turn at one vertex of a discretised arc (radians).
 STEP = math.radians(10.0)
+#: Poses tried for a turn through one pose where no direct turn fits.
+VIA_TRIES = 60
 
 
 def _centre(p: np.ndarray, h: float, r: float, s: int) -> np.ndarray:
@@ -46,15 +48,81 @@ def _arc(c: np.ndarray, h: float, turn: float, r: float, s: int) -> np.ndarray:
 def dubins_paths(p0, h0: float, p1, h1: float, r: float) -> list[tuple[float, np.ndarray]]:
     """Every Dubins word from pose (p0, h0) to (p1, h1) with radius ``r`` that exists, as
     ``(length, (n, 2) polyline)``, shortest first."""
+    return [(length, draw()) for length, draw in _words(p0, h0, p1, h1, r)]
+
+
+def dubins_length(p0, h0: float, p1, h1: float, r: float) -> float:
+    """Length (m) of the shortest Dubins path from (p0, h0) to (p1, h1), obstacles ignored: a
+    lower bound on the turn :func:`turn` finds in a space."""
+    words = _words(p0, h0, p1, h1, r)
+    return words[0][0] if words else math.inf
+
+
+def dubins_lengths(p0, h0, p1, h1, r: float) -> np.ndarray:
+    """:func:`dubins_length` for arrays of poses at once (numpy broadcasting: points
+    ``(..., 2)``, headings ``(...)``): the shortest of the six words, ``inf`` where none
+    exists. The same construction as :func:`dubins_paths` (turning circles, tangents, a third
+    circle), without the polylines."""
     p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
-    out: list[tuple[float, np.ndarray]] = []
+    h0, h1 = np.asarray(h0, float), np.asarray(h1, float)
+    tau = 2 * math.pi
+    best = np.full(np.broadcast_shapes(p0.shape[:-1], p1.shape[:-1], h0.shape, h1.shape),
+                   np.inf)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        for s0 in (1, -1):
+            c0 = p0 + r * s0 * np.stack([-np.sin(h0), np.cos(h0)], -1)
+            for s1 in (1, -1):
+                c1 = p1 + r * s1 * np.stack([-np.sin(h1), np.cos(h1)], -1)
+                v = c1 - c0
+                dist = np.hypot(v[..., 0], v[..., 1])
+                psi = np.arctan2(v[..., 1], v[..., 0])
+                if s0 == s1:
+                    csc = r * (((psi - h0) * s0) % tau + ((h1 - psi) * s1) % tau) + dist
+                    best = np.minimum(best, np.where(dist > 1e-12, csc, np.inf))
+                    # CCC: a third circle touching both, on either side of the centres' line
+                    rise = np.sqrt(np.maximum(4 * r * r - (dist / 2) ** 2, 0.0))
+                    for side in (1, -1):
+                        c2 = (c0 + c1) / 2 + side * rise[..., None] * np.stack(
+                            [-np.sin(psi), np.cos(psi)], -1)
+                        w0 = (c2 - c0) / (2 * r * s0)
+                        w1 = (c2 - c1) / (2 * r * s0)
+                        phi0 = np.arctan2(w0[..., 0], -w0[..., 1])
+                        phi1 = np.arctan2(w1[..., 0], -w1[..., 1])
+                        ccc = r * (((phi0 - h0) * s0) % tau + ((phi1 - phi0) * -s0) % tau
+                                   + ((h1 - phi1) * s0) % tau)
+                        best = np.minimum(best, np.where((dist > 1e-12) & (dist <= 4 * r),
+                                                         ccc, np.inf))
+                else:
+                    phi = psi + np.arcsin(np.clip(2 * r * s0 / dist, -1.0, 1.0))
+                    csc = r * (((phi - h0) * s0) % tau + ((h1 - phi) * s1) % tau) + np.sqrt(
+                        np.maximum(dist**2 - 4 * r * r, 0.0))
+                    best = np.minimum(best, np.where(dist >= 2 * r, csc, np.inf))
+    return best
+
+
+def turn_away(p, h: float, r: float, side: int) -> np.ndarray:
+    """From pose (p, h): a quarter circle of radius ``r`` to the left (``side = 1``) or right
+    (-1) and ``r`` straight on: where an aircraft turning away from a wall ahead flies
+    (reaching ``r`` ahead of ``p``; every turn that leaves the line does at least as much of
+    it, to one side)."""
+    c = _centre(np.asarray(p, float), h, r, side)
+    arc = _arc(c, h, math.pi / 2, r, side)
+    out = h + side * math.pi / 2
+    return np.vstack([arc, arc[-1] + r * np.array([math.cos(out), math.sin(out)])])
+
+
+def _words(p0, h0: float, p1, h1: float, r: float) -> list[tuple[float, object]]:
+    """Each Dubins word that exists as ``(length, draw)``, shortest first; ``draw()`` makes its
+    polyline (only for the words a caller tries)."""
+    p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
+    out: list[tuple[float, object]] = []
     for s0 in (1, -1):
         c0 = _centre(p0, h0, r, s0)
         for s1 in (1, -1):
             c1 = _centre(p1, h1, r, s1)
-            v = c1 - c0
-            dist = float(np.hypot(*v))
-            psi = math.atan2(v[1], v[0])
+            dx, dy = float(c1[0] - c0[0]), float(c1[1] - c0[1])
+            dist = math.hypot(dx, dy)
+            psi = math.atan2(dy, dx)
             if s0 == s1:
                 if dist > 1e-12:
                     out.append(_csc(c0, c1, h0, h1, psi, dist, r, s0, s1))
@@ -68,14 +136,14 @@ def dubins_paths(p0, h0: float, p1, h1: float, r: float) -> list[tuple[float, np
     return out
 
 
-def _csc(c0, c1, h0, h1, phi, straight, r, s0, s1) -> tuple[float, np.ndarray]:
+def _csc(c0, c1, h0, h1, phi, straight, r, s0, s1) -> tuple[float, object]:
     a0 = _sweep(h0, phi, s0)
     a1 = _sweep(phi, h1, s1)
-    pts = np.vstack([_arc(c0, h0, a0, r, s0), _arc(c1, phi, a1, r, s1)])
-    return r * (a0 + a1) + straight, pts
+    return r * (a0 + a1) + straight, lambda: np.vstack([_arc(c0, h0, a0, r, s0),
+                                                        _arc(c1, phi, a1, r, s1)])
 
 
-def _ccc(c0, c1, h0, h1, psi, dist, r, s) -> list[tuple[float, np.ndarray]]:
+def _ccc(c0, c1, h0, h1, psi, dist, r, s) -> list[tuple[float, object]]:
     out = []
     half = dist / 2
     rise = math.sqrt(max(4 * r * r - half * half, 0.0))
@@ -89,17 +157,17 @@ def _ccc(c0, c1, h0, h1, psi, dist, r, s) -> list[tuple[float, np.ndarray]]:
         phi0 = math.atan2(w0[0], -w0[1])
         phi1 = math.atan2(w1[0], -w1[1])
         a0, a2, a1 = _sweep(h0, phi0, s), _sweep(phi0, phi1, -s), _sweep(phi1, h1, s)
-        pts = np.vstack([_arc(c0, h0, a0, r, s), _arc(c2, phi0, a2, r, -s),
-                         _arc(c1, phi1, a1, r, s)])
-        out.append((r * (a0 + a1 + a2), pts))
+        out.append((r * (a0 + a1 + a2), lambda c2=c2, phi0=phi0, phi1=phi1, a0=a0, a2=a2,
+                    a1=a1: np.vstack([_arc(c0, h0, a0, r, s), _arc(c2, phi0, a2, r, -s),
+                                      _arc(c1, phi1, a1, r, s)])))
     return out
 
 
 def turn(p0, h0: float, p1, h1: float, r: float, space) -> np.ndarray | None:
     """The shortest Dubins path from (p0, h0) to (p1, h1) that lies in ``space`` (prepared,
     grown by a slack), or ``None``."""
-    for _, pts in dubins_paths(p0, h0, p1, h1, r):
-        clean = unrepeated(pts, 1e-6)  # where two pieces meet, arithmetic repeats a vertex
+    for _, draw in _words(p0, h0, p1, h1, r):
+        clean = unrepeated(draw(), 1e-6)  # where two pieces meet, arithmetic repeats a vertex
         if len(clean) >= 2 and shapely.covers(space, shapely.linestrings(clean)):
             return clean
     return None
@@ -112,7 +180,8 @@ def heading(a, b) -> float:
 
 
 def fly_turns(legs, pieces, flight, r: float, space,
-              detour=None) -> tuple[list, list, list]:
+              detour=None, approach: float = 0.0,
+              toward: float | None = None) -> tuple[list, list, list]:
     """The flight with every change of direction flown as a turn of radius ``r``.
 
     ``legs``, ``pieces``, ``flight`` as the planner assembles them (local metres; turnaround
@@ -122,9 +191,13 @@ def fly_turns(legs, pieces, flight, r: float, space,
     every obstacle (or ``None``). Returns new ``(legs, pieces, flight)``: the legs (trimmed
     where a turn needs room ahead), the runs in and out, and each stretch between two runs
     replaced by a turn (:func:`turn`): direct, through the routed path's corners, or along
-    the detour. Raises :class:`~boustro.errors.InfeasiblePlan` where no turn fits."""
-    runs = _skip_lines(_runs(legs, pieces, flight), r)
-    _turn_all(runs, r, space, detour)
+    the detour. ``approach`` (m): the take-off from a launch point climbs out straight that
+    far before it turns, and the landing at home comes in straight that far; ``toward``
+    (radians, the planning frame): the heading they take where it fits (into the wind),
+    else the first of the compass points that does. Raises
+    :class:`~boustro.errors.InfeasiblePlan` where no turn fits."""
+    runs = _runs(legs, pieces, flight)
+    _turn_all(runs, r, space, detour, (approach, toward))
     out_legs, out_pieces, out_flight = [], [], []
 
     def add(kind, coords, part):
@@ -146,55 +219,7 @@ def fly_turns(legs, pieces, flight, r: float, space,
     return out_legs, out_pieces, out_flight
 
 
-def _skip_lines(runs: list[dict], r: float) -> list[dict]:
-    """Within each cell, fly alternate lines when neighbouring ones are closer than two turn
-    radii: every ``k``-th line out and back (``k`` lines apart is at least two radii), then
-    the next set, so each turn is a half circle (room ``r`` ahead) instead of an omega turn
-    (about 2.6 ``r``)."""
-    out: list[dict] = []
-    k = 0
-    while k < len(runs):
-        j = k
-        while j + 1 < len(runs) and runs[j + 1]["leg"].cell == runs[k]["leg"].cell and \
-                runs[j + 1]["part"] == runs[k]["part"]:
-            j += 1
-        group = runs[k:j + 1]
-        if len(group) > 2:
-            u = _unit(group[0]["h"])
-            across = [float(u[0] * (g["a"] - group[0]["a"])[1] - u[1] * (g["a"]
-                                                                      - group[0]["a"])[0])
-                      for g in group]
-            gaps = np.abs(np.diff(across))
-            stride = math.ceil(2 * r / max(float(np.median(gaps)), 1e-9))
-            if stride > 1:
-                order = [i for o in range(stride) for i in range(o, len(group), stride)]
-                group = [group[i] for i in order]
-                for n, g in enumerate(group):
-                    if (n % 2 == 0) != (np.dot(_unit(g["h"]), u) > 0):
-                        _reverse(g)
-                for n, g in enumerate(group):
-                    if n:
-                        g["before"] = ("connection", np.array([group[n - 1]["b"], g["a"]]),
-                                       len(out) + n - 1)
-                # The way home leaves from the run now flown last.
-                home = [g["after"] for g in group if g["after"] is not None]
-                for g in group:
-                    g["after"] = None
-                if home:
-                    group[-1]["after"] = np.vstack([group[-1]["b"], home[0][1:]])
-        out.extend(group)
-        k = j + 1
-    return out
-
-
-def _reverse(run: dict) -> None:
-    """Fly a run the other way."""
-    run["a"], run["b"] = run["b"], run["a"]
-    run["h"] = (run["h"] + math.pi) % (2 * math.pi)
-    run["leg"] = run["leg"].reversed()
-
-
-def _turn_all(runs: list[dict], r: float, space, detour) -> None:
+def _turn_all(runs: list[dict], r: float, space, detour, straight=(0.0, None)) -> None:
     """Every turn into a run and the way home, in flight order (a turn may shorten the runs on
     both sides). A run no turn reaches, even shortened, is left out (a fixed-wing cannot fly
     lines that close between obstacles; the coverage measured afterwards says what is
@@ -212,9 +237,10 @@ def _turn_all(runs: list[dict], r: float, space, detour) -> None:
             toward = heading(home, via[1] if len(via) > 1 else run["a"]) if home is not None \
                 else 0.0
             corners = via[1:-1] if prev is None else []
-            curve = _any_heading(lambda h, home=home, corners=corners, run=run: _through(
-                home, h, corners, run["a"], run["h"], r, space, detour), toward) \
-                if home is not None else None
+            curve = _any_heading(lambda h, home=home, corners=corners, run=run: _climbed(
+                home, h, straight[0], space, lambda p: _through(
+                    p, h, corners, run["a"], run["h"], r, space, detour)),
+                toward if straight[1] is None else straight[1]) if home is not None else None
         else:
             if last != prev or not np.allclose(via[0], runs[last]["b"], atol=1e-6):
                 via = np.vstack([runs[last]["b"], via[1:-1], run["a"]])
@@ -232,7 +258,7 @@ def _turn_all(runs: list[dict], r: float, space, detour) -> None:
             continue
         home, j = run["after"][-1], k
         while True:  # the way home, from the last run that can reach it
-            curve = _way_home(runs[j], r, space, detour)
+            curve = _way_home(runs[j], r, space, detour, straight)
             if curve is not None:
                 runs[j]["out"] = curve
                 break
@@ -246,15 +272,39 @@ def _turn_all(runs: list[dict], r: float, space, detour) -> None:
         raise _no_turn(runs[0]["a"], runs[-1]["b"], r)
 
 
-def _way_home(run: dict, r: float, space, detour):
-    """The turn from the end of the part's last run to a landing at home; where none fits,
-    the run's end is shortened (bisection, as for a turn between runs) until one does."""
+def _climbed(home, h: float, length: float, space, onward):
+    """From ``home``: ``length`` straight along ``h`` (the climb-out) where that lies in
+    ``space``, then ``onward(point)``; ``None`` if either does not fit."""
+    home = np.asarray(home, float)
+    end = home + length * _unit(h)
+    if length > 0 and not shapely.covers(space, shapely.linestrings([home, end])):
+        return None
+    rest = onward(end)
+    if rest is None:
+        return None
+    return rest if length <= 0 else np.vstack([home, rest])
+
+
+def _way_home(run: dict, r: float, space, detour, straight=(0.0, None)):
+    """The turn from the end of the part's last run to a landing at home, the last
+    ``straight[0]`` metres straight in (the final approach; heading ``straight[1]`` first
+    where given); where none fits, the run's end is shortened (bisection, as for a turn
+    between runs) until one does."""
     via = run["after"]
+    length, toward = straight
+    home = np.asarray(via[-1], float)
+
+    def landing(b, h):
+        start = home - length * _unit(h)
+        if length > 0 and not shapely.covers(space, shapely.linestrings([start, home])):
+            return None
+        curve = _through(b, run["h"], via[1:-1], start, h, r, space, detour)
+        return curve if curve is None or length <= 0 else np.vstack([curve, home])
 
     def attempt(t: float):
         b = run["b"] - t * _unit(run["h"])
-        return _any_heading(lambda h: _through(b, run["h"], via[1:-1], via[-1], h, r, space,
-                                               detour), heading(via[-2], via[-1]))
+        return _any_heading(lambda h: landing(b, h),
+                            heading(via[-2], via[-1]) if toward is None else toward)
 
     curve = attempt(0.0)
     if curve is not None:
@@ -393,11 +443,42 @@ def _through(a, ha, corners, b, hb, r, space, detour=None):
     direct = turn(a, ha, b, hb, r, space)
     if direct is not None:
         return direct
+    waypoint = _by_pose(a, ha, b, hb, r, space)
+    if waypoint is not None:
+        return waypoint
     chained = _chain(a, ha, corners, b, hb, r, space) if len(corners) else None
     if chained is not None or detour is None:
         return chained
     wide = detour(np.asarray(a, float), np.asarray(b, float))
     return None if wide is None else _chain(a, ha, wide, b, hb, r, space)
+
+
+def _by_pose(a, ha, b, hb, r, space, tries: int = VIA_TRIES):
+    """The shortest two Dubins paths through one pose between (a, ha) and (b, hb) that lie
+    in ``space``: poses on a grid of ``r`` over the two points' box grown by ``3 r``, eight
+    headings each, tried shortest first (obstacles ignored in the ranking), at most
+    ``tries`` of them; ``None`` if none fits."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    lo, hi = np.minimum(a, b) - 3 * r, np.maximum(a, b) + 3 * r
+    xs, ys = np.meshgrid(np.arange(lo[0], hi[0] + 1e-9, r), np.arange(lo[1], hi[1] + 1e-9, r))
+    pts = np.column_stack([xs.ravel(), ys.ravel()])
+    pts = pts[shapely.contains_xy(space, pts[:, 0], pts[:, 1])]
+    if not len(pts):
+        return None
+    hs = np.arange(8) * math.pi / 4
+    m = np.repeat(pts, 8, axis=0)
+    hm = np.tile(hs, len(pts))
+    total = dubins_lengths(a, ha, m, hm, r) + dubins_lengths(m, hm, b, hb, r)
+    for k in np.argsort(total)[:tries]:
+        if not np.isfinite(total[k]):
+            break
+        first = turn(a, ha, m[k], hm[k], r, space)
+        if first is None:
+            continue
+        second = turn(m[k], hm[k], b, hb, r, space)
+        if second is not None:
+            return np.vstack([first, second[1:]])
+    return None
 
 
 def _chain(a, ha, corners, b, hb, r, space):
@@ -422,4 +503,14 @@ def _no_turn(a, b, r):
                           "gaps, or use a smaller `turn_radius`")
 
 
-__all__ = ["STEP", "dubins_paths", "fly_turns", "heading", "turn"]
+__all__ = [
+    "STEP",
+    "VIA_TRIES",
+    "dubins_length",
+    "dubins_lengths",
+    "dubins_paths",
+    "fly_turns",
+    "heading",
+    "turn",
+    "turn_away",
+]

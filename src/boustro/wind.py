@@ -77,6 +77,9 @@ class Vehicle:
     #: How far from a waypoint the next segment's start may pull the corner (m;
     #: ArduCopter's WPNAV_RADIUS, PX4's NAV_ACC_RAD).
     wp_radius: float = 2.0
+    #: A fixed-wing's straight flight out of home after take-off and into it before the
+    #: landing (m): the climb-out and the final approach (a VTOL's transitions).
+    approach: float = 0.0
     #: How long the jerk takes to build up and to die away (s): ArduCopter limits the snap
     #: to ``jerk pi / (4 ATC_INPUT_TC)``, so its raised-cosine jerk ramps last ``2
     #: ATC_INPUT_TC`` (0.3 s by default); PX4's constant-jerk profile has none (0).

@@ -173,6 +173,11 @@ def _linestring(frame: GeoFrame, pts: np.ndarray) -> dict:
 
 
 def _polygon(frame: GeoFrame, poly) -> dict:
+    """A Polygon, or a MultiPolygon (a fixed-wing's cell: the ground its lines see)."""
+    if poly.geom_type != "Polygon":
+        return {"type": "MultiPolygon", "coordinates": [
+            _polygon(frame, p)["coordinates"] for p in getattr(poly, "geoms", [])
+            if p.geom_type == "Polygon"]}
     rings = [poly.exterior, *poly.interiors]
     return {"type": "Polygon",
             "coordinates": [_ring_coords(frame, np.asarray(r.coords)) for r in rings]}

@@ -25,7 +25,8 @@ from ..mission import FRAME_GLOBAL, FRAME_RELATIVE, Item, MissionSettings
 from ..model import Plan
 
 FIRMWARE = {"px4": 12, "ardupilot": 3, "generic": 0}
-VEHICLE = {"multirotor": 2, "fixed-wing": 1}
+#: MAV_TYPE: quadrotor, fixed wing, VTOL quadrotor.
+VEHICLE = {"multirotor": 2, "fixed-wing": 1, "vtol": 20}
 
 
 def _latlon(frame: GeoFrame, x: float, y: float) -> tuple[float, float]:

@@ -69,7 +69,7 @@ def _plan(name: str, vehicle: str, **extra):
 
 def test_convex_field_fully_covered_by_straight_lines_within_one_and_a_half_multirotors():
     fw, t_fw = _plan("b_convex", "fixed-wing")
-    mr, t_mr = _plan("b_convex", "multirotor")
+    _, t_mr = _plan("b_convex", "multirotor")
     assert fw.check.coverage >= 0.999
     assert all(not leg.via for leg in fw.legs)  # straight: no step off the line
     assert t_fw <= 1.5 * t_mr

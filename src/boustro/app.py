@@ -791,7 +791,25 @@ def _photo_options_ok(o: SurveyOptions, mission, overlap_map: Path | None) -> No
                                   "`image`) and `altitude` or `gsd`")
 
 
-__all__ = ["CHOICES", "COVERAGE_SLACK", "FILE_OPTIONS", "NAVIGATION_KEYS", "Progress",
-           "SurveyOptions", "SurveyRequest", "SurveyResult", "camera_of", "check_request",
-           "each_cell", "navigation", "option_names", "plan_survey", "sortie_settings",
-           "survey_settings", "vehicle_of", "with_zones", "write_survey"]
+__all__ = [
+    "CHOICES",
+    "COVERAGE_SLACK",
+    "FILE_OPTIONS",
+    "NAVIGATION_KEYS",
+    "Progress",
+    "SurveyOptions",
+    "SurveyRequest",
+    "SurveyResult",
+    "camera_of",
+    "check_request",
+    "each_cell",
+    "navigation",
+    "option_names",
+    "plan_survey",
+    "sortie_settings",
+    "survey_settings",
+    "vehicle_of",
+    "winged",
+    "with_zones",
+    "write_survey",
+]

@@ -1,9 +1,9 @@
-"""Fixed-wing plans on the shared cases: length, time, coverage and the largest turn between two
-lines, at R = 25 and 40 m, against the multirotor's plan at the same speed.
+"""Fixed-wing plans on the shared cases: length, time, coverage and the largest loop
+at R = 25 and 40 m, against the multirotor's plan at the same speed.
 
-Spacing 10 m, margin 5 m, 15 m/s, calm, no launch point, the automatic angle. "largest turn"
-is the most any one turn between two camera-on lines turns (degrees): 180 is a U-turn, 360
-and more a loop.
+Spacing 10 m, margin 5 m, 15 m/s, calm, no launch point, the automatic angle. "largest loop"
+is the most the flight turns (degrees) within any stretch one circle of the turn radius long
+(2 pi R): 180 is a U-turn, 360 a full circle flown somewhere.
 """
 
 from __future__ import annotations
@@ -22,11 +22,18 @@ from boustro.formats import read_rings
 CASES = Path(__file__).resolve().parents[2] / "shared" / "cases"
 
 
-def _turning(coords: np.ndarray) -> float:
-    d = np.diff(np.asarray(coords, float), axis=0)
+def _loop(path: np.ndarray, radius: float) -> float:
+    """The most ``path`` turns (degrees) within any stretch ``2 pi radius`` long."""
+    d = np.diff(np.asarray(path, float), axis=0)
     d = d[np.hypot(*d.T) > 1e-9]
+    if len(d) < 2:
+        return 0.0
     h = np.arctan2(d[:, 1], d[:, 0])
-    return float(np.degrees(np.abs((np.diff(h) + math.pi) % (2 * math.pi) - math.pi).sum()))
+    turn = np.abs((np.diff(h) + math.pi) % (2 * math.pi) - math.pi)
+    s = np.cumsum(np.hypot(*d.T))[:-1]  # arc length at each turning vertex
+    total = np.concatenate([[0.0], np.cumsum(turn)])
+    end = np.searchsorted(s, s + 2 * math.pi * radius, side="right")
+    return float(np.degrees((total[end] - total[:-1]).max()))
 
 
 def run(name: str, **options):
@@ -36,8 +43,8 @@ def run(name: str, **options):
     result = plan_survey(SurveyRequest(rings, o))
     took = time.perf_counter() - t
     p = result.plan
-    loop = max((_turning(pc.coords) for pc in p.pieces if pc.kind == "connection"),
-               default=0.0)
+    radius = options.get("turn_radius")
+    loop = max((_loop(path, radius) for path in p.parts), default=0.0) if radius else 0.0
     return p, loop, took, result.report
 
 
@@ -55,7 +62,7 @@ def main() -> int:
                                                      "d_5holes"])
     a = ap.parse_args()
     print("| case | vehicle | R m | length km | time min | x multirotor | coverage % | "
-          "largest turn deg | planned in s |")
+          "largest loop deg | planned in s |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name in a.cases:
         mr, _, took, rep = run(name)

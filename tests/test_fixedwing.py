@@ -78,14 +78,30 @@ def test_convex_field_fully_covered_by_straight_lines_within_one_and_a_half_mult
         assert sharpest_stretch(path, 0.9 * 25 * CHORD)[0] <= STEP + 1e-9
 
 
-def test_zones_field_keeps_margins_and_turns_flyably():
-    p, _ = _plan("d_5holes", "fixed-wing", angle=0.0)
+def _survey(name: str, **options):
+    from boustro.app import SurveyOptions, SurveyRequest, plan_survey
+
+    rings = boustro.read_rings(shared("cases", f"{name}.local.geojson"))
+    result = plan_survey(SurveyRequest(rings, SurveyOptions(spacing=10, margin=5, speed=15,
+                                                            **options)))
+    return result.plan, result.report["estimated_time_s"]
+
+
+def test_five_zones_field_at_radius_25_the_issues_must_show():
+    """d_5holes, --spacing 10 --margin 5 --vehicle fixed-wing --turn-radius 25 --speed 15
+    (the automatic angle): 95 % of the free space seen by camera-on legs, every stretch
+    flyable at 0.9 R, no margin entered, inside the fence, at most 2.5 multirotor times."""
+    p, t_fw = _survey("d_5holes", vehicle="fixed-wing", turn_radius=25.0)
+    _, t_mr = _survey("d_5holes")
+    assert p.check.coverage >= 0.95
+    assert t_fw <= 2.5 * t_mr
     zones = [z.polygon for z in p.region.zones]
     for path in p.parts:
         line = LineString(path)
         assert min(line.distance(z) for z in zones) >= 5 - 1e-3
         assert sharpest_stretch(path, 0.9 * 25 * CHORD)[0] <= STEP + 1e-9
-    assert p.check.coverage >= 0.90  # measured 93.5 % at 0 degrees (95 % not reached)
+        assert p.fence.buffer(1e-3).covers(line.buffer(p.settings.fence_margin - 1e-3))
+    assert all(not leg.via for leg in p.legs)
 
 
 def _mission(tmp_path: Path, vehicle: str, *extra: str):

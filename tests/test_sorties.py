@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import shapely
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from shapely.geometry import LineString, MultiLineString
 
 import boustro
@@ -295,6 +295,14 @@ def test_bad_sortie_options_exit_2_and_write_nothing(tmp_path: Path, bad, capsys
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(survey())
+# Found by CI (2026-12-22): a zone sticking out of the field's west edge leaves a 1.5 m
+# corridor along the airspace's edge; the transit's corners were cleared against the airspace
+# grown twice by the check's slack, and the path left it by 1 mm over 1.71 m.
+@example(case=(np.array([[0.0, 0.0], [37.91015625, 0.0], [37.91015625, 60.1015625],
+                         [0.0, 60.1015625]]),
+               [np.array([[13.56749619, 36.34961873], [6.85109844, 45.51641702],
+                          [-1.91935519, 39.09041601], [4.79704257, 29.92361772]])],
+               27.0625, 1.900390625, None))
 def test_random_regions_cut_into_sorties_that_fit_and_keep_every_margin(case):
     """Random regions from 20 m off their south-west corner, cut for a battery of 40 % of
     the single flight and one more climb and descent: each sortie starts and ends at home,

@@ -40,7 +40,10 @@ from .turns import dubins_lengths, turn, turn_away
 
 #: A line whose new ground is less than this share of its swath times the metres flown for it
 #: (run-ins and turn included) is not flown.
-LEAST_YIELD = 0.03
+LEAST_YIELD = 0.01
+#: How far (in turn radii) a line's aircraft must be able to fly on straight after the
+#: quarter circle that turns it away from a zone's margin ahead.
+AWAY = 0.5
 #: Rounds of ordering with the turns found to leave the airspace priced out.
 ORDER_ROUNDS = 6
 #: What such a turn costs in the ordering (metres): more than any detour.
@@ -85,15 +88,34 @@ class Line:
 
 
 def candidate_lines(free, space, dilated, angle: float, spacing: float, radius: float,
-                    turnaround: float) -> list[Line]:
+                    turnaround: float, fixed: list[Line] | None = None) -> list[Line]:
     """The lines of two lattices (``angle`` and ``angle + 90`` degrees, headings in the
-    planning grid) cut by ``free`` (local metres); ``space``: where the aircraft may fly
-    (prepared, grown by a slack), ``dilated``: the zones grown by their margins. Each piece's
-    closed ends are moved back until a turn away fits (:func:`_turned_back`); a piece left
-    shorter than ``spacing`` is dropped."""
-    out: list[Line] = []
+    planning grid) cut by ``free`` (local metres), and ``fixed`` (the lines that do not
+    depend on the angle, :func:`fixed_lines`, computed here when ``None``); ``space``: where
+    the aircraft may fly (prepared, grown by a slack), ``dilated``: the zones grown by their
+    margins. Each piece's closed ends are moved back until a turn away fits
+    (:func:`_turned_back`); a piece left shorter than ``spacing`` is dropped."""
+    if fixed is None:
+        fixed = fixed_lines(free, space, dilated, spacing, radius, turnaround)
     laid = [(angle + 90.0 * family, family, None) for family in (0, 1)]
-    laid += [(heading, 2, offset) for heading, offset in _walls(dilated, spacing, radius)]
+    return _laid(laid, free, space, dilated, spacing, radius, turnaround) + list(fixed)
+
+
+def fixed_lines(free, space, dilated, spacing: float, radius: float,
+                turnaround: float, tracking: float = 0.0) -> list[Line]:
+    """The candidate lines that do not depend on the sweep angle (family 2): along each side
+    of every zone's margin (:func:`_walls`; ``tracking``: how much farther out than the
+    margin ``dilated`` reaches). (Lattices slanting every 10 degrees through
+    the ground these and the two sweep lattices leave were tried: on the shared cases none
+    kept a line, see docs/experiments.md.)"""
+    return _laid([(h, 2, o) for h, o in _walls(dilated, spacing, radius, tracking)], free, space,
+                 dilated, spacing, radius, turnaround)
+
+
+def _laid(laid, free, space, dilated, spacing, radius, turnaround) -> list[Line]:
+    """The lines of each ``(heading, family, offsets)`` in ``laid`` (offsets ``None``: the
+    lattice), cut by ``free`` and their closed ends moved back (:func:`_line`)."""
+    out: list[Line] = []
     for heading, family, offset in laid:
         frame = SweepFrame(heading)
         for a, b in _pieces(frame.geom_to_sweep(free), spacing, offset):
@@ -104,11 +126,13 @@ def candidate_lines(free, space, dilated, angle: float, spacing: float, radius: 
     return out
 
 
-def _walls(dilated, spacing: float, radius: float) -> list[tuple[float, np.ndarray]]:
+def _walls(dilated, spacing: float, radius: float,
+           tracking: float = 0.0) -> list[tuple[float, np.ndarray]]:
     """Lines along each side of every zone's margin at least ``spacing`` long, as ``(heading
     in degrees, offsets across it in its sweep frame)``: ``spacing / 2``, ``3 spacing / 2``,
-    ... out from the side, as far as ``radius``. A line across the sweep stops a turn short
-    of a margin; these see the strip it leaves."""
+    ... out from the margin, as far as ``radius`` (the sides of ``dilated`` lie ``tracking``
+    beyond the margin: the first line's swath reaches the margin itself). A line across the
+    sweep stops a turn short of a margin; these see the strip it leaves."""
     out = []
     if dilated is None or dilated.is_empty:
         return out
@@ -122,7 +146,7 @@ def _walls(dilated, spacing: float, radius: float) -> list[tuple[float, np.ndarr
             y = float(SweepFrame(heading).to_sweep(p[None, :])[0, 1])
             inside = float(SweepFrame(heading).to_sweep(poly.centroid.coords[0:1])[0, 1])
             side = -1.0 if inside > y else 1.0
-            steps = np.arange(spacing / 2, radius + spacing, spacing)
+            steps = np.arange(max(spacing / 2 - tracking, 0.0), radius + spacing, spacing)
             out.append((heading, y + side * steps))
     return out
 
@@ -175,7 +199,8 @@ def _turned_back(p, u, space, radius: float, room: float) -> float | None:
 
     def fits(t: float) -> bool:
         q = p - t * u
-        return any(space.covers(shapely.linestrings(turn_away(q, h, radius, side)))
+        return any(space.covers(shapely.linestrings(turn_away(q, h, radius, side,
+                                                              AWAY * radius)))
                    for side in (1, -1))
 
     if fits(0.0):
@@ -249,9 +274,11 @@ def ordered_lines(lines: list[Line], radius: float, turnaround: float,
     shortest turns between consecutive lines small (:func:`_tour`). With ``home`` (local
     metres) the flight begins and ends there (straight-line distances to and from it); else
     it is a closed round from the first line's run-in. With ``space`` (prepared: where the
-    aircraft may fly) a turn whose shortest path leaves it is avoided where the round can do
-    without it: such turns are found after each ordering and priced out, up to
-    :data:`ORDER_ROUNDS` times (the turns are fitted afterwards, detours included)."""
+    aircraft may fly) a turn whose shortest path leaves it is priced out (:data:`BLOCKED`):
+    such turns are found after each ordering and the order searched again, up to
+    :data:`ORDER_ROUNDS` times (the turns are fitted afterwards, detours included). (Pricing
+    them as the turn through one pose they would fly planned d_5holes in 26 s instead of 8
+    and flew no quicker.)"""
     if not lines:
         return []
     both = [*lines, *(line.reversed() for line in lines)]
@@ -371,6 +398,7 @@ def _moves(tour: list[int], cost, flip) -> bool:
 
 
 __all__ = [
+    "AWAY",
     "BLOCKED",
     "LEAST_YIELD",
     "ORDER_ROUNDS",
@@ -379,5 +407,6 @@ __all__ = [
     "Line",
     "candidate_lines",
     "chosen_lines",
+    "fixed_lines",
     "ordered_lines",
 ]

@@ -25,7 +25,7 @@ from .decompose import (
 )
 from .directions import units
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
-from .fixedwing import candidate_lines, chosen_lines, ordered_lines
+from .fixedwing import candidate_lines, chosen_lines, fixed_lines, ordered_lines
 from .flight import (
     Launch,
     entry_target,
@@ -737,8 +737,13 @@ def _fixed_wing_lines(spaces: Spaces, settings: Settings, angles: tuple[float, f
     grid_angle, angle = angles
     grown = space.buffer(1e-5, join_style="mitre")
     shapely.prepare(grown)
+    cache = spaces.__dict__.setdefault("_zone_side_lines", {})
+    key = (launch, turnaround, radius)  # (the space depends on the launch's airspace)
+    if key not in cache:
+        cache[key] = fixed_lines(spaces.free, grown, spaces.dilated, settings.spacing,
+                                 radius, turnaround, settings.tracking)
     found = candidate_lines(spaces.free, grown, spaces.dilated, grid_angle, settings.spacing,
-                            radius, turnaround)
+                            radius, turnaround, cache[key])
     chosen = chosen_lines(found, spaces.free, settings.spacing, radius, turnaround)
     if not chosen:
         raise InfeasiblePlan(f"no straight line of the free space leaves a fixed-wing of "

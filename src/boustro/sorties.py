@@ -34,7 +34,7 @@ from .errors import InfeasiblePlan, InvalidSettings
 from .flight import Launch, home_space, launch_for, no_route_home, rtl_share, rtl_warnings
 from .frame import SweepFrame
 from .freespace import dilated_zones
-from .geometry import CHECK_TOL, polyline_length, unrepeated
+from .geometry import polyline_length, unrepeated
 from .model import Leg, Piece, PieceKind, Plan, Region
 from .paths import Router
 from .planner import paths_of, verified
@@ -245,9 +245,10 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
     space = (home_space(launch.airspace, dilated, plan.free_space) if plan.region.zones
              else launch.airspace)
     fl = _flight(plan, wind, vehicle, north, budget.per_leg)
-    grown = launch.airspace.buffer(CHECK_TOL, join_style="mitre")
+    # (The airspace as it is: the corners' clearing grows it by the check's slack itself; a
+    # grown one let a transit along its edge leave it by twice the slack.)
     transits = _Transits(Router(space), np.asarray(launch.home, float), fl, wind, vehicle, north,
-                         (dilated, grown), plan.region)
+                         (dilated, launch.airspace), plan.region)
     transits.fill()
     vertical = battery.vertical_s(altitude) if battery else 0.0
     usable = battery.planned_s if battery else math.inf

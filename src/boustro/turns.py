@@ -25,6 +25,9 @@ from .model import Piece
 
 #: Largest turn at one vertex of a discretised arc (radians).
 STEP = math.radians(10.0)
+#: Shares of the asked climb-out and final approach tried, longest first, where the whole
+#: does not fit (in the airspace, clear of every margin).
+SHORTER = (1.0, 0.75, 0.5, 0.25)
 #: Poses tried for a turn through one pose where no direct turn fits.
 VIA_TRIES = 60
 
@@ -100,15 +103,16 @@ def dubins_lengths(p0, h0, p1, h1, r: float) -> np.ndarray:
     return best
 
 
-def turn_away(p, h: float, r: float, side: int) -> np.ndarray:
+def turn_away(p, h: float, r: float, side: int, on: float | None = None) -> np.ndarray:
     """From pose (p, h): a quarter circle of radius ``r`` to the left (``side = 1``) or right
-    (-1) and ``r`` straight on: where an aircraft turning away from a wall ahead flies
-    (reaching ``r`` ahead of ``p``; every turn that leaves the line does at least as much of
-    it, to one side)."""
+    (-1) and ``on`` (default ``r``) straight on: where an aircraft turning away from a wall
+    ahead flies (reaching ``r`` ahead of ``p``; every turn that leaves the line does at
+    least as much of it, to one side)."""
     c = _centre(np.asarray(p, float), h, r, side)
     arc = _arc(c, h, math.pi / 2, r, side)
     out = h + side * math.pi / 2
-    return np.vstack([arc, arc[-1] + r * np.array([math.cos(out), math.sin(out)])])
+    on = r if on is None else on
+    return np.vstack([arc, arc[-1] + on * np.array([math.cos(out), math.sin(out)])])
 
 
 def _words(p0, h0: float, p1, h1: float, r: float) -> list[tuple[float, object]]:
@@ -274,15 +278,17 @@ def _turn_all(runs: list[dict], r: float, space, detour, straight=(0.0, None)) -
 
 def _climbed(home, h: float, length: float, space, onward):
     """From ``home``: ``length`` straight along ``h`` (the climb-out) where that lies in
-    ``space``, then ``onward(point)``; ``None`` if either does not fit."""
+    ``space`` (else the longest of :data:`SHORTER` of it that does), then
+    ``onward(point)``; ``None`` if nothing fits."""
     home = np.asarray(home, float)
-    end = home + length * _unit(h)
-    if length > 0 and not shapely.covers(space, shapely.linestrings([home, end])):
-        return None
-    rest = onward(end)
-    if rest is None:
-        return None
-    return rest if length <= 0 else np.vstack([home, rest])
+    for share in SHORTER:
+        end = home + share * length * _unit(h)
+        if length > 0 and not shapely.covers(space, shapely.linestrings([home, end])):
+            continue
+        rest = onward(end)
+        if rest is not None:
+            return rest if length <= 0 else np.vstack([home, rest])
+    return None
 
 
 def _way_home(run: dict, r: float, space, detour, straight=(0.0, None)):
@@ -295,11 +301,14 @@ def _way_home(run: dict, r: float, space, detour, straight=(0.0, None)):
     home = np.asarray(via[-1], float)
 
     def landing(b, h):
-        start = home - length * _unit(h)
-        if length > 0 and not shapely.covers(space, shapely.linestrings([start, home])):
-            return None
-        curve = _through(b, run["h"], via[1:-1], start, h, r, space, detour)
-        return curve if curve is None or length <= 0 else np.vstack([curve, home])
+        for share in SHORTER:  # the approach as asked, else shorter (before the survey is)
+            start = home - share * length * _unit(h)
+            if length > 0 and not shapely.covers(space, shapely.linestrings([start, home])):
+                continue
+            curve = _through(b, run["h"], via[1:-1], start, h, r, space, detour)
+            if curve is not None:
+                return curve if length <= 0 else np.vstack([curve, home])
+        return None
 
     def attempt(t: float):
         b = run["b"] - t * _unit(run["h"])
@@ -443,7 +452,7 @@ def _through(a, ha, corners, b, hb, r, space, detour=None):
     direct = turn(a, ha, b, hb, r, space)
     if direct is not None:
         return direct
-    waypoint = _by_pose(a, ha, b, hb, r, space)
+    waypoint = by_pose(a, ha, b, hb, r, space)
     if waypoint is not None:
         return waypoint
     chained = _chain(a, ha, corners, b, hb, r, space) if len(corners) else None
@@ -453,7 +462,7 @@ def _through(a, ha, corners, b, hb, r, space, detour=None):
     return None if wide is None else _chain(a, ha, wide, b, hb, r, space)
 
 
-def _by_pose(a, ha, b, hb, r, space, tries: int = VIA_TRIES):
+def by_pose(a, ha, b, hb, r, space, tries: int = VIA_TRIES):
     """The shortest two Dubins paths through one pose between (a, ha) and (b, hb) that lie
     in ``space``: poses on a grid of ``r`` over the two points' box grown by ``3 r``, eight
     headings each, tried shortest first (obstacles ignored in the ranking), at most
@@ -504,8 +513,10 @@ def _no_turn(a, b, r):
 
 
 __all__ = [
+    "SHORTER",
     "STEP",
     "VIA_TRIES",
+    "by_pose",
     "dubins_length",
     "dubins_lengths",
     "dubins_paths",

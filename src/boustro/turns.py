@@ -28,8 +28,11 @@ STEP = math.radians(10.0)
 #: Shares of the asked climb-out and final approach tried, longest first, where the whole
 #: does not fit (in the airspace, clear of every margin).
 SHORTER = (1.0, 0.75, 0.5, 0.25)
-#: Poses tried for a turn through one pose where no direct turn fits.
+#: Poses tried for a turn through one pose where no direct turn fits; and, for a turn
+#: found longer than DETOUR times its shortest Dubins path, the poses tried again after.
 VIA_TRIES = 60
+WIDE_TRIES = 150
+DETOUR = 1.5
 
 
 def _centre(p: np.ndarray, h: float, r: float, s: int) -> np.ndarray:
@@ -202,6 +205,7 @@ def fly_turns(legs, pieces, flight, r: float, space,
     :class:`~boustro.errors.InfeasiblePlan` where no turn fits."""
     runs = _runs(legs, pieces, flight)
     _turn_all(runs, r, space, detour, (approach, toward))
+    _shorter_detours(runs, r, space)
     out_legs, out_pieces, out_flight = [], [], []
 
     def add(kind, coords, part):
@@ -256,6 +260,7 @@ def _turn_all(runs: list[dict], r: float, space, detour, straight=(0.0, None)) -
             continue
         if curve is not None:
             run["in"] = (kind, curve)
+            run["from"] = last
         last = k
     for k, run in enumerate(runs):
         if run["after"] is None or run.get("drop"):
@@ -274,6 +279,26 @@ def _turn_all(runs: list[dict], r: float, space, detour, straight=(0.0, None)) -
             runs[j]["after"] = np.array([runs[j]["b"], home])
     if all(run.get("drop") for run in runs):
         raise _no_turn(runs[0]["a"], runs[-1]["b"], r)
+
+
+def _shorter_detours(runs: list[dict], r: float, space) -> None:
+    """Each turn between two runs that is not the shortest Dubins path (a detour: more than
+    :data:`DETOUR` times that length) searched again through one pose on a grid twice as
+    fine with sixteen headings and :data:`WIDE_TRIES` tries, and replaced where that is
+    shorter (the first search is coarse, for speed; a detour found there may loop where a
+    shorter one goes round)."""
+    for run in runs:
+        if run.get("drop") or run.get("from") is None or "in" not in run:
+            continue
+        prev = runs[run["from"]]
+        kind, curve = run["in"]
+        length = polyline_length(curve)
+        if length <= DETOUR * dubins_length(prev["b"], prev["h"], run["a"], run["h"], r):
+            continue
+        other = by_pose(prev["b"], prev["h"], run["a"], run["h"], r, space, WIDE_TRIES,
+                        r / 2, 16)
+        if other is not None and polyline_length(other) < length - 1e-6:
+            run["in"] = (kind, other)
 
 
 def _climbed(home, h: float, length: float, space, onward):
@@ -462,32 +487,40 @@ def _through(a, ha, corners, b, hb, r, space, detour=None):
     return None if wide is None else _chain(a, ha, wide, b, hb, r, space)
 
 
-def by_pose(a, ha, b, hb, r, space, tries: int = VIA_TRIES):
+def by_pose(a, ha, b, hb, r, space, tries: int = VIA_TRIES, step: float | None = None,
+            headings: int = 8):
     """The shortest two Dubins paths through one pose between (a, ha) and (b, hb) that lie
-    in ``space``: poses on a grid of ``r`` over the two points' box grown by ``3 r``, eight
-    headings each, tried shortest first (obstacles ignored in the ranking), at most
-    ``tries`` of them; ``None`` if none fits."""
+    in ``space``: poses on a grid of ``step`` (default ``r``) over the two points' box grown
+    by ``3 r``, ``headings`` headings each, searched best first by their length with
+    obstacles ignored (a lower bound): the shortest that fits among the first ``tries``,
+    the search stopping once the bound reaches it. ``None`` if none fits."""
     a, b = np.asarray(a, float), np.asarray(b, float)
+    step = r if step is None else step
     lo, hi = np.minimum(a, b) - 3 * r, np.maximum(a, b) + 3 * r
-    xs, ys = np.meshgrid(np.arange(lo[0], hi[0] + 1e-9, r), np.arange(lo[1], hi[1] + 1e-9, r))
+    xs, ys = np.meshgrid(np.arange(lo[0], hi[0] + 1e-9, step),
+                         np.arange(lo[1], hi[1] + 1e-9, step))
     pts = np.column_stack([xs.ravel(), ys.ravel()])
     pts = pts[shapely.contains_xy(space, pts[:, 0], pts[:, 1])]
     if not len(pts):
         return None
-    hs = np.arange(8) * math.pi / 4
-    m = np.repeat(pts, 8, axis=0)
+    hs = np.arange(headings) * 2 * math.pi / headings
+    m = np.repeat(pts, headings, axis=0)
     hm = np.tile(hs, len(pts))
     total = dubins_lengths(a, ha, m, hm, r) + dubins_lengths(m, hm, b, hb, r)
+    best, best_len = None, math.inf
     for k in np.argsort(total)[:tries]:
-        if not np.isfinite(total[k]):
+        if not np.isfinite(total[k]) or total[k] >= best_len:
             break
         first = turn(a, ha, m[k], hm[k], r, space)
         if first is None:
             continue
         second = turn(m[k], hm[k], b, hb, r, space)
         if second is not None:
-            return np.vstack([first, second[1:]])
-    return None
+            path = np.vstack([first, second[1:]])
+            length = polyline_length(path)
+            if length < best_len:
+                best, best_len = path, length
+    return best
 
 
 def _chain(a, ha, corners, b, hb, r, space):
@@ -513,9 +546,11 @@ def _no_turn(a, b, r):
 
 
 __all__ = [
+    "DETOUR",
     "SHORTER",
     "STEP",
     "VIA_TRIES",
+    "WIDE_TRIES",
     "by_pose",
     "dubins_length",
     "dubins_lengths",

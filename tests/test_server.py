@@ -278,3 +278,41 @@ def test_plans_are_made_in_worker_processes():
         assert r.status_code == 200 and r.json()["features"]
         pool = c.app.state.planner.pool()
         assert pool is not None and pool.submit(os.getpid).result() != os.getpid()
+
+
+def _field(*extra: dict) -> dict:
+    """A 110 x 110 m square near 23.8 E, 61.5 N (lon/lat), with ``extra`` features."""
+    square = [[23.8, 61.5], [23.802, 61.5], [23.802, 61.501], [23.8, 61.501], [23.8, 61.5]]
+    return {"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon",
+                                                           "coordinates": [square]}},
+        *extra]}
+
+
+AIRSPACE = {"type": "Feature", "properties": {"kind": "airspace"}, "geometry": {
+    "type": "Polygon", "coordinates": [[[23.7985, 61.4994], [23.8035, 61.4994],
+                                        [23.8035, 61.5016], [23.7985, 61.5016],
+                                        [23.7985, 61.4994]]]}}
+HOME = {"type": "Feature", "properties": {"kind": "home"},
+        "geometry": {"type": "Point", "coordinates": [23.7990, 61.4997]}}
+
+
+def test_a_drawn_airspace_needs_a_home_and_bounds_the_flight(client):
+    from shapely.geometry import LineString, shape
+
+    r = client.post("/api/plan", json={"region": _field(AIRSPACE), "settings": {"spacing": 10}})
+    assert r.status_code == 400 and "needs a launch point" in r.json()["error"]
+    r = client.post("/api/plan", json={"region": _field(AIRSPACE, HOME),
+                                       "settings": {"spacing": 10}})
+    assert r.status_code == 200
+    (path,) = [f["geometry"]["coordinates"] for f in r.json()["features"]
+               if f["properties"]["kind"] == "path"]
+    assert shape(AIRSPACE["geometry"]).buffer(1e-9).covers(LineString(path))
+
+
+def test_an_airspace_that_is_no_polygon_is_named(client):
+    bad = {"type": "Feature", "properties": {"kind": "airspace"},
+           "geometry": {"type": "Point", "coordinates": [23.8, 61.5]}}
+    r = client.post("/api/plan", json={"region": _field(bad, HOME), "settings": {"spacing": 10}})
+    assert r.status_code == 400
+    assert "feature 1" in r.json()["error"] and "airspace" in r.json()["error"]

@@ -313,3 +313,47 @@ def test_each_leg_shows_its_direction_and_each_sortie_its_colour(page):
                                         "'path.boustro-path')).map(p => p.getAttribute('stroke'))")]
     # Sortie k in the palette's colour k (the palette cycles past its length).
     assert n >= 2 and strokes == [palette[k % len(palette)] for k in range(n)]
+
+
+def test_an_airspace_drawn_like_a_zone_is_the_missions_fence(page, tmp_path: Path):
+    import json
+
+    from shapely.geometry import Point, Polygon
+
+    draw_l_with_zone(page)
+    page.click("#draw-airspace")
+    clicks(page, [(-150, -60), (560, -60), (560, 620), (-150, 620), (-150, -60)])
+    page.wait_for_function("window.boustro.body.region.features.some("
+                           "f => f.properties.kind === 'airspace') && !window.boustro.busy")
+    wait_plan(page, 2)
+    assert "airspace" in kinds(page)
+    (drawn,) = [f["geometry"]["coordinates"][0] for f in
+                page.evaluate("window.boustro.body.region.features")
+                if f["properties"].get("kind") == "airspace"]
+    with page.expect_download() as dl:
+        page.click("button[data-format=plan]")
+    got = tmp_path / "m.plan"
+    dl.value.save_as(got)
+    fence = json.loads(got.read_text())["geoFence"]["polygons"]
+    inclusion = [f["polygon"] for f in fence if f["inclusion"]]
+    assert len(inclusion) == 1
+    air = Polygon(drawn).buffer(1e-7)
+    # The fence is the drawn airspace (QGroundControl's [lat, lon] order), not the field.
+    assert all(air.covers(Point(lon, lat)) for lat, lon in inclusion[0])
+    assert Polygon([(lon, lat) for lat, lon in inclusion[0]]).area > 0.9 * Polygon(drawn).area
+
+
+def test_vtol_takes_off_and_lands_vertically_in_the_download(page, tmp_path: Path):
+    import json
+
+    draw_l_with_zone(page)
+    change(page, "#vehicle", "vtol")
+    change(page, "#turn_radius", "20")
+    assert page.evaluate("window.boustro.body.settings.approach") == 200
+    with page.expect_download() as dl:
+        page.click("button[data-format=plan]")
+    got = tmp_path / "m.plan"
+    dl.value.save_as(got)
+    items = json.loads(got.read_text())["mission"]["items"]
+    commands = [it["command"] for it in items]
+    assert commands[0] == 84 and commands[-1] == 85 and 189 in commands

@@ -506,19 +506,25 @@ def _check_outputs(request: SurveyRequest, mission: MissionSettings | None) -> N
 def _launch(o: SurveyOptions, rings, region, frame, settings) -> Launch | None:
     """The launch point from ``home`` or the input's home Point, with the airspace."""
     home = o.home if o.home is not None else rings.home
+    drawn = getattr(rings, "airspace", ())
+    if o.airspace is not None and drawn:
+        raise InvalidSettings("airspace", "the input draws an airspace (a \"kind\": "
+                              "\"airspace\" polygon) and `airspace` gives one: give one of them")
     if home is None:
-        if o.airspace is not None:
+        if o.airspace is not None or drawn:
             raise InvalidSettings("airspace", "needs a launch point (`home`)")
         return None
     local = frame.to_local(np.array([home], float))[0]
     airspace = None
     if o.airspace is not None:
-        from shapely.geometry import Polygon
-
         ar = read_rings(o.airspace)
         if ar.crs != rings.crs:
             raise InputError(f"{o.airspace}: the airspace must be in the input's CRS")
-        polys = [Polygon(frame.to_local(r.coords[:, :2])) for r in ar.rings if not r.hole]
+        drawn = tuple(r.coords for r in ar.rings if not r.hole)
+    if drawn:
+        from shapely.geometry import Polygon
+
+        polys = [Polygon(frame.to_local(np.asarray(c, float)[:, :2])) for c in drawn]
         airspace = shapely.union_all([p.buffer(0) for p in polys])
     return launch_for(region, settings, (float(local[0]), float(local[1])), airspace,
                       o.finish)

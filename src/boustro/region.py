@@ -78,6 +78,9 @@ class Rings:
     warnings: tuple[str, ...] = ()
     #: The launch point the file marks (a ``"kind": "home"`` Point), in the file's CRS.
     home: tuple[float, float] | None = None
+    #: The outer rings of the airspace the file draws (``"kind": "airspace"`` polygons), in
+    #: the file's CRS: where the whole flight must stay.
+    airspace: tuple[np.ndarray, ...] = ()
 
 
 def _where(raw: RawRing, index: int, to_input: PointMap | None) -> tuple[float, float]:

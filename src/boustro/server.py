@@ -57,7 +57,8 @@ SETTINGS = frozenset({
     "origin",
     "camera", "sensor", "focal", "image", "portrait", "altitude", "gsd", "side_overlap",
     "front_overlap", "speed",
-    "wind_speed", "wind_from", "airspeed", "vehicle", "turn_radius",
+    "wind_speed", "wind_from", "airspeed", "vehicle", "turn_radius", "approach",
+    "approach_altitude",
     "home", "finish", "require_all", "pattern", "edge_photos", "min_overlap", "turnaround",
     "entry",
     "endurance", "reserve", "climb_rate", "descent_rate", "land_speed", "accel", "jerk",
@@ -297,7 +298,8 @@ async def api_export(request: Request) -> Response:
 
 def drawing_of(rings) -> dict:
     """Rings read from a file as the page's drawing: a GeoJSON FeatureCollection in lon/lat,
-    a polygon per ring, ``kind: exclusion`` for zones (holes included), the home point."""
+    a polygon per ring, ``kind: exclusion`` for zones (holes included), the home point and
+    the airspace the file draws."""
     if rings.crs is not None:
         if rings.crs == "local":
             raise ApiError("the file is in local metres with no place on Earth: open a file "
@@ -338,6 +340,11 @@ def drawing_of(rings) -> dict:
         x, y = to_ll(*rings.home)
         features.append({"type": "Feature", "properties": {"kind": "home"},
                          "geometry": {"type": "Point", "coordinates": [float(x), float(y)]}})
+    for c in getattr(rings, "airspace", ()):
+        x, y = to_ll(c[:, 0], c[:, 1])
+        pts = [[float(a), float(b)] for a, b in zip(x, y, strict=True)]
+        features.append({"type": "Feature", "properties": {"kind": "airspace"},
+                         "geometry": {"type": "Polygon", "coordinates": [pts]}})
     return {"type": "FeatureCollection", "features": features}
 
 

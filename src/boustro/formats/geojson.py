@@ -3,8 +3,9 @@ and plan output (a FeatureCollection in the input's CRS with a summary under ``p
 
 Input rules: holes of a polygon are exclusion zones; a feature with ``"kind": "exclusion"`` is
 a zone (with its own ``"margin"`` in metres if given) and ``"kind": "boundary"`` an area to
-survey; a Point with ``"kind": "home"`` is the launch point; rings of features without a kind
-are classified by nesting parity.
+survey; a Point with ``"kind": "home"`` is the launch point; a polygon with ``"kind":
+"airspace"`` is where the whole flight must stay (as ``--airspace`` gives it); rings of
+features without a kind are classified by nesting parity.
 """
 
 from __future__ import annotations
@@ -66,6 +67,7 @@ def parse_geojson(text: str, name: str) -> Rings:
     rings: list[RawRing] = []
     warnings: list[str] = []
     homes: list[tuple[float, float]] = []
+    airspace: list[np.ndarray] = []
     group = 0
     for fi, feat in enumerate(features):
         if not isinstance(feat, dict):
@@ -91,6 +93,9 @@ def parse_geojson(text: str, name: str) -> Rings:
         if isinstance(kind, str) and kind.strip().lower() == "home":
             homes.append(_home_point(geom, f"{name}: {label}"))
             continue
+        if isinstance(kind, str) and kind.strip().lower() == "airspace":
+            airspace += _outer_rings(geom, f"{name}: {label}")
+            continue
         before = len(rings)
         group = _add_geometry(geom, label, kind, margin, rings, group)
         if len(rings) == before:
@@ -100,7 +105,27 @@ def parse_geojson(text: str, name: str) -> Rings:
     if len(homes) > 1:
         raise InputError(f"{name}: {len(homes)} features of kind \"home\"; a flight has one "
                          "launch point")
-    return Rings(tuple(rings), _crs_of(doc), tuple(warnings), homes[0] if homes else None)
+    return Rings(tuple(rings), _crs_of(doc), tuple(warnings), homes[0] if homes else None,
+                 tuple(airspace))
+
+
+def _outer_rings(geom: Any, where: str) -> list[np.ndarray]:
+    """The outer rings of a ``"kind": "airspace"`` feature, which must be a Polygon or a
+    MultiPolygon (its holes are not kept: an airspace is where the aircraft may fly)."""
+    t = geom.get("type") if isinstance(geom, dict) else None
+    if t not in ("Polygon", "MultiPolygon"):
+        raise InputError(f"{where}: a feature of kind \"airspace\" must be a Polygon or a "
+                         "MultiPolygon")
+    polys = [geom.get("coordinates")] if t == "Polygon" else list(geom.get("coordinates") or [])
+    out = []
+    for k, poly in enumerate(polys):
+        if not poly:
+            raise InputError(f"{where}: airspace polygon {k} has no ring")
+        ring = _coords(poly[0], f"{where}, polygon {k}")
+        if len(ring) < 4 or not np.all(np.isfinite(ring)):
+            raise InputError(f"{where}: airspace polygon {k} needs at least 3 finite vertices")
+        out.append(ring)
+    return out
 
 
 def _home_point(geom: Any, where: str) -> tuple[float, float]:

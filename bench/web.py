@@ -1,9 +1,11 @@
 """The web planner's latency, as a pilot sees it: in headless Chromium (Playwright), a field of
 about 300 m with two zones and a launch point drawn with the mouse, then 20 edits (the zone
-margin changed back and forth); for each, the time from the edit to the first plan on screen
-(the quick plan: one plan at the last angle) and to the searched plan replacing it. Then 20
+margin set to a value not asked for before, each time); for each, the time from the edit to
+the first plan on screen (the quick plan: one plan at the last angle) and to the searched plan
+replacing it. Then 20
 concurrent ``POST /api/plan`` requests of the same field (threads, each its own connection):
-their times, median and worst. The server is ``boustro serve`` (one worker process per
+their times, median and worst; and 20 at once that each differ (a zone margin of its own), so
+that none shares another's plan. The server is ``boustro serve`` (one worker process per
 core), started here.
 
 Run: ``make bench-web`` (``python bench/web.py [--screenshot docs/planner.png]``; needs
@@ -77,10 +79,12 @@ def draw(page) -> None:
 
 
 def edits(page, n: int = 20) -> tuple[list[float], list[float]]:
+    """Edit to screen times of ``n`` edits, each a zone margin not asked for before (5.1,
+    5.2, ... m), so that the server plans each (it keeps the answers to repeated ones)."""
     first, searched = [], []
     for k in range(n):
         plans = page.evaluate("window.boustro.plans")
-        page.fill("#margin", "5.5" if k % 2 == 0 else "5")
+        page.fill("#margin", f"{5.1 + 0.1 * k:.1f}")
         page.dispatch_event("#margin", "change")
         page.wait_for_function(f"window.boustro.plans > {plans} && !window.boustro.busy",
                                timeout=60000)
@@ -89,12 +93,18 @@ def edits(page, n: int = 20) -> tuple[list[float], list[float]]:
     return first, searched
 
 
-def concurrent(url: str, body: dict, n: int = 20) -> list[float]:
-    data = json.dumps(body).encode()
+def concurrent(url: str, body: dict, n: int = 20, distinct: bool = False) -> list[float]:
+    """Times of ``n`` requests at once: the same ``body`` each, or with ``distinct`` each
+    with its own zone margin (5.00, 5.01, ... m), so that no two share a plan."""
+    def data(k: int) -> bytes:
+        if not distinct:
+            return json.dumps(body).encode()
+        return json.dumps({**body, "settings": {**body["settings"],
+                                                "margin": 5.0 + 0.01 * k}}).encode()
 
-    def one(_):
+    def one(k):
         t = time.perf_counter()
-        req = urllib.request.Request(url + "api/plan", data=data,
+        req = urllib.request.Request(url + "api/plan", data=data(k),
                                      headers={"Content-Type": "application/json"})
         urllib.request.urlopen(req, timeout=300).read()
         return time.perf_counter() - t
@@ -128,7 +138,10 @@ def main() -> int:
                                        ".sorties && !window.boustro.busy", timeout=60000)
                 page.screenshot(path=sys.argv[sys.argv.index("--screenshot") + 1])
             browser.close()
-        times = concurrent(url, body)
+        # A margin the edits did not ask for: the server plans it (once, for all 20).
+        cold = {**body, "settings": {**body["settings"], "margin": 4.95}}
+        times = concurrent(url, cold)
+        apart = concurrent(url, body, distinct=True)
     finally:
         proc.terminate()
         proc.wait(timeout=10)
@@ -140,8 +153,10 @@ def main() -> int:
           f"{max(first):.0f} |")
     print(f"| edit to the searched plan on screen (ms) | {statistics.median(searched):.0f} | "
           f"{max(searched):.0f} |")
-    print(f"| 20 concurrent /api/plan requests (s) | {statistics.median(times):.2f} | "
-          f"{max(times):.2f} |")
+    print(f"| 20 concurrent /api/plan requests of the field (s) | "
+          f"{statistics.median(times):.2f} | {max(times):.2f} |")
+    print(f"| 20 concurrent requests, each its own margin (s) | "
+          f"{statistics.median(apart):.2f} | {max(apart):.2f} |")
     return 0
 
 

@@ -316,3 +316,46 @@ def test_an_airspace_that_is_no_polygon_is_named(client):
     r = client.post("/api/plan", json={"region": _field(bad, HOME), "settings": {"spacing": 10}})
     assert r.status_code == 400
     assert "feature 1" in r.json()["error"] and "airspace" in r.json()["error"]
+
+
+def test_requests_for_the_same_plan_share_one_and_a_repeat_is_answered_at_once():
+    """The planner's pool, faked: three requests at once for one body are planned once; a
+    different body is planned on its own; the first body asked again later is not planned
+    again."""
+    import asyncio
+    import threading
+    import time
+    from concurrent.futures import Future
+
+    from boustro.server import Planner
+
+    submitted: list[tuple] = []
+
+    class Pool:
+        def submit(self, fn, *args):
+            submitted.append(args)
+            f: Future = Future()
+            threading.Timer(0.2, lambda: f.set_result({"planned": args})).start()
+            return f
+
+    class Client:
+        async def is_disconnected(self):
+            return False
+
+    planner = Planner(workers=1)
+    planner._pool = Pool()
+
+    def plan(body):  # (only its name keys the work)
+        return body
+
+    async def main():
+        same = await asyncio.gather(*(planner.run(Client(), plan, {"a": 1}) for _ in range(3)),
+                                    planner.run(Client(), plan, {"a": 2}))
+        t = time.perf_counter()
+        again = await planner.run(Client(), plan, {"a": 1})
+        return same, again, time.perf_counter() - t
+
+    same, again, took = asyncio.run(main())
+    assert sorted(map(str, submitted)) == sorted(map(str, [({"a": 1},), ({"a": 2},)]))
+    assert same[:3] == [{"planned": ({"a": 1},)}] * 3 and same[3] == {"planned": ({"a": 2},)}
+    assert again == same[0] and took < 0.1

@@ -31,6 +31,7 @@ import os
 import re
 import tempfile
 import zipfile
+from collections import OrderedDict
 from dataclasses import fields
 from pathlib import Path
 
@@ -65,6 +66,8 @@ SETTINGS = frozenset({
     "wp_radius", "sortie_overlap", "autopilot",
     "max_items", "preview",
 })
+#: Answers the planner keeps for requests that repeat one (see :class:`Planner`).
+KEPT = 32
 #: PROJ and WKT parameters that name a file (init files, grids): a CRS that holds one could
 #: make the server read from its disk, so the API refuses it.
 _CRS_FILE = re.compile(r"init\s*=|grids?\s*=|PARAMETERFILE|[/\\]", re.IGNORECASE)
@@ -238,11 +241,19 @@ class Planner:
     forked: a server runs threads, and a forked child can inherit a lock one of them held;
     started when the app starts, so the first edit waits for no import), or with
     ``workers=0`` this process's thread pool. A request whose client goes away before its
-    plan starts (the page cancels a stale edit's request) is dropped from the queue."""
+    plan starts (the page cancels a stale edit's request) is dropped from the queue.
+
+    With worker processes, requests for the same work (the same body, and format for an
+    export) share one plan: a second one while the first is planned waits for its answer,
+    and the last :data:`KEPT` answers are kept for a request that repeats one (the planner
+    is deterministic: an undo, a download of the plan on screen, a second pilot on the same
+    field)."""
 
     def __init__(self, workers: int | None = None) -> None:
         self.workers = (os.cpu_count() or 1) if workers is None else workers
         self._pool = None
+        self._running: dict[str, list] = {}  # key -> [future, clients waiting]
+        self._kept: OrderedDict[str, object] = OrderedDict()
 
     def pool(self):
         if self._pool is None and self.workers > 0:
@@ -263,12 +274,31 @@ class Planner:
         pool = self.pool()
         if pool is None:
             return await run_in_threadpool(fn, *args)
-        future = pool.submit(fn, *args)
-        while not future.done():
-            if await request.is_disconnected() and future.cancel():
-                raise ApiError("the request was cancelled", 499)
-            await asyncio.sleep(0.02)
-        return future.result()
+        key = json.dumps([fn.__name__, *args], sort_keys=True)
+        if key in self._kept:
+            self._kept.move_to_end(key)
+            return self._kept[key]
+        shared = self._running.get(key)
+        if shared is None:
+            shared = self._running[key] = [pool.submit(fn, *args), 0]
+        shared[1] += 1
+        future = shared[0]
+        try:
+            while not future.done():
+                if await request.is_disconnected():
+                    shared[1] -= 1
+                    if shared[1] == 0 and future.cancel():  # nobody else waits for it
+                        self._running.pop(key, None)
+                    raise ApiError("the request was cancelled", 499)
+                await asyncio.sleep(0.02)
+        finally:
+            if future.done():
+                self._running.pop(key, None)
+        result = future.result()
+        self._kept[key] = result
+        while len(self._kept) > KEPT:
+            self._kept.popitem(last=False)
+        return result
 
     def close(self) -> None:
         if self._pool is not None:
@@ -433,6 +463,7 @@ def serve(host: str = "127.0.0.1", port: int = 8765, open_browser: bool = False)
 __all__ = [
     "ALIASES",
     "EXTENSIONS",
+    "KEPT",
     "MAX_BODY",
     "SETTINGS",
     "ApiError",

@@ -260,6 +260,11 @@ def _waypoint_times(pts: np.ndarray, wind: np.ndarray, veh: Vehicle, vertical=No
     return length, speed, t, ramp, overlap, overlap * np.where(np.isfinite(stretch), stretch, 1)
 
 
+#: Bisection steps for an overlap (to 2^-24 of the ramp, well below a microsecond; 30 steps
+#: took a sixth of a web plan's time, and the hand-worked tests hold it to 1e-6).
+OVERLAP_STEPS = 24
+
+
 def _overlaps(u: np.ndarray, ramp: np.ndarray, veh: Vehicle, accel=None) -> np.ndarray:
     """How long each segment's speeding up overlaps the last one's slowing down: the shorter
     of the two, or less where the corner midway through the overlap would lie farther than
@@ -280,7 +285,7 @@ def _overlaps(u: np.ndarray, ramp: np.ndarray, veh: Vehicle, accel=None) -> np.n
     if ok.all():
         return hi
     lo, top = np.zeros_like(hi), hi.copy()
-    for _ in range(30):
+    for _ in range(OVERLAP_STEPS):
         mid = (lo + top) / 2
         fits = corner(mid) <= veh.wp_radius
         lo, top = np.where(fits, mid, lo), np.where(fits, top, mid)
@@ -555,6 +560,23 @@ def _fixed_wing_corners(plan, part: int, veh: Vehicle) -> float:
     return cost / veh.airspeed
 
 
-__all__ = ["FlightTime", "G", "Vehicle", "Wind", "bend_times", "corner_times", "flight_time",
-           "ground_speed", "pace", "path_time", "pieces_time", "profile_time", "ramp_distance",
-           "rest_to_rest", "rounded", "segment_times", "u_turn_length"]
+__all__ = [
+    "OVERLAP_STEPS",
+    "FlightTime",
+    "G",
+    "Vehicle",
+    "Wind",
+    "bend_times",
+    "corner_times",
+    "flight_time",
+    "ground_speed",
+    "pace",
+    "path_time",
+    "pieces_time",
+    "profile_time",
+    "ramp_distance",
+    "rest_to_rest",
+    "rounded",
+    "segment_times",
+    "u_turn_length",
+]

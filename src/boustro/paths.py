@@ -33,6 +33,8 @@ DENSE = 5000
 #: sight from the path's ends against the domain, and a path found that way lies in the
 #: domain; then it is tightened over the domain's own reflex vertices within twice this of it.
 SMOOTH = 1.0
+#: The erosions tried for that copy, least first (metres).
+SMOOTHS = (1.0, 2.0, 4.0, 8.0)
 
 
 class Router:
@@ -50,14 +52,9 @@ class Router:
         self._sight_space = _grown if _sight is None else _sight
         self.nodes = _reflex(space) if _nodes is None else _nodes
         self._coarse: Router | None = None
+        self._smooth = SMOOTH
         if _nodes is None and len(self.nodes) > CROWD:
-            smooth = MultiPolygon(polygons_of(shapely.simplify(
-                space.buffer(-SMOOTH, join_style="mitre"), SMOOTH / 2)))
-            coarse = _reflex(smooth)
-            if 0 < len(coarse) < 0.75 * len(self.nodes):
-                sight = smooth.buffer(SLACK, join_style="mitre")
-                shapely.prepare(sight)
-                self._coarse = Router(space, self.grown, coarse, sight)
+            self._coarse = self._smoothed(space)
         self._seen = _Sight(self.nodes)
         # Paths asked for before: the planner routes the same leg ends again in each round
         # (gap legs, shallower bridges), and a path depends only on its two ends.
@@ -66,6 +63,27 @@ class Router:
         self._reach = 0.02 * max(x1 - x0, y1 - y0)
         self._parts = list(space.geoms)
         self._tree = shapely.STRtree(self._parts)
+
+    def _smoothed(self, space: MultiPolygon) -> Router | None:
+        """The router over a smoothed copy (see :data:`SMOOTH`): eroded by the least of
+        :data:`SMOOTHS` that leaves at most :data:`CROWD` reflex vertices (a wall digitised
+        with metres of noise keeps its wiggles through a one-metre erosion), else by the
+        largest that leaves under 3/4 as many as the domain; ``None`` if none does."""
+        best = None
+        for smooth in SMOOTHS:
+            copy = MultiPolygon(polygons_of(shapely.simplify(
+                space.buffer(-smooth, join_style="mitre"), smooth / 2)))
+            coarse = _reflex(copy)
+            if 0 < len(coarse) < 0.75 * len(self.nodes):
+                best = (smooth, copy, coarse)
+                if len(coarse) <= CROWD:
+                    break
+        if best is None:
+            return None
+        self._smooth, copy, coarse = best
+        sight = copy.buffer(SLACK, join_style="mitre")
+        shapely.prepare(sight)
+        return Router(space, self.grown, coarse, sight)
 
     def component(self, p: np.ndarray) -> int:
         """Index of the piece of the domain containing ``p`` (nearest piece if on none)."""
@@ -152,9 +170,9 @@ class Router:
 
     def _tightened(self, a: np.ndarray, b: np.ndarray, rough: np.ndarray) -> np.ndarray:
         """``rough`` (a path over the smoothed copy's vertices) or, if shorter, the shortest
-        path over the domain's own reflex vertices within ``2 * SMOOTH`` of it."""
+        path over the domain's own reflex vertices within twice the copy's erosion of it."""
         near = np.flatnonzero(shapely.dwithin(shapely.linestrings(rough),
-                                              shapely.points(self.nodes), 2 * SMOOTH))
+                                              shapely.points(self.nodes), 2 * self._smooth))
         if not len(near):
             return rough
         da = np.hypot(*(self.nodes - a).T)
@@ -437,6 +455,7 @@ __all__ = [
     "DENSE",
     "SLACK",
     "SMOOTH",
+    "SMOOTHS",
     "PathTree",
     "Router",
     "along_wall",

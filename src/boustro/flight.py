@@ -30,6 +30,8 @@ ENTRIES = {name: (math.sin(math.radians(b)), math.cos(math.radians(b))) for name
     ("NW", 315))}
 #: Farthest a launch point may be from the field (metres): farther is a coordinate mistake.
 MAX_HOME_DISTANCE = 10_000.0
+#: Above this many vertices an airspace is simplified before its fence is grown from it.
+FENCE_VERTICES = 2000
 #: Path samples per metre at most, and at least, for the straight-RTL share.
 RTL_STEP = 1.0
 RTL_MAX_SAMPLES = 20_000
@@ -120,13 +122,21 @@ def fence_for(outline: MultiPolygon, launch: Launch | None, airspace: MultiPolyg
     """The inclusion fence of a flight that stays in ``airspace`` (else the field's
     ``outline``): a given airspace itself (``launch.fence``; the flight keeps ``margin``
     inside it), else the airspace grown by ``margin`` (mitred: its edges parallel to the
-    airspace's, as many vertices), so that the flight keeps that room from the fence."""
+    airspace's, as many vertices; one of over :data:`FENCE_VERTICES` simplified first), so
+    that the flight keeps that room from the fence."""
     if launch is not None and launch.fence is not None:
         return launch.fence
     allowed = outline if airspace is None else airspace
     if margin <= 0:
         return as_multipolygon(allowed)
-    return as_multipolygon(allowed.buffer(margin, join_style="mitre", mitre_limit=2.0))
+    grow = margin
+    if shapely.get_num_coordinates(allowed) > FENCE_VERTICES:
+        # A digitised airspace: GEOS grows tens of thousands of wiggles slowly, and an
+        # autopilot's fence holds far fewer points. Simplified within a quarter of the
+        # margin and grown by that much more, the fence still holds the margin's room.
+        allowed = shapely.simplify(allowed, margin / 4)
+        grow = margin + margin / 4
+    return as_multipolygon(allowed.buffer(grow, join_style="mitre", mitre_limit=2.0))
 
 
 def home_space(airspace: BaseGeometry, dilated: BaseGeometry,
@@ -244,6 +254,7 @@ def wider_helps(region: Region, dilated: BaseGeometry, a: np.ndarray, b: np.ndar
 
 __all__ = [
     "ENTRIES",
+    "FENCE_VERTICES",
     "FINISHES",
     "MAX_HOME_DISTANCE",
     "RTL_MAX_SAMPLES",

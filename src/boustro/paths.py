@@ -28,11 +28,14 @@ CROWD = 200
 DENSE = 5000
 #: A domain with more reflex vertices than ``CROWD`` (a digitised wall's wiggles) is searched
 #: first over the reflex vertices of a smoothed copy, when that has under 3/4 as many:
-#: eroded by this much (metres), simplified within half of it. The copy lies inside the
-#: domain, so sight between its vertices is decided against the copy (far fewer walls) and
-#: sight from the path's ends against the domain, and a path found that way lies in the
-#: domain; then it is tightened over the domain's own reflex vertices within twice this of it.
+#: simplified within half of this (metres), eroded by it, simplified within a quarter of it.
+#: The copy lies inside the domain, so sight between its vertices is decided against the copy
+#: (far fewer walls) and sight from the path's ends against the domain, and a path found that
+#: way lies in the domain; then it is tightened over the domain's own reflex vertices within
+#: twice the erosion of it.
 SMOOTH = 1.0
+#: Nodes tested at a time when asking whether a path's end sees any node.
+SEE_ROUND = 64
 #: The erosions tried for that copy, least first (metres).
 SMOOTHS = (1.0, 2.0, 4.0, 8.0)
 
@@ -54,7 +57,9 @@ class Router:
         self._coarse: Router | None = None
         self._smooth = SMOOTH
         if _nodes is None and len(self.nodes) > CROWD:
-            self._coarse = self._smoothed(space)
+            found = _smoothed(space, self.grown, len(self.nodes))
+            if found is not None:
+                self._smooth, self._coarse = found
         self._seen = _Sight(self.nodes)
         # Paths asked for before: the planner routes the same leg ends again in each round
         # (gap legs, shallower bridges), and a path depends only on its two ends.
@@ -63,27 +68,6 @@ class Router:
         self._reach = 0.02 * max(x1 - x0, y1 - y0)
         self._parts = list(space.geoms)
         self._tree = shapely.STRtree(self._parts)
-
-    def _smoothed(self, space: MultiPolygon) -> Router | None:
-        """The router over a smoothed copy (see :data:`SMOOTH`): eroded by the least of
-        :data:`SMOOTHS` that leaves at most :data:`CROWD` reflex vertices (a wall digitised
-        with metres of noise keeps its wiggles through a one-metre erosion), else by the
-        largest that leaves under 3/4 as many as the domain; ``None`` if none does."""
-        best = None
-        for smooth in SMOOTHS:
-            copy = MultiPolygon(polygons_of(shapely.simplify(
-                space.buffer(-smooth, join_style="mitre"), smooth / 2)))
-            coarse = _reflex(copy)
-            if 0 < len(coarse) < 0.75 * len(self.nodes):
-                best = (smooth, copy, coarse)
-                if len(coarse) <= CROWD:
-                    break
-        if best is None:
-            return None
-        self._smooth, copy, coarse = best
-        sight = copy.buffer(SLACK, join_style="mitre")
-        shapely.prepare(sight)
-        return Router(space, self.grown, coarse, sight)
 
     def component(self, p: np.ndarray) -> int:
         """Index of the piece of the domain containing ``p`` (nearest piece if on none)."""
@@ -144,6 +128,8 @@ class Router:
         that do not see each other."""
         if not len(self.nodes):
             return None
+        if not _sees_a_node(self, a) or not _sees_a_node(self, b):
+            return None  # (an end that sees no vertex has no path but the straight one)
         da = np.hypot(*(self.nodes - a).T)
         db = np.hypot(*(self.nodes - b).T)
         span = float(np.hypot(*(a - b)))
@@ -354,6 +340,48 @@ class _Sight:
         return out
 
 
+def _sees_a_node(router: Router, p: np.ndarray) -> bool:
+    """Whether ``p`` sees any of ``router``'s nodes (nearest first, :data:`SEE_ROUND` at a
+    time: most ends see one of their nearest). Where none, a search need not grow its
+    ellipse round the whole domain to learn that there is no path."""
+    order = np.argsort(np.hypot(*(router.nodes - p).T), kind="stable")
+    for k in range(0, len(order), SEE_ROUND):
+        if router.visible(p, router.nodes[order[k:k + SEE_ROUND]]).any():
+            return True
+    return False
+
+
+def _smoothed(space: MultiPolygon, grown, count: int) -> tuple[float, Router] | None:
+    """The erosion and the router over a smoothed copy of ``space`` (see :data:`SMOOTH`;
+    ``grown``: the domain grown by the slack, ``count``: its reflex vertices): eroded by the
+    least of :data:`SMOOTHS` that leaves at most :data:`CROWD` reflex vertices (a wall
+    digitised with metres of noise keeps its wiggles through a one-metre erosion), or by the
+    largest where none does; kept only with under 3/4 as many as the domain. Tried from the
+    largest down: a noisy domain's copies cost a GEOS erosion each."""
+    best = None
+    for smooth in sorted(SMOOTHS, reverse=True):
+        # Simplified within half the erosion d first (GEOS erodes a digitised wall of tens
+        # of thousands of vertices slowly): a shape within d / 2 of the domain, eroded by d
+        # and simplified within d / 4, still lies d / 4 inside it.
+        rough = shapely.simplify(space, smooth / 2)
+        copy = MultiPolygon(polygons_of(shapely.simplify(
+            rough.buffer(-smooth, join_style="mitre"), smooth / 4)))
+        coarse = _reflex(copy)
+        if not 0 < len(coarse) < 0.75 * count:
+            break
+        if best is not None and len(coarse) > CROWD:
+            break
+        best = (smooth, copy, coarse)
+        if len(coarse) > CROWD:
+            break
+    if best is None:
+        return None
+    smooth, copy, coarse = best
+    sight = copy.buffer(SLACK, join_style="mitre")
+    shapely.prepare(sight)
+    return smooth, Router(space, grown, coarse, sight)
+
+
 def _reflex(space: MultiPolygon) -> np.ndarray:
     """The reflex vertices of every ring of ``space``, ``(k, 2)``."""
     nodes = []
@@ -453,6 +481,7 @@ def _taut(chain: np.ndarray, side: float) -> np.ndarray:
 __all__ = [
     "CROWD",
     "DENSE",
+    "SEE_ROUND",
     "SLACK",
     "SMOOTH",
     "SMOOTHS",

@@ -356,7 +356,9 @@ def _against_boundary(zones: list[Zone], boundaries: list[Ring], eps: float,
         elif not outline.contains(z.polygon):
             warnings.append(f"{z.ring.label}: exclusion zone crosses the boundary; it cuts a "
                             "notch in the field")
-        elif z.polygon.exterior.distance(outline.boundary) <= eps:
+        elif shapely.dwithin(z.polygon.exterior, outline.boundary, eps):
+            # (dwithin: GEOS stops at the first pair within eps, where a distance between
+            # two digitised rings measures every pair)
             warnings.append(f"{z.ring.label}: exclusion zone touches the boundary; it cuts a "
                             "notch in the field")
     return zones

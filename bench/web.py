@@ -129,6 +129,7 @@ def main() -> int:
             first, searched = edits(page)
             body = page.evaluate("window.boustro.body")
             if "--screenshot" in sys.argv:  # the README's picture: a camera and batteries
+                page.fill("#margin", "5")  # (the edits left it at 7 m)
                 page.select_option("#camera", "dji-phantom-4-pro")
                 page.fill("#altitude", "60")
                 page.fill("#endurance", "6")
@@ -136,6 +137,10 @@ def main() -> int:
                 page.dispatch_event("#endurance", "change")
                 page.wait_for_function("window.boustro.plan && window.boustro.plan.properties"
                                        ".sorties && !window.boustro.busy", timeout=60000)
+                # Tall enough for the whole summary, the panel scrolled to its top.
+                page.set_viewport_size({"width": 1280, "height": 1500})
+                page.evaluate("document.getElementById('side').scrollTop = 0")
+                page.wait_for_timeout(300)
                 page.screenshot(path=sys.argv[sys.argv.index("--screenshot") + 1])
             browser.close()
         # A margin the edits did not ask for: the server plans it (once, for all 20).

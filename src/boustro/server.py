@@ -281,19 +281,17 @@ class Planner:
         shared = self._running.get(key)
         if shared is None:
             shared = self._running[key] = [pool.submit(fn, *args), 0]
+            # (dropped when done, even if every client waiting for it went away)
+            shared[0].add_done_callback(lambda _, key=key: self._running.pop(key, None))
         shared[1] += 1
         future = shared[0]
-        try:
-            while not future.done():
-                if await request.is_disconnected():
-                    shared[1] -= 1
-                    if shared[1] == 0 and future.cancel():  # nobody else waits for it
-                        self._running.pop(key, None)
-                    raise ApiError("the request was cancelled", 499)
-                await asyncio.sleep(0.02)
-        finally:
-            if future.done():
-                self._running.pop(key, None)
+        while not future.done():
+            if await request.is_disconnected():
+                shared[1] -= 1
+                if shared[1] == 0:
+                    future.cancel()  # nobody else waits for it (a no-op once it runs)
+                raise ApiError("the request was cancelled", 499)
+            await asyncio.sleep(0.02)
         result = future.result()
         self._kept[key] = result
         while len(self._kept) > KEPT:

@@ -56,6 +56,7 @@ class Router:
         self.nodes = _reflex(space) if _nodes is None else _nodes
         self._coarse: Router | None = None
         self._smooth = SMOOTH
+        self._node_tree = None
         if _nodes is None and len(self.nodes) > CROWD:
             found = _smoothed(space, self.grown, len(self.nodes))
             if found is not None:
@@ -157,8 +158,10 @@ class Router:
     def _tightened(self, a: np.ndarray, b: np.ndarray, rough: np.ndarray) -> np.ndarray:
         """``rough`` (a path over the smoothed copy's vertices) or, if shorter, the shortest
         path over the domain's own reflex vertices within twice the copy's erosion of it."""
-        near = np.flatnonzero(shapely.dwithin(shapely.linestrings(rough),
-                                              shapely.points(self.nodes), 2 * self._smooth))
+        if self._node_tree is None:  # (made once: a digitised wall has thousands of nodes)
+            self._node_tree = shapely.STRtree(shapely.points(self.nodes))
+        near = np.sort(self._node_tree.query(shapely.linestrings(rough), predicate="dwithin",
+                                             distance=2 * self._smooth))
         if not len(near):
             return rough
         da = np.hypot(*(self.nodes - a).T)

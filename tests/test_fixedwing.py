@@ -149,3 +149,13 @@ def test_landing_without_a_launch_point_comes_back_to_the_take_off(tmp_path):
     cmds = [int(r[3]) for r in rows]
     assert cmds[1] == 22 and cmds[-1] == 21 and 20 not in cmds
     assert rows[1][8:10] == rows[-1][8:10]
+
+
+def test_a_fixed_wing_mission_over_the_autopilots_items_is_refused_by_name(tmp_path, capsys):
+    out = tmp_path / "m.plan"
+    assert main(["plan", str(shared("cases", "b_convex.local.geojson")), "-o", str(out),
+                 "--spacing", "10", "--altitude", "80", "--vehicle", "fixed-wing",
+                 "--turn-radius", "25", "--speed", "15", "--max-items", "100", "-q"]) == 2
+    err = capsys.readouterr().err
+    assert "--max-items" in err and "over the 100 allowed" in err and "--endurance" not in err
+    assert not out.exists()

@@ -408,10 +408,17 @@ def _sorties(o: SurveyOptions, result: Plan, mission: MissionSettings | None,
     over = budget is not None and mission is not None and max(count(result)) > budget
     if battery is None and not over:
         return result
-    if vehicle.kind == "fixed-wing":
+    if vehicle.kind == "fixed-wing" and battery is not None:
         raise InvalidSettings("endurance", "sorties are planned for multirotors only; a "
                               "fixed-wing's sorties would need their turns onto the transits "
                               "planned too")
+    if vehicle.kind == "fixed-wing":  # (over the item budget: it would need sorties)
+        option = "max_items" if o.max_items is not None else "autopilot"
+        raise InvalidSettings(option, f"the fixed-wing mission needs {max(count(result))} "
+                              f"items, over the {budget} allowed, and a fixed-wing's mission "
+                              "is not cut into sorties: choose an autopilot that holds more "
+                              "(ardupilot-sd holds 4000), or a larger `spacing` or "
+                              "`turn_radius` (each turn's arc is its waypoints)")
     per_leg = 4 if mission is not None and mission.trigger_distance else 2
     return split_sorties(result, wind, vehicle, battery=battery,
                          budget=Budget(budget if mission else None, per_leg,

@@ -6,11 +6,13 @@ flies straight lines and turns outside them on arcs of at least its turn radius 
 stage works in local metres:
 
 1. :func:`candidate_lines` lays two lattices of lines ``spacing`` apart, one at the sweep angle
-   and one across it, and cuts each line by the free space. A piece's end is *open* where it
-   meets the field's edge (the aircraft flies on past it by the turnaround and turns outside
-   the field) and *closed* where it meets a zone's margin: there the line is shortened until
-   the aircraft can turn away (a quarter circle of radius ``R`` and ``R`` straight, to either
-   side, clear of every margin), since it cannot fly into the margin to turn.
+   and one across it, adds lines along each side of every zone's margin
+   (:func:`fixed_lines`, the same at every angle), and cuts each line by the free space. A
+   piece's end is *open* where it meets the field's edge (the aircraft flies on past it by
+   the turnaround and turns outside the field) and *closed* where it meets a zone's margin:
+   there the line is shortened until the aircraft can turn away (a quarter circle of radius
+   ``R`` and :data:`AWAY` ``R`` straight, to either side, clear of every margin), since it
+   cannot fly into the margin to turn.
 2. :func:`chosen_lines` picks lines greedily by the new ground each adds per metre flown
    (line, run-ins and an estimated turn), on a raster of the free space, until each further
    line would add less than :data:`LEAST_YIELD` of its swath: lines across the sweep fill the
@@ -59,7 +61,7 @@ class Line:
     """A straight camera-on line in local metres, flown ``start`` to ``end`` (or reversed).
     ``open_start``/``open_end``: that end meets the field's edge (the aircraft flies on past
     it by the turnaround); else it stops short of a zone's margin. ``family``: 0 along the
-    sweep angle, 1 across it."""
+    sweep angle, 1 across it, 2 along a zone's side."""
 
     start: tuple[float, float]
     end: tuple[float, float]
@@ -171,6 +173,10 @@ def _pieces(free_sweep, spacing: float, ys=None) -> list[tuple[tuple[float, floa
 
 
 def _line(a, b, family, space, dilated, radius, turnaround, spacing) -> Line | None:
+    """The line from ``a`` to ``b`` (a piece of a lattice row, local metres) with its ends
+    judged: closed within 5 cm of a zone's margin (``dilated``) or where the turnaround past
+    it would leave ``space``, open elsewhere; each closed end moved back until a turn away
+    fits (:func:`_turned_back`). ``None`` if that leaves less than ``spacing``."""
     u = (b - a) / max(float(np.hypot(*(b - a))), 1e-12)
     ends = []
     for p, d in ((a, -u), (b, u)):

@@ -159,3 +159,17 @@ def test_a_fixed_wing_mission_over_the_autopilots_items_is_refused_by_name(tmp_p
     err = capsys.readouterr().err
     assert "--max-items" in err and "over the 100 allowed" in err and "--endurance" not in err
     assert not out.exists()
+
+
+def test_a_short_or_crosswind_final_approach_is_said():
+    # Worked by hand: the flight's last segment runs 50 m due north into home; 200 m were
+    # asked, and the wind blows from the east (90): a short approach, 90 degrees off the wind.
+    from boustro.planner import _approach_warnings, _Flown
+
+    path = np.array([[0.0, -300.0], [100.0, -100.0], [0.0, -50.0], [0.0, 0.0]])
+    flown = _Flown((), (), (path,), ())
+    said = _approach_warnings(flown, 200.0, 90.0, 0.0)
+    assert len(said) == 2
+    assert "50 m straight, not the 200 m" in said[0]
+    assert "heads 0 degrees, 90 degrees off the wind (from 90)" in said[1]
+    assert _approach_warnings(flown, 50.0, 0.0, 0.0) == []  # as asked, into the wind

@@ -173,3 +173,7 @@ def test_a_short_or_crosswind_final_approach_is_said():
     assert "50 m straight, not the 200 m" in said[0]
     assert "heads 0 degrees, 90 degrees off the wind (from 90)" in said[1]
     assert _approach_warnings(flown, 50.0, 0.0, 0.0) == []  # as asked, into the wind
+    # From a launch point the first segment is the climb-out: 223.6 m towards 26.6 degrees.
+    climb = _approach_warnings(flown, 200.0, 0.0, 0.0, climbs=True)
+    assert len(climb) == 2 and "50 m straight" in climb[0]
+    assert "take-off heads 27 degrees, 27 degrees off the wind" in climb[1]

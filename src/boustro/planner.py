@@ -287,7 +287,8 @@ def plan(region: Region, settings: Settings, *, north: float = 0.0,
     if unit_list is not None:
         info += (("cell_angles_deg", [c.angle for c in cells if c.index >= 0]),)
     if turn_radius is not None and check and vehicle is not None and vehicle.approach > 0:
-        warnings = [*warnings, *_approach_warnings(flown, vehicle.approach, into_wind, north)]
+        warnings = [*warnings, *_approach_warnings(flown, vehicle.approach, into_wind, north,
+                                                   launch is not None)]
     return Plan(region=region, settings=settings, angle=angle, free_space=free,
                 cells=tuple(cells), cells_before_merge=raw_cells, legs=flown.legs,
                 pieces=flown.pieces, parts=flown.paths, check=report,
@@ -721,27 +722,33 @@ class _Swaths:
 
 
 def _approach_warnings(flown: _Flown, asked: float, into_wind: float | None,
-                       north: float) -> list[str]:
+                       north: float, climbs: bool = False) -> list[str]:
     """What a pilot must know of a fixed-wing's final approach (the last segment of each
-    flight part, local metres): shorter than ``asked`` where the airspace had no room, or
-    not into the wind (``into_wind``: the bearing it blows from) where it did not fit."""
+    flight part, local metres) and, with ``climbs`` (from a launch point), its climb-out
+    (the first): shorter than ``asked`` where the airspace had no room, or not into the wind
+    (``into_wind``: the bearing it blows from) where that did not fit."""
     out = []
     for k, path in enumerate(flown.paths):
         if len(path) < 2:
             continue
-        d = np.asarray(path[-1], float) - np.asarray(path[-2], float)
-        length = float(np.hypot(*d))
-        if length < asked - 0.5:
-            out.append(f"flight {k + 1}: the final approach is {length:.0f} m straight, not "
-                       f"the {asked:g} m asked (`approach`): no room for it in the airspace "
-                       "clear of the zones' margins")
-        if into_wind is not None:
+        ends = [("final approach", "landing", path[-2], path[-1])]
+        if climbs:
+            ends.append(("climb-out", "take-off", path[0], path[1]))
+        for what, act, a, b in ends:
+            d = np.asarray(b, float) - np.asarray(a, float)
+            length = float(np.hypot(*d))
+            if length < asked - 0.5:
+                out.append(f"flight {k + 1}: the {what} is {length:.0f} m straight, not the "
+                           f"{asked:g} m asked (`approach`): no room for it in the airspace "
+                           "clear of the zones' margins")
+            if into_wind is None:
+                continue
             bearing = (math.degrees(math.atan2(d[0], d[1])) - north) % 360.0
             off = abs((bearing - into_wind + 180.0) % 360.0 - 180.0)
             if off > 1.0:
-                out.append(f"flight {k + 1}: the landing heads {bearing:.0f} degrees, "
+                out.append(f"flight {k + 1}: the {act} heads {bearing:.0f} degrees, "
                            f"{off:.0f} degrees off the wind (from {into_wind % 360:.0f}): "
-                           "no straight approach into the wind fits the airspace")
+                           f"no straight {what} into the wind fits the airspace")
     return out
 
 

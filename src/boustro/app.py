@@ -513,7 +513,7 @@ def _check_outputs(request: SurveyRequest, mission: MissionSettings | None) -> N
 def _launch(o: SurveyOptions, rings, region, frame, settings) -> Launch | None:
     """The launch point from ``home`` or the input's home Point, with the airspace."""
     home = o.home if o.home is not None else rings.home
-    drawn = getattr(rings, "airspace", ())
+    drawn = rings.airspace
     if o.airspace is not None and drawn:
         raise InvalidSettings("airspace", "the input draws an airspace (a \"kind\": "
                               "\"airspace\" polygon) and `airspace` gives one: give one of them")

@@ -221,13 +221,14 @@ def _turned_back(p, u, space, radius: float, room: float) -> float | None:
 
 
 def chosen_lines(lines: list[Line], free, spacing: float, radius: float,
-                 turnaround: float) -> list[Line]:
+                 turnaround: float, pts: np.ndarray | None = None) -> list[Line]:
     """The lines to fly: greedily the one whose new ground (raster points of ``free`` within
     ``spacing / 2`` of it, not yet seen) per metre flown for it is largest, while that is at
-    least :data:`LEAST_YIELD` of a full swath's."""
+    least :data:`LEAST_YIELD` of a full swath's. ``pts``: that raster (:func:`raster`),
+    made here when ``None`` (it does not depend on the angle)."""
     if not lines:
         return []
-    pts = _raster(free, spacing)
+    pts = raster(free, spacing) if pts is None else pts
     seen = np.zeros(len(pts), bool)
     cells = [_swath_points(pts, line, spacing) for line in lines]
     cost = np.array([line.length + math.pi * radius
@@ -250,7 +251,7 @@ def chosen_lines(lines: list[Line], free, spacing: float, radius: float,
     return [lines[i] for i in sorted(out)]
 
 
-def _raster(free, spacing: float) -> np.ndarray:
+def raster(free, spacing: float) -> np.ndarray:
     """Points of ``free`` on a square grid of ``spacing / RASTER`` (coarser past
     :data:`RASTER_POINTS`)."""
     x0, y0, x1, y1 = free.bounds
@@ -415,4 +416,5 @@ __all__ = [
     "chosen_lines",
     "fixed_lines",
     "ordered_lines",
+    "raster",
 ]

@@ -25,7 +25,7 @@ from .decompose import (
 )
 from .directions import units
 from .errors import InfeasiblePlan, InvalidSettings, SafetyCheckFailed
-from .fixedwing import candidate_lines, chosen_lines, fixed_lines, ordered_lines
+from .fixedwing import candidate_lines, chosen_lines, fixed_lines, ordered_lines, raster
 from .flight import (
     Launch,
     entry_target,
@@ -716,9 +716,43 @@ def _flyable(flown: _Flown, radius: float, space, approach: float = 0.0,
 
 @dataclass(frozen=True, eq=False)
 class _Swaths:
-    """The ground a family of fixed-wing lines sees (local metres): a cell's source."""
+    """The ground a family of fixed-wing lines sees (local metres), a cell's source: made
+    when first asked for (the candidates of an angle search never ask)."""
 
-    polygon: Polygon | MultiPolygon
+    lines: tuple[np.ndarray, ...]
+    half_width: float
+    free: MultiPolygon
+
+    @cached_property
+    def polygon(self):
+        return swath(list(self.lines), self.half_width).intersection(self.free)
+
+
+@dataclass(frozen=True, eq=False)
+class _WingSpace:
+    """What a fixed-wing's plans at every angle share (local metres): where it may fly
+    (prepared, grown by a slack), the router of its home transits, the lines along the
+    zones' sides and the raster its lines' coverage is counted on."""
+
+    grown: MultiPolygon
+    router: Router
+    zone_sides: tuple
+    raster: np.ndarray
+
+
+def _wing_space(spaces: Spaces, settings: Settings, launch: Launch | None,
+                turnaround: float, radius: float, space: MultiPolygon) -> _WingSpace:
+    """:class:`_WingSpace` of ``space`` (the airspace less the zones' margins), once per
+    launch, turnaround and radius."""
+    cache = spaces.__dict__.setdefault("_wing", {})
+    key = (launch, turnaround, radius)  # (the space depends on the launch's airspace)
+    if key not in cache:
+        grown = space.buffer(1e-5, join_style="mitre")
+        shapely.prepare(grown)
+        cache[key] = _WingSpace(grown, Router(as_multipolygon(space)), tuple(fixed_lines(
+            spaces.free, grown, spaces.dilated, settings.spacing, radius, turnaround,
+            settings.tracking)), raster(spaces.free, settings.spacing))
+    return cache[key]
 
 
 def _approach_warnings(flown: _Flown, asked: float, into_wind: float | None,
@@ -769,26 +803,21 @@ def _fixed_wing_lines(spaces: Spaces, settings: Settings, angles: tuple[float, f
     comes back to where it took off (the first line's run-in). One cell per family of
     lines: the ground its lines see."""
     grid_angle, angle = angles
-    grown = space.buffer(1e-5, join_style="mitre")
-    shapely.prepare(grown)
-    cache = spaces.__dict__.setdefault("_zone_side_lines", {})
-    key = (launch, turnaround, radius)  # (the space depends on the launch's airspace)
-    if key not in cache:
-        cache[key] = fixed_lines(spaces.free, grown, spaces.dilated, settings.spacing,
-                                 radius, turnaround, settings.tracking)
-    found = candidate_lines(spaces.free, grown, spaces.dilated, grid_angle, settings.spacing,
-                            radius, turnaround, cache[key])
-    chosen = chosen_lines(found, spaces.free, settings.spacing, radius, turnaround)
+    wing = _wing_space(spaces, settings, launch, turnaround, radius, space)
+    found = candidate_lines(spaces.free, wing.grown, spaces.dilated, grid_angle,
+                            settings.spacing, radius, turnaround, list(wing.zone_sides))
+    chosen = chosen_lines(found, spaces.free, settings.spacing, radius, turnaround,
+                          wing.raster)
     if not chosen:
         raise InfeasiblePlan(f"no straight line of the free space leaves a fixed-wing of "
                              f"turn radius {radius:g} m room to turn: use a smaller "
                              "`turn_radius` or `spacing`")
     home = None if launch is None else np.asarray(launch.home, float)
-    order = ordered_lines(chosen, radius, turnaround, home, grown)
+    order = ordered_lines(chosen, radius, turnaround, home, wing.grown)
     legs: list[Leg] = []
     pieces: list[Piece] = []
     flight: list[tuple[str, int]] = []
-    router = Router(as_multipolygon(space))
+    router = wing.router
 
     def add(kind: str, coords) -> None:
         flight.append(("piece", len(pieces)))
@@ -813,19 +842,25 @@ def _fixed_wing_lines(spaces: Spaces, settings: Settings, angles: tuple[float, f
         if line.open_end:
             add(PieceKind.TURNAROUND, [line.end, b])
     transit(runs[-1][1], home if home is not None else runs[0][0], "back to the launch point")
-    cells: list[Cell] = []
-    index: dict[int, int] = {}
-    for family in (0, 1, 2):  # along the sweep, across it, along the zones' sides
-        mine = [np.array([leg.start, leg.end]) for leg in legs if leg.cell == family]
-        if mine:
-            seen = swath(mine, settings.spacing / 2).intersection(spaces.free)
-            index[family] = len(cells)
-            cells.append(Cell(len(cells), len(mine), _Swaths(seen), _same,
-                              round((angle + 90.0 * family) % 180.0, 4) if family < 2
-                              else None))
-    legs = [replace(leg, cell=index[leg.cell]) for leg in legs]
+    legs, cells = _wing_cells(legs, settings.spacing, spaces.free, angle)
     return _Flown(tuple(legs), tuple(pieces), paths_of(legs, pieces, flight),
                   tuple(flight)), cells
+
+
+def _wing_cells(legs: list[Leg], spacing: float, free, angle: float):
+    """One cell per family of a fixed-wing's lines (``leg.cell``: 0 along the sweep at
+    ``angle``, 1 across it, 2 along the zones' sides), in that order: the ground its lines
+    see; and the legs with their cells' indices."""
+    cells: list[Cell] = []
+    index: dict[int, int] = {}
+    for family in (0, 1, 2):
+        mine = tuple(np.array([leg.start, leg.end]) for leg in legs if leg.cell == family)
+        if mine:
+            index[family] = len(cells)
+            cells.append(Cell(len(cells), len(mine), _Swaths(mine, spacing / 2, free), _same,
+                              round((angle + 90.0 * family) % 180.0, 4) if family < 2
+                              else None))
+    return [replace(leg, cell=index[leg.cell]) for leg in legs], cells
 
 
 def _cells(cell_legs, rt, frame: SweepFrame, units=None, angle: float = 0.0) -> list[Cell]:

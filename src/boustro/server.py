@@ -368,7 +368,7 @@ def drawing_of(rings) -> dict:
         x, y = to_ll(*rings.home)
         features.append({"type": "Feature", "properties": {"kind": "home"},
                          "geometry": {"type": "Point", "coordinates": [float(x), float(y)]}})
-    for c in getattr(rings, "airspace", ()):
+    for c in rings.airspace:
         x, y = to_ll(c[:, 0], c[:, 1])
         pts = [[float(a), float(b)] for a, b in zip(x, y, strict=True)]
         features.append({"type": "Feature", "properties": {"kind": "airspace"},

@@ -301,15 +301,25 @@ def _shorter_detours(runs: list[dict], r: float, space) -> None:
             run["in"] = (kind, other)
 
 
+def _runways(home, h: float, length: float, space, sign: int):
+    """The far ends of the straights from ``home`` along ``sign`` times heading ``h`` (1: the
+    climb-out, -1: the final approach flown into home) of ``length`` times each of
+    :data:`SHORTER` that lie in ``space``, longest first; ``home`` itself for no length."""
+    if length <= 0:
+        yield home
+        return
+    for share in SHORTER:
+        end = home + sign * share * length * _unit(h)
+        if shapely.covers(space, shapely.linestrings([home, end])):
+            yield end
+
+
 def _climbed(home, h: float, length: float, space, onward):
     """From ``home``: ``length`` straight along ``h`` (the climb-out) where that lies in
     ``space`` (else the longest of :data:`SHORTER` of it that does), then
     ``onward(point)``; ``None`` if nothing fits."""
     home = np.asarray(home, float)
-    for share in SHORTER:
-        end = home + share * length * _unit(h)
-        if length > 0 and not shapely.covers(space, shapely.linestrings([home, end])):
-            continue
+    for end in _runways(home, h, length, space, 1):
         rest = onward(end)
         if rest is not None:
             return rest if length <= 0 else np.vstack([home, rest])
@@ -326,10 +336,8 @@ def _way_home(run: dict, r: float, space, detour, straight=(0.0, None)):
     home = np.asarray(via[-1], float)
 
     def landing(b, h):
-        for share in SHORTER:  # the approach as asked, else shorter (before the survey is)
-            start = home - share * length * _unit(h)
-            if length > 0 and not shapely.covers(space, shapely.linestrings([start, home])):
-                continue
+        # The approach as asked, else shorter (before the survey is).
+        for start in _runways(home, h, length, space, -1):
             curve = _through(b, run["h"], via[1:-1], start, h, r, space, detour)
             if curve is not None:
                 return curve if length <= 0 else np.vstack([curve, home])

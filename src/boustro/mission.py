@@ -250,10 +250,14 @@ def _wing_landing(items: list[Item], over: list[Item], x: float, y: float,
     (189) before the last waypoint, the final approach's start (the plan's way home ends
     with that straight), then NAV_LAND (21) or NAV_VTOL_LAND (85) at home. The waypoint at
     home itself is dropped: the aircraft lands there."""
-    if not over and items and items[-1].x is not None and len(items) > 2:
-        items.pop()  # the way home's last point: home, where the landing item goes
-    at = next((k for k in range(len(items) - 1, -1, -1) if items[k].x is not None
-               and items[k].kind != "takeoff"), None)
+    def last_waypoint() -> int | None:
+        return next((k for k in range(len(items) - 1, -1, -1) if items[k].x is not None
+                     and items[k].kind != "takeoff"), None)
+
+    at = last_waypoint()
+    if not over and at is not None:
+        del items[at]  # the way home's last point: home, where the landing item goes
+        at = last_waypoint()
     if at is not None:
         if lowered is not None and vehicle == "fixed-wing":
             items[at] = lowered(items[at])

@@ -82,4 +82,12 @@ SHAPES: dict[str, tuple[np.ndarray, list[np.ndarray], float]] = {
     "comb": (np.array([(0, 0), (500, 0), (500, 300), (400, 300), (400, 100), (300, 100),
                        (300, 300), (200, 300), (200, 100), (100, 100), (100, 300), (0, 300)],
                       float), [rect(30, 150, 60, 200)], 10.0),
+    # Five teeth 100 m wide and 200 m long on a 100 m back: ten walls a row crosses.
+    "comb5": (np.array([(0, 0), (900, 0)] + [
+        p for k in range(5) for p in ((900 - 200 * k, 300), (800 - 200 * k, 300))
+        + (((800 - 200 * k, 100), (700 - 200 * k, 100)) if k < 4 else ())], float), [], 10.0),
+    # A square with forty pylons (12 m across) in a grid of 5 x 8: zones a row meets often.
+    "pylons40": (rect(0, 0, 500, 500),
+                 [circle(6.0, 16) + np.array([50 + 100 * i, 40 + 60 * j])
+                  for i in range(5) for j in range(8)], 10.0),
 }

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapely.geometry import LineString, MultiLineString, Polygon, box
 
-from boustro.geometry import coverage, linework_distance, segments_of
+from boustro.geometry import coverage, linework_distance, segments_of, simplified_ring
 
 
 def test_segments_of_a_polygon_are_its_rings_edges():
@@ -82,3 +82,35 @@ def test_a_zigzag_one_spacing_apart_covers_its_rectangle_whole():
     covered, gaps = coverage(box(0, 0, 100, 70), [zz], 5.0)
     assert covered == pytest.approx(4000.0, abs=1e-4) and len(gaps) == 1
     assert gaps[0].area == pytest.approx(3000.0, abs=1e-4)
+
+
+def test_a_simplified_ring_by_hand():
+    # A 10 m square digitised with a vertex 0.1 m below its bottom edge's middle and one
+    # 0.2 m above its top's: within 0.25 m both go, and the farther one, 0.2 m from the top
+    # edge that replaced it, is the deviation. Within 0.05 m nothing goes.
+    ring = np.array([(0, 0), (5, -0.1), (10, 0), (10, 10), (5, 10.2), (0, 10)], float)
+    simple, d = simplified_ring(ring, 0.25)
+    assert simple.tolist() == [[0, 0], [10, 0], [10, 10], [0, 10]]
+    assert d == pytest.approx(0.2)
+    same, d0 = simplified_ring(ring, 0.05)
+    assert same is ring and d0 == 0.0
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 10_000), st.floats(0.02, 0.6), st.floats(0.05, 1.0))
+def test_a_simplified_ring_eroded_by_its_deviation_lies_inside_the_ring(seed, sigma, tol):
+    # A circle digitised every 0.5 m with normal noise: the simplified copy shrunk by its
+    # deviation is inside the ring, and grown by it holds the ring (what within_region
+    # builds the free space on).
+    rng = np.random.default_rng(seed)
+    a = np.linspace(0, 2 * math.pi, 600, endpoint=False)
+    r = 50 + sigma * rng.standard_normal(len(a))
+    ring = np.column_stack([r * np.cos(a), r * np.sin(a)])
+    simple, d = simplified_ring(ring, tol)
+    assert d < 2 * tol  # (measured: GEOS's topology-keeping simplifier may pass tol a little)
+    if d == 0.0:
+        return
+    assert len(simple) < len(ring)
+    raw, copy = Polygon(ring), Polygon(simple)
+    assert raw.buffer(1e-9).covers(copy.buffer(-d, join_style="round"))
+    assert copy.buffer(d + 1e-9, join_style="round").covers(raw)

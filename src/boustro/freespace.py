@@ -18,13 +18,78 @@ each zone are offset on their own and combined with booleans.
 
 from __future__ import annotations
 
-from shapely.geometry import MultiPolygon
+from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import unary_union
 
 from . import skeleton
-from .geometry import NOISE, as_multipolygon, extent, polygons_of
-from .model import Region, Settings
+from .geometry import (
+    NOISE,
+    as_multipolygon,
+    as_ring,
+    extent,
+    oriented,
+    polygons_of,
+    simplified_ring,
+)
+from .model import Region, Ring, Settings, Zone
+
+#: A ring is simplified within this share of its margin before the offsets (at most
+#: :data:`SIMPLIFY` metres), and that copy moved inward (a boundary) or outward (a zone) by
+#: how far it strayed, so the spaces built from it lie inside the region's own: a digitised
+#: ring's thousands of wiggles cost the offsets, the decomposition and the router nothing
+#: more than the margin grown by at most that much.
+SIMPLIFY_SHARE = 0.05
+SIMPLIFY = 0.25
+#: Rings with no more vertices than this are used as they are: they cost little.
+SIMPLIFY_FROM = 256
+#: A copy is used only with at most this share of its ring's vertices: with more, it would
+#: save the offsets little (their bevels add vertices) and cost the margin its deviation.
+SIMPLIFY_GAIN = 0.5
+
+
+def within_region(region: Region, settings: Settings) -> Region:
+    """The region the spaces are built from: every ring of more than :data:`SIMPLIFY_FROM`
+    vertices simplified within :data:`SIMPLIFY_SHARE` of its margin (at most
+    :data:`SIMPLIFY` metres, :func:`~boustro.geometry.simplified_ring`), a boundary then moved
+    inward and a zone outward by the copy's deviation, so that its area lies inside
+    ``region``'s and its zones hold ``region``'s zones: the free space and transit space made
+    from it keep every margin of the region as given. Rings nothing is dropped from (a clean
+    shape's) or too little (:data:`SIMPLIFY_GAIN`), and zones with islands, are kept as they
+    are; ``region`` itself when every ring is."""
+    changed = False
+    boundaries: list[Ring] = []
+    for b in region.boundaries:
+        ring, d = simplified_ring(b.coords, _tolerance(b, settings.inner_margin))
+        if not _pays(ring, d, b):
+            boundaries.append(b)
+            continue
+        changed = True
+        boundaries += [Ring(oriented(as_ring(p.exterior.coords), ccw=True), b.label)
+                       for p in polygons_of(inward(Polygon(ring), d))]
+    zones: list[Zone] = []
+    for z in region.zones:
+        ring, d = (z.ring.coords, 0.0) if z.islands else simplified_ring(
+            z.ring.coords, _tolerance(z.ring, planned_margin(z, settings)))
+        if not _pays(ring, d, z.ring):
+            zones.append(z)
+            continue
+        changed = True
+        grown = max(polygons_of(outward(Polygon(ring), d)), key=lambda p: p.area)
+        # (its holes filled: a bay the growth closed is zone too, on the safe side)
+        zones.append(Zone(Ring(oriented(as_ring(grown.exterior.coords), ccw=False),
+                               z.ring.label), (), z.margin))
+    if not changed:
+        return region
+    return Region(tuple(boundaries), tuple(zones), region.warnings, region.place)
+
+
+def _pays(copy, deviation: float, ring: Ring) -> bool:
+    return deviation >= NOISE and len(copy) <= SIMPLIFY_GAIN * len(ring.coords)
+
+
+def _tolerance(ring: Ring, margin: float) -> float:
+    return min(SIMPLIFY, SIMPLIFY_SHARE * margin) if len(ring.coords) > SIMPLIFY_FROM else 0.0
 
 
 def inward(area: BaseGeometry, d: float) -> BaseGeometry:
@@ -93,4 +158,16 @@ def _clean(geom: BaseGeometry, region: Region) -> MultiPolygon:
     return as_multipolygon(MultiPolygon(keep)) if keep else MultiPolygon()
 
 
-__all__ = ["dilated_zones", "free_space", "inward", "outward", "planned_margin", "transit_space"]
+__all__ = [
+    "SIMPLIFY",
+    "SIMPLIFY_FROM",
+    "SIMPLIFY_GAIN",
+    "SIMPLIFY_SHARE",
+    "dilated_zones",
+    "free_space",
+    "inward",
+    "outward",
+    "planned_margin",
+    "transit_space",
+    "within_region",
+]

@@ -91,6 +91,41 @@ def oriented(ring: np.ndarray, ccw: bool) -> np.ndarray:
     return ring if (signed_area(ring) > 0) == ccw else ring[::-1].copy()
 
 
+def simplified_ring(ring: np.ndarray, tolerance: float) -> tuple[np.ndarray, float]:
+    """``ring`` (``(n, 2)``, not closed) simplified by GEOS within about ``tolerance`` metres
+    (Douglas-Peucker, kept simple), and the simplified ring's deviation, measured: the
+    largest distance from a dropped vertex to the edge that replaced it. The ring itself and
+    0.0 when nothing is dropped, or when what GEOS returns is not a subset of the ring's
+    vertices.
+
+    Each edge of the simplified ring replaces a chain whose vertices lie within the
+    deviation ``d`` of it, so the whole chain does (a segment's neighbourhood is convex), and
+    moving each chain point straight to its nearest point of that edge turns the one ring
+    into the other without any point going further than ``d``. A point farther than ``d``
+    from the simplified ring is therefore inside both rings or outside both: the simplified
+    ring's area eroded by ``d`` lies inside the ring's area, and grown by ``d`` holds it."""
+    if tolerance <= 0 or len(ring) < 4:
+        return ring, 0.0
+    simple = shapely.simplify(Polygon(ring), tolerance, preserve_topology=True)
+    if not isinstance(simple, Polygon) or simple.is_empty:
+        return ring, 0.0
+    kept_xy = as_ring(simple.exterior.coords)
+    if len(kept_xy) >= len(ring):
+        return ring, 0.0
+    index = {p: i for i, p in enumerate(map(tuple, ring.tolist()))}
+    found = [index.get(p) for p in map(tuple, kept_xy.tolist())]
+    if None in found or len(set(found)) < 3:
+        return ring, 0.0
+    kept = np.unique(np.asarray(found))
+    ends = np.searchsorted(kept, np.arange(len(ring)), side="right") - 1  # the edge's start
+    a = ring[kept[ends]]  # (ends = -1 before the first kept vertex: the closing edge's)
+    b = ring[kept[(ends + 1) % len(kept)]]
+    e = b - a
+    s = np.clip(((ring - a) * e).sum(axis=1) / np.maximum((e * e).sum(axis=1), 1e-300), 0, 1)
+    deviation = float(np.max(np.hypot(*(a + s[:, None] * e - ring).T)))
+    return ring[kept], deviation
+
+
 def turn_cross(ring: np.ndarray) -> np.ndarray:
     """Cross product (v - prev) x (next - v) at each vertex: > 0 left turn, < 0 right turn."""
     prev = np.roll(ring, 1, axis=0)
@@ -310,5 +345,5 @@ def _sampled_coverage(
 __all__ = ["CHECK_TOL", "EXACT_COVERAGE_SEGMENTS", "MAX_SAMPLES", "NOISE", "REL_EPS",
            "SWATH_NUDGE", "as_multipolygon", "as_ring", "coverage", "drop_degenerate", "extent",
            "lines_of", "linework_distance", "oriented", "points_in_ring", "polygons_of",
-           "polyline_length", "rotation", "segments_of", "signed_area", "swath", "turn_cross",
-           "unrepeated"]
+           "polyline_length", "rotation", "segments_of", "signed_area", "simplified_ring",
+           "swath", "turn_cross", "unrepeated"]

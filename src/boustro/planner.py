@@ -36,7 +36,7 @@ from .flight import (
     rtl_warnings,
 )
 from .frame import SweepFrame, fewest_legs_angle
-from .freespace import dilated_zones, free_space, transit_space
+from .freespace import dilated_zones, free_space, transit_space, within_region
 from .geo import GeoFrame
 from .geometry import NOISE, as_multipolygon, coverage, swath, unrepeated
 from .model import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
@@ -153,7 +153,9 @@ class Spaces:
 
 
 def spaces_for(region: Region, settings: Settings) -> Spaces:
-    """The free and transit spaces of ``region`` under ``settings``' margins."""
+    """The free and transit spaces of ``region`` under ``settings``' margins, built from
+    its simplified copy (:func:`~boustro.freespace.within_region`), which lies inside it."""
+    region = within_region(region, settings)
     free = free_space(region, settings)
     if free.is_empty:
         raise InfeasiblePlan(

@@ -349,6 +349,8 @@ def _against_boundary(zones: list[Zone], boundaries: list[Ring], eps: float,
     """Every zone, with a warning for one outside every boundary (kept clear of all the
     same), or touching or crossing one (it cuts a notch in the field)."""
     outline = unary_union([Polygon(b.coords) for b in boundaries])
+    walls = outline.boundary
+    shapely.prepare(walls)  # (GEOS uses a prepared geometry only as the first argument)
     for z in zones:
         if not z.polygon.intersects(outline) or z.polygon.intersection(outline).area <= eps * eps:
             warnings.append(f"{z.ring.label}: exclusion zone lies outside every boundary; the "
@@ -356,9 +358,9 @@ def _against_boundary(zones: list[Zone], boundaries: list[Ring], eps: float,
         elif not outline.contains(z.polygon):
             warnings.append(f"{z.ring.label}: exclusion zone crosses the boundary; it cuts a "
                             "notch in the field")
-        elif shapely.dwithin(z.polygon.exterior, outline.boundary, eps):
-            # (dwithin: GEOS stops at the first pair within eps, where a distance between
-            # two digitised rings measures every pair)
+        elif shapely.dwithin(walls, z.polygon.exterior, eps):
+            # (dwithin on the prepared walls: an indexed query, where a distance between two
+            # digitised rings measures every pair)
             warnings.append(f"{z.ring.label}: exclusion zone touches the boundary; it cuts a "
                             "notch in the field")
     return zones

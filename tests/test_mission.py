@@ -198,6 +198,25 @@ def test_a_zone_crossed_by_the_track_fails_by_name():
     assert any("the flown track comes 0.000 m from exclusion zone" in f for f in fails)
 
 
+def test_the_rounded_track_is_held_to_margins_and_airspace_within_two_centimetres():
+    # Zone: the square 40-60 with a 5 m margin; the rounding (here: the track's own points)
+    # may come to 4.98 m of it and 0.02 m out of the 100 m field, no closer or farther.
+    reg = region(rect(0, 0, 100, 100), rect(40, 40, 60, 60))
+    s = boustro.Settings(10, margin=5)
+
+    def fails(*pts):
+        track = np.array([[20.0, 20.0], *pts])
+        return check_track(reg, s, [track[:1]], reg.outline, None,
+                           rounding=lambda t: track)[0]
+
+    assert fails([50.0, 35.01]) == []  # 4.99 m below the zone
+    near = fails([50.0, 35.03])  # 4.97 m
+    assert len(near) == 1 and "comes 4.970 m from exclusion zone" in near[0]
+    assert "rounded as the autopilot flies them" in near[0]
+    assert fails([100.01, 20.0]) == []
+    assert any("leaves the airspace" in f for f in fails([100.03, 20.0]))
+
+
 @pytest.mark.parametrize("case", ["a_L_2holes", "b_convex", "c_comb3", "d_5holes"])
 @pytest.mark.parametrize("turnaround", [0.0, 10.0])
 @pytest.mark.parametrize("airspace", ["field", "home", "given"])

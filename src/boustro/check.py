@@ -175,15 +175,20 @@ def _rounded(region: Region, settings: Settings, pts: np.ndarray, allowed, fence
     what = "the flown track, its corners rounded as the autopilot flies them,"
     points = shapely.points(pts)
     failures = []
-    out = ~shapely.covers(allowed.buffer(ROUNDED_TOL, join_style="mitre"), points)
+    # (dwithin on prepared geometries: indexed, where a buffer of a digitised airspace and
+    # distances from every sample to every edge of a digitised zone cost seconds)
+    shapely.prepare(allowed)
+    out = ~shapely.dwithin(allowed, points, ROUNDED_TOL)
     if out.any():
         p = pts[np.argmax(out)]
         failures.append(f"{what} leaves the airspace near {region.at(*p)}")
     for z in region.zones:
         m = settings.zone_margin(z)
-        d = shapely.distance(z.polygon, points)
-        if d.min() < m - ROUNDED_TOL:
-            p = pts[np.argmin(d)]
+        shapely.prepare(z.polygon)
+        near = shapely.dwithin(z.polygon, points, m - ROUNDED_TOL)
+        if near.any():
+            d = shapely.distance(z.polygon, points[near])
+            p = pts[near][np.argmin(d)]
             failures.append(f"{what} comes {d.min():.3f} m from exclusion zone {z.ring.label} "
                             f"(margin {m:g} m) near {region.at(*p)}")
     least = None

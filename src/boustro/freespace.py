@@ -60,36 +60,54 @@ def within_region(region: Region, settings: Settings) -> Region:
     changed = False
     boundaries: list[Ring] = []
     for b in region.boundaries:
-        ring, d = simplified_ring(b.coords, _tolerance(b, settings.inner_margin))
-        if not _pays(ring, d, b):
-            boundaries.append(b)
-            continue
-        changed = True
-        boundaries += [Ring(oriented(as_ring(p.exterior.coords), ccw=True), b.label)
-                       for p in polygons_of(inward(Polygon(ring), d))]
+        copy = _copy(b.coords, settings.inner_margin, grow=False)
+        changed |= copy is not None
+        boundaries += [b] if copy is None else [
+            Ring(oriented(as_ring(p.exterior.coords), ccw=True), b.label)
+            for p in polygons_of(copy)]
     zones: list[Zone] = []
     for z in region.zones:
-        ring, d = (z.ring.coords, 0.0) if z.islands else simplified_ring(
-            z.ring.coords, _tolerance(z.ring, planned_margin(z, settings)))
-        if not _pays(ring, d, z.ring):
-            zones.append(z)
-            continue
-        changed = True
-        grown = max(polygons_of(outward(Polygon(ring), d)), key=lambda p: p.area)
-        # (its holes filled: a bay the growth closed is zone too, on the safe side)
-        zones.append(Zone(Ring(oriented(as_ring(grown.exterior.coords), ccw=False),
-                               z.ring.label), (), z.margin))
+        copy = None if z.islands else _copy(z.ring.coords, planned_margin(z, settings),
+                                            grow=True)
+        changed |= copy is not None
+        zones.append(z if copy is None else Zone(
+            Ring(oriented(as_ring(copy.exterior.coords), ccw=False), z.ring.label), (),
+            z.margin))
     if not changed:
         return region
     return Region(tuple(boundaries), tuple(zones), region.warnings, region.place)
 
 
-def _pays(copy, deviation: float, ring: Ring) -> bool:
-    return deviation >= NOISE and len(copy) <= SIMPLIFY_GAIN * len(ring.coords)
+def within_area(area: BaseGeometry, margin: float) -> MultiPolygon:
+    """``area`` (an airspace, local metres) with its rings simplified as
+    :func:`within_region` simplifies a boundary's for ``margin``: its outer rings moved
+    inward and its holes outward by their copies' deviations, so it lies inside ``area``."""
+    out = []
+    for poly in polygons_of(area):
+        copy = _copy(as_ring(poly.exterior.coords), margin, grow=False)
+        holes = [_copy(as_ring(h.coords), margin, grow=True) for h in poly.interiors]
+        if copy is None and all(h is None for h in holes):
+            out.append(poly)
+            continue
+        part: BaseGeometry = Polygon(poly.exterior) if copy is None else copy
+        grown = [Polygon(h) if c is None else c for h, c in zip(poly.interiors, holes,
+                                                                 strict=True)]
+        out += polygons_of(part.difference(unary_union(grown)) if grown else part)
+    return as_multipolygon(MultiPolygon(out))
 
 
-def _tolerance(ring: Ring, margin: float) -> float:
-    return min(SIMPLIFY, SIMPLIFY_SHARE * margin) if len(ring.coords) > SIMPLIFY_FROM else 0.0
+def _copy(coords, margin: float, grow: bool) -> BaseGeometry | None:
+    """The simplified copy of the ring ``coords`` (:func:`within_region`): its area moved
+    inward by the deviation (inside the ring's area), or with ``grow`` outward, as one
+    polygon, its holes filled (a bay the growth closed is zone too, on the safe side), so
+    that it holds the ring's area; ``None`` where the copy does not pay."""
+    tolerance = min(SIMPLIFY, SIMPLIFY_SHARE * margin) if len(coords) > SIMPLIFY_FROM else 0.0
+    ring, d = simplified_ring(coords, tolerance)
+    if d < NOISE or len(ring) > SIMPLIFY_GAIN * len(coords):
+        return None
+    if not grow:
+        return inward(Polygon(ring), d)
+    return Polygon(max(polygons_of(outward(Polygon(ring), d)), key=lambda p: p.area).exterior)
 
 
 def inward(area: BaseGeometry, d: float) -> BaseGeometry:
@@ -169,5 +187,6 @@ __all__ = [
     "outward",
     "planned_margin",
     "transit_space",
+    "within_area",
     "within_region",
 ]

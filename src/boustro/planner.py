@@ -36,7 +36,7 @@ from .flight import (
     rtl_warnings,
 )
 from .frame import SweepFrame, fewest_legs_angle
-from .freespace import dilated_zones, free_space, transit_space, within_region
+from .freespace import dilated_zones, free_space, transit_space, within_area, within_region
 from .geo import GeoFrame
 from .geometry import NOISE, as_multipolygon, coverage, swath, unrepeated
 from .model import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
@@ -104,8 +104,10 @@ class Spaces:
         # Keyed by identity, with the airspace held so that its id cannot be reused.
         hit = cache.get(id(airspace))
         if hit is None:
-            space = home_space(airspace, self.dilated, self.free) if self.region.zones \
-                else as_multipolygon(airspace)
+            # (simplified as the region was: a digitised field's outline is its airspace)
+            inside = within_area(airspace, self.settings.inner_margin)
+            space = home_space(inside, self.dilated, self.free) if self.region.zones \
+                else inside
             hit = cache[id(airspace)] = (airspace, space)
         return hit[1]
 

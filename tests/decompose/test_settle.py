@@ -51,6 +51,23 @@ def test_a_dip_across_a_row_is_flown_round_not_cut():
     assert not d.bridges
 
 
+def test_dips_past_a_bridges_reach_are_flown_round_in_one_bypass():
+    # Four notches down to y = 11 across the row at 12 (spacing 8), at x 40-42, 43-45, 46-48
+    # and 51.4-53. A bridge reaches three intervals on: from 40 to the one at 48-51.4, which it
+    # rejoins at 51.4 itself (slopes of 3.375 m at a step of 1.125 m), leaving no room on the
+    # row to step off again for the last notch. That bridge and the next gap are then
+    # bypassed in one, from 40 to 53: one leg, which leaves the row 6.75 m before 40 and
+    # rejoins it 6.75 m past 53.
+    space = box(0, 0, 100, 16)
+    for x0, x1 in ((40, 42), (43, 45), (46, 48), (51.4, 53)):
+        space = space.difference(box(x0, 11, x1, 17))
+    d = decompose(space, np.array([4.0, 12.0]), 8.0)
+    rows = sorted(r.tolist() for c in d.cells for r in c.rows)
+    assert rows == [[4, 0, 100], [12, 0, 100]]
+    assert d.bridges[(12.0, 0.0, 100.0)] == pytest.approx(
+        np.array([(33.25, 12), (36.625, 10.875), (56.375, 10.875), (59.75, 12)]))
+
+
 def test_a_bridge_over_a_hair_wide_free_space_does_not_crash():
     # Found by bench/fuzz.py: a notched field with a margin of 2e-26 m at 45 degrees, where
     # GEOS's rectangle clip of the free space round a candidate bridge gave a ring that the

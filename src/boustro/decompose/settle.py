@@ -91,29 +91,39 @@ def _bridged(space: BaseGeometry, grown: BaseGeometry, y: float, iv: np.ndarray,
     shapely.prepare(local)
     # And the swaths a bypass is measured by lie in the band of half a spacing round the row.
     swath_band = band(space, y - spacing / 2, y + spacing / 2, x0, x1)
-    joined: list[list] = [[*iv[0].tolist(), []]]
+    # Each joined leg: its start, its end, its bridges' points, and where on the row each
+    # bridge's gap began (a bridge that rejoins the row at an interval's very end leaves no
+    # room to step off it again: the next gap is then bypassed with that bridge's, in one).
+    joined: list[list] = [[*iv[0].tolist(), [], []]]
     i = 1
     while i < len(iv):
-        a1, b1, via = joined[-1]
+        a1, b1, via, gaps = joined[-1]
         for j in range(min(i + _BRIDGE_REACH, len(iv)) - 1, i - 1, -1):
             if not passable[i : j + 1].all():
                 continue
             a2, b2 = iv[j].tolist()
-            pts = _bypass(swath_band, local, y, via[-1][0] if via else a1, b1, a2, b2,
+            gap = b1
+            pts = _bypass(swath_band, local, y, via[-1][0] if via else a1, gap, a2, b2,
                           spacing, spacing * bridge)
+            if pts is None and via:  # one bypass for the last bridge's gap and this one,
+                gap = gaps[-1]  # from where the bridge before it (or the leg) came down
+                pts = _bypass(swath_band, local, y, via[-5][0] if len(via) > 4 else a1, gap,
+                              a2, b2, spacing, spacing * bridge)
+                if pts is not None:
+                    via, gaps = via[:-4], gaps[:-1]
             if pts is not None:
-                joined[-1] = [a1, b2, via + pts]
+                joined[-1] = [a1, b2, via + pts, [*gaps, gap]]
                 i = j + 1
                 break
         else:
-            joined.append([*iv[i].tolist(), []])
+            joined.append([*iv[i].tolist(), [], []])
             i += 1
     # A step may leave the row at the leg's very start (or rejoin it at its end): that point
     # is the leg's own, not one of its bridge's.
     bridges = {(float(y), float(a), float(b)): np.array([q for q in via if q not in
                                                           ((a, y), (b, y))], float)
-               for a, b, via in joined if via}
-    return np.array([[a, b] for a, b, _ in joined], float).reshape(-1, 2), bridges
+               for a, b, via, _ in joined if via}
+    return np.array([[a, b] for a, b, _, _ in joined], float).reshape(-1, 2), bridges
 
 
 def _bypass(space: BaseGeometry, grown: BaseGeometry, y: float, a1: float, b1: float,

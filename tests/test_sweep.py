@@ -185,6 +185,22 @@ def test_zigzag_of_chords_with_turnarounds_by_hand():
                                      [100, 5], [105, 5]]
 
 
+def test_turnaround_ends_join_round_a_dent_of_the_domain_between_their_rows():
+    # Legs at y = 5 and 15 from x = 0 to 100 (a 20 m strip, with a zone's margin in it), 10 m
+    # turnarounds in a domain out to x = 110 whose right wall dents in to x = 107 at y = 10:
+    # the right connection joins the two turnarounds' ends (a micrometre inside the wall)
+    # through the dent's tip, 2 hypot(3, 5) m, the left one is the chord at x = -5.
+    hole = [(40, 2), (60, 2), (60, 4), (40, 4)]
+    free = Polygon([(0, 0), (100, 0), (100, 20), (0, 20)], [hole])
+    turn = Polygon([(-5, 0), (110, 0), (110, 8), (107, 10), (110, 12), (110, 20), (-5, 20)],
+                   [hole])
+    (cl,) = connect([_cell(free, [[5, 0, 100], [15, 0, 100]])], Router(MultiPolygon([free])),
+                    Router(MultiPolygon([turn])), 10.0)
+    e = 1e-6
+    assert np.allclose(cl.right[0], [[110 - e, 5], [107, 10], [110 - e, 15]], atol=1e-9)
+    assert np.allclose(cl.left[0], [[-5 + e, 5], [-5 + e, 15]], atol=1e-9)
+
+
 def test_turnaround_ends_by_hand():
     # Rows at y = 5 and 15 from x = 0 to 100 in a domain from x = -3 to 110 with a zone's
     # margin from x = 104 to 106 across y 0-10 (the first row only). 10 m turnarounds reach

@@ -17,7 +17,7 @@ import shapely
 
 from .decompose import SweepCell, row_intervals
 from .errors import InfeasiblePlan
-from .geometry import polyline_length, unrepeated
+from .geometry import polygons_of, polyline_length, unrepeated
 from .paths import Router, along_wall
 
 #: Path vertices closer than this to the line through their neighbours are dropped (metres),
@@ -163,19 +163,22 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
           shapely.covers(grown, shapely.linestrings(chords)))
     conns: dict[tuple[int, int, int], np.ndarray] = {}
     routers: dict[int, Router] = {}
+    bands: dict[tuple[float, float], list] = {}
     for (ci, i, side), chord, fine in zip(where, chords, ok.tolist(), strict=True):
         a, b = chord
         if fine:
             conns[(ci, i, side)] = chord
             continue
         path = None
-        link = cells[ci].links[i] if domain is free else None
+        link = cells[ci].links[i] if domain is free else _band_piece(domain.space, a, b,
+                                                                      bands)
         if link is not None:
-            # Both ends are corners of the strip: first the string pulled along its wall.
+            # Both ends are corners of the strip (or of the band of the turnarounds' domain
+            # between the two rows): first the string pulled along its wall.
             path = along_wall(link, a, b, grown)
         # A leg may end past its strip (a cap row's leg is longer than the strip below it):
         # then no path in the strip joins the two ends.
-        if path is None and link is not None and shapely.dwithin(
+        if path is None and link is not None and domain is free and shapely.dwithin(
                 link, shapely.points([a, b]), 1e-6).all():
             router = routers.get(id(link))
             if router is None:
@@ -197,6 +200,24 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
                             tuple(conns[(ci, i, 1)] for i in range(n)),
                             ends[ci] if domain is not free else None, vias))
     return out
+
+
+def _band_piece(space, a: np.ndarray, b: np.ndarray, bands: dict):
+    """The piece of ``space`` between the heights of ``a`` and ``b`` (two turnarounds' ends
+    on consecutive rows) that holds both, or ``None``: the strip a connection between them
+    flies in, as a cell's link is for its legs' ends. Clipped once per pair of heights
+    (``bands``)."""
+    y0, y1 = sorted((float(a[1]), float(b[1])))
+    if y1 - y0 <= 1e-9:
+        return None
+    key = (y0, y1)
+    if key not in bands:
+        x0, _, x1, _ = space.bounds
+        bands[key] = polygons_of(shapely.clip_by_rect(space, x0 - 1.0, y0, x1 + 1.0, y1))
+    for piece in bands[key]:
+        if shapely.dwithin(piece, shapely.points([a, b]), 1e-6).all():
+            return piece
+    return None
 
 
 def flown_back(z: Zigzag) -> Zigzag:

@@ -79,6 +79,29 @@ def test_the_free_space_of_a_digitised_region_keeps_the_margins_of_the_rings_giv
     settings_ = boustro.Settings(10, margin=margin)
     work = within_region(region, settings_)
     assert _vertices(work) <= _vertices(region)
-    free = spaces_for(region, settings_).free
-    assert not free.is_empty and math.isfinite(free.area)
-    _keeps_margins(region, free, margin)
+    spaces = spaces_for(region, settings_)
+    assert not spaces.free.is_empty and math.isfinite(spaces.free.area)
+    _keeps_margins(region, spaces.free, margin)
+    _inside_and_clear(region, spaces.transit, margin)
+
+
+def _inside_and_clear(region: boustro.Region, transit, margin: float) -> None:
+    """``transit`` lies inside ``region``'s boundaries and ``margin`` clear of its zones."""
+    assert region.outline.buffer(1e-6).covers(transit)
+    for z in region.zones:
+        assert shapely.distance(z.polygon, transit) >= margin - 1e-3
+
+
+def test_the_transit_space_of_a_wall_digitised_with_half_a_metre_of_noise_is_simplified():
+    # One vertex every 2 m, sigma 0.5 m: within 0.25 m the outer ring keeps over half of its
+    # 420 vertices (the free space is built on it as it is), within the transit space's 1 m
+    # under half, and the transit space, simplified, still lies in the field and clear of the
+    # zone's margin.
+    outer = np.array([(0, 0), (240, 0), (240, 90), (120, 90), (120, 180), (0, 180)], float)
+    region = digitise(outer, [rect(40, 40, 70, 70)], sigma=0.5, seed=3)
+    settings_ = boustro.Settings(10, margin=5)
+    assert within_region(region, settings_) is region
+    spaces = spaces_for(region, settings_)
+    (transit,) = spaces.transit.geoms
+    assert len(transit.exterior.coords) < 0.5 * len(region.boundaries[0].coords)
+    _inside_and_clear(region, spaces.transit, 5.0)

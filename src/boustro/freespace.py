@@ -46,6 +46,9 @@ SIMPLIFY_FROM = 256
 #: A copy is used only with at most this share of its ring's vertices: with more, it would
 #: save the offsets little (their bevels add vertices) and cost the margin its deviation.
 SIMPLIFY_GAIN = 0.5
+#: The transit space (where turnarounds run on and transits fly) is simplified within this
+#: (metres): what it loses is room to turn in and to fly round, never a margin.
+SIMPLIFY_TRANSIT = 1.0
 
 
 def within_region(region: Region, settings: Settings) -> Region:
@@ -60,15 +63,15 @@ def within_region(region: Region, settings: Settings) -> Region:
     changed = False
     boundaries: list[Ring] = []
     for b in region.boundaries:
-        copy = _copy(b.coords, settings.inner_margin, grow=False)
+        copy = _copy(b.coords, simplify_tolerance(settings.inner_margin), grow=False)
         changed |= copy is not None
         boundaries += [b] if copy is None else [
             Ring(oriented(as_ring(p.exterior.coords), ccw=True), b.label)
             for p in polygons_of(copy)]
     zones: list[Zone] = []
     for z in region.zones:
-        copy = None if z.islands else _copy(z.ring.coords, planned_margin(z, settings),
-                                            grow=True)
+        within = simplify_tolerance(planned_margin(z, settings))
+        copy = None if z.islands else _copy(z.ring.coords, within, grow=True)
         changed |= copy is not None
         zones.append(z if copy is None else Zone(
             Ring(oriented(as_ring(copy.exterior.coords), ccw=False), z.ring.label), (),
@@ -78,14 +81,15 @@ def within_region(region: Region, settings: Settings) -> Region:
     return Region(tuple(boundaries), tuple(zones), region.warnings, region.place)
 
 
-def within_area(area: BaseGeometry, margin: float) -> MultiPolygon:
+def within_area(area: BaseGeometry, tolerance: float) -> MultiPolygon:
     """``area`` (an airspace, local metres) with its rings simplified as
-    :func:`within_region` simplifies a boundary's for ``margin``: its outer rings moved
-    inward and its holes outward by their copies' deviations, so it lies inside ``area``."""
+    :func:`within_region` simplifies a boundary's, within ``tolerance`` metres: its outer
+    rings moved inward and its holes outward by their copies' deviations, so that it lies
+    inside ``area``."""
     out = []
     for poly in polygons_of(area):
-        copy = _copy(as_ring(poly.exterior.coords), margin, grow=False)
-        holes = [_copy(as_ring(h.coords), margin, grow=True) for h in poly.interiors]
+        copy = _copy(as_ring(poly.exterior.coords), tolerance, grow=False)
+        holes = [_copy(as_ring(h.coords), tolerance, grow=True) for h in poly.interiors]
         if copy is None and all(h is None for h in holes):
             out.append(poly)
             continue
@@ -96,12 +100,19 @@ def within_area(area: BaseGeometry, margin: float) -> MultiPolygon:
     return as_multipolygon(MultiPolygon(out))
 
 
-def _copy(coords, margin: float, grow: bool) -> BaseGeometry | None:
-    """The simplified copy of the ring ``coords`` (:func:`within_region`): its area moved
-    inward by the deviation (inside the ring's area), or with ``grow`` outward, as one
-    polygon, its holes filled (a bay the growth closed is zone too, on the safe side), so
-    that it holds the ring's area; ``None`` where the copy does not pay."""
-    tolerance = min(SIMPLIFY, SIMPLIFY_SHARE * margin) if len(coords) > SIMPLIFY_FROM else 0.0
+def simplify_tolerance(margin: float) -> float:
+    """How far a ring kept ``margin`` metres from may be simplified (metres)."""
+    return min(SIMPLIFY, SIMPLIFY_SHARE * margin)
+
+
+def _copy(coords, tolerance: float, grow: bool) -> BaseGeometry | None:
+    """The simplified copy of the ring ``coords`` (:func:`within_region`), within
+    ``tolerance`` when it has over :data:`SIMPLIFY_FROM` vertices: its area moved inward by
+    the deviation (inside the ring's area), or with ``grow`` outward, as one polygon, its
+    holes filled (a bay the growth closed is zone too, on the safe side), so that it holds the
+    ring's area; ``None`` where the copy does not pay."""
+    if len(coords) <= SIMPLIFY_FROM:
+        return None
     ring, d = simplified_ring(coords, tolerance)
     if d < NOISE or len(ring) > SIMPLIFY_GAIN * len(coords):
         return None
@@ -181,11 +192,13 @@ __all__ = [
     "SIMPLIFY_FROM",
     "SIMPLIFY_GAIN",
     "SIMPLIFY_SHARE",
+    "SIMPLIFY_TRANSIT",
     "dilated_zones",
     "free_space",
     "inward",
     "outward",
     "planned_margin",
+    "simplify_tolerance",
     "transit_space",
     "within_area",
     "within_region",

@@ -36,7 +36,15 @@ from .flight import (
     rtl_warnings,
 )
 from .frame import SweepFrame, fewest_legs_angle
-from .freespace import dilated_zones, free_space, transit_space, within_area, within_region
+from .freespace import (
+    SIMPLIFY_TRANSIT,
+    dilated_zones,
+    free_space,
+    simplify_tolerance,
+    transit_space,
+    within_area,
+    within_region,
+)
 from .geo import GeoFrame
 from .geometry import NOISE, as_multipolygon, coverage, swath, unrepeated
 from .model import Cell, CheckReport, Leg, Piece, PieceKind, Plan, Region, Settings
@@ -73,7 +81,10 @@ class Spaces:
     def transit(self) -> MultiPolygon:
         # The free space is offset from one skeleton, the transit space zone by zone: their
         # edges may differ by a rounding, so the free space is added to be sure it is inside.
-        return as_multipolygon(transit_space(self.region, self.settings).union(self.free))
+        # Simplified (SIMPLIFY_TRANSIT): a digitised wall's wiggles cost every turnaround's
+        # connection and every transit a search round them.
+        return as_multipolygon(within_area(transit_space(self.region, self.settings),
+                                           SIMPLIFY_TRANSIT).union(self.free))
 
     @cached_property
     def dilated(self):
@@ -105,7 +116,7 @@ class Spaces:
         hit = cache.get(id(airspace))
         if hit is None:
             # (simplified as the region was: a digitised field's outline is its airspace)
-            inside = within_area(airspace, self.settings.inner_margin)
+            inside = within_area(airspace, simplify_tolerance(self.settings.inner_margin))
             space = home_space(inside, self.dilated, self.free) if self.region.zones \
                 else inside
             hit = cache[id(airspace)] = (airspace, space)

@@ -32,3 +32,26 @@ def test_widths_and_bands_worked_by_hand():
     assert row_widths(space, np.array([10.0, 20.0])).tolist() == pytest.approx([100, 80])
     assert band(space, 12.0, 18.0).area == pytest.approx(600 - 60)
     assert band(space, 12.0, 18.0, 0.0, 50.0).area == pytest.approx(300 - 30)
+
+
+def test_a_strip_whose_ring_meets_its_row_at_a_vertex_is_valid():
+    # A piece of star_ponds' free space digitised at sigma 2 m, swept at 81 degrees, with a
+    # vertex on the row at y1: GEOS's rectangle clip gave the strip below the row a ring that
+    # turns back along the row and crosses itself (an 8 mm spike), which the overlay of the
+    # cells' territories refused. The strips are valid, and together the space below y1.
+    import shapely
+
+    from boustro.decompose.intervals import _strips
+
+    y1 = -115.97352188754572
+    space = Polygon([
+        (271.861928764208, -119.53768070545075), (271.861928764208, -110.97352188754572),
+        (281.861928764208, -110.97352188754572), (281.861928764208, -113.78805836294417),
+        (281.4316449956998, -113.6695116189981), (278.69396680393885, -114.4783359775183),
+        (277.3553935431758, -115.98187966594037), (276.86192876420813, y1),
+        (272.5147108896395, -118.22684830056797)])
+    assert not shapely.clip_by_rect(space, 270, -128, 283, y1).is_valid
+    below = [p for k, p in _strips(space, np.array([y1])) if k == 0]
+    assert below and all(p.is_valid for p in below)
+    assert sum(p.area for p in below) == pytest.approx(
+        space.intersection(box(270, -128, 283, y1)).area, rel=1e-12)

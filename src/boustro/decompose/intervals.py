@@ -113,8 +113,12 @@ def _strips(space: BaseGeometry, ys: np.ndarray) -> list[tuple[int, Polygon]]:
     cuts = np.concatenate([[y0 - 1.0], ys, [y1 + 1.0]])
     out = []
     for k in range(len(cuts) - 1):
-        piece = band(space, cuts[k], cuts[k + 1])
-        out += [(k, p) for p in polygons_of(piece) if p.area > 0]
+        parts = polygons_of(band(space, cuts[k], cuts[k + 1]))
+        if parts and not shapely.is_valid(parts).all():
+            # (the clip crossed a ring over itself where a wiggle meets the row: the general
+            # intersection does not, and every overlay of the strips needs them valid)
+            parts = polygons_of(band(space, cuts[k], cuts[k + 1], exact=True))
+        out += [(k, p) for p in parts if p.area > 0]
     return out
 
 

@@ -8,6 +8,11 @@ self-check failure is counted and printed with its input, to be kept as a regres
 default is 10 m), so the turnarounds are fuzzed too: they must stay inside the boundary and
 clear of every zone's margin like the rest of the path.
 
+``--digitised`` densifies every ring to a vertex every 0.3-2 m and moves each vertex along
+the ring's normal by normal noise of sigma up to half that step (a GNSS walk or a trace), so
+the simplified copies of the free and transit spaces, and the bridges and strips along
+wiggling walls, are fuzzed too.
+
 ``--sorties`` plans each example from a launch point 20 m off its south-west corner and cuts
 it into sorties for a battery of 40 % of the single flight and one more climb and descent
 (10 m/s, calm, 30 m altitude):
@@ -16,7 +21,7 @@ flight-time model, and the sorties together fly the single plan's legs, no fewer
 the lower bound (:func:`boustro.sorties.fewest_sorties`) says any cut needs.
 
 Run: ``make fuzz`` (10,000 examples) or
-``python bench/fuzz.py --examples N [--turnaround M] [--sorties]``.
+``python bench/fuzz.py --examples N [--turnaround M] [--digitised] [--sorties]``.
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ from pathlib import Path
 import numpy as np
 import shapely
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from shapely.geometry import LineString, MultiLineString
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
@@ -38,6 +44,7 @@ from boustro import InfeasiblePlan, InvalidRegion, InvalidSettings, RawRing, bui
 from boustro.flight import launch_for
 from boustro.sorties import Battery, split_sorties
 from boustro.wind import Vehicle, Wind, path_time
+from noisy import densify, jitter
 from strategies import survey
 
 
@@ -51,6 +58,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--turnaround", type=float, default=0.0)
     ap.add_argument("--limit", type=float, default=30.0, help="seconds per example")
     ap.add_argument("--sorties", action="store_true", help="also cut into sorties")
+    ap.add_argument("--digitised", action="store_true", help="densify and jitter every ring")
     args = ap.parse_args(argv)
     stats = {"planned": 0, "named": 0, "crash": 0, "hang": 0, "unsafe": 0}
     slowest = (0.0, None)
@@ -63,10 +71,15 @@ def main(argv: list[str] | None = None) -> int:
 
     @settings(max_examples=args.examples, deadline=None, database=None,
               suppress_health_check=list(HealthCheck))
-    @given(survey())
-    def run(case):
+    @given(survey(), st.floats(0.3, 2.0), st.floats(0.0, 0.5), st.integers(0, 2**16))
+    def run(case, step, noise, seed):
         nonlocal slowest
         outer, zs, spacing, margin, angle = case
+        if args.digitised:  # (sigma up to half the step: a walk, not a scribble)
+            rng = np.random.default_rng(seed)
+            outer, *zs = [jitter(densify(np.asarray(r, float), step), noise * step, rng)
+                          for r in (outer, *zs)]
+            case = (case, step, noise, seed)
         t = time.perf_counter()
         signal.setitimer(signal.ITIMER_REAL, args.limit)
         try:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -92,16 +93,17 @@ def _inside_and_clear(region: boustro.Region, transit, margin: float) -> None:
         assert shapely.distance(z.polygon, transit) >= margin - 1e-3
 
 
-def test_the_transit_space_of_a_wall_digitised_with_half_a_metre_of_noise_is_simplified():
-    # One vertex every 2 m, sigma 0.5 m: within 0.25 m the outer ring keeps over half of its
-    # 420 vertices (the free space is built on it as it is), within the transit space's 1 m
-    # under half, and the transit space, simplified, still lies in the field and clear of the
-    # zone's margin.
+@pytest.mark.parametrize(("sigma", "share"), [(0.5, 0.3), (1.0, 0.6), (2.0, 0.9)])
+def test_the_transit_space_of_a_digitised_wall_is_simplified(sigma, share):
+    # One vertex every 2 m, sigma 0.5-2 m: within 0.25 m the outer ring keeps over half of its
+    # 420 vertices (the free space is built on it as it is); within the transit space's 1 m
+    # it keeps under a third, under 0.6 and under 0.9 of them, and the transit space,
+    # simplified, still lies in the field and clear of the zone's margin.
     outer = np.array([(0, 0), (240, 0), (240, 90), (120, 90), (120, 180), (0, 180)], float)
-    region = digitise(outer, [rect(40, 40, 70, 70)], sigma=0.5, seed=3)
+    region = digitise(outer, [rect(40, 40, 70, 70)], sigma=sigma, seed=3)
     settings_ = boustro.Settings(10, margin=5)
     assert within_region(region, settings_) is region
     spaces = spaces_for(region, settings_)
     (transit,) = spaces.transit.geoms
-    assert len(transit.exterior.coords) < 0.5 * len(region.boundaries[0].coords)
+    assert len(transit.exterior.coords) < share * len(region.boundaries[0].coords)
     _inside_and_clear(region, spaces.transit, 5.0)

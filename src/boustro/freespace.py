@@ -49,6 +49,8 @@ SIMPLIFY_GAIN = 0.5
 #: The transit space (where turnarounds run on and transits fly) is simplified within this
 #: (metres): what it loses is room to turn in and to fly round, never a margin.
 SIMPLIFY_TRANSIT = 1.0
+#: ... and its copy used where it has at most this share of the vertices (it costs no margin).
+TRANSIT_GAIN = 0.9
 
 
 def within_region(region: Region, settings: Settings) -> Region:
@@ -81,15 +83,17 @@ def within_region(region: Region, settings: Settings) -> Region:
     return Region(tuple(boundaries), tuple(zones), region.warnings, region.place)
 
 
-def within_area(area: BaseGeometry, tolerance: float) -> MultiPolygon:
+def within_area(area: BaseGeometry, tolerance: float,
+                gain: float = SIMPLIFY_GAIN) -> MultiPolygon:
     """``area`` (an airspace, local metres) with its rings simplified as
     :func:`within_region` simplifies a boundary's, within ``tolerance`` metres: its outer
     rings moved inward and its holes outward by their copies' deviations, so that it lies
     inside ``area``."""
     out = []
     for poly in polygons_of(area):
-        copy = _copy(as_ring(poly.exterior.coords), tolerance, grow=False)
-        holes = [_copy(as_ring(h.coords), tolerance, grow=True) for h in poly.interiors]
+        copy = _copy(as_ring(poly.exterior.coords), tolerance, grow=False, gain=gain)
+        holes = [_copy(as_ring(h.coords), tolerance, grow=True, gain=gain)
+                 for h in poly.interiors]
         if copy is None and all(h is None for h in holes):
             out.append(poly)
             continue
@@ -105,7 +109,8 @@ def simplify_tolerance(margin: float) -> float:
     return min(SIMPLIFY, SIMPLIFY_SHARE * margin)
 
 
-def _copy(coords, tolerance: float, grow: bool) -> BaseGeometry | None:
+def _copy(coords, tolerance: float, grow: bool,
+          gain: float = SIMPLIFY_GAIN) -> BaseGeometry | None:
     """The simplified copy of the ring ``coords`` (:func:`within_region`), within
     ``tolerance`` when it has over :data:`SIMPLIFY_FROM` vertices: its area moved inward by
     the deviation (inside the ring's area), or with ``grow`` outward, as one polygon, its
@@ -114,7 +119,7 @@ def _copy(coords, tolerance: float, grow: bool) -> BaseGeometry | None:
     if len(coords) <= SIMPLIFY_FROM:
         return None
     ring, d = simplified_ring(coords, tolerance)
-    if d < NOISE or len(ring) > SIMPLIFY_GAIN * len(coords):
+    if d < NOISE or len(ring) > gain * len(coords):
         return None
     if not grow:
         return inward(Polygon(ring), d)
@@ -193,6 +198,7 @@ __all__ = [
     "SIMPLIFY_GAIN",
     "SIMPLIFY_SHARE",
     "SIMPLIFY_TRANSIT",
+    "TRANSIT_GAIN",
     "dilated_zones",
     "free_space",
     "inward",

@@ -38,6 +38,7 @@ from .flight import (
 from .frame import SweepFrame, fewest_legs_angle
 from .freespace import (
     SIMPLIFY_TRANSIT,
+    TRANSIT_GAIN,
     dilated_zones,
     free_space,
     simplify_tolerance,
@@ -84,7 +85,7 @@ class Spaces:
         # Simplified (SIMPLIFY_TRANSIT): a digitised wall's wiggles cost every turnaround's
         # connection and every transit a search round them.
         return as_multipolygon(within_area(transit_space(self.region, self.settings),
-                                           SIMPLIFY_TRANSIT).union(self.free))
+                                           SIMPLIFY_TRANSIT, TRANSIT_GAIN).union(self.free))
 
     @cached_property
     def dilated(self):

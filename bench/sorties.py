@@ -113,7 +113,8 @@ def _space(p: boustro.Plan):
     air = p.launch.airspace  # type: ignore[union-attr]
     if not p.region.zones:
         return air
-    return home_space(air, dilated_zones(p.region, p.settings), p.free_space)
+    return home_space(air, dilated_zones(p.region, p.settings), p.free_space,
+                      p.settings.inner_margin)
 
 
 def main() -> int:

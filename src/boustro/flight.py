@@ -21,6 +21,7 @@ from shapely.geometry import MultiPolygon, Point
 from shapely.geometry.base import BaseGeometry
 
 from .errors import InfeasiblePlan, InvalidSettings
+from .freespace import simplify_tolerance, within_area
 from .geometry import CHECK_TOL, as_multipolygon, polygons_of, polyline_length
 from .model import FINISHES, Launch, Region, Settings
 
@@ -139,14 +140,17 @@ def fence_for(outline: MultiPolygon, launch: Launch | None, airspace: MultiPolyg
     return as_multipolygon(allowed.buffer(grow, join_style="mitre", mitre_limit=2.0))
 
 
-def home_space(airspace: BaseGeometry, dilated: BaseGeometry,
-               free: BaseGeometry) -> MultiPolygon:
+def home_space(airspace: BaseGeometry, dilated: BaseGeometry, free: BaseGeometry,
+               margin: float = 0.0) -> MultiPolygon:
     """Where home transits (and a fixed-wing's turns) fly: ``airspace`` less the zones grown
     by their margins (``dilated``), with the free space added (it is offset from one
-    skeleton, the zones one by one: their edges may differ by a rounding)."""
+    skeleton, the zones one by one: their edges may differ by a rounding). The airspace is
+    first simplified inside itself as a boundary kept ``margin`` metres from is
+    (:func:`~boustro.freespace.within_area`): a digitised field's outline is its airspace."""
+    inside = within_area(airspace, simplify_tolerance(margin))
     if dilated.is_empty:
-        return as_multipolygon(airspace)
-    return as_multipolygon(airspace.difference(dilated).union(free))
+        return inside
+    return as_multipolygon(inside.difference(dilated).union(free))
 
 
 def entry_target(free: BaseGeometry, entry: str) -> np.ndarray | None:

@@ -41,7 +41,6 @@ from .freespace import (
     TRANSIT_GAIN,
     dilated_zones,
     free_space,
-    simplify_tolerance,
     transit_space,
     within_area,
     within_region,
@@ -116,10 +115,7 @@ class Spaces:
         # Keyed by identity, with the airspace held so that its id cannot be reused.
         hit = cache.get(id(airspace))
         if hit is None:
-            # (simplified as the region was: a digitised field's outline is its airspace)
-            inside = within_area(airspace, simplify_tolerance(self.settings.inner_margin))
-            space = home_space(inside, self.dilated, self.free) if self.region.zones \
-                else inside
+            space = home_space(airspace, self.dilated, self.free, self.settings.inner_margin)
             hit = cache[id(airspace)] = (airspace, space)
         return hit[1]
 

@@ -33,7 +33,7 @@ from .corners import breaches, clear_corners
 from .errors import InfeasiblePlan, InvalidSettings
 from .flight import Launch, home_space, launch_for, no_route_home, rtl_share, rtl_warnings
 from .frame import SweepFrame
-from .freespace import dilated_zones, simplify_tolerance, within_area
+from .freespace import dilated_zones
 from .geometry import polyline_length, unrepeated
 from .model import Leg, Piece, PieceKind, Plan, Region
 from .paths import Router
@@ -242,8 +242,7 @@ def split_sorties(plan: Plan, wind: Wind, vehicle: Vehicle, *, battery: Battery 
     launch, warnings = _launch(plan)
     dilated = plan.dilated if plan.dilated is not None else dilated_zones(plan.region,
                                                                           plan.settings)
-    inside = within_area(launch.airspace, simplify_tolerance(plan.settings.inner_margin))
-    space = home_space(inside, dilated, plan.free_space) if plan.region.zones else inside
+    space = home_space(launch.airspace, dilated, plan.free_space, plan.settings.inner_margin)
     fl = _flight(plan, wind, vehicle, north, budget.per_leg)
     # (The airspace as it is: the corners' clearing grows it by the check's slack itself; a
     # grown one let a transit along its edge leave it by twice the slack.)

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from .decompose import SweepCell, row_intervals
+from .decompose import SweepCell, band, row_intervals
 from .errors import InfeasiblePlan
 from .geometry import polygons_of, polyline_length, unrepeated
 from .paths import Router, along_wall
@@ -212,8 +212,7 @@ def _band_piece(space, a: np.ndarray, b: np.ndarray, bands: dict):
         return None
     key = (y0, y1)
     if key not in bands:
-        x0, _, x1, _ = space.bounds
-        bands[key] = polygons_of(shapely.clip_by_rect(space, x0 - 1.0, y0, x1 + 1.0, y1))
+        bands[key] = polygons_of(band(space, y0, y1))
     for piece in bands[key]:
         if shapely.dwithin(piece, shapely.points([a, b]), 1e-6).all():
             return piece

@@ -2,18 +2,18 @@
 
 from __future__ import annotations
 
-import heapq
 import itertools
 import math
 
 import numpy as np
 import pytest
 import shapely
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import MultiPolygon, box
 
-from boustro.paths import Router, along_wall, path_length
+from boustro.paths import Router, along_wall, path_length, tangent
+from oracles import visibility_shortest
 
 # A 100 m square with a 20 x 60 m block in the middle (x 40-60, y 20-80).
 SQUARE = MultiPolygon([box(0, 0, 100, 100).difference(box(40, 20, 60, 80))])
@@ -56,12 +56,15 @@ def test_a_digitised_block_is_passed_on_its_smoothed_corners():
         normal / np.hypot(*normal.T)[:, None])
     domain = MultiPolygon([box(0, 0, 100, 100).difference(shapely.Polygon(ring))])
     router = Router(domain)
-    assert router._coarse is not None and len(router._coarse.nodes) < len(router.nodes) / 2
+    coarse = router._coarse_router()
+    assert coarse is not None and len(coarse.nodes) < len(router.nodes) / 2
     a, b = np.array([10.0, 50.0]), np.array([90.0, 50.0])
     path = router.path(a, b)
     assert domain.buffer(1e-6).covers(shapely.linestrings(path))
-    router._coarse = None  # every reflex vertex: the exact shortest path
-    exact = router.path(a, b)
+    every = Router(domain)
+    every._coarse = None  # every reflex vertex: the exact shortest path
+    exact = every.path(a, b)
+    assert len(every._seen._matrix[every._seen._matrix >= 0]) > 0  # (it did search)
     assert path_length(exact) <= path_length(path) <= path_length(exact) + SMOOTH
 
 
@@ -106,28 +109,6 @@ def test_a_string_that_would_cross_a_zone_is_refused():
     assert along_wall(zoned, np.array([10.0, 0.0]), np.array([10.0, 20.0]), _grown(zoned)) is None
 
 
-def _visibility_shortest(area, a, b) -> float:
-    """Dijkstra over every vertex of ``area`` and the two ends, an edge wherever the segment
-    lies in the area: the test's own oracle for the shortest path's length."""
-    pts = [tuple(a), tuple(b), *area.exterior.coords[:-1]]
-    grown = area.buffer(1e-6)
-    best = {0: 0.0}
-    heap = [(0.0, 0)]
-    while heap:
-        d, i = heapq.heappop(heap)
-        if i == 1:
-            return d
-        if d > best.get(i, math.inf):
-            continue
-        for j, q in enumerate(pts):
-            if j != i and grown.covers(shapely.LineString([pts[i], q])):
-                dj = d + math.dist(pts[i], q)
-                if dj < best.get(j, math.inf):
-                    best[j] = dj
-                    heapq.heappush(heap, (dj, j))
-    return math.inf
-
-
 @settings(max_examples=60, deadline=None)
 @given(st.lists(st.floats(6.0, 14.0), min_size=3, max_size=25))
 def test_the_string_along_a_noisy_wall_is_the_shortest_path(xs):
@@ -140,7 +121,7 @@ def test_the_string_along_a_noisy_wall_is_the_shortest_path(xs):
     assert path is not None
     assert path.tolist()[0] == a.tolist() and path.tolist()[-1] == b.tolist()
     assert strip.buffer(1e-6).covers(shapely.linestrings(path))
-    assert path_length(path) == pytest.approx(_visibility_shortest(strip, a, b), abs=1e-6)
+    assert path_length(path) == pytest.approx(visibility_shortest(strip, a, b), abs=1e-6)
 
 
 def test_paths_from_one_point_are_the_routers_shortest_paths():
@@ -166,3 +147,36 @@ def test_paths_from_one_point_are_the_routers_shortest_paths():
 def test_paths_from_one_point_do_not_reach_another_piece():
     apart = MultiPolygon([box(0, 0, 10, 10).difference(box(4, 4, 6, 6)), box(20, 0, 30, 10)])
     assert Router(apart).paths_from(np.array([1.0, 5.0])).path(np.array([25.0, 5.0])) is None
+
+
+def test_a_line_touches_the_wall_where_both_neighbours_are_on_one_side():
+    # A reflex vertex at the origin whose wall runs to (-1, 1) and (1, 1).
+    v, before, after = np.zeros(2), np.array([-1.0, 1.0]), np.array([1.0, 1.0])
+    up, along, level = np.array([0.0, 5.0]), np.array([5.0, 5.0]), np.array([5.0, 0.0])
+    assert not tangent(v, before, after, up)  # between the two: it crosses the corner
+    assert tangent(v, before, after, along)  # along the wall's edge to (1, 1)
+    assert tangent(v, before, after, level)  # both neighbours above it
+    assert tangent(v, before, after, -level)
+
+
+def test_an_end_outside_the_domain_has_no_path():
+    assert Router(SQUARE).path(np.array([-5.0, 50.0]), np.array([90.0, 50.0])) is None
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.floats(15, 85), st.floats(15, 85), st.floats(4, 20)),
+                min_size=1, max_size=5),
+       st.tuples(st.floats(1, 99), st.floats(1, 99)), st.tuples(st.floats(1, 99),
+                                                                st.floats(1, 99)))
+def test_the_search_over_tangent_segments_finds_the_shortest_path(blocks, a, b):
+    # Square blocks in a 100 m square (the router searches over their reflex corners, only
+    # along segments that touch the wall at both ends): as long as the oracle's Dijkstra
+    # over every segment between any two vertices.
+    holes = shapely.union_all([box(x - w / 2, y - w / 2, x + w / 2, y + w / 2)
+                               for x, y, w in blocks])
+    area = box(0, 0, 100, 100).difference(holes)
+    a, b = np.array(a), np.array(b)
+    assume(isinstance(area, shapely.Polygon) and area.contains(shapely.points([a, b])).all())
+    path = Router(MultiPolygon([area])).path(a, b)
+    assert path is not None and area.buffer(1e-6).covers(shapely.linestrings(path))
+    assert path_length(path) == pytest.approx(visibility_shortest(area, a, b), abs=1e-6)

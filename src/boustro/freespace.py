@@ -155,33 +155,40 @@ def planned_margin(zone, settings: Settings) -> float:
     return settings.zone_margin(zone) + settings.tracking
 
 
-def free_space(region: Region, settings: Settings) -> MultiPolygon:
-    """Where legs may fly: boundary eroded by the boundary margin, less the dilated zones.
+def free_space(region: Region, settings: Settings,
+               dilated: BaseGeometry | None = None) -> MultiPolygon:
+    """Where legs may fly: boundary eroded by the boundary margin, less the dilated zones
+    (``dilated``: every zone grown, :func:`dilated_zones`, when computed before).
 
     Result in the region's frame (metres), shrunk by a sub-millimetre tolerance (at least 1.5
     :data:`~boustro.geometry.NOISE`) so touching pieces come apart and the decomposition may
     snap heights within ``NOISE`` and stay inside the true free space; slivers are dropped.
     """
     inside = [z for z in region.zones if z.polygon.intersects(region.outline)]
+    outside = [z for z in region.zones if not z.polygon.intersects(region.outline)]
     margins = {planned_margin(z, settings) for z in inside}
     if margins <= {settings.inner_margin}:
         # One distance everywhere: boundary inward and zones outward at once, one skeleton.
         inner = inward(region.survey_area, settings.inner_margin)
     else:
         inner = inward(region.outline, settings.inner_margin)
+        if inside and dilated is not None:  # every zone's, those outside too
+            return _clean(inner.difference(dilated), region)
         if inside:
             inner = inner.difference(dilated_zones(region, settings, inside))
-    outside = [z for z in region.zones if not z.polygon.intersects(region.outline)]
     if outside:  # a zone just beyond the boundary still has its margin
         inner = inner.difference(dilated_zones(region, settings, outside))
     return _clean(inner, region)
 
 
-def transit_space(region: Region, settings: Settings) -> MultiPolygon:
-    """Where a transit may fly: inside the boundary, clear of every zone's margin."""
+def transit_space(region: Region, settings: Settings,
+                  dilated: BaseGeometry | None = None) -> MultiPolygon:
+    """Where a transit may fly: inside the boundary, clear of every zone's margin
+    (``dilated``: every zone grown, when computed before)."""
     space: BaseGeometry = region.outline
     if region.zones:
-        space = space.difference(dilated_zones(region, settings))
+        space = space.difference(dilated if dilated is not None
+                                 else dilated_zones(region, settings))
     return _clean(space, region)
 
 

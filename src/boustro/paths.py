@@ -1,9 +1,11 @@
 """Shortest paths inside a polygonal domain (metres), for connections, transitions and transits.
 
-Shortest paths in a polygonal domain bend only at reflex vertices, so the search runs A* over
-the visibility graph of the domain's reflex vertices (visibility decided by shapely's
-``covers`` against the domain grown by a sub-millimetre slack), with rows of the graph computed
-only for the vertices the search expands; the search is confined to an ellipse around the two
+Shortest paths in a polygonal domain bend only at reflex vertices, and leave each one along a
+line that touches the wall there (both of its wall edges on one side): so the search runs A*
+over the tangent visibility graph of the domain's reflex vertices (tangency decided first, by
+cross products, and only a tangent segment's visibility by shapely's ``covers`` against the
+domain grown by a sub-millimetre slack), with rows of the graph computed only for the vertices
+the search expands; the search is confined to an ellipse around the two
 end points (exact, see :meth:`Router.path`), and in a crowded field first to the vertices
 nearest the straight line (a path found there may be a hair longer than the shortest).
 """
@@ -18,6 +20,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Point, Polygon
 from shapely.geometry.polygon import orient
 
+from .funnel import Mesh
 from .geometry import as_ring, polygons_of, polyline_length, turn_cross
 
 #: Grow the routing domain by this much (metres) so paths along its walls count as inside.
@@ -53,15 +56,15 @@ class Router:
         # router that copy (it lies inside the domain, so what it sees the domain sees, and
         # it has a fraction of the walls); sight from the path's two ends is the domain's.
         self._sight_space = _grown if _sight is None else _sight
-        self.nodes = _reflex(space) if _nodes is None else _nodes
-        self._coarse: Router | None = None
+        corners = _reflex(space) if _nodes is None else _nodes
+        self.nodes = corners[0]
+        # The smoothed copy's router, made when a search first needs it (a domain whose
+        # pieces have no holes never does: the funnel finds its paths).
+        self._coarse: Router | bool | None = False if _nodes is None else None
         self._smooth = SMOOTH
         self._node_tree = None
-        if _nodes is None and len(self.nodes) > CROWD:
-            found = _smoothed(space, self.grown, len(self.nodes))
-            if found is not None:
-                self._smooth, self._coarse = found
-        self._seen = _Sight(self.nodes)
+        self._meshes: dict[int, Mesh] = {}
+        self._seen = _Sight(*corners)
         # Paths asked for before: the planner routes the same leg ends again in each round
         # (gap legs, shallower bridges), and a path depends only on its two ends.
         self._paths: dict[bytes, np.ndarray | None] = {}
@@ -108,6 +111,10 @@ class Router:
         return PathTree(self, np.asarray(a, float))
 
     def _path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
+        # An end outside the domain (a turnaround's end, past the free space) has no path in
+        # it: said here at once, not after a search from it that sees no vertex.
+        if not shapely.covers(self.grown, shapely.points([a, b])).all():
+            return None
         if self.visible(a, b[None, :])[0]:
             return np.array([a, b])
         if not self._parts:
@@ -115,14 +122,40 @@ class Router:
         piece = self.component(a)
         if piece != self.component(b):
             return None
-        found = along_wall(self._parts[piece], a, b, self.grown)
-        if found is not None:
-            return found
-        if self._coarse is not None:
-            found = self._coarse._searched(a, b)
+        if not self._parts[piece].interiors:  # one sleeve of triangles joins a and b
+            found = self._funnel(piece, a, b)
             if found is not None:
-                return self._tightened(a, b, found)
+                return found
+        coarse = self._coarse_router()
+        if coarse is not None:
+            rough = coarse._searched(a, b)
+            if rough is not None:
+                found = self._funnel(piece, a, b, rough)
+                return found if found is not None else self._tightened(a, b, rough)
         return self._searched(a, b)
+
+    def _coarse_router(self) -> Router | None:
+        """The smoothed copy's router (see :data:`SMOOTH`), made once, where the domain has
+        more reflex vertices than :data:`CROWD` and the copy has far fewer; else ``None``."""
+        if self._coarse is False:
+            self._coarse = None
+            if len(self.nodes) > CROWD:
+                found = _smoothed(self.space, self.grown, len(self.nodes))
+                if found is not None:
+                    self._smooth, self._coarse = found
+        return self._coarse
+
+    def _funnel(self, piece: int, a: np.ndarray, b: np.ndarray,
+                rough: np.ndarray | None = None) -> np.ndarray | None:
+        """:meth:`~boustro.funnel.Mesh.path` in the piece's mesh (made once), checked against
+        the domain; ``None`` where it finds none or, along ``rough``, none shorter."""
+        mesh = self._meshes.get(piece)
+        if mesh is None:
+            mesh = self._meshes[piece] = Mesh(self._parts[piece])
+        path = mesh.path(a, b, rough, SLACK)
+        if path is None or (rough is not None and path_length(path) > path_length(rough)):
+            return None
+        return path if shapely.covers(self.grown, shapely.linestrings(path)) else None
 
     def _searched(self, a: np.ndarray, b: np.ndarray) -> np.ndarray | None:
         """The search of :meth:`path` over this router's nodes, for two ends in one piece
@@ -180,58 +213,60 @@ class Router:
         if self._sight_space is not self.grown:
             sight = shapely.clip_by_rect(self._sight_space, x0, y0, x1, y1)
             shapely.prepare(sight)
-        return self._astar(a, b, idx, da, db, local, sight)
+        return _astar(self, a, b, idx, da, db, local, sight)
 
-    def _astar(self, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray,
-               domain=None, sight=None) -> np.ndarray | None:
-        """A* over the nodes ``idx``: sight from ``a`` and to ``b`` decided by ``domain``,
-        between nodes by ``sight`` (``domain`` if not given)."""
-        if not len(idx):
-            return None
-        nodes = self.nodes[idx]
-        n = len(idx)
-        to_b = self.visible(b, nodes, domain)
-        from_a = self.visible(a, nodes, domain)
-        h = db[idx]
-        g = np.full(n, math.inf)
-        parent = np.full(n, -1)
-        g[from_a] = da[idx][from_a]
-        heap = [(g[i] + h[i], i) for i in np.flatnonzero(from_a).tolist()]
-        heapq.heapify(heap)
-        best, best_last = math.inf, -1
-        done = np.zeros(n, bool)
-        while heap:
-            f, u = heapq.heappop(heap)
-            if f >= best:
-                break
-            if done[u]:
-                continue
-            done[u] = True
-            if to_b[u] and g[u] + h[u] < best:
-                best, best_last = g[u] + h[u], u
-            cand = np.flatnonzero(~done)
-            if not len(cand):
-                continue
-            w = g[u] + np.hypot(*(nodes[cand] - nodes[u]).T)
-            promising = w + h[cand] < best
-            cand, w = cand[promising], w[promising]
-            if not len(cand):
-                continue
-            vis = self._seen.between(int(idx[u]), idx[cand], domain if sight is None else sight)
-            cand, w = cand[vis], w[vis]
-            better = w < g[cand]
-            for j, wj in zip(cand[better].tolist(), w[better].tolist(), strict=True):
-                g[j] = wj
-                parent[j] = u
-                heapq.heappush(heap, (wj + h[j], j))
-        if best_last < 0:
-            return None
-        chain = []
-        u = best_last
-        while u >= 0:
-            chain.append(nodes[u])
-            u = parent[u]
-        return np.vstack([a[None, :], np.array(chain[::-1]), b[None, :]])
+
+def _astar(router: Router, a, b, idx: np.ndarray, da: np.ndarray, db: np.ndarray,
+           domain=None, sight=None) -> np.ndarray | None:
+    """A* over ``router``'s nodes ``idx`` (``da``, ``db``: every node's distance from ``a``
+    and ``b``): sight from ``a`` and to ``b`` decided by ``domain``, between nodes by
+    ``sight`` (``domain`` if not given)."""
+    if not len(idx):
+        return None
+    nodes = router.nodes[idx]
+    n = len(idx)
+    to_b = router.visible(b, nodes, domain)
+    from_a = router.visible(a, nodes, domain)
+    h = db[idx]
+    g = np.full(n, math.inf)
+    parent = np.full(n, -1)
+    g[from_a] = da[idx][from_a]
+    heap = [(g[i] + h[i], i) for i in np.flatnonzero(from_a).tolist()]
+    heapq.heapify(heap)
+    best, best_last = math.inf, -1
+    done = np.zeros(n, bool)
+    while heap:
+        f, u = heapq.heappop(heap)
+        if f >= best:
+            break
+        if done[u]:
+            continue
+        done[u] = True
+        if to_b[u] and g[u] + h[u] < best:
+            best, best_last = g[u] + h[u], u
+        cand = np.flatnonzero(~done)
+        if not len(cand):
+            continue
+        w = g[u] + np.hypot(*(nodes[cand] - nodes[u]).T)
+        promising = w + h[cand] < best
+        cand, w = cand[promising], w[promising]
+        if not len(cand):
+            continue
+        vis = router._seen.between(int(idx[u]), idx[cand], domain if sight is None else sight)
+        cand, w = cand[vis], w[vis]
+        better = w < g[cand]
+        for j, wj in zip(cand[better].tolist(), w[better].tolist(), strict=True):
+            g[j] = wj
+            parent[j] = u
+            heapq.heappush(heap, (wj + h[j], j))
+    if best_last < 0:
+        return None
+    chain = []
+    u = best_last
+    while u >= 0:
+        chain.append(nodes[u])
+        u = parent[u]
+    return np.vstack([a[None, :], np.array(chain[::-1]), b[None, :]])
 
 
 class PathTree:
@@ -298,18 +333,19 @@ def segments_inside(domain, p: np.ndarray, targets: np.ndarray) -> np.ndarray:
 
 
 class _Sight:
-    """Which segments between a router's reflex vertices lie in its domain, each pair tested
-    once: in a matrix (-1 not yet known) up to ``DENSE`` vertices, looked up for all the
-    candidates of an expansion at once, else in a dictionary."""
+    """Which segments between a router's reflex vertices are edges of the tangent visibility
+    graph: tangent to the wall at both ends (:func:`tangent`) and inside the domain, each pair
+    decided once: in a matrix (-1 not yet known) up to ``DENSE`` vertices, looked up for all
+    the candidates of an expansion at once, else in a dictionary."""
 
-    def __init__(self, nodes: np.ndarray) -> None:
-        self.nodes = nodes
+    def __init__(self, nodes: np.ndarray, before: np.ndarray, after: np.ndarray) -> None:
+        self.nodes, self.before, self.after = nodes, before, after
         self._matrix: np.ndarray | None = None
         self._pairs: dict[tuple[int, int], bool] = {}
 
     def between(self, u: int, cand: np.ndarray, domain) -> np.ndarray:
-        """Sight from vertex ``u`` to each of ``cand`` (``domain`` as :func:`segments_inside`
-        takes it, holding every segment asked about)."""
+        """Whether the segment from vertex ``u`` to each of ``cand`` is a graph edge
+        (``domain`` as :func:`segments_inside` takes it, holding every segment asked about)."""
         if len(self.nodes) > DENSE:
             return self._sparse(u, cand, domain)
         if self._matrix is None:
@@ -317,11 +353,22 @@ class _Sight:
         row = self._matrix[u, cand]
         todo = np.flatnonzero(row < 0)
         if len(todo):
-            vis = segments_inside(domain, self.nodes[u], self.nodes[cand[todo]])
-            row[todo] = vis
-            self._matrix[u, cand[todo]] = vis
-            self._matrix[cand[todo], u] = vis
+            edge = self._edges(u, cand[todo], domain)
+            row[todo] = edge
+            self._matrix[u, cand[todo]] = edge
+            self._matrix[cand[todo], u] = edge
         return row.astype(bool)
+
+    def _edges(self, u: int, cand: np.ndarray, domain) -> np.ndarray:
+        """The graph edges from ``u`` to ``cand``: tangency first (cross products), then
+        sight of the tangent segments only (a GEOS test each)."""
+        nodes = self.nodes
+        out = tangent(nodes[u], self.before[u], self.after[u], nodes[cand]) & tangent(
+            nodes[cand], self.before[cand], self.after[cand], nodes[u])
+        touch = np.flatnonzero(out)
+        if len(touch):
+            out[touch] = segments_inside(domain, nodes[u], nodes[cand[touch]])
+        return out
 
     def _sparse(self, u: int, cand: np.ndarray, domain) -> np.ndarray:
         cache = self._pairs
@@ -335,12 +382,31 @@ class _Sight:
                 out[k] = hit
         if todo:
             idx = np.asarray(todo)
-            vis = segments_inside(domain, self.nodes[u], self.nodes[cand[idx]])
-            out[idx] = vis
-            for k, ok in zip(idx.tolist(), vis.tolist(), strict=True):
+            edge = self._edges(u, cand[idx], domain)
+            out[idx] = edge
+            for k, ok in zip(idx.tolist(), edge.tolist(), strict=True):
                 v = int(cand[k])
                 cache[(u, v) if u < v else (v, u)] = ok
         return out
+
+
+def tangent(v: np.ndarray, before: np.ndarray, after: np.ndarray,
+            other: np.ndarray) -> np.ndarray:
+    """Whether the line from each vertex ``v`` towards ``other`` touches the wall at ``v``:
+    its two wall neighbours ``before`` and ``after`` are not strictly on opposite sides of it
+    (beyond a rounding of 1e-9 of the lengths). Arrays broadcast, ``(..., 2)``.
+
+    A shortest path bends round a reflex vertex with the wall on the inside of the bend, so
+    each of its segments at that vertex touches the wall there; a segment that crosses the
+    wall's corner (its neighbours on both sides) is never part of one."""
+    d = other - v
+    p, q = before - v, after - v
+    sp = d[..., 0] * p[..., 1] - d[..., 1] * p[..., 0]
+    sq = d[..., 0] * q[..., 1] - d[..., 1] * q[..., 0]
+    dn = np.hypot(d[..., 0], d[..., 1])
+    tol_p = 1e-9 * dn * np.hypot(p[..., 0], p[..., 1])
+    tol_q = 1e-9 * dn * np.hypot(q[..., 0], q[..., 1])
+    return ~(((sp > tol_p) & (sq < -tol_q)) | ((sp < -tol_p) & (sq > tol_q)))
 
 
 def _sees_a_node(router: Router, p: np.ndarray) -> bool:
@@ -370,12 +436,12 @@ def _smoothed(space: MultiPolygon, grown, count: int) -> tuple[float, Router] | 
         copy = MultiPolygon(polygons_of(shapely.simplify(
             rough.buffer(-smooth, join_style="mitre"), smooth / 4)))
         coarse = _reflex(copy)
-        if not 0 < len(coarse) < 0.75 * count:
+        if not 0 < len(coarse[0]) < 0.75 * count:
             break
-        if best is not None and len(coarse) > CROWD:
+        if best is not None and len(coarse[0]) > CROWD:
             break
         best = (smooth, copy, coarse)
-        if len(coarse) > CROWD:
+        if len(coarse[0]) > CROWD:
             break
     if best is None:
         return None
@@ -385,15 +451,21 @@ def _smoothed(space: MultiPolygon, grown, count: int) -> tuple[float, Router] | 
     return smooth, Router(space, grown, coarse, sight)
 
 
-def _reflex(space: MultiPolygon) -> np.ndarray:
-    """The reflex vertices of every ring of ``space``, ``(k, 2)``."""
-    nodes = []
+def _reflex(space: MultiPolygon) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The reflex vertices of every ring of ``space``, ``(k, 2)``, and each one's neighbours
+    on its ring, before and after it (``(k, 2)`` each)."""
+    nodes, before, after = [], [], []
     for poly in space.geoms:
         poly = orient(poly, 1.0)
         for ring in [poly.exterior, *poly.interiors]:
             r = as_ring(ring.coords)
-            nodes.append(r[turn_cross(r) < 0])
-    return np.vstack(nodes) if nodes else np.zeros((0, 2))
+            keep = turn_cross(r) < 0
+            nodes.append(r[keep])
+            before.append(np.roll(r, 1, axis=0)[keep])
+            after.append(np.roll(r, -1, axis=0)[keep])
+    if not nodes:
+        return np.zeros((0, 2)), np.zeros((0, 2)), np.zeros((0, 2))
+    return np.vstack(nodes), np.vstack(before), np.vstack(after)
 
 
 def path_length(p: np.ndarray | None) -> float:
@@ -419,20 +491,11 @@ def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarra
     ring = as_ring(orient(area, 1.0).exterior.coords)  # counter-clockwise: interior on the left
     x0, y0, x1, y1 = area.bounds
     tol = 1e-9 * max(x1 - x0, y1 - y0, 1.0)
-    ring, ia = _through(ring, np.asarray(a, float), tol)
-    if ring is None:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    at_a, at_b = _on_ring(ring, a, tol), _on_ring(ring, b, tol)
+    if at_a is None or at_b is None or math.dist(a, b) <= tol:
         return None
-    n = len(ring)
-    ring, ib = _through(ring, np.asarray(b, float), tol)
-    if ring is None:
-        return None
-    if len(ring) > n and ia >= ib:
-        ia += 1  # b went into the ring before a
-    if ia == ib:
-        return None
-    n = len(ring)
-    forward = ring[np.arange(ia, ia + (ib - ia) % n + 1) % n]
-    backward = ring[np.arange(ia, ia - (ia - ib) % n - 1, -1) % n]
+    forward, backward = _chains(ring, a, at_a, b, at_b, tol)
     tries = [(forward, 1.0), (backward, -1.0)]
     if polyline_length(backward) < polyline_length(forward):
         tries.reverse()
@@ -443,42 +506,53 @@ def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarra
     return None
 
 
-def _through(ring: np.ndarray, p: np.ndarray,
-             tol: float) -> tuple[np.ndarray, int] | tuple[None, None]:
-    """``ring`` with ``p`` as a vertex, and that vertex's index: as it is when ``p`` is one,
-    with ``p`` put into the edge it lies on, or ``(None, None)`` when it lies on none (all
-    within ``tol``)."""
-    k = _vertex_at(ring, p, tol)
-    if k is not None:
-        return ring, k
-    q = np.roll(ring, -1, axis=0)
-    e = q - ring
+def _on_ring(ring: np.ndarray, p: np.ndarray, tol: float) -> tuple[int, float] | None:
+    """Where ``p`` lies on ``ring``: the edge from vertex ``k`` and how far along it (0 to 1;
+    0 at a vertex within ``tol``), or ``None`` when it lies on none (within ``tol``)."""
+    d = np.hypot(*(ring - p).T)
+    k = int(np.argmin(d))
+    if d[k] <= tol:
+        return k, 0.0
+    e = np.roll(ring, -1, axis=0) - ring
     s = np.clip(((p - ring) * e).sum(axis=1) / np.maximum((e * e).sum(axis=1), 1e-300), 0, 1)
     d = np.hypot(*(ring + s[:, None] * e - p).T)
     k = int(np.argmin(d))
-    return (np.insert(ring, k + 1, p, axis=0), k + 1) if d[k] <= tol else (None, None)
+    return (k, float(s[k])) if d[k] <= tol else None
 
 
-def _vertex_at(ring: np.ndarray, p: np.ndarray, tol: float) -> int | None:
-    """Index of the vertex of ``ring`` at ``p`` (within ``tol``), else ``None``."""
-    d = np.hypot(*(ring - np.asarray(p, float)).T)
-    k = int(np.argmin(d))
-    return k if d[k] <= tol else None
+def _chains(ring: np.ndarray, a: np.ndarray, at_a: tuple[int, float], b: np.ndarray,
+            at_b: tuple[int, float], tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """The two chains of ``ring`` from ``a`` to ``b`` (on its edges ``at_a`` and ``at_b``, as
+    :func:`_on_ring` gives them): forward along the ring's order, and backward; each from
+    ``a`` through the vertices between to ``b``, without a vertex where ``a`` or ``b`` is."""
+    n = len(ring)
+    (ka, sa), (kb, sb) = at_a, at_b
+    ahead = (kb - ka) % n if ka != kb else (0 if sb > sa else n)
+    behind = (ka - kb) % n if ka != kb else (0 if sb < sa else n)
+    out = []
+    for idx in ((ka + 1 + np.arange(ahead)) % n, (ka - np.arange(behind)) % n):
+        chain = np.vstack([a, ring[idx], b])
+        keep = np.ones(len(chain), bool)
+        keep[1:-1] = (np.hypot(*(chain[1:-1] - a).T) > tol) & (
+            np.hypot(*(chain[1:-1] - b).T) > tol)
+        out.append(chain[keep])
+    return out[0], out[1]
 
 
 def _taut(chain: np.ndarray, side: float) -> np.ndarray:
     """The chain pulled taut from its first point to its last: a vertex stays only where the
     string turns towards the wall there (right, ``side`` = 1, with the interior on the
     chain's left; left for ``side`` = -1)."""
-    out = [chain[0]]
-    for p in chain[1:]:
+    pts = chain.tolist()  # (floats: a vertex costs a few multiplications, not array calls)
+    out = [pts[0]]
+    for px, py in pts[1:]:
         while len(out) >= 2:
             (ax, ay), (bx, by) = out[-2], out[-1]
-            if side * ((bx - ax) * (p[1] - by) - (by - ay) * (p[0] - bx)) < 0:
+            if side * ((bx - ax) * (py - by) - (by - ay) * (px - bx)) < 0:
                 break
             out.pop()
-        out.append(p)
-    return np.array(out)
+        out.append([px, py])
+    return np.array(out, float)
 
 
 __all__ = [
@@ -493,4 +567,5 @@ __all__ = [
     "along_wall",
     "path_length",
     "segments_inside",
+    "tangent",
 ]

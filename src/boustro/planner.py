@@ -83,7 +83,8 @@ class Spaces:
         # edges may differ by a rounding, so the free space is added to be sure it is inside.
         # Simplified (SIMPLIFY_TRANSIT): a digitised wall's wiggles cost every turnaround's
         # connection and every transit a search round them.
-        return as_multipolygon(within_area(transit_space(self.region, self.settings),
+        return as_multipolygon(within_area(transit_space(self.region, self.settings,
+                                                         self.dilated),
                                            SIMPLIFY_TRANSIT, TRANSIT_GAIN).union(self.free))
 
     @cached_property
@@ -166,13 +167,16 @@ def spaces_for(region: Region, settings: Settings) -> Spaces:
     """The free and transit spaces of ``region`` under ``settings``' margins, built from
     its simplified copy (:func:`~boustro.freespace.within_region`), which lies inside it."""
     region = within_region(region, settings)
-    free = free_space(region, settings)
+    dilated = dilated_zones(region, settings)  # (the free space, transit space and check's)
+    free = free_space(region, settings, dilated)
     if free.is_empty:
         raise InfeasiblePlan(
             f"no free space is left: the boundary margin ({settings.inner_margin:g} m) and zone "
             f"margins ({settings.margin:g} m) cover the whole region"
         )
-    return Spaces(free, region, settings)
+    spaces = Spaces(free, region, settings)
+    spaces.__dict__["dilated"] = dilated
+    return spaces
 
 
 def plan(region: Region, settings: Settings, *, north: float = 0.0,

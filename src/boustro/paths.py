@@ -13,6 +13,7 @@ nearest the straight line (a path found there may be a hair longer than the shor
 from __future__ import annotations
 
 import heapq
+import itertools
 import math
 
 import numpy as np
@@ -473,12 +474,14 @@ def path_length(p: np.ndarray | None) -> float:
     return math.inf if p is None else polyline_length(p)
 
 
-def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarray | None:
+def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain,
+               wall: Wall | None = None) -> np.ndarray | None:
     """The shortest path from ``a`` to ``b`` inside ``area``, a polygon without holes
     (metres, any orientation) with both points on its ring: the string pulled taut along the
     ring's chains between them (the shorter first). ``None`` when ``area`` has a hole, either
     point lies off the ring (by over 1e-9 of its size), or the string leaves ``domain`` (a
-    prepared, slightly grown area holding ``area``).
+    prepared, slightly grown area holding ``area``). ``wall``: :func:`wall_of` the area, when
+    several strings are pulled along it.
 
     The string bends only at the chain's vertices, each turn towards the wall (a Graham scan
     along the chain, the area's interior on the string's other side), and the result is
@@ -486,18 +489,17 @@ def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarra
     reflex vertices is the shortest path there (either chain gives it where the scan does
     not fold over itself), found in time linear in the chain: the connection between two rows
     along a digitised wall, without a visibility search over its hundreds of wiggles."""
-    if area.interiors:
+    wall = wall_of(area) if wall is None else wall
+    if wall is None:
         return None
-    ring = as_ring(orient(area, 1.0).exterior.coords)  # counter-clockwise: interior on the left
-    x0, y0, x1, y1 = area.bounds
-    tol = 1e-9 * max(x1 - x0, y1 - y0, 1.0)
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    at_a, at_b = _on_ring(ring, a, tol), _on_ring(ring, b, tol)
-    if at_a is None or at_b is None or math.dist(a, b) <= tol:
+    pts, tol = wall
+    ends = [[float(a[0]), float(a[1])], [float(b[0]), float(b[1])]]
+    at = [_on_ring(pts, e, tol) for e in ends]
+    if None in at or math.dist(*ends) <= tol:
         return None
-    forward, backward = _chains(ring, a, at_a, b, at_b, tol)
+    forward, backward = _chains(pts, ends, at, tol)
     tries = [(forward, 1.0), (backward, -1.0)]
-    if polyline_length(backward) < polyline_length(forward):
+    if _length(backward) < _length(forward):
         tries.reverse()
     for chain, side in tries:
         path = _taut(chain, side)
@@ -506,44 +508,70 @@ def along_wall(area: Polygon, a: np.ndarray, b: np.ndarray, domain) -> np.ndarra
     return None
 
 
-def _on_ring(ring: np.ndarray, p: np.ndarray, tol: float) -> tuple[int, float] | None:
-    """Where ``p`` lies on ``ring``: the edge from vertex ``k`` and how far along it (0 to 1;
-    0 at a vertex within ``tol``), or ``None`` when it lies on none (within ``tol``)."""
-    d = np.hypot(*(ring - p).T)
-    k = int(np.argmin(d))
-    if d[k] <= tol:
-        return k, 0.0
-    e = np.roll(ring, -1, axis=0) - ring
-    s = np.clip(((p - ring) * e).sum(axis=1) / np.maximum((e * e).sum(axis=1), 1e-300), 0, 1)
-    d = np.hypot(*(ring + s[:, None] * e - p).T)
-    k = int(np.argmin(d))
-    return (k, float(s[k])) if d[k] <= tol else None
+#: A polygon's ring as :func:`along_wall` walks it: ``[x, y]`` pairs counter-clockwise
+#: (interior on the left), and the tolerance of "on the ring" (metres).
+Wall = tuple[list, float]
 
 
-def _chains(ring: np.ndarray, a: np.ndarray, at_a: tuple[int, float], b: np.ndarray,
-            at_b: tuple[int, float], tol: float) -> tuple[np.ndarray, np.ndarray]:
-    """The two chains of ``ring`` from ``a`` to ``b`` (on its edges ``at_a`` and ``at_b``, as
-    :func:`_on_ring` gives them): forward along the ring's order, and backward; each from
-    ``a`` through the vertices between to ``b``, without a vertex where ``a`` or ``b`` is."""
-    n = len(ring)
-    (ka, sa), (kb, sb) = at_a, at_b
+def wall_of(area: Polygon) -> Wall | None:
+    """``area``'s ring for :func:`along_wall`, or ``None`` for an area with a hole."""
+    if area.interiors:
+        return None
+    ring = as_ring(orient(area, 1.0).exterior.coords)
+    return ring.tolist(), 1e-9 * max(float(np.ptp(ring, axis=0).max()), 1.0)
+
+
+def _on_ring(pts: list, p: list, tol: float) -> tuple[int, float] | None:
+    """Where ``p`` lies on the ring ``pts`` (``[x, y]`` pairs): the edge from vertex ``k`` and
+    how far along it (0 to 1; 0 at a vertex within ``tol``), or ``None`` when it lies on no
+    edge (within ``tol``). (Plain floats: the rings walked are a strip's or a band's, tens
+    of vertices, where a loop costs less than array calls.)"""
+    px, py = p
+    best, at = math.inf, None
+    n = len(pts)
+    for k in range(n):
+        (ax, ay), (bx, by) = pts[k], pts[(k + 1) % n]
+        if abs(ax - px) <= tol and abs(ay - py) <= tol and math.hypot(ax - px, ay - py) <= tol:
+            return k, 0.0
+        ex, ey = bx - ax, by - ay
+        ee = ex * ex + ey * ey
+        t = min(1.0, max(0.0, ((px - ax) * ex + (py - ay) * ey) / ee)) if ee > 0 else 0.0
+        gap = math.hypot(ax + t * ex - px, ay + t * ey - py)
+        if gap < best:
+            best, at = gap, (k, t)
+    return at if best <= tol else None
+
+
+def _chains(pts: list, ends: list, at: list, tol: float) -> tuple[list, list]:
+    """The two chains of the ring ``pts`` from ``ends[0]`` to ``ends[1]`` (on its edges
+    ``at``, as :func:`_on_ring` gives them): forward along the ring's order, and backward;
+    each from the first end through the vertices between to the second, without a vertex
+    where an end is."""
+    n = len(pts)
+    a, b = ends
+    (ka, sa), (kb, sb) = at
     ahead = (kb - ka) % n if ka != kb else (0 if sb > sa else n)
     behind = (ka - kb) % n if ka != kb else (0 if sb < sa else n)
     out = []
-    for idx in ((ka + 1 + np.arange(ahead)) % n, (ka - np.arange(behind)) % n):
-        chain = np.vstack([a, ring[idx], b])
-        keep = np.ones(len(chain), bool)
-        keep[1:-1] = (np.hypot(*(chain[1:-1] - a).T) > tol) & (
-            np.hypot(*(chain[1:-1] - b).T) > tol)
-        out.append(chain[keep])
+    for idx in ([(ka + 1 + i) % n for i in range(ahead)], [(ka - i) % n for i in range(behind)]):
+        inner = [pts[i] for i in idx]
+        if inner and math.dist(inner[0], a) <= tol:
+            inner = inner[1:]
+        if inner and math.dist(inner[-1], b) <= tol:
+            inner = inner[:-1]
+        out.append([a, *inner, b])
     return out[0], out[1]
 
 
-def _taut(chain: np.ndarray, side: float) -> np.ndarray:
-    """The chain pulled taut from its first point to its last: a vertex stays only where the
-    string turns towards the wall there (right, ``side`` = 1, with the interior on the
-    chain's left; left for ``side`` = -1)."""
-    pts = chain.tolist()  # (floats: a vertex costs a few multiplications, not array calls)
+def _length(pts: list) -> float:
+    return sum(math.dist(p, q) for p, q in itertools.pairwise(pts))
+
+
+def _taut(pts: list, side: float) -> np.ndarray:
+    """The chain ``pts`` (``[x, y]`` pairs) pulled taut from its first point to its last: a
+    vertex stays only where the string turns towards the wall there (right, ``side`` = 1,
+    with the interior on the chain's left; left for ``side`` = -1). (Floats: a vertex costs a
+    few multiplications, not array calls.)"""
     out = [pts[0]]
     for px, py in pts[1:]:
         while len(out) >= 2:
@@ -564,8 +592,10 @@ __all__ = [
     "SMOOTHS",
     "PathTree",
     "Router",
+    "Wall",
     "along_wall",
     "path_length",
     "segments_inside",
     "tangent",
+    "wall_of",
 ]

@@ -18,7 +18,7 @@ import shapely
 from .decompose import SweepCell, band, row_intervals
 from .errors import InfeasiblePlan
 from .geometry import polygons_of, polyline_length, unrepeated
-from .paths import Router, along_wall
+from .paths import Router, Wall, along_wall, wall_of
 
 #: Path vertices closer than this to the line through their neighbours are dropped (metres),
 #: when the straighter path still lies in the free space.
@@ -164,6 +164,7 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
     conns: dict[tuple[int, int, int], np.ndarray] = {}
     routers: dict[int, Router] = {}
     bands: dict[tuple[float, float], list] = {}
+    walls: dict[int, Wall | None] = {}
     for (ci, i, side), chord, fine in zip(where, chords, ok.tolist(), strict=True):
         a, b = chord
         if fine:
@@ -175,7 +176,9 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
         if link is not None:
             # Both ends are corners of the strip (or of the band of the turnarounds' domain
             # between the two rows): first the string pulled along its wall.
-            path = along_wall(link, a, b, grown)
+            if id(link) not in walls:  # (the link's ring, once for both of its sides)
+                walls[id(link)] = wall_of(link)
+            path = along_wall(link, a, b, grown, walls[id(link)]) if walls[id(link)] else None
         # A leg may end past its strip (a cap row's leg is longer than the strip below it):
         # then no path in the strip joins the two ends.
         if path is None and link is not None and domain is free and shapely.dwithin(

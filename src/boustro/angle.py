@@ -395,8 +395,11 @@ def explain(choice: AngleChoice, wind: Wind, vehicle: Vehicle) -> str:
 
 #: A free space with at least this many vertices plans its candidates on two processes from
 #: the start; a smaller one once its first two plans have each taken :data:`SLOW_PLAN_S` or
-#: more (the first plan of a search can be the slowest: it fills the caches).
-BIG = 2000
+#: more (the first plan of a search can be the slowest: it fills the caches). A field
+#: digitised every 2 m has a free space of 800-3,600 vertices and plans in 0.1-0.5 s; at
+#: 1,000 rather than 2,000 its surveys took 3-10 % less time (bench-noise's square_zone_grid
+#: at sigma 2 m 2.34 s against 2.60 s), and no clean shape of the bench has as many.
+BIG = 1000
 SLOW_PLAN_S = 0.04
 
 

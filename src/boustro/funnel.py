@@ -34,7 +34,11 @@ class Mesh:
     def __init__(self, polygon: Polygon) -> None:
         parts = shapely.get_parts(shapely.constrained_delaunay_triangles(polygon))
         corners = shapely.get_coordinates(parts).reshape(-1, 4, 2)[:, :3]
-        self.points, index = np.unique(corners.reshape(-1, 2), axis=0, return_inverse=True)
+        # Vertices matched exactly (each is one of the polygon's): as complex numbers, one
+        # sort of scalars rather than of rows.
+        flat = np.ascontiguousarray(corners.reshape(-1, 2)).view(np.complex128).ravel()
+        unique, index = np.unique(flat, return_inverse=True)
+        self.points = np.column_stack([unique.real, unique.imag])
         tri = index.reshape(-1, 3)
         p = self.points[tri]
         cw = _cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]) < 0

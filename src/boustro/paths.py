@@ -531,6 +531,9 @@ def _on_ring(pts: list, p: list, tol: float) -> tuple[int, float] | None:
     n = len(pts)
     for k in range(n):
         (ax, ay), (bx, by) = pts[k], pts[(k + 1) % n]
+        if (ax < px - tol and bx < px - tol or ax > px + tol and bx > px + tol
+                or ay < py - tol and by < py - tol or ay > py + tol and by > py + tol):
+            continue  # (the edge's box is farther than tol)
         if abs(ax - px) <= tol and abs(ay - py) <= tol and math.hypot(ax - px, ay - py) <= tol:
             return k, 0.0
         ex, ey = bx - ax, by - ay

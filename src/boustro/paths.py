@@ -18,6 +18,7 @@ import math
 
 import numpy as np
 import shapely
+import shapely.errors
 from shapely.geometry import MultiPolygon, Point, Polygon
 from shapely.geometry.polygon import orient
 
@@ -64,7 +65,7 @@ class Router:
         self._coarse: Router | bool | None = False if _nodes is None else None
         self._smooth = SMOOTH
         self._node_tree = None
-        self._meshes: dict[int, Mesh] = {}
+        self._meshes: dict[int, Mesh | None] = {}
         self._seen = _Sight(*corners)
         # Paths asked for before: the planner routes the same leg ends again in each round
         # (gap legs, shallower bridges), and a path depends only on its two ends.
@@ -150,9 +151,14 @@ class Router:
                 rough: np.ndarray | None = None) -> np.ndarray | None:
         """:meth:`~boustro.funnel.Mesh.path` in the piece's mesh (made once), checked against
         the domain; ``None`` where it finds none or, along ``rough``, none shorter."""
-        mesh = self._meshes.get(piece)
+        if piece not in self._meshes:
+            try:
+                self._meshes[piece] = Mesh(self._parts[piece])
+            except shapely.errors.GEOSException:  # (never seen: then the search finds it)
+                self._meshes[piece] = None
+        mesh = self._meshes[piece]
         if mesh is None:
-            mesh = self._meshes[piece] = Mesh(self._parts[piece])
+            return None
         path = mesh.path(a, b, rough, SLACK)
         if path is None or (rough is not None and path_length(path) > path_length(rough)):
             return None
@@ -531,8 +537,8 @@ def _on_ring(pts: list, p: list, tol: float) -> tuple[int, float] | None:
     n = len(pts)
     for k in range(n):
         (ax, ay), (bx, by) = pts[k], pts[(k + 1) % n]
-        if (ax < px - tol and bx < px - tol or ax > px + tol and bx > px + tol
-                or ay < py - tol and by < py - tol or ay > py + tol and by > py + tol):
+        if (max(ax, bx) < px - tol or min(ax, bx) > px + tol
+                or max(ay, by) < py - tol or min(ay, by) > py + tol):
             continue  # (the edge's box is farther than tol)
         if abs(ax - px) <= tol and abs(ay - py) <= tol and math.hypot(ax - px, ay - py) <= tol:
             return k, 0.0

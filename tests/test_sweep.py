@@ -218,3 +218,28 @@ def test_turnaround_ends_by_hand():
     outside = SweepCell(np.array([[5.0, -3.5, 50.0]]), ())
     (ends,) = turnaround_ends([outside], Router(domain), 10.0)
     assert np.allclose(ends, [[-3.5, 60 - 1e-6]], rtol=0, atol=1e-12)
+
+
+def test_legs_no_path_joins_are_refused_naming_where_they_end():
+    # Two rows in two pieces of free space that do not touch (x 0-40 and 60-100): no
+    # connection joins their right ends, and the refusal says where they are, as ``where``
+    # names points.
+    apart = MultiPolygon([box(0, 0, 40, 20), box(60, 0, 100, 20)])
+    cell = SweepCell(np.array([[5.0, 0.0, 40.0], [15.0, 0.0, 100.0]]), (None,))
+    with pytest.raises(boustro.InfeasiblePlan, match=r"at p\(40, 5\) and p\(100, 15\)"):
+        connect([cell], Router(apart), where=lambda p: f"p({p[0]:g}, {p[1]:g})")
+
+
+def test_a_memo_gives_the_same_connections_again():
+    # Two calls with one memo (the planner's rounds): the second finds every connection in
+    # it, the same arrays as the first made.
+    space = MultiPolygon([box(0, 0, 100, 40).difference(box(96, 18, 100, 22))])
+    rows = np.array([[10.0, 0.0, 100.0], [30.0, 0.0, 100.0]])
+    strip = space.geoms[0]
+    memo: dict = {}
+    router = Router(space)
+    first = connect([SweepCell(rows, (strip,))], router, memo=memo)
+    again = connect([SweepCell(rows, (strip,))], router, memo=memo)
+    assert len(memo["paths"]) == 1  # (the left chord lies in the space: no path needed)
+    assert again[0].right[0] is first[0].right[0]
+    assert first[0].right[0].tolist() == [[100, 10], [96, 18], [96, 22], [100, 30]]

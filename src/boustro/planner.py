@@ -525,6 +525,8 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
         transit = spaces.transit
         return Router(frame.geom_to_sweep(transit)) if not transit.is_empty else None
 
+    memo: dict = {}  # connections found, for every round and bridge limit (same routers)
+
     def rounds(graph, bound: float = math.inf):
         """The plan on ``graph``'s rows with gap legs added; ``None`` when its first route
         already costs more than ``bound`` (gap legs only add legs to fly)."""
@@ -537,7 +539,7 @@ def _survey(frame: SweepFrame, spaces: Spaces, settings: Settings, ends, turnaro
                 return None  # its chords alone cost more than the plan to beat
             cell_legs = connect(list(dec.cells), free_router, turn, run, dec.bridges,
                                 where=lambda p: spaces.region.at(*frame.from_sweep(
-                                    np.asarray(p, float)[None, :])[0]))
+                                    np.asarray(p, float)[None, :])[0]), memo=memo)
             rt = route(cell_legs, free_router, transit_router, start=ends[0], end=ends[1],
                        closed=True,
                        pace=pace, bound=bound if k == 0 else math.inf)

@@ -18,7 +18,7 @@ import shapely
 from .decompose import SweepCell, band, row_intervals
 from .errors import InfeasiblePlan
 from .geometry import polygons_of, polyline_length, unrepeated
-from .paths import Router, Wall, along_wall, wall_of
+from .paths import Router, along_wall, wall_of
 
 #: Path vertices closer than this to the line through their neighbours are dropped (metres),
 #: when the straighter path still lies in the free space.
@@ -131,7 +131,7 @@ def _run_from(piece, x0: float, sign: float) -> float:
 
 def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
             turnaround: float = 0.0, bridges: dict | None = None,
-            straight: bool = False, where=None) -> list[CellLegs]:
+            straight: bool = False, where=None, memo: dict | None = None) -> list[CellLegs]:
     """Legs and both ends' connections for every cell, inside the free space that ``free``
     routes in: the chord where it lies in it, else the shortest path inside the strip that
     links the two legs (the string pulled taut along its wall, :func:`~boustro.paths.along_wall`,
@@ -144,56 +144,41 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
     :attr:`boustro.decompose.Decomposition.bridges`). ``straight``: every connection the
     chord, inside or not (no shorter path joins the two ends: a lower bound of the cells'
     cost, to compare a plan with another before finding its connections). ``where`` names a
-    point of the sweep frame as the user reads it (the input's CRS) in a refusal."""
+    point of the sweep frame as the user reads it (the input's CRS) in a refusal. ``memo``:
+    connections found by earlier calls with the same routers (a plan's gap rounds and bridge
+    limits connect most rows again), by their two ends and the strip they fly in."""
     ends = (turnaround_ends(cells, turn, turnaround) if turn is not None and turnaround > 0
             else [c.rows[:, 1:3] for c in cells])
     domain = free if turn is None or turnaround <= 0 else turn
     grown = domain.grown
     # Every chord between consecutive rows' ends, both sides, as one (n, 2, 2) array.
-    blocks, where = [], []
+    blocks, keys = [], []
     for ci, c in enumerate(cells):
         y, e = c.rows[:, 0], np.asarray(ends[ci], float)
         for side in (0, 1):
             if len(y) > 1:
                 blocks.append(np.stack([np.column_stack([e[:-1, side], y[:-1]]),
                                         np.column_stack([e[1:, side], y[1:]])], axis=1))
-                where.extend((ci, i, side) for i in range(len(y) - 1))
+                keys.extend((ci, i, side) for i in range(len(y) - 1))
     chords = np.concatenate(blocks) if blocks else np.zeros((0, 2, 2))
     ok = (np.ones(len(chords), bool) if straight or not len(chords) else
           shapely.covers(grown, shapely.linestrings(chords)))
     conns: dict[tuple[int, int, int], np.ndarray] = {}
-    routers: dict[int, Router] = {}
-    bands: dict[tuple[float, float], list] = {}
-    walls: dict[int, Wall | None] = {}
-    for (ci, i, side), chord, fine in zip(where, chords, ok.tolist(), strict=True):
+    memo = {} if memo is None else memo
+    found = memo.setdefault("paths", {})
+    for (ci, i, side), chord, fine in zip(keys, chords, ok.tolist(), strict=True):
         a, b = chord
         if fine:
             conns[(ci, i, side)] = chord
             continue
-        path = None
-        link = cells[ci].links[i] if domain is free else _band_piece(domain.space, a, b,
-                                                                      bands)
-        if link is not None:
-            # Both ends are corners of the strip (or of the band of the turnarounds' domain
-            # between the two rows): first the string pulled along its wall.
-            if id(link) not in walls:  # (the link's ring, once for both of its sides)
-                walls[id(link)] = wall_of(link)
-            path = along_wall(link, a, b, grown, walls[id(link)]) if walls[id(link)] else None
-        # A leg may end past its strip (a cap row's leg is longer than the strip below it):
-        # then no path in the strip joins the two ends.
-        if path is None and link is not None and domain is free and shapely.dwithin(
-                link, shapely.points([a, b]), 1e-6).all():
-            router = routers.get(id(link))
-            if router is None:
-                router = routers[id(link)] = Router(shapely.MultiPolygon([link]))
-            path = router.path(a, b)
-        if path is None:
-            path = domain.path(a, b)
-        if path is None:
-            at = where or (lambda p: f"({p[0]:.2f}, {p[1]:.2f}) in the sweep frame")
-            raise InfeasiblePlan(f"no connection inside the free space between the legs at "
-                                 f"{at(a)} and {at(b)}")
-        conns[(ci, i, side)] = straighten(path, grown)
+        link = cells[ci].links[i] if domain is free else _band_piece(
+            domain.space, a, b, memo.setdefault("bands", {}))
+        key = (chord.tobytes(), id(link))
+        hit = found.get(key)
+        if hit is None or hit[0] is not link:  # (the link held: its id names no other)
+            hit = found[key] = (link, straighten(_connection(a, b, link, domain, free, memo,
+                                                             where), grown))
+        conns[(ci, i, side)] = hit[1]
     out = []
     none = np.zeros((0, 2))
     for ci, c in enumerate(cells):
@@ -203,6 +188,38 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
                             tuple(conns[(ci, i, 1)] for i in range(n)),
                             ends[ci] if domain is not free else None, vias))
     return out
+
+
+def _connection(a: np.ndarray, b: np.ndarray, link, domain: Router, free: Router,
+                memo: dict, where) -> np.ndarray:
+    """The shortest path from ``a`` to ``b`` (two legs' or turnarounds' ends on consecutive
+    rows) in ``link``, the strip or band between their rows, when one joins them there, else
+    in ``domain`` (see :func:`connect`). Raises :class:`InfeasiblePlan` when none does."""
+    path = None
+    grown = domain.grown
+    if link is not None:
+        # Both ends are corners of the strip (or of the band of the turnarounds' domain
+        # between the two rows): first the string pulled along its wall.
+        walls = memo.setdefault("walls", {})
+        if id(link) not in walls or walls[id(link)][0] is not link:
+            walls[id(link)] = (link, wall_of(link))  # (once for both of its sides)
+        wall = walls[id(link)][1]
+        path = along_wall(link, a, b, grown, wall) if wall else None
+    # A leg may end past its strip (a cap row's leg is longer than the strip below it):
+    # then no path in the strip joins the two ends.
+    if path is None and link is not None and domain is free and shapely.dwithin(
+            link, shapely.points([a, b]), 1e-6).all():
+        routers = memo.setdefault("routers", {})
+        if id(link) not in routers or routers[id(link)][0] is not link:
+            routers[id(link)] = (link, Router(shapely.MultiPolygon([link])))
+        path = routers[id(link)][1].path(a, b)
+    if path is None:
+        path = domain.path(a, b)
+    if path is None:
+        at = where or (lambda p: f"({p[0]:.2f}, {p[1]:.2f}) in the sweep frame")
+        raise InfeasiblePlan(f"no connection inside the free space between the legs at "
+                             f"{at(a)} and {at(b)}")
+    return path
 
 
 def _band_piece(space, a: np.ndarray, b: np.ndarray, bands: dict):

@@ -176,8 +176,12 @@ def _swept(area, phi: float, spacing: float, turn_space, run: float):
         return None
     turn = None
     if turn_space is not None and run > 0:
-        # (only round the territory: the legs run on no farther than the turnaround)
-        near = shapely.intersection(turn_space, area.buffer(run + spacing, join_style="mitre"))
+        # (only round the territory: the legs run on no farther than the turnaround; the
+        # territory simplified within a quarter spacing first and grown by that much more,
+        # which holds all within run + spacing of it: GEOS grows a digitised wall slowly)
+        rough = spacing / 4
+        near = shapely.intersection(turn_space, shapely.simplify(area, rough).buffer(
+            run + spacing + rough))
         turn = Router(as_multipolygon(shapely.union(shapely.transform(near, to_sub), sub)))
     try:
         (cl,) = connect([cells[0]], Router(sub), turn, run, dec.bridges)

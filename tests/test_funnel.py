@@ -78,6 +78,17 @@ def test_a_rough_path_through_a_hole_gives_no_sleeve():
     assert mesh.sleeve_along(np.array([(5.0, 15.0), (25.0, 15.0)])) == []
 
 
+def test_a_rough_path_that_touches_a_holes_corner_is_walked_past_it():
+    # From (0, 0) to (3, 3) the straight line touches the corner (2, 2) of a hole (x -2-2,
+    # y 2-6): the walk passes that vertex on the side away from the hole.
+    area = box(-100, -100, 100, 100).difference(box(-2, 2, 2, 6))
+    a, b = np.array([0.0, 0.0]), np.array([3.0, 3.0])
+    path = Mesh(area).path(a, b, np.array([a, b]))
+    assert path[0].tolist() == [0, 0] and path[-1].tolist() == [3, 3]
+    assert path_length(path) == pytest.approx(3 * math.sqrt(2))  # (through the corner)
+    assert _covered(area, path)
+
+
 def test_portals_of_a_straight_corridor_pull_the_string_straight():
     # A corridor 2 m wide along y = 0, portals every metre: the string is the straight line.
     left = [(0.0, 0.0), *((x, 1.0) for x in range(1, 5)), (5.0, 0.0)]
@@ -100,12 +111,27 @@ def _inside_pair(draw, area):
     return pts
 
 
+@st.composite
+def _in_fan(draw, ring):
+    """A point of a star-shaped ring's fan round the origin: in the triangle of the origin and
+    two neighbouring vertices (inside the ring where their angle apart is under 180)."""
+    i = draw(st.integers(0, len(ring) - 1))
+    u, v = draw(st.floats(0.01, 0.98)), draw(st.floats(0.01, 0.98))
+    if u + v >= 0.99:
+        u, v = 0.99 - v, 0.99 - u
+    return u * ring[i] + v * ring[(i + 1) % len(ring)]
+
+
 @settings(max_examples=60, deadline=None)
 @given(st.data(), star(n_min=5, n_max=30))
 def test_the_funnel_path_in_a_simple_polygon_is_the_shortest(data, ring):
+    # (not a ring that a centimetre's move folds: vertices 1e-300 m apart make a spike that
+    # the oracle's micrometre of slack lets a path through)
+    assume(np.hypot(*(np.roll(ring, -1, axis=0) - ring).T).min() > 0.01)
     area = Polygon(ring)
-    assume(area.is_valid)
-    a, b = data.draw(_inside_pair(area))
+    assume(area.is_valid and shapely.minimum_clearance(area) > 0.01)
+    a, b = data.draw(_in_fan(ring)), data.draw(_in_fan(ring))
+    assume(area.contains(shapely.points([a, b])).all() and math.dist(a, b) > 1e-3)
     path = Mesh(area).path(a, b)
     assert path is not None
     assert path[0].tolist() == a.tolist() and path[-1].tolist() == b.tolist()

@@ -96,32 +96,17 @@ class Mesh:
         t = self.locate(path[0], slack)
         if t < 0:
             return []
-        nbr, tris, pts = self._as_lists()
-        eps = 1e-12 * max(1.0, float(np.abs(self.points).max())) ** 2
         seq, seen = [t], {t: 0}
-        budget = WALK_STEPS * len(tris)
+        budget = [WALK_STEPS * len(self.triangles)]
         line = [tuple(map(float, p)) for p in path]
         for p, q in itertools.pairwise(line):
-            came = -1
-            while True:
-                v = [pts[i] for i in tris[t]]
-                side = [(q[0] - p[0]) * (w[1] - p[1]) - (q[1] - p[1]) * (w[0] - p[0])
-                        for w in v]  # > 0: the vertex is left of the line p -> q
-                if all((v[(k + 1) % 3][0] - v[k][0]) * (q[1] - v[k][1])
-                       - (v[(k + 1) % 3][1] - v[k][1]) * (q[0] - v[k][0]) >= -eps
-                       for k in range(3)):
-                    break  # q is in t
-                k = _exit(side, came)
-                nxt = nbr[t][k] if k >= 0 else -1
-                budget -= 1
-                if budget < 0:
-                    return []
-                if nxt < 0:  # a wall: only where ``q`` is past it by no more than the slack
-                    if not self._near(t, q, slack):
-                        return []
-                    break
-                came = nbr[nxt].index(t)
-                t = nxt
+            # A segment through a vertex of the mesh passes it on one side or the other: where
+            # that side is a wall (the vertex is a corner the path touches), the other.
+            walked = self._walk(t, p, q, 1.0, slack, budget) or self._walk(t, p, q, -1.0,
+                                                                           slack, budget)
+            if not walked:
+                return []
+            for t in walked[1:]:
                 if t in seen:  # a loop: what it went round is not needed
                     del seq[seen[t] + 1:]
                     seen = {s: i for i, s in enumerate(seq)}
@@ -130,17 +115,56 @@ class Mesh:
                     seq.append(t)
         return seq
 
+    def _walk(self, t: int, p, q, lean: float, slack: float, budget: list[int]) -> list[int]:
+        """The triangles from ``t`` (holding ``p``) along the segment to ``q``, ending in the
+        one that holds it, or ``[]`` where a wall is in the way (beyond ``slack``) or the
+        ``budget`` of steps runs out. A vertex on the segment counts as on its left for
+        ``lean`` 1, on its right for -1."""
+        nbr, tris, pts = self._as_lists()
+        out, came = [t], -1
+        while True:
+            if self._holds(t, q):
+                return out
+            side = [(q[0] - p[0]) * (w[1] - p[1]) - (q[1] - p[1]) * (w[0] - p[0]) or lean
+                    for w in (pts[i] for i in tris[t])]  # > 0: the vertex is left of p -> q
+            k = _exit(side, came)
+            nxt = nbr[t][k] if k >= 0 else -1
+            budget[0] -= 1
+            if budget[0] < 0:
+                return []
+            if nxt < 0:  # a wall: only where ``q`` is past it by no more than the slack
+                return out if self._near(t, q, slack) else []
+            came = nbr[nxt].index(t)
+            t = nxt
+            out.append(t)
+
     def _as_lists(self):
         if self._lists is None:
             self._lists = (self.neighbours.tolist(), self.triangles.tolist(),
-                           [tuple(p) for p in self.points.tolist()])
-        return self._lists
+                           [tuple(p) for p in self.points.tolist()],
+                           1e-12 * max(1.0, float(np.abs(self.points).max())) ** 2)
+        return self._lists[:3]
+
+    def _holds(self, t: int, q) -> bool:
+        """Whether triangle ``t`` holds the point ``q`` (on its edges too, within a rounding
+        of the coordinates' size)."""
+        _, tris, pts = self._as_lists()
+        eps = self._lists[3]
+        v = [pts[i] for i in tris[t]]
+        return all((v[(k + 1) % 3][0] - v[k][0]) * (q[1] - v[k][1])
+                   - (v[(k + 1) % 3][1] - v[k][1]) * (q[0] - v[k][0]) >= -eps for k in range(3))
 
     def shortest(self, a: np.ndarray, b: np.ndarray, sleeve: list[int]) -> np.ndarray:
         """The shortest path from ``a`` to ``b`` inside the triangles of ``sleeve`` (``a`` in
         its first, ``b`` in its last), ``(k, 2)``."""
         nbr, tris, pts = self._as_lists()
         start, end = (float(a[0]), float(a[1])), (float(b[0]), float(b[1]))
+        # An end on the edge between the sleeve's first two triangles (or last two) is in
+        # both: the funnel starts in the second, as its apex must lie behind every portal.
+        while len(sleeve) > 1 and self._holds(sleeve[1], start):
+            sleeve = sleeve[1:]
+        while len(sleeve) > 1 and self._holds(sleeve[-2], end):
+            sleeve = sleeve[:-1]
         left, right = [start], [start]
         for s, t in itertools.pairwise(sleeve):
             k = nbr[s].index(t)
@@ -159,13 +183,10 @@ class Mesh:
 
 def _exit(side: list[float], came: int) -> int:
     """The edge of a triangle through which a line leaves it (not ``came``, the edge it
-    entered by), from ``side``: each vertex's side of the line (> 0 left). The edge's start
-    is on the line's right or on it, its end on the left; -1 where no edge is."""
+    entered by), from ``side``: each vertex's side of the line (> 0 left, none on it). The
+    edge's start is on the line's right, its end on the left; -1 where no edge is."""
     for k in range(3):
-        if k != came and side[k] <= 0 < side[(k + 1) % 3]:
-            return k
-    for k in range(3):  # the line through a vertex: either edge at it
-        if k != came and side[k] <= 0 <= side[(k + 1) % 3]:
+        if k != came and side[k] < 0 < side[(k + 1) % 3]:
             return k
     return -1
 

@@ -166,6 +166,29 @@ def _straight_time(pts: np.ndarray, wind: np.ndarray, v: float, what: str) -> fl
     return float(np.sum(length / vg))
 
 
+def _straight_times(paths: list[np.ndarray], wind: np.ndarray, v: float,
+                    what: list[str]) -> np.ndarray:
+    """:func:`_straight_time` of each of ``paths`` (``what`` names each in a refusal), all
+    their segments through one ground-speed call."""
+    if not paths:
+        return np.zeros(0)
+    pts = np.vstack(paths)
+    owner = np.repeat(np.arange(len(paths)), [len(p) for p in paths])
+    d = np.diff(pts, axis=0)
+    length = np.hypot(*d.T)
+    keep = (owner[1:] == owner[:-1]) & (length > 1e-9)
+    u, length, seg_owner = d[keep] / length[keep, None], length[keep], owner[1:][keep]
+    vg = ground_speed(u, wind, v)
+    if np.isnan(vg).any():
+        k = int(np.argmax(np.isnan(vg)))
+        heading = math.degrees(math.atan2(u[k, 0], u[k, 1])) % 360
+        raise InvalidSettings(
+            "wind_speed",
+            f"a wind of {np.hypot(*wind):.1f} m/s is too strong for an airspeed of {v:g} m/s: "
+            f"the {what[int(seg_owner[k])]} on track {heading:.0f} deg cannot be held")
+    return np.bincount(seg_owner, weights=length / vg, minlength=len(paths))
+
+
 def _turn_angles(pts: np.ndarray) -> np.ndarray:
     u, _ = _segments(pts)
     if len(u) < 2:
@@ -501,33 +524,34 @@ def flight_time(plan, wind: Wind, vehicle: Vehicle, north: float = 0.0) -> Fligh
     """
     w = wind.vector(north)
     v = vehicle.airspeed
-    t_legs = t_conn = t_trans = t_corner = 0.0
     parts = [0.0] * max(1, len(plan.parts))
     arcs = any(k == "turn_radius_m" for k, _ in plan.info)  # turns drawn as flown (arcs)
+    # Every leg and piece flown straight (a fixed-wing's connections without arcs are its
+    # U-turns, timed on their own), in flight order: one ground-speed call for them all.
+    kinds, owners, straight = [], [], []
+    t_u_turns = 0.0
     for what, i in plan.flight:
-        if what == "leg":
-            leg = plan.legs[i]
-            pts = leg.points
-            t = _straight_time(pts, w, v, "leg")
-            t_legs += t
-            parts[leg.part] += t
-            continue
-        piece = plan.pieces[i]
-        pts = piece.coords
-        if vehicle.kind == "fixed-wing" and piece.kind == "connection" and not arcs:
+        item = plan.legs[i] if what == "leg" else plan.pieces[i]
+        kind = "leg" if what == "leg" else ("connection" if item.kind == "connection"
+                                             else "transition")
+        pts = item.points if what == "leg" else item.coords
+        if vehicle.kind == "fixed-wing" and kind == "connection" and not arcs:
             spacing = float(np.hypot(*(pts[-1] - pts[0])))
             t_air = u_turn_length(spacing, vehicle.radius) / v
             t = t_air + np.hypot(*w) * t_air / v
-            t_conn += t
-            parts[piece.part] += t
+            t_u_turns += t
+            parts[item.part] += t
             continue
-        t = _straight_time(pts, w, v, "connection" if piece.kind == "connection" else
-                           "transition")
-        if piece.kind == "connection":
-            t_conn += t
-        else:
-            t_trans += t
-        parts[piece.part] += t
+        kinds.append(kind)
+        owners.append(item.part)
+        straight.append(pts)
+    each = _straight_times(straight, w, v, kinds)
+    by_kind = {"leg": 0.0, "connection": t_u_turns, "transition": 0.0}
+    for kind, part, t in zip(kinds, owners, each.tolist(), strict=True):
+        by_kind[kind] += t
+        parts[part] += t
+    t_legs, t_conn, t_trans = by_kind["leg"], by_kind["connection"], by_kind["transition"]
+    t_corner = 0.0
     for k, path in enumerate(plan.parts):
         if vehicle.kind == "multirotor":
             c = _multirotor_corners(path, w, vehicle)

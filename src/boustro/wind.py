@@ -152,18 +152,9 @@ def _segments(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _straight_time(pts: np.ndarray, wind: np.ndarray, v: float, what: str) -> float:
-    u, length = _segments(pts)
-    if not len(length):
-        return 0.0
-    vg = ground_speed(u, wind, v)
-    if np.isnan(vg).any():
-        k = int(np.argmax(np.isnan(vg)))
-        heading = math.degrees(math.atan2(u[k, 0], u[k, 1])) % 360
-        raise InvalidSettings(
-            "wind_speed",
-            f"a wind of {np.hypot(*wind):.1f} m/s is too strong for an airspeed of {v:g} m/s: "
-            f"the {what} on track {heading:.0f} deg cannot be held")
-    return float(np.sum(length / vg))
+    """Seconds to fly the polyline ``pts`` straight, segment by segment, at the ground speed
+    each track gets in ``wind``; a track that cannot be held is refused naming ``what``."""
+    return float(_straight_times([pts], wind, v, [what])[0])
 
 
 def _straight_times(paths: list[np.ndarray], wind: np.ndarray, v: float,

@@ -20,6 +20,8 @@ import numpy as np
 import shapely
 from shapely.geometry import Polygon
 
+from .geometry import turn
+
 #: Steps a walk along a path may take through the triangles before it is given up (a
 #: rounding that keeps it circling a vertex): this many per triangle of the mesh.
 WALK_STEPS = 4
@@ -49,6 +51,8 @@ class Mesh:
         self._parent: list[int] | None = None
         self._depth: list[int] | None = None
         self._lists = None
+        # "On a triangle's edge" within a rounding of the coordinates' size (a cross product).
+        self._eps = 1e-12 * max(1.0, float(np.abs(self.points).max())) ** 2
 
     def locate(self, p: np.ndarray, slack: float = 0.0) -> int:
         """A triangle holding ``p`` (within ``slack`` metres), or -1."""
@@ -125,8 +129,7 @@ class Mesh:
         while True:
             if self._holds(t, q):
                 return out
-            side = [(q[0] - p[0]) * (w[1] - p[1]) - (q[1] - p[1]) * (w[0] - p[0]) or lean
-                    for w in (pts[i] for i in tris[t])]  # > 0: the vertex is left of p -> q
+            side = [turn(p, q, pts[i]) or lean for i in tris[t]]  # > 0: left of p -> q
             k = _exit(side, came)
             nxt = nbr[t][k] if k >= 0 else -1
             budget[0] -= 1
@@ -141,18 +144,15 @@ class Mesh:
     def _as_lists(self):
         if self._lists is None:
             self._lists = (self.neighbours.tolist(), self.triangles.tolist(),
-                           [tuple(p) for p in self.points.tolist()],
-                           1e-12 * max(1.0, float(np.abs(self.points).max())) ** 2)
-        return self._lists[:3]
+                           [tuple(p) for p in self.points.tolist()])
+        return self._lists
 
     def _holds(self, t: int, q) -> bool:
         """Whether triangle ``t`` holds the point ``q`` (on its edges too, within a rounding
         of the coordinates' size)."""
         _, tris, pts = self._as_lists()
-        eps = self._lists[3]
         v = [pts[i] for i in tris[t]]
-        return all((v[(k + 1) % 3][0] - v[k][0]) * (q[1] - v[k][1])
-                   - (v[(k + 1) % 3][1] - v[k][1]) * (q[0] - v[k][0]) >= -eps for k in range(3))
+        return all(turn(v[k], v[(k + 1) % 3], q) >= -self._eps for k in range(3))
 
     def shortest(self, a: np.ndarray, b: np.ndarray, sleeve: list[int]) -> np.ndarray:
         """The shortest path from ``a`` to ``b`` inside the triangles of ``sleeve`` (``a`` in
@@ -199,17 +199,14 @@ def pulled(left: list[tuple[float, float]],
     two ends narrows portal by portal; where one side would cross the other, the path bends
     round that side's end, which becomes the apex. (Plain floats: a portal costs a few
     multiplications, not a dozen array calls.)"""
-    def cross(o, p, q) -> float:  # (p - o) x (q - o): > 0 when q is left of o -> p
-        return (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0])
-
     path = [left[0]]
     apex = lp = rp = left[0]
     ai = li = ri = 0
     i, n = 1, len(left)
     while i < n:
         pl, pr = left[i], right[i]
-        if cross(apex, rp, pr) >= 0:  # the right side moves in (or stays)
-            if apex == rp or cross(apex, lp, pr) < 0:
+        if turn(apex, rp, pr) >= 0:  # the right side moves in (or stays)
+            if apex == rp or turn(apex, lp, pr) < 0:
                 rp, ri = pr, i
             else:  # past the left side: the path bends round its end
                 if path[-1] != lp:  # (a vertex that ends several portals bends it once)
@@ -218,8 +215,8 @@ def pulled(left: list[tuple[float, float]],
                 ai = ri = li
                 i = ai + 1
                 continue
-        if cross(apex, lp, pl) <= 0:  # the left side moves in (or stays)
-            if apex == lp or cross(apex, rp, pl) > 0:
+        if turn(apex, lp, pl) <= 0:  # the left side moves in (or stays)
+            if apex == lp or turn(apex, rp, pl) > 0:
                 lp, li = pl, i
             else:
                 if path[-1] != rp:

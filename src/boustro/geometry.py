@@ -126,6 +126,13 @@ def simplified_ring(ring: np.ndarray, tolerance: float) -> tuple[np.ndarray, flo
     return ring[kept], deviation
 
 
+def turn(o, p, q) -> float:
+    """``(p - o) x (q - o)`` for three points as pairs of floats: > 0 where ``q`` is left of
+    the line from ``o`` through ``p``, < 0 right, 0 on it. (Plain floats, for the loops that
+    pull a string point by point, where an array call costs more than the arithmetic.)"""
+    return (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0])
+
+
 def turn_cross(ring: np.ndarray) -> np.ndarray:
     """Cross product (v - prev) x (next - v) at each vertex: > 0 left turn, < 0 right turn."""
     prev = np.roll(ring, 1, axis=0)
@@ -346,4 +353,4 @@ __all__ = ["CHECK_TOL", "EXACT_COVERAGE_SEGMENTS", "MAX_SAMPLES", "NOISE", "REL_
            "SWATH_NUDGE", "as_multipolygon", "as_ring", "coverage", "drop_degenerate", "extent",
            "lines_of", "linework_distance", "oriented", "points_in_ring", "polygons_of",
            "polyline_length", "rotation", "segments_of", "signed_area", "simplified_ring",
-           "swath", "turn_cross", "unrepeated"]
+           "swath", "turn", "turn_cross", "unrepeated"]

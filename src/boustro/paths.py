@@ -23,7 +23,7 @@ from shapely.geometry import MultiPolygon, Point, Polygon
 from shapely.geometry.polygon import orient
 
 from .funnel import Mesh
-from .geometry import as_ring, polygons_of, polyline_length, turn_cross
+from .geometry import as_ring, polygons_of, polyline_length, turn, turn_cross
 
 #: Grow the routing domain by this much (metres) so paths along its walls count as inside.
 SLACK = 1e-5
@@ -584,8 +584,7 @@ def _taut(pts: list, side: float) -> np.ndarray:
     out = [pts[0]]
     for px, py in pts[1:]:
         while len(out) >= 2:
-            (ax, ay), (bx, by) = out[-2], out[-1]
-            if side * ((bx - ax) * (py - by) - (by - ay) * (px - bx)) < 0:
+            if side * turn(out[-2], out[-1], (px, py)) < 0:
                 break
             out.pop()
         out.append([px, py])

@@ -11,6 +11,7 @@ not give a mission hundreds of useless waypoints.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 import shapely
@@ -166,6 +167,10 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
     conns: dict[tuple[int, int, int], np.ndarray] = {}
     memo = {} if memo is None else memo
     found = memo.setdefault("paths", {})
+
+    def made(a, b, link) -> np.ndarray:
+        return straighten(_connection(a, b, link, domain, free, memo, where), grown)
+
     for (ci, i, side), chord, fine in zip(keys, chords, ok.tolist(), strict=True):
         a, b = chord
         if fine:
@@ -173,12 +178,8 @@ def connect(cells: list[SweepCell], free: Router, turn: Router | None = None,
             continue
         link = cells[ci].links[i] if domain is free else _band_piece(
             domain.space, a, b, memo.setdefault("bands", {}))
-        key = (chord.tobytes(), id(link))
-        hit = found.get(key)
-        if hit is None or hit[0] is not link:  # (the link held: its id names no other)
-            hit = found[key] = (link, straighten(_connection(a, b, link, domain, free, memo,
-                                                             where), grown))
-        conns[(ci, i, side)] = hit[1]
+        conns[(ci, i, side)] = _kept(found, (chord.tobytes(), id(link)), link,
+                                     partial(made, a, b, link))
     out = []
     none = np.zeros((0, 2))
     for ci, c in enumerate(cells):
@@ -200,19 +201,14 @@ def _connection(a: np.ndarray, b: np.ndarray, link, domain: Router, free: Router
     if link is not None:
         # Both ends are corners of the strip (or of the band of the turnarounds' domain
         # between the two rows): first the string pulled along its wall.
-        walls = memo.setdefault("walls", {})
-        if id(link) not in walls or walls[id(link)][0] is not link:
-            walls[id(link)] = (link, wall_of(link))  # (once for both of its sides)
-        wall = walls[id(link)][1]
-        path = along_wall(link, a, b, grown, wall) if wall else None
+        wall = _kept(memo.setdefault("walls", {}), id(link), link, lambda: wall_of(link))
+        path = along_wall(link, a, b, grown, wall) if wall else None  # (its ring read once)
     # A leg may end past its strip (a cap row's leg is longer than the strip below it):
     # then no path in the strip joins the two ends.
     if path is None and link is not None and domain is free and shapely.dwithin(
             link, shapely.points([a, b]), 1e-6).all():
-        routers = memo.setdefault("routers", {})
-        if id(link) not in routers or routers[id(link)][0] is not link:
-            routers[id(link)] = (link, Router(shapely.MultiPolygon([link])))
-        path = routers[id(link)][1].path(a, b)
+        path = _kept(memo.setdefault("routers", {}), id(link), link,
+                     lambda: Router(shapely.MultiPolygon([link]))).path(a, b)
     if path is None:
         path = domain.path(a, b)
     if path is None:
@@ -220,6 +216,15 @@ def _connection(a: np.ndarray, b: np.ndarray, link, domain: Router, free: Router
         raise InfeasiblePlan(f"no connection inside the free space between the legs at "
                              f"{at(a)} and {at(b)}")
     return path
+
+
+def _kept(table: dict, key, link, make):
+    """``table[key]``, made by ``make()`` where it is not there or was made for another link:
+    each entry holds its link, so an id that another object reuses cannot match."""
+    hit = table.get(key)
+    if hit is None or hit[0] is not link:
+        hit = table[key] = (link, make())
+    return hit[1]
 
 
 def _band_piece(space, a: np.ndarray, b: np.ndarray, bands: dict):
